@@ -1,0 +1,61 @@
+//! Dummy wall particles with the pressure extrapolation of Adami, Hu & Adams (2012): each
+//! wall particle takes the kernel-weighted fluid pressure plus the hydrostatic part
+//! between it and the fluid, and its density from the inverse equation of state. The
+//! fluid then sees walls through the same continuity and pressure-gradient terms.
+
+use crate::wcsph::WcsphFluid;
+use sph::{pair, system, update};
+
+#[system]
+pub struct WallBoundary {
+    #[position]
+    pub x: Vector,
+    #[constant]
+    pub m: Real,
+    #[aux]
+    pub rho: Real,
+    #[aux]
+    pub p: Real,
+    /// The wall velocity the fluid sees (zero for fixed walls).
+    #[aux]
+    pub v: Vector,
+    #[aux]
+    pub sum_w: Real,
+    #[aux]
+    pub sum_pw: Real,
+    #[aux]
+    pub sum_rho_r_w: Vector,
+    /// The fluid's equation of state, for the wall density.
+    #[param]
+    pub rho0: Real,
+    #[param]
+    pub c0: Real,
+    #[param]
+    pub gamma: Real,
+    #[param]
+    pub p_bg: Real,
+    /// Body force per unit mass minus the wall's acceleration.
+    #[param]
+    pub g: Vector,
+}
+
+/// The fluid sums of the extrapolation (a = wall particle, b = fluid neighbour).
+#[pair]
+pub fn adami_pressure_sums(a: &mut WallBoundary, b: &WcsphFluid, k: &Pair) {
+    a.sum_w += k.w;
+    a.sum_pw += b.p * k.w;
+    a.sum_rho_r_w += b.rho * k.w * k.r_ab;
+}
+
+/// p_w = (sum_f p_f W_wf + g . sum_f rho_f r_wf W_wf) / sum_f W_wf; rho_w from the
+/// inverse Tait equation. Wall particles without fluid neighbours rest at p = p_bg.
+#[update]
+pub fn adami_pressure_extrapolation(a: &mut WallBoundary) {
+    if a.sum_w > 0.0 {
+        a.p = (a.sum_pw + dot(a.g, a.sum_rho_r_w)) / a.sum_w;
+    } else {
+        a.p = a.p_bg;
+    }
+    let ratio = max(1.0 + (a.p - a.p_bg) * a.gamma / (a.rho0 * a.c0 * a.c0), 0.001);
+    a.rho = a.rho0 * powf(ratio, 1.0 / a.gamma);
+}

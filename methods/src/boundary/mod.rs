@@ -1,0 +1,5 @@
+//! Wall boundaries.
+
+mod dummy_particles;
+
+pub use dummy_particles::*;

@@ -1,0 +1,386 @@
+//! `#[sph::system]`: a particle system as struct-of-arrays storage.
+
+use crate::formula::{kind_of, Kind};
+use proc_macro2::TokenStream;
+use quote::{format_ident, quote};
+use syn::{spanned::Spanned, Ident, ItemStruct};
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Role {
+    Position,
+    Velocity,
+    State,
+    Aux,
+    Constant,
+    Param,
+    Derivative,
+}
+
+struct Field {
+    name: Ident,
+    kind: Kind,
+    role: Role,
+    vis: syn::Visibility,
+    docs: Vec<syn::Attribute>,
+}
+
+const ROLES: &str = "#[position], #[velocity], #[state], #[aux], #[constant] or #[param]";
+
+pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
+    if !item.generics.params.is_empty() {
+        return Err(syn::Error::new(
+            item.generics.span(),
+            "a particle system takes no generics: the macro adds the precision `T` and dimension `D`",
+        ));
+    }
+    let syn::Fields::Named(named) = &item.fields else {
+        return Err(syn::Error::new(item.span(), "a particle system is a struct with named fields"));
+    };
+    let mut fields = Vec::new();
+    for f in &named.named {
+        let name = f.ident.clone().unwrap();
+        let mut role = None;
+        let mut docs = Vec::new();
+        for a in &f.attrs {
+            let r = match a.path().get_ident().map(|i| i.to_string()).as_deref() {
+                Some("position") => Role::Position,
+                Some("velocity") => Role::Velocity,
+                Some("state") => Role::State,
+                Some("aux") => Role::Aux,
+                Some("constant") => Role::Constant,
+                Some("param") => Role::Param,
+                Some("doc") => {
+                    docs.push(a.clone());
+                    continue;
+                }
+                _ => return Err(syn::Error::new(a.span(), format!("unknown field role; use {ROLES}"))),
+            };
+            if role.replace(r).is_some() {
+                return Err(syn::Error::new(a.span(), "a field has exactly one role"));
+            }
+        }
+        let Some(role) = role else {
+            return Err(syn::Error::new(name.span(), format!("field `{name}` needs a role: {ROLES}")));
+        };
+        if name.to_string().starts_with("d_") || name.to_string().starts_with("k_") {
+            return Err(syn::Error::new(
+                name.span(),
+                "names starting with `d_` (derivatives) or `k_` (integrator registers) are made by the macro; choose another name",
+            ));
+        }
+        let kind = kind_of(&f.ty)?;
+        if matches!(role, Role::Position | Role::Velocity) && kind != Kind::Vector {
+            return Err(syn::Error::new(f.ty.span(), "a position or velocity is a `Vector`"));
+        }
+        if role == Role::Param && kind == Kind::Matrix {
+            return Err(syn::Error::new(f.ty.span(), "a parameter is a `Real` or a `Vector`"));
+        }
+        fields.push(Field { name, kind, role, vis: f.vis.clone(), docs });
+    }
+    let positions: Vec<_> = fields.iter().filter(|f| f.role == Role::Position).collect();
+    if positions.len() != 1 {
+        return Err(syn::Error::new(
+            item.ident.span(),
+            "a particle system needs exactly one `#[position] x: Vector` field: the neighbour search uses it",
+        ));
+    }
+    let pos = positions[0].name.clone();
+    let velocities: Vec<_> = fields.iter().filter(|f| f.role == Role::Velocity).collect();
+    if velocities.len() > 1 {
+        return Err(syn::Error::new(velocities[1].name.span(), "at most one #[velocity] field"));
+    }
+    let vel = velocities.first().map(|f| f.name.clone());
+    // Derivatives of integrated fields (the position's derivative is the velocity).
+    let mut derivs = Vec::new();
+    for f in &fields {
+        if matches!(f.role, Role::Velocity | Role::State) {
+            derivs.push(Field {
+                name: format_ident!("d_{}", f.name),
+                kind: f.kind,
+                role: Role::Derivative,
+                vis: f.vis.clone(),
+                docs: vec![],
+            });
+        }
+    }
+    fields.extend(derivs);
+    if fields.len() > 64 {
+        return Err(syn::Error::new(item.ident.span(), "a particle system has at most 64 fields"));
+    }
+
+    let name = &item.ident;
+    let vis = &item.vis;
+    let attrs = &item.attrs;
+    let ptrs = format_ident!("{}Ptrs", name);
+    let acc = format_ident!("{}Acc", name);
+    let ty = |k: Kind| crate::formula::rust_type(k, proc_macro2::Span::call_site());
+
+    let per_particle: Vec<&Field> = fields.iter().filter(|f| f.role != Role::Param).collect();
+    let params: Vec<&Field> = fields.iter().filter(|f| f.role == Role::Param).collect();
+    let accumulated: Vec<&Field> = fields
+        .iter()
+        .filter(|f| matches!(f.role, Role::Aux | Role::Derivative))
+        .collect();
+    let integrated: Vec<&Field> = fields
+        .iter()
+        .filter(|f| matches!(f.role, Role::Velocity | Role::State))
+        .collect();
+
+    let storage_fields = per_particle.iter().map(|f| {
+        let (n, t, v, d) = (&f.name, ty(f.kind), &f.vis, &f.docs);
+        quote! { #(#d)* #v #n: ::std::vec::Vec<#t>, }
+    });
+    let param_fields = params.iter().map(|f| {
+        let (n, t, v, d) = (&f.name, ty(f.kind), &f.vis, &f.docs);
+        quote! { #(#d)* #v #n: #t, }
+    });
+    let reg_names: Vec<Ident> = std::iter::once(&pos)
+        .chain(integrated.iter().map(|f| &f.name))
+        .map(|n| format_ident!("k_{}", n))
+        .collect();
+    let reg_types: Vec<TokenStream> = std::iter::once(Kind::Vector)
+        .chain(integrated.iter().map(|f| f.kind))
+        .map(ty)
+        .collect();
+    let new_fields = per_particle.iter().filter(|f| f.name != pos).map(|f| {
+        let n = &f.name;
+        quote! { #n: ::std::vec::Vec::new(), }
+    });
+    let new_params = params.iter().map(|f| {
+        let n = &f.name;
+        quote! { #n: ::sph::dsl::Zero::zero(), }
+    });
+
+    let field_infos = fields.iter().map(|f| {
+        let n = f.name.to_string();
+        let role = match f.role {
+            Role::Position => quote!(Position),
+            Role::Velocity => quote!(Velocity),
+            Role::State => quote!(State),
+            Role::Aux => quote!(Aux),
+            Role::Constant => quote!(Constant),
+            Role::Param => quote!(Param),
+            Role::Derivative => quote!(Derivative),
+        };
+        let kind = match f.kind {
+            Kind::Real => quote!(Scalar),
+            Kind::Vector => quote!(Vector),
+            Kind::Matrix => quote!(Matrix),
+        };
+        quote! { ::sph::FieldInfo { name: #n, role: ::sph::Role::#role, kind: ::sph::FieldKind::#kind }, }
+    });
+    let index_of = |n: &Ident| fields.iter().position(|f| &f.name == n).unwrap();
+
+    let ptr_fields = per_particle.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        quote! { pub #n: *mut #t, }
+    });
+    let ptr_params = params.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        quote! { pub #n: #t, }
+    });
+    let ptr_init = per_particle.iter().map(|f| {
+        let n = &f.name;
+        quote! { #n: self.#n.as_mut_ptr(), }
+    });
+    let ptr_param_init = params.iter().map(|f| {
+        let n = &f.name;
+        quote! { #n: self.#n, }
+    });
+    let ptr_methods = per_particle.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        let m = format_ident!("{}_mut", n);
+        quote! {
+            #[inline(always)]
+            pub unsafe fn #n(&self, i: usize) -> #t { *self.#n.add(i) }
+            #[inline(always)]
+            #[allow(clippy::mut_from_ref)]
+            pub unsafe fn #m(&self, i: usize) -> &mut #t { &mut *self.#n.add(i) }
+        }
+    });
+    let ptr_param_methods = params.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        quote! {
+            #[inline(always)]
+            pub fn #n(&self, _i: usize) -> #t { self.#n }
+        }
+    });
+    let acc_fields = accumulated.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        quote! { pub #n: #t, }
+    });
+    let acc_zero = accumulated.iter().map(|f| {
+        let n = &f.name;
+        quote! { #n: ::sph::dsl::Zero::zero(), }
+    });
+    let acc_add = accumulated.iter().map(|f| {
+        let n = &f.name;
+        let bit = index_of(n) as u32;
+        quote! {
+            if mask & (1u64 << #bit) != 0 { *p.#n.add(i) += acc.#n; }
+        }
+    });
+    let alloc_arms = per_particle.iter().map(|f| {
+        let n = &f.name;
+        let i = index_of(n);
+        quote! { #i => ::sph::storage::allocate(&mut self.#n, n), }
+    });
+    let allocated_arms = per_particle.iter().map(|f| {
+        let n = &f.name;
+        let i = index_of(n);
+        quote! { #i => self.#n.len() == self.#pos.len(), }
+    });
+    let zero_arms = per_particle.iter().map(|f| {
+        let n = &f.name;
+        let i = index_of(n);
+        quote! { #i => ::sph::storage::fill_zero(&mut self.#n), }
+    });
+    let data_arms = fields.iter().map(|f| {
+        let n = &f.name;
+        let i = index_of(n);
+        let variant = match (f.role == Role::Param, f.kind) {
+            (false, Kind::Real) => quote!(Scalar(&self.#n)),
+            (false, Kind::Vector) => quote!(Vector(&self.#n)),
+            (false, Kind::Matrix) => quote!(Matrix(&self.#n)),
+            (true, Kind::Real) => quote!(ParamScalar(self.#n)),
+            (true, _) => quote!(ParamVector(self.#n)),
+        };
+        quote! { #i => ::sph::FieldData::#variant, }
+    });
+    let data_mut_arms = fields.iter().filter(|f| f.role != Role::Param).map(|f| {
+        let n = &f.name;
+        let i = index_of(n);
+        let variant = match f.kind {
+            Kind::Real => quote!(Scalar(&mut self.#n)),
+            Kind::Vector => quote!(Vector(&mut self.#n)),
+            Kind::Matrix => quote!(Matrix(&mut self.#n)),
+        };
+        quote! { #i => ::sph::FieldDataMut::#variant, }
+    });
+    let kicks = integrated.iter().map(|f| {
+        let n = &f.name;
+        let d = format_ident!("d_{}", n);
+        quote! { ::sph::storage::axpy(&mut self.#n, &self.#d, dt); }
+    });
+    let drift = match &vel {
+        Some(v) => quote! { ::sph::storage::axpy(&mut self.#pos, &self.#v, dt); },
+        None => quote! {},
+    };
+    let lsrk = {
+        let mut steps = Vec::new();
+        if let Some(v) = &vel {
+            let k = format_ident!("k_{}", pos);
+            steps.push(quote! { ::sph::storage::lsrk_stage(&mut self.#pos, &mut self.#k, &self.#v, a, b, dt); });
+        }
+        for f in &integrated {
+            let n = &f.name;
+            let d = format_ident!("d_{}", n);
+            let k = format_ident!("k_{}", n);
+            steps.push(quote! { ::sph::storage::lsrk_stage(&mut self.#n, &mut self.#k, &self.#d, a, b, dt); });
+        }
+        steps
+    };
+    let max_speed = match &vel {
+        Some(v) => quote! { ::sph::storage::max_norm(&self.#v) },
+        None => quote! { ::sph::dsl::Zero::zero() },
+    };
+    let velocity_ptr = match &vel {
+        Some(v) => quote! { ::core::option::Option::Some(*p.#v.add(i)) },
+        None => quote! { ::core::option::Option::None },
+    };
+    let type_name = name.to_string();
+
+    Ok(quote! {
+        #(#attrs)*
+        #vis struct #name<T: ::sph::Real, const D: usize> {
+            #(#storage_fields)*
+            #(#param_fields)*
+            #( #[doc(hidden)] #reg_names: ::std::vec::Vec<#reg_types>, )*
+        }
+
+        impl<T: ::sph::Real, const D: usize> #name<T, D> {
+            /// A system of `x.len()` particles at these positions; every other field starts
+            /// unallocated (the scene allocates what its terms use), parameters at zero.
+            pub fn new(#pos: ::std::vec::Vec<::sph::Vector<T, D>>) -> Self {
+                Self {
+                    #pos,
+                    #(#new_fields)*
+                    #(#new_params)*
+                    #( #reg_names: ::std::vec::Vec::new(), )*
+                }
+            }
+        }
+
+        /// Raw views of the storage, one slot per particle: a pass writes only the slot of
+        /// the particle it computes (gather), which makes parallel writes disjoint.
+        #[doc(hidden)]
+        #[derive(Clone, Copy)]
+        pub struct #ptrs<T: ::sph::Real, const D: usize> {
+            #(#ptr_fields)*
+            #(#ptr_params)*
+        }
+        unsafe impl<T: ::sph::Real, const D: usize> Send for #ptrs<T, D> {}
+        unsafe impl<T: ::sph::Real, const D: usize> Sync for #ptrs<T, D> {}
+        #[allow(clippy::missing_safety_doc)]
+        impl<T: ::sph::Real, const D: usize> #ptrs<T, D> {
+            #(#ptr_methods)*
+            #(#ptr_param_methods)*
+        }
+
+        /// What one particle accumulates over its neighbours in a pair pass.
+        #[doc(hidden)]
+        #[derive(Clone, Copy)]
+        pub struct #acc<T: ::sph::Real, const D: usize> {
+            #(#acc_fields)*
+            #[doc(hidden)]
+            pub __dim: ::core::marker::PhantomData<[T; D]>,
+        }
+
+        impl<T: ::sph::Real, const D: usize> ::sph::ParticleSystem<T, D> for #name<T, D> {
+            const TYPE_NAME: &'static str = #type_name;
+            const FIELDS: &'static [::sph::FieldInfo] = &[#(#field_infos)*];
+            type Ptrs = #ptrs<T, D>;
+            type Acc = #acc<T, D>;
+
+            fn len(&self) -> usize { self.#pos.len() }
+            fn positions(&self) -> &[::sph::Vector<T, D>] { &self.#pos }
+            fn ptrs(&mut self) -> Self::Ptrs {
+                #ptrs { #(#ptr_init)* #(#ptr_param_init)* }
+            }
+            #[inline(always)]
+            unsafe fn position(p: &Self::Ptrs, i: usize) -> ::sph::Vector<T, D> { *p.#pos.add(i) }
+            #[inline(always)]
+            unsafe fn velocity(p: &Self::Ptrs, i: usize) -> ::core::option::Option<::sph::Vector<T, D>> {
+                #velocity_ptr
+            }
+            #[inline(always)]
+            fn acc_zero() -> Self::Acc {
+                #acc { #(#acc_zero)* __dim: ::core::marker::PhantomData }
+            }
+            #[inline(always)]
+            unsafe fn acc_add(p: &Self::Ptrs, i: usize, acc: &Self::Acc, mask: u64) {
+                #(#acc_add)*
+            }
+            fn allocate(&mut self, field: usize) {
+                let n = self.#pos.len();
+                match field { #(#alloc_arms)* _ => {} }
+            }
+            fn is_allocated(&self, field: usize) -> bool {
+                match field { #(#allocated_arms)* _ => true }
+            }
+            fn zero_field(&mut self, field: usize) {
+                match field { #(#zero_arms)* _ => {} }
+            }
+            fn field_data(&self, field: usize) -> ::sph::FieldData<'_, T, D> {
+                match field { #(#data_arms)* _ => ::sph::FieldData::Missing }
+            }
+            fn field_data_mut(&mut self, field: usize) -> ::sph::FieldDataMut<'_, T, D> {
+                match field { #(#data_mut_arms)* _ => ::sph::FieldDataMut::Missing }
+            }
+            fn kick(&mut self, dt: T) { #(#kicks)* }
+            fn drift(&mut self, dt: T) { #drift }
+            fn lsrk_stage(&mut self, a: T, b: T, dt: T) { #(#lsrk)* }
+            fn max_speed(&self) -> T { #max_speed }
+        }
+    })
+}

@@ -1,0 +1,197 @@
+//! Callbacks: progress, solution saving, and any closure a scene needs (probes, fronts).
+
+use crate::error::Result;
+use crate::scene::Scene;
+use crate::{Kernel, Real};
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use std::path::PathBuf;
+
+/// Where a run is, as callbacks see it.
+#[derive(Clone, Copy, Debug)]
+pub struct RunState {
+    pub t: f64,
+    pub step: u64,
+    pub dt: f64,
+    pub t_end: f64,
+    pub rhs_evaluations: u64,
+    pub wall_seconds: f64,
+    pub particles: usize,
+}
+
+pub trait Callback<T: Real, const D: usize, K: Kernel> {
+    fn start(&mut self, _scene: &Scene<T, D, K>, _state: &RunState) -> Result<()> {
+        Ok(())
+    }
+    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()>;
+    fn finish(&mut self, _scene: &Scene<T, D, K>, _state: &RunState) -> Result<()> {
+        Ok(())
+    }
+}
+
+/// Calls a closure every `every` seconds of simulated time (and at the start and the end).
+pub struct Every<F> {
+    every: f64,
+    next: f64,
+    f: F,
+}
+
+impl<F> Every<F> {
+    pub fn new(every: f64, f: F) -> Self {
+        Every { every, next: 0.0, f }
+    }
+}
+
+impl<T: Real, const D: usize, K: Kernel, F> Callback<T, D, K> for Every<F>
+where
+    F: FnMut(&Scene<T, D, K>, &RunState) -> Result<()>,
+{
+    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.next = self.every;
+        (self.f)(scene, state)
+    }
+    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        if state.t + 1e-12 * self.every.max(1e-300) >= self.next {
+            while self.next <= state.t + 1e-12 * self.every {
+                self.next += self.every;
+            }
+            return (self.f)(scene, state);
+        }
+        Ok(())
+    }
+    fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        // The last step already landed on an output time, or the end needs its own.
+        if self.next - self.every < state.t - 1e-12 * self.every {
+            return (self.f)(scene, state);
+        }
+        Ok(())
+    }
+}
+
+/// A progress bar with simulated time, steps and throughput; plain lines when stderr is
+/// not a terminal (logs, CI).
+pub struct Progress {
+    bar: Option<ProgressBar>,
+    quiet: bool,
+    next_line: f64,
+}
+
+impl Progress {
+    pub fn new(quiet: bool) -> Self {
+        Progress { bar: None, quiet, next_line: 0.0 }
+    }
+    fn message(state: &RunState) -> String {
+        let rate = if state.wall_seconds > 0.0 {
+            state.particles as f64 * state.step as f64 / state.wall_seconds
+        } else {
+            0.0
+        };
+        format!(
+            "t = {:.4} / {:.4} s, step {}, dt = {:.2e} s, {:.2} M particle-steps/s",
+            state.t,
+            state.t_end,
+            state.step,
+            state.dt,
+            rate / 1e6
+        )
+    }
+}
+
+impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
+    fn start(&mut self, _scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        if self.quiet {
+            return Ok(());
+        }
+        let target = ProgressDrawTarget::stderr();
+        if !target.is_hidden() {
+            let bar = ProgressBar::with_draw_target(Some(1000), target);
+            bar.set_style(
+                ProgressStyle::with_template("{bar:30} {percent:>3}% {msg} (eta {eta})")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            self.bar = Some(bar);
+        } else {
+            eprintln!("running {} particles to t = {} s", state.particles, state.t_end);
+        }
+        self.next_line = 0.1;
+        Ok(())
+    }
+    fn step(&mut self, _scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        if self.quiet {
+            return Ok(());
+        }
+        let done = if state.t_end > 0.0 { state.t / state.t_end } else { 1.0 };
+        match &self.bar {
+            Some(bar) => {
+                if state.step % 10 == 0 || done >= 1.0 {
+                    bar.set_position((done * 1000.0) as u64);
+                    bar.set_message(Self::message(state));
+                }
+            }
+            None => {
+                if done + 1e-12 >= self.next_line {
+                    eprintln!("{:3.0}% {}", done * 100.0, Self::message(state));
+                    self.next_line += 0.1;
+                }
+            }
+        }
+        Ok(())
+    }
+    fn finish(&mut self, _scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        if let Some(bar) = self.bar.take() {
+            bar.set_position(1000);
+            bar.finish_with_message(Self::message(state));
+        }
+        Ok(())
+    }
+}
+
+/// Saves every system as VTK XML (`<out>/<system>_<n>.vtu`) every `every` seconds, and
+/// keeps one `.pvd` series per system that ParaView opens with its time steps.
+pub struct SaveSolution {
+    pub dir: PathBuf,
+    every: f64,
+    next: f64,
+    count: usize,
+    series: Vec<Vec<(f64, String)>>,
+}
+
+impl SaveSolution {
+    pub fn new(dir: impl Into<PathBuf>, every: f64) -> Self {
+        SaveSolution { dir: dir.into(), every, next: 0.0, count: 0, series: Vec::new() }
+    }
+    fn save<T: Real, const D: usize, K: Kernel>(&mut self, scene: &Scene<T, D, K>, t: f64) -> Result<()> {
+        self.series.resize(scene.slots.len(), Vec::new());
+        for (s, slot) in scene.slots.iter().enumerate() {
+            let file = format!("{}_{:04}.vtu", slot.name, self.count);
+            crate::vtk::write_vtu(&self.dir.join(&file), slot.system.as_ref(), t)?;
+            self.series[s].push((t, file));
+            crate::vtk::write_pvd(&self.dir.join(format!("{}.pvd", slot.name)), &self.series[s])?;
+        }
+        self.count += 1;
+        Ok(())
+    }
+}
+
+impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SaveSolution {
+    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        std::fs::create_dir_all(&self.dir).map_err(|e| crate::Error::Io(self.dir.display().to_string(), e))?;
+        self.next = self.every;
+        self.save(scene, state.t)
+    }
+    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        if state.t + 1e-9 * self.every >= self.next {
+            while self.next <= state.t + 1e-9 * self.every {
+                self.next += self.every;
+            }
+            self.save(scene, state.t)?;
+        }
+        Ok(())
+    }
+    fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        let last = self.series.first().and_then(|s| s.last()).map(|l| l.0);
+        if last.is_none_or(|l| l < state.t - 1e-12) {
+            self.save(scene, state.t)?;
+        }
+        Ok(())
+    }
+}

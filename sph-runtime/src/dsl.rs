@@ -1,0 +1,289 @@
+//! The maths library that formulas call, on the CPU. Every operator of a formula goes
+//! through these functions so that a formula that mixes kinds (a real plus a vector, say)
+//! is rejected at the user's operator with a message in the DSL's terms.
+//! The WGSL spelling of each function is in `wgsl::PRELUDE` or is a WGSL built-in.
+
+use crate::{Matrix, Real, Vector};
+use nalgebra::SMatrix;
+
+/// The additive identity of reals, vectors and matrices.
+pub trait Zero {
+    fn zero() -> Self;
+}
+impl<T: Real> Zero for T {
+    #[inline(always)]
+    fn zero() -> Self {
+        T::of(0.0)
+    }
+}
+impl<T: Real, const R: usize, const C: usize> Zero for SMatrix<T, R, C> {
+    #[inline(always)]
+    fn zero() -> Self {
+        SMatrix::zeros()
+    }
+}
+
+/// A literal in a formula, converted to the scene's precision.
+#[inline(always)]
+pub fn lit<T: Real>(v: f64) -> T {
+    T::of(v)
+}
+
+macro_rules! binary_trait {
+    ($tr:ident, $f:ident, $msg:literal, $label:literal) => {
+        #[diagnostic::on_unimplemented(message = $msg, label = $label)]
+        pub trait $tr<Rhs> {
+            type Out;
+            fn $f(self, rhs: Rhs) -> Self::Out;
+        }
+        #[inline(always)]
+        pub fn $f<L: $tr<R>, R>(l: L, r: R) -> L::Out {
+            l.$f(r)
+        }
+    };
+}
+binary_trait!(
+    DslAdd,
+    add,
+    "a formula cannot add `{Rhs}` to `{Self}`",
+    "both sides of `+` or `-` must be of one kind: two reals, two vectors or two matrices"
+);
+binary_trait!(
+    DslSub,
+    sub,
+    "a formula cannot subtract `{Rhs}` from `{Self}`",
+    "both sides of `-` must be of one kind: two reals, two vectors or two matrices"
+);
+binary_trait!(
+    DslMul,
+    mul,
+    "a formula cannot multiply `{Self}` by `{Rhs}`",
+    "`*` takes a real and anything, a matrix and a vector, or two matrices; for two vectors write `dot(u, v)` or `outer(u, v)`"
+);
+binary_trait!(
+    DslDiv,
+    div,
+    "a formula cannot divide `{Self}` by `{Rhs}`",
+    "`/` divides by a real only"
+);
+
+macro_rules! same_kind {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl<T: Real> $tr<T> for T {
+            type Out = T;
+            #[inline(always)]
+            fn $f(self, r: T) -> T { self $op r }
+        }
+        impl<T: Real, const R: usize, const C: usize> $tr<SMatrix<T, R, C>> for SMatrix<T, R, C> {
+            type Out = SMatrix<T, R, C>;
+            #[inline(always)]
+            fn $f(self, r: Self) -> Self { self $op r }
+        }
+    };
+}
+same_kind!(DslAdd, add, +);
+same_kind!(DslSub, sub, -);
+
+impl<T: Real> DslMul<T> for T {
+    type Out = T;
+    #[inline(always)]
+    fn mul(self, r: T) -> T {
+        self * r
+    }
+}
+impl<T: Real, const R: usize, const C: usize> DslMul<SMatrix<T, R, C>> for T {
+    type Out = SMatrix<T, R, C>;
+    #[inline(always)]
+    fn mul(self, r: SMatrix<T, R, C>) -> SMatrix<T, R, C> {
+        r * self
+    }
+}
+impl<T: Real, const R: usize, const C: usize> DslMul<T> for SMatrix<T, R, C> {
+    type Out = SMatrix<T, R, C>;
+    #[inline(always)]
+    fn mul(self, r: T) -> Self {
+        self * r
+    }
+}
+/// Matrix times vector and matrix times matrix (a vector is a one-column matrix).
+impl<T: Real, const R: usize, const C: usize, const C2: usize> DslMul<SMatrix<T, C, C2>> for SMatrix<T, R, C> {
+    type Out = SMatrix<T, R, C2>;
+    #[inline(always)]
+    fn mul(self, r: SMatrix<T, C, C2>) -> SMatrix<T, R, C2> {
+        self * r
+    }
+}
+impl<T: Real> DslDiv<T> for T {
+    type Out = T;
+    #[inline(always)]
+    fn div(self, r: T) -> T {
+        self / r
+    }
+}
+impl<T: Real, const R: usize, const C: usize> DslDiv<T> for SMatrix<T, R, C> {
+    type Out = SMatrix<T, R, C>;
+    #[inline(always)]
+    fn div(self, r: T) -> Self {
+        self / r
+    }
+}
+
+#[diagnostic::on_unimplemented(message = "a formula cannot negate `{Self}`")]
+pub trait DslNeg {
+    fn neg(self) -> Self;
+}
+impl<T: Real> DslNeg for T {
+    #[inline(always)]
+    fn neg(self) -> T {
+        -self
+    }
+}
+impl<T: Real, const R: usize, const C: usize> DslNeg for SMatrix<T, R, C> {
+    #[inline(always)]
+    fn neg(self) -> Self {
+        -self
+    }
+}
+#[inline(always)]
+pub fn neg<X: DslNeg>(x: X) -> X {
+    x.neg()
+}
+
+#[inline(always)]
+pub fn add_assign<L: DslAdd<R, Out = L> + Copy, R>(l: &mut L, r: R) {
+    *l = l.add(r);
+}
+#[inline(always)]
+pub fn sub_assign<L: DslSub<R, Out = L> + Copy, R>(l: &mut L, r: R) {
+    *l = l.sub(r);
+}
+#[inline(always)]
+pub fn mul_assign<L: DslMul<R, Out = L> + Copy, R>(l: &mut L, r: R) {
+    *l = l.mul(r);
+}
+
+macro_rules! compare {
+    ($($f:ident $op:tt),*) => {$(
+        #[inline(always)]
+        pub fn $f<T: Real>(a: T, b: T) -> bool { a $op b }
+    )*};
+}
+compare!(lt <, le <=, gt >, ge >=, eq ==, ne !=);
+
+macro_rules! unary_real {
+    ($($f:ident => $m:ident),*) => {$(
+        #[inline(always)]
+        pub fn $f<T: Real>(x: T) -> T { x.$m() }
+    )*};
+}
+unary_real!(sqrt => sqrt, abs => abs, exp => exp, ln => ln, sin => sin, cos => cos, tanh => tanh);
+
+#[inline(always)]
+pub fn min<T: Real>(a: T, b: T) -> T {
+    if b < a {
+        b
+    } else {
+        a
+    }
+}
+#[inline(always)]
+pub fn max<T: Real>(a: T, b: T) -> T {
+    if b > a {
+        b
+    } else {
+        a
+    }
+}
+#[inline(always)]
+pub fn clamp<T: Real>(x: T, lo: T, hi: T) -> T {
+    min(max(x, lo), hi)
+}
+#[inline(always)]
+pub fn powf<T: Real>(x: T, y: T) -> T {
+    x.powf(y)
+}
+#[inline(always)]
+pub fn powi<T: Real>(x: T, n: i32) -> T {
+    x.powi(n)
+}
+#[inline(always)]
+pub fn dot<T: Real, const D: usize>(a: Vector<T, D>, b: Vector<T, D>) -> T {
+    a.dot(&b)
+}
+#[inline(always)]
+pub fn norm<T: Real, const D: usize>(a: Vector<T, D>) -> T {
+    a.norm()
+}
+#[inline(always)]
+pub fn norm2<T: Real, const D: usize>(a: Vector<T, D>) -> T {
+    a.norm_squared()
+}
+#[inline(always)]
+pub fn outer<T: Real, const D: usize>(a: Vector<T, D>, b: Vector<T, D>) -> Matrix<T, D> {
+    a * b.transpose()
+}
+/// The inverse, or the identity where the matrix is singular (a particle with too few
+/// neighbours keeps its uncorrected gradient); the WGSL prelude does the same.
+#[inline(always)]
+pub fn inverse<T: Real, const D: usize>(m: Matrix<T, D>) -> Matrix<T, D> {
+    let d = det(m);
+    if !(d.abs() >= T::of(1e-12)) {
+        return Matrix::identity();
+    }
+    // The adjugate over the determinant, as the WGSL prelude computes it.
+    let mut inv = Matrix::<T, D>::zeros();
+    match D {
+        1 => inv[(0, 0)] = T::one(),
+        // (scaled by 1/d below)
+        2 => {
+            inv[(0, 0)] = m[(1, 1)];
+            inv[(0, 1)] = -m[(0, 1)];
+            inv[(1, 0)] = -m[(1, 0)];
+            inv[(1, 1)] = m[(0, 0)];
+        }
+        3 => {
+            for r in 0..3 {
+                for c in 0..3 {
+                    let (r1, r2) = ((c + 1) % 3, (c + 2) % 3);
+                    let (c1, c2) = ((r + 1) % 3, (r + 2) % 3);
+                    inv[(r, c)] = m[(r1, c1)] * m[(r2, c2)] - m[(r1, c2)] * m[(r2, c1)];
+                }
+            }
+        }
+        _ => panic!("the DSL works in 1, 2 and 3 dimensions"),
+    }
+    inv / d
+}
+#[inline(always)]
+pub fn transpose<T: Real, const D: usize>(m: Matrix<T, D>) -> Matrix<T, D> {
+    m.transpose()
+}
+#[inline(always)]
+pub fn trace<T: Real, const D: usize>(m: Matrix<T, D>) -> T {
+    m.trace()
+}
+#[inline(always)]
+pub fn det<T: Real, const D: usize>(m: Matrix<T, D>) -> T {
+    match D {
+        1 => m[(0, 0)],
+        2 => m[(0, 0)] * m[(1, 1)] - m[(0, 1)] * m[(1, 0)],
+        3 => {
+            m[(0, 0)] * (m[(1, 1)] * m[(2, 2)] - m[(1, 2)] * m[(2, 1)])
+                - m[(0, 1)] * (m[(1, 0)] * m[(2, 2)] - m[(1, 2)] * m[(2, 0)])
+                + m[(0, 2)] * (m[(1, 0)] * m[(2, 1)] - m[(1, 1)] * m[(2, 0)])
+        }
+        _ => panic!("the DSL works in 1, 2 and 3 dimensions"),
+    }
+}
+#[inline(always)]
+pub fn identity<T: Real, const D: usize>() -> Matrix<T, D> {
+    Matrix::identity()
+}
+#[inline(always)]
+pub fn zero_vector<T: Real, const D: usize>() -> Vector<T, D> {
+    Vector::zeros()
+}
+#[inline(always)]
+pub fn zero_matrix<T: Real, const D: usize>() -> Matrix<T, D> {
+    Matrix::zeros()
+}

@@ -1,0 +1,82 @@
+//! Smoothing kernels. A kernel's shape f(q) and derivative f'(q) are DSL functions (so the
+//! GPU gets the same formulas); W(r, h) = sigma_D / h^D f(r / h).
+
+use crate::Real;
+
+pub trait Kernel: Copy + Send + Sync + Default + 'static {
+    const NAME: &'static str;
+    /// Support radius in units of h.
+    const SUPPORT: f64;
+    /// WGSL names of the shape function and its derivative.
+    const SHAPE_FN: &'static str;
+    const DERIVATIVE_FN: &'static str;
+    fn sigma(dim: usize) -> f64;
+    fn shape<T: Real>(q: T) -> T;
+    fn shape_derivative<T: Real>(q: T) -> T;
+    /// The WGSL of the shape functions.
+    fn wgsl(out: &mut Vec<&'static str>);
+}
+
+/// Declares a kernel from two `#[sph::function]`s (see `sph-methods/src/kernels`).
+#[macro_export]
+macro_rules! kernel {
+    ($(#[$m:meta])* $vis:vis struct $name:ident {
+        name: $n:literal, support: $s:expr, sigma_2d: $s2:expr, sigma_3d: $s3:expr,
+        shape: $f:ident, derivative: $df:ident $(,)?
+    }) => {
+        $(#[$m])*
+        #[derive(Clone, Copy, Debug, Default)]
+        $vis struct $name;
+        impl $crate::Kernel for $name {
+            const NAME: &'static str = $n;
+            const SUPPORT: f64 = $s;
+            const SHAPE_FN: &'static str = stringify!($f);
+            const DERIVATIVE_FN: &'static str = stringify!($df);
+            fn sigma(dim: usize) -> f64 {
+                if dim == 2 { $s2 } else if dim == 3 { $s3 } else { panic!("kernels are defined in 2D and 3D") }
+            }
+            #[inline(always)]
+            fn shape<T: $crate::Real>(q: T) -> T { $f(q) }
+            #[inline(always)]
+            fn shape_derivative<T: $crate::Real>(q: T) -> T { $df(q) }
+            fn wgsl(out: &mut Vec<&'static str>) {
+                <$f as $crate::WgslFunction>::collect(out);
+                <$df as $crate::WgslFunction>::collect(out);
+            }
+        }
+    };
+}
+
+/// A kernel at a given smoothing length, with its normalisation folded in.
+#[derive(Clone, Copy, Debug)]
+pub struct KernelAt<K, T> {
+    pub h: T,
+    pub radius: T,
+    inv_h: T,
+    norm_w: T,
+    norm_dw: T,
+    _k: std::marker::PhantomData<K>,
+}
+
+impl<K: Kernel, T: Real> KernelAt<K, T> {
+    pub fn new(h: f64, dim: usize) -> Self {
+        let norm = K::sigma(dim) / h.powi(dim as i32);
+        KernelAt {
+            h: T::of(h),
+            radius: T::of(K::SUPPORT * h),
+            inv_h: T::of(1.0 / h),
+            norm_w: T::of(norm),
+            norm_dw: T::of(norm / h),
+            _k: std::marker::PhantomData,
+        }
+    }
+    #[inline(always)]
+    pub fn w(&self, r: T) -> T {
+        self.norm_w * K::shape(r * self.inv_h)
+    }
+    /// dW/dr.
+    #[inline(always)]
+    pub fn dw(&self, r: T) -> T {
+        self.norm_dw * K::shape_derivative(r * self.inv_h)
+    }
+}

@@ -1,0 +1,196 @@
+//! Neighbour search. Every strategy answers the same question (which points lie strictly
+//! within `radius` of x) with the same arithmetic, so their answers are identical sets.
+
+use crate::{Real, Vector};
+
+pub trait NeighborSearch<T: Real, const D: usize>: Send + Sync {
+    /// Rebuilds the structure for these points (called whenever they have moved).
+    fn update(&mut self, points: &[Vector<T, D>]);
+    /// Calls `f(j, x - x_j, |x - x_j|^2)` for every point j with |x - x_j| < radius.
+    fn for_each_neighbor<F: FnMut(usize, Vector<T, D>, T)>(&self, x: &Vector<T, D>, f: F);
+}
+
+/// The reference: tests every point.
+pub struct AllPairs<T: Real, const D: usize> {
+    radius2: T,
+    points: Vec<Vector<T, D>>,
+}
+
+impl<T: Real, const D: usize> AllPairs<T, D> {
+    pub fn new(radius: T) -> Self {
+        AllPairs { radius2: radius * radius, points: Vec::new() }
+    }
+}
+
+impl<T: Real, const D: usize> NeighborSearch<T, D> for AllPairs<T, D> {
+    fn update(&mut self, points: &[Vector<T, D>]) {
+        self.points = points.to_vec();
+    }
+    fn for_each_neighbor<F: FnMut(usize, Vector<T, D>, T)>(&self, x: &Vector<T, D>, mut f: F) {
+        for (j, p) in self.points.iter().enumerate() {
+            let r = x - p;
+            let r2 = r.norm_squared();
+            if r2 < self.radius2 {
+                f(j, r, r2);
+            }
+        }
+    }
+}
+
+/// A uniform grid of cells at least `radius` wide, particles sorted by cell (a stable
+/// counting sort, so the order of neighbours, and hence every sum, is deterministic).
+/// The box is the points' bounding box, recomputed on every update, so points may go
+/// anywhere. Sorted copies of the positions keep the distance tests cache-friendly.
+pub struct CellGrid<T: Real, const D: usize> {
+    radius: T,
+    radius2: T,
+    cell: f64,
+    origin: [f64; D],
+    dims: [usize; D],
+    /// `cell_start[c]..cell_start[c + 1]` are the sorted slots of cell c.
+    cell_start: Vec<u32>,
+    sorted: Vec<u32>,
+    sorted_x: Vec<Vector<T, D>>,
+    cell_of: Vec<u32>,
+}
+
+impl<T: Real, const D: usize> CellGrid<T, D> {
+    pub fn new(radius: T) -> Self {
+        CellGrid {
+            radius,
+            radius2: radius * radius,
+            cell: radius.f64(),
+            origin: [0.0; D],
+            dims: [1; D],
+            cell_start: vec![0, 0],
+            sorted: Vec::new(),
+            sorted_x: Vec::new(),
+            cell_of: Vec::new(),
+        }
+    }
+
+    pub fn radius(&self) -> T {
+        self.radius
+    }
+
+    pub fn cells(&self) -> usize {
+        self.dims.iter().product()
+    }
+
+    #[inline(always)]
+    fn coord(&self, x: &Vector<T, D>, k: usize) -> i64 {
+        ((x[k].f64() - self.origin[k]) / self.cell).floor() as i64
+    }
+}
+
+impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
+    fn update(&mut self, points: &[Vector<T, D>]) {
+        let n = points.len();
+        let mut lo = [f64::INFINITY; D];
+        let mut hi = [f64::NEG_INFINITY; D];
+        for p in points {
+            for k in 0..D {
+                let v = p[k].f64();
+                lo[k] = lo[k].min(v);
+                hi[k] = hi[k].max(v);
+            }
+        }
+        if n == 0 || lo.iter().chain(hi.iter()).any(|v| !v.is_finite()) {
+            // Nothing to find (non-finite points are reported by the watchdog).
+            lo = [0.0; D];
+            hi = [0.0; D];
+        }
+        // A margin keeps every pair within `radius` at most one cell apart even after
+        // rounding; a cap on the cell count keeps sparse clouds from exhausting memory
+        // (larger cells stay correct, only slower).
+        let mut cell = self.radius.f64() * (1.0 + 1e-6);
+        let limit = (8 * n).max(1 << 16) as f64;
+        loop {
+            let cells: f64 = (0..D).map(|k| ((hi[k] - lo[k]) / cell).floor() + 1.0).product();
+            if cells <= limit {
+                break;
+            }
+            cell *= (cells / limit).powf(1.0 / D as f64).max(1.01);
+        }
+        self.cell = cell;
+        self.origin = lo;
+        for k in 0..D {
+            self.dims[k] = ((hi[k] - lo[k]) / cell).floor() as usize + 1;
+        }
+        let ncells = self.cells();
+        self.cell_start.clear();
+        self.cell_start.resize(ncells + 1, 0);
+        self.cell_of.resize(n, 0);
+        for (i, p) in points.iter().enumerate() {
+            let mut c = 0usize;
+            let mut stride = 1usize;
+            for k in 0..D {
+                let ck = (self.coord(p, k).max(0) as usize).min(self.dims[k] - 1);
+                c += ck * stride;
+                stride *= self.dims[k];
+            }
+            self.cell_of[i] = c as u32;
+            self.cell_start[c + 1] += 1;
+        }
+        for c in 0..ncells {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        self.sorted.resize(n, 0);
+        self.sorted_x.resize(n, Vector::zeros());
+        let mut fill: Vec<u32> = self.cell_start[..ncells].to_vec();
+        for (i, &c) in self.cell_of.iter().enumerate() {
+            let slot = fill[c as usize] as usize;
+            fill[c as usize] += 1;
+            self.sorted[slot] = i as u32;
+            self.sorted_x[slot] = points[i];
+        }
+    }
+
+    #[inline]
+    fn for_each_neighbor<F: FnMut(usize, Vector<T, D>, T)>(&self, x: &Vector<T, D>, mut f: F) {
+        let mut lo = [0usize; D];
+        let mut hi = [0usize; D];
+        for k in 0..D {
+            let c = self.coord(x, k);
+            let l = (c - 1).max(0);
+            let h = (c + 1).min(self.dims[k] as i64 - 1);
+            if l > h {
+                return; // the query is more than a cell away from every point
+            }
+            lo[k] = l as usize;
+            hi[k] = h as usize;
+        }
+        // Cells along axis 0 are contiguous: one range per row of cells.
+        let mut idx = lo;
+        loop {
+            let mut row = 0usize;
+            let mut stride = 1usize;
+            for k in 0..D {
+                row += if k == 0 { 0 } else { idx[k] * stride };
+                stride *= self.dims[k];
+            }
+            let start = self.cell_start[row + lo[0]] as usize;
+            let end = self.cell_start[row + hi[0] + 1] as usize;
+            for s in start..end {
+                let r = x - self.sorted_x[s];
+                let r2 = r.norm_squared();
+                if r2 < self.radius2 {
+                    f(self.sorted[s] as usize, r, r2);
+                }
+            }
+            // Odometer over axes 1..D.
+            let mut k = 1;
+            loop {
+                if k == D {
+                    return;
+                }
+                if idx[k] < hi[k] {
+                    idx[k] += 1;
+                    break;
+                }
+                idx[k] = lo[k];
+                k += 1;
+            }
+        }
+    }
+}

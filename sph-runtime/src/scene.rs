@@ -1,0 +1,577 @@
+//! A scene: the particle systems, the ordered passes of one right-hand-side evaluation,
+//! the kernel and its smoothing length. Only the fields the named terms use are allocated,
+//! and only the named terms are compiled into the fused pair loops.
+
+use crate::error::{input, Error, Result};
+use crate::kernel::KernelAt;
+use crate::neighbors::{CellGrid, NeighborSearch};
+use crate::system::{FieldData, FieldInfo, Pair, PairTerm, ParticleSystem, Role, UpdateTerm};
+use crate::{Kernel, Real, Vector};
+use rayon::prelude::*;
+use std::any::Any;
+use std::marker::PhantomData;
+
+/// Object-safe view of a particle system, implemented for every `ParticleSystem`.
+pub trait DynSystem<T: Real, const D: usize>: Send + Sync {
+    fn as_any(&self) -> &dyn Any;
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+    fn type_name(&self) -> &'static str;
+    fn fields(&self) -> &'static [FieldInfo];
+    fn len(&self) -> usize;
+    fn positions(&self) -> &[Vector<T, D>];
+    fn allocate(&mut self, field: usize);
+    fn is_allocated(&self, field: usize) -> bool;
+    fn zero_field(&mut self, field: usize);
+    fn field_data(&self, field: usize) -> FieldData<'_, T, D>;
+    fn kick(&mut self, dt: T);
+    fn drift(&mut self, dt: T);
+    fn lsrk_stage(&mut self, a: T, b: T, dt: T);
+    fn max_speed(&self) -> T;
+}
+
+impl<T: Real, const D: usize, S: ParticleSystem<T, D>> DynSystem<T, D> for S {
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+    fn type_name(&self) -> &'static str {
+        S::TYPE_NAME
+    }
+    fn fields(&self) -> &'static [FieldInfo] {
+        S::FIELDS
+    }
+    fn len(&self) -> usize {
+        ParticleSystem::len(self)
+    }
+    fn positions(&self) -> &[Vector<T, D>] {
+        ParticleSystem::positions(self)
+    }
+    fn allocate(&mut self, field: usize) {
+        ParticleSystem::allocate(self, field)
+    }
+    fn is_allocated(&self, field: usize) -> bool {
+        ParticleSystem::is_allocated(self, field)
+    }
+    fn zero_field(&mut self, field: usize) {
+        ParticleSystem::zero_field(self, field)
+    }
+    fn field_data(&self, field: usize) -> FieldData<'_, T, D> {
+        ParticleSystem::field_data(self, field)
+    }
+    fn kick(&mut self, dt: T) {
+        ParticleSystem::kick(self, dt)
+    }
+    fn drift(&mut self, dt: T) {
+        ParticleSystem::drift(self, dt)
+    }
+    fn lsrk_stage(&mut self, a: T, b: T, dt: T) {
+        ParticleSystem::lsrk_stage(self, a, b, dt)
+    }
+    fn max_speed(&self) -> T {
+        ParticleSystem::max_speed(self)
+    }
+}
+
+/// A typed reference to a system of a scene.
+pub struct Handle<S> {
+    pub index: usize,
+    _s: PhantomData<fn() -> S>,
+}
+impl<S> Clone for Handle<S> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<S> Copy for Handle<S> {}
+
+pub struct Slot<T: Real, const D: usize> {
+    pub name: String,
+    pub system: Box<dyn DynSystem<T, D>>,
+    pub grid: CellGrid<T, D>,
+    /// Fields some term reads or writes.
+    used: u64,
+    /// Fields cleared before every right-hand side: derivatives and pair accumulators.
+    cleared: u64,
+    grid_built: bool,
+}
+
+impl<T: Real, const D: usize> Slot<T, D> {
+    fn moves(&self) -> bool {
+        self.system.fields().iter().any(|f| f.role == Role::Velocity)
+    }
+}
+
+/// Multiple sets of terms applied in one fused loop over the neighbours.
+pub trait PairTerms<T: Real, const D: usize, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>>:
+    Send + Sync + 'static
+{
+    const USES_W: bool;
+    const USES_DW: bool;
+    fn names() -> Vec<&'static str>;
+    fn reads_a() -> Vec<&'static str>;
+    fn reads_b() -> Vec<&'static str>;
+    fn writes() -> Vec<&'static str>;
+    fn wgsl(out: &mut Vec<&'static str>, functions: &mut Vec<&'static str>);
+    /// # Safety
+    /// As `PairTerm::eval`.
+    unsafe fn eval(a: &A::Ptrs, i: usize, b: &B::Ptrs, j: usize, k: &Pair<T, D>, acc: &mut A::Acc);
+}
+
+/// Several updates applied one after the other to each particle.
+pub trait UpdateTerms<T: Real, const D: usize, A: ParticleSystem<T, D>>: Send + Sync + 'static {
+    fn names() -> Vec<&'static str>;
+    fn reads() -> Vec<&'static str>;
+    fn writes() -> Vec<&'static str>;
+    fn wgsl(out: &mut Vec<&'static str>, functions: &mut Vec<&'static str>);
+    /// # Safety
+    /// As `UpdateTerm::eval`.
+    unsafe fn eval(a: &A::Ptrs, i: usize);
+}
+
+macro_rules! tuples {
+    ($($t:ident),+) => {
+        impl<T: Real, const D: usize, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>, $($t),+>
+            PairTerms<T, D, A, B> for ($($t,)+)
+        where $($t: PairTerm<T, D, A, B> + Send + Sync + 'static),+
+        {
+            const USES_W: bool = false $(|| $t::USES_W)+;
+            const USES_DW: bool = false $(|| $t::USES_DW)+;
+            fn names() -> Vec<&'static str> { vec![$($t::NAME),+] }
+            fn reads_a() -> Vec<&'static str> { [$($t::READS_A),+].concat() }
+            fn reads_b() -> Vec<&'static str> { [$($t::READS_B),+].concat() }
+            fn writes() -> Vec<&'static str> { [$($t::WRITES),+].concat() }
+            fn wgsl(out: &mut Vec<&'static str>, functions: &mut Vec<&'static str>) {
+                $( out.push($t::WGSL); $t::wgsl_functions(functions); )+
+            }
+            #[inline(always)]
+            unsafe fn eval(a: &A::Ptrs, i: usize, b: &B::Ptrs, j: usize, k: &Pair<T, D>, acc: &mut A::Acc) {
+                $( $t::eval(a, i, b, j, k, acc); )+
+            }
+        }
+        impl<T: Real, const D: usize, A: ParticleSystem<T, D>, $($t),+> UpdateTerms<T, D, A> for ($($t,)+)
+        where $($t: UpdateTerm<T, D, A> + Send + Sync + 'static),+
+        {
+            fn names() -> Vec<&'static str> { vec![$($t::NAME),+] }
+            fn reads() -> Vec<&'static str> { [$($t::READS),+].concat() }
+            fn writes() -> Vec<&'static str> { [$($t::WRITES),+].concat() }
+            fn wgsl(out: &mut Vec<&'static str>, functions: &mut Vec<&'static str>) {
+                $( out.push($t::WGSL); $t::wgsl_functions(functions); )+
+            }
+            #[inline(always)]
+            unsafe fn eval(a: &A::Ptrs, i: usize) { $( $t::eval(a, i); )+ }
+        }
+    };
+}
+tuples!(T1);
+tuples!(T1, T2);
+tuples!(T1, T2, T3);
+tuples!(T1, T2, T3, T4);
+tuples!(T1, T2, T3, T4, T5);
+tuples!(T1, T2, T3, T4, T5, T6);
+tuples!(T1, T2, T3, T4, T5, T6, T7);
+tuples!(T1, T2, T3, T4, T5, T6, T7, T8);
+
+/// One step of a right-hand-side evaluation.
+pub trait Pass<T: Real, const D: usize, K: Kernel>: Send + Sync {
+    fn run(&self, slots: &mut [Slot<T, D>], kernel: &KernelAt<K, T>);
+    /// Human-readable: `pair fluid <- wall: continuity, momentum`.
+    fn describe(&self, slots: &[Slot<T, D>]) -> String;
+    fn term_names(&self) -> Vec<&'static str>;
+    /// The WGSL compute module of this pass: only its terms, the functions they call and
+    /// the layout of the systems they touch.
+    fn wgsl_module(&self) -> String;
+    /// (system, fields) pairs this pass reads and writes.
+    fn usage(&self) -> PassUsage;
+    fn as_any(&self) -> &dyn Any;
+}
+
+pub struct PassUsage {
+    pub a: usize,
+    pub b: Option<usize>,
+    pub reads_a: Vec<&'static str>,
+    pub reads_b: Vec<&'static str>,
+    pub writes: Vec<&'static str>,
+    pub is_pair: bool,
+}
+
+pub struct PairPass<A, B, P> {
+    pub a: usize,
+    pub b: usize,
+    mask: u64,
+    _p: PhantomData<fn() -> (A, B, P)>,
+}
+
+pub struct UpdatePass<A, U> {
+    pub a: usize,
+    _p: PhantomData<fn() -> (A, U)>,
+}
+
+fn mask_of(fields: &[FieldInfo], names: &[&str]) -> u64 {
+    names
+        .iter()
+        .filter_map(|n| fields.iter().position(|f| f.name == *n))
+        .fold(0, |m, i| m | (1u64 << i))
+}
+
+fn downcast<S: 'static, T: Real, const D: usize>(slot: &mut Slot<T, D>) -> &mut S {
+    slot.system.as_any_mut().downcast_mut::<S>().expect("a handle points to a system of its own type")
+}
+
+impl<T, const D: usize, K, A, B, P> Pass<T, D, K> for PairPass<A, B, P>
+where
+    T: Real,
+    K: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    fn run(&self, slots: &mut [Slot<T, D>], kernel: &KernelAt<K, T>) {
+        let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
+        let pb: B::Ptrs = if self.a == self.b {
+            *(&pa as &dyn Any).downcast_ref::<B::Ptrs>().expect("same system, same type")
+        } else {
+            downcast::<B, T, D>(&mut slots[self.b]).ptrs()
+        };
+        let n = slots[self.a].system.len();
+        let grid = &slots[self.b].grid;
+        let mask = self.mask;
+        let h = kernel.h;
+        let tiny = kernel.h * T::of(1e-9);
+        (0..n).into_par_iter().with_min_len(128).for_each(|i| unsafe {
+            let xi = A::position(&pa, i);
+            let mut acc = A::acc_zero();
+            grid.for_each_neighbor(&xi, |j, r_ab, r2| {
+                let r = r2.sqrt();
+                let w = if P::USES_W { kernel.w(r) } else { T::zero() };
+                let (dw, grad_w) = if P::USES_DW {
+                    let dw = kernel.dw(r);
+                    let g = if r > tiny { r_ab * (dw / r) } else { Vector::zeros() };
+                    (dw, g)
+                } else {
+                    (T::zero(), Vector::zeros())
+                };
+                let k = Pair { r_ab, r, w, dw, grad_w, h };
+                P::eval(&pa, i, &pb, j, &k, &mut acc);
+            });
+            A::acc_add(&pa, i, &acc, mask);
+        });
+    }
+    fn describe(&self, slots: &[Slot<T, D>]) -> String {
+        format!(
+            "pair {} <- {}: {}",
+            slots[self.a].name,
+            slots[self.b].name,
+            P::names().join(", ")
+        )
+    }
+    fn term_names(&self) -> Vec<&'static str> {
+        P::names()
+    }
+    fn wgsl_module(&self) -> String {
+        let (mut terms, mut functions) = (Vec::new(), Vec::new());
+        P::wgsl(&mut terms, &mut functions);
+        crate::wgsl::pair_module::<K>(
+            D,
+            A::FIELDS,
+            B::FIELDS,
+            self.a == self.b,
+            &P::names(),
+            &terms,
+            &functions,
+            &P::writes(),
+        )
+    }
+    fn usage(&self) -> PassUsage {
+        PassUsage {
+            a: self.a,
+            b: Some(self.b),
+            reads_a: P::reads_a(),
+            reads_b: P::reads_b(),
+            writes: P::writes(),
+            is_pair: true,
+        }
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}
+
+impl<T, const D: usize, K, A, U> Pass<T, D, K> for UpdatePass<A, U>
+where
+    T: Real,
+    K: Kernel,
+    A: ParticleSystem<T, D>,
+    U: UpdateTerms<T, D, A>,
+{
+    fn run(&self, slots: &mut [Slot<T, D>], _kernel: &KernelAt<K, T>) {
+        let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
+        let n = slots[self.a].system.len();
+        (0..n)
+            .into_par_iter()
+            .with_min_len(crate::storage::MIN_CHUNK)
+            .for_each(|i| unsafe { U::eval(&pa, i) });
+    }
+    fn describe(&self, slots: &[Slot<T, D>]) -> String {
+        format!("update {}: {}", slots[self.a].name, U::names().join(", "))
+    }
+    fn term_names(&self) -> Vec<&'static str> {
+        U::names()
+    }
+    fn wgsl_module(&self) -> String {
+        let (mut terms, mut functions) = (Vec::new(), Vec::new());
+        U::wgsl(&mut terms, &mut functions);
+        crate::wgsl::update_module(D, A::FIELDS, &U::names(), &terms, &functions)
+    }
+    fn usage(&self) -> PassUsage {
+        PassUsage {
+            a: self.a,
+            b: None,
+            reads_a: U::reads(),
+            reads_b: vec![],
+            writes: U::writes(),
+            is_pair: false,
+        }
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}
+
+pub struct Scene<T: Real, const D: usize, K: Kernel> {
+    pub slots: Vec<Slot<T, D>>,
+    pub passes: Vec<Box<dyn Pass<T, D, K>>>,
+    pub kernel: KernelAt<K, T>,
+    pub rhs_evaluations: u64,
+    prepared: bool,
+}
+
+impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
+    /// A scene with kernel `K` at smoothing length `h`.
+    pub fn new(h: f64) -> Result<Self> {
+        if !(h > 0.0 && h.is_finite()) {
+            return input(format!("the smoothing length must be positive and finite, got {h}"));
+        }
+        Ok(Scene {
+            slots: Vec::new(),
+            passes: Vec::new(),
+            kernel: KernelAt::new(h, D),
+            rhs_evaluations: 0,
+            prepared: false,
+        })
+    }
+
+    pub fn add<S: ParticleSystem<T, D>>(&mut self, name: &str, system: S) -> Handle<S> {
+        self.slots.push(Slot {
+            name: name.to_string(),
+            system: Box::new(system),
+            grid: CellGrid::new(self.kernel.radius),
+            used: 0,
+            cleared: 0,
+            grid_built: false,
+        });
+        self.prepared = false;
+        Handle { index: self.slots.len() - 1, _s: PhantomData }
+    }
+
+    /// Appends a fused pair pass: particles of `a` sum the terms `P` over neighbours in `b`.
+    pub fn pairs<A, B, P>(&mut self, a: Handle<A>, b: Handle<B>, _terms: P)
+    where
+        A: ParticleSystem<T, D>,
+        B: ParticleSystem<T, D>,
+        P: PairTerms<T, D, A, B>,
+    {
+        let mask = mask_of(A::FIELDS, &P::writes());
+        self.passes.push(Box::new(PairPass::<A, B, P> { a: a.index, b: b.index, mask, _p: PhantomData }));
+        self.prepared = false;
+    }
+
+    /// Appends a per-particle update of `a`.
+    pub fn update<A, U>(&mut self, a: Handle<A>, _terms: U)
+    where
+        A: ParticleSystem<T, D>,
+        U: UpdateTerms<T, D, A>,
+    {
+        self.passes.push(Box::new(UpdatePass::<A, U> { a: a.index, _p: PhantomData }));
+        self.prepared = false;
+    }
+
+    pub fn get<S: ParticleSystem<T, D>>(&self, h: Handle<S>) -> &S {
+        self.slots[h.index].system.as_any().downcast_ref::<S>().unwrap()
+    }
+
+    /// Mutable access; the scene re-checks its storage before the next evaluation.
+    pub fn get_mut<S: ParticleSystem<T, D>>(&mut self, h: Handle<S>) -> &mut S {
+        self.prepared = false;
+        downcast::<S, T, D>(&mut self.slots[h.index])
+    }
+
+    pub fn particles(&self) -> usize {
+        self.slots.iter().map(|s| s.system.len()).sum()
+    }
+
+    /// The names of the terms the scene runs, in pass order, without repetitions.
+    pub fn terms(&self) -> Vec<&'static str> {
+        let mut out: Vec<&'static str> = Vec::new();
+        for p in &self.passes {
+            for n in p.term_names() {
+                if !out.contains(&n) {
+                    out.push(n);
+                }
+            }
+        }
+        out
+    }
+
+    /// One WGSL module per pass, with the pass's description.
+    pub fn wgsl_modules(&self) -> Vec<(String, String)> {
+        self.passes.iter().map(|p| (p.describe(&self.slots), p.wgsl_module())).collect()
+    }
+
+    pub fn describe(&self) -> Vec<String> {
+        self.passes.iter().map(|p| p.describe(&self.slots)).collect()
+    }
+
+    /// Allocates what the terms use, checks that every pass reads only what it does not
+    /// write, that initial data is given and finite. Called before the first evaluation.
+    pub fn prepare(&mut self) -> Result<()> {
+        if self.prepared {
+            return Ok(());
+        }
+        for s in &mut self.slots {
+            s.used = 0;
+            s.cleared = 0;
+        }
+        for p in &self.passes {
+            let u = p.usage();
+            let name_a = self.slots[u.a].name.clone();
+            let fa = self.slots[u.a].system.fields();
+            for f in u.writes.iter() {
+                let i = fa.iter().position(|x| x.name == *f).unwrap();
+                if u.is_pair || fa[i].role == Role::Derivative {
+                    self.slots[u.a].cleared |= 1 << i;
+                }
+            }
+            self.slots[u.a].used |= mask_of(fa, &u.reads_a) | mask_of(fa, &u.writes);
+            if let Some(b) = u.b {
+                let fb = self.slots[b].system.fields();
+                self.slots[b].used |= mask_of(fb, &u.reads_b);
+                if u.is_pair {
+                    let read_back: Vec<&str> = u
+                        .writes
+                        .iter()
+                        .filter(|w| u.reads_a.contains(w) || (b == u.a && u.reads_b.contains(w)))
+                        .copied()
+                        .collect();
+                    if !read_back.is_empty() {
+                        return input(format!(
+                            "{}: it reads {:?} of `{name_a}`, which the same pass accumulates; \
+                             split the terms into two passes, or read the value in an update",
+                            p.describe(&self.slots),
+                            read_back
+                        ));
+                    }
+                }
+            }
+        }
+        for s in &mut self.slots {
+            let fields = s.system.fields();
+            let n = s.system.len();
+            for (i, f) in fields.iter().enumerate() {
+                let integrated = matches!(f.role, Role::Position | Role::Velocity | Role::State);
+                if !f.per_particle() || !(integrated || s.used & (1 << i) != 0) {
+                    continue;
+                }
+                if s.system.is_allocated(i) {
+                    continue;
+                }
+                let given = s.system.field_data(i).len();
+                if given != 0 {
+                    return input(format!(
+                        "field `{}` of system `{}` has {given} values for {n} particles",
+                        f.name, s.name
+                    ));
+                }
+                if matches!(f.role, Role::State | Role::Constant) && s.used & (1 << i) != 0 {
+                    return input(format!(
+                        "field `{}` of system `{}` is used by the scene's terms but was not given: \
+                         set it (one value per particle) before running",
+                        f.name, s.name
+                    ));
+                }
+                s.system.allocate(i);
+            }
+        }
+        self.check_finite(0.0, 0)?;
+        self.prepared = true;
+        Ok(())
+    }
+
+    /// One right-hand-side evaluation: neighbour search, then the passes in order.
+    pub fn rhs(&mut self) -> Result<()> {
+        self.prepare()?;
+        for s in &mut self.slots {
+            if s.moves() || !s.grid_built {
+                let pos = s.system.positions();
+                s.grid.update(pos);
+                s.grid_built = true;
+            }
+        }
+        for s in &mut self.slots {
+            let fields = s.system.fields().len();
+            for i in 0..fields {
+                if s.cleared & (1 << i) != 0 {
+                    s.system.zero_field(i);
+                }
+            }
+        }
+        for p in &self.passes {
+            p.run(&mut self.slots, &self.kernel);
+        }
+        self.rhs_evaluations += 1;
+        Ok(())
+    }
+
+    /// The watchdog: the first non-finite value, by system, field (in declaration order)
+    /// and particle.
+    pub fn check_finite(&self, time: f64, step: u64) -> Result<()> {
+        for s in &self.slots {
+            let fields = s.system.fields();
+            let bad = (0..fields.len())
+                .into_par_iter()
+                .filter(|&i| fields[i].per_particle() && s.system.is_allocated(i))
+                .find_first(|&i| s.system.field_data(i).first_non_finite().is_some());
+            if let Some(i) = bad {
+                let (particle, value) = s.system.field_data(i).first_non_finite().unwrap();
+                return Err(Error::NonFinite {
+                    system: s.name.clone(),
+                    field: fields[i].name.to_string(),
+                    particle,
+                    value: value.f64(),
+                    time,
+                    step,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Bytes of particle data allocated, per system.
+    pub fn bytes(&self) -> usize {
+        self.slots
+            .iter()
+            .map(|s| {
+                let fields = s.system.fields();
+                (0..fields.len())
+                    .filter(|&i| fields[i].per_particle() && s.system.is_allocated(i))
+                    .map(|i| s.system.field_data(i).components() * std::mem::size_of::<T>() * s.system.len())
+                    .sum::<usize>()
+            })
+            .sum()
+    }
+
+    pub fn max_speed(&self) -> T {
+        self.slots.iter().map(|s| s.system.max_speed()).fold(T::zero(), |a, b| if b > a { b } else { a })
+    }
+}

@@ -1,0 +1,67 @@
+//! Initial particle arrangements. Errors name the bad value and what would be valid.
+
+use crate::error::{input, Result};
+use crate::{Real, Vector};
+
+/// A rectangular tank in 2D: a fluid block of `fluid_size` in the lower-left corner of a
+/// tank of inner size `tank_size`, walls of `layers` particle layers on the floor and both
+/// sides (open at the top). Particles sit on a lattice of spacing `spacing`, half a spacing
+/// away from the inner walls, as in TrixiParticles' `RectangularTank`.
+pub struct RectangularTank<T: Real> {
+    pub fluid: Vec<Vector<T, 2>>,
+    pub wall: Vec<Vector<T, 2>>,
+    pub spacing: f64,
+    pub fluid_size: [f64; 2],
+    pub tank_size: [f64; 2],
+}
+
+impl<T: Real> RectangularTank<T> {
+    pub fn new(spacing: f64, fluid_size: [f64; 2], tank_size: [f64; 2], layers: usize) -> Result<Self> {
+        if !(spacing > 0.0 && spacing.is_finite()) {
+            return input(format!("the particle spacing must be positive, got {spacing}"));
+        }
+        for (name, size) in [("fluid", fluid_size), ("tank", tank_size)] {
+            if !(size[0] > 0.0 && size[1] > 0.0 && size.iter().all(|v| v.is_finite())) {
+                return input(format!("the {name} size must be positive in both directions, got {size:?}"));
+            }
+        }
+        if fluid_size[0] > tank_size[0] * (1.0 + 1e-9) || fluid_size[1] > tank_size[1] * (1.0 + 1e-9) {
+            return input(format!(
+                "the fluid ({} x {} m) does not fit in the tank ({} x {} m): make the tank larger or the fluid smaller",
+                fluid_size[0], fluid_size[1], tank_size[0], tank_size[1]
+            ));
+        }
+        if layers == 0 {
+            return input("a tank needs at least one wall layer");
+        }
+        let count = |len: f64| (len / spacing + 1e-9).round() as i64;
+        let (nx, ny) = (count(fluid_size[0]), count(fluid_size[1]));
+        if nx < 1 || ny < 1 {
+            return input(format!(
+                "the spacing {spacing} m is larger than the fluid ({} x {} m): choose a smaller spacing",
+                fluid_size[0], fluid_size[1]
+            ));
+        }
+        if nx * ny > 200_000_000 {
+            return input(format!("{} fluid particles is more than this machine can hold; choose a larger spacing", nx * ny));
+        }
+        let at = |i: i64, j: i64| Vector::<T, 2>::new(T::of((i as f64 + 0.5) * spacing), T::of((j as f64 + 0.5) * spacing));
+        let mut fluid = Vec::with_capacity((nx * ny) as usize);
+        for j in 0..ny {
+            for i in 0..nx {
+                fluid.push(at(i, j));
+            }
+        }
+        let (tx, ty) = (count(tank_size[0]), count(tank_size[1]));
+        let l = layers as i64;
+        let mut wall = Vec::new();
+        for j in -l..ty {
+            for i in -l..tx + l {
+                if j < 0 || i < 0 || i >= tx {
+                    wall.push(at(i, j));
+                }
+            }
+        }
+        Ok(RectangularTank { fluid, wall, spacing, fluid_size, tank_size })
+    }
+}
