@@ -15,7 +15,7 @@ pub mod system;
 pub mod vtk;
 pub mod wgsl;
 
-pub use error::{Error, Result};
+pub use error::{input, Error, Result};
 pub use kernel::Kernel;
 pub use scene::{Handle, Scene};
 pub use sph_macros::{function, pair, system, update};

@@ -1,0 +1,107 @@
+//! 2D dam break: a water column collapses in a tank with dummy-particle walls.
+//!
+//! By default TrixiParticles' example (H = 0.6 m, W = 2H, floor 5.366 H); with
+//! `--geometry martin-moyce` the experiment of Martin & Moyce (1952), whose surge front is
+//! compared with the measurements. Writes the VTK series (open `fluid.pvd` and `wall.pvd`
+//! in ParaView), `surge_front.csv` and `summary.json`.
+
+use clap::{Parser, ValueEnum};
+use serde_json::json;
+use sph::cli::TankArgs;
+use sph::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors, RunOptions};
+use sph::scenes::tank::TankSetup;
+use sph::{Kernel, Real};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+enum Geometry {
+    /// TrixiParticles' dam break (H = 0.6 m).
+    Trixi,
+    /// Martin & Moyce (1952): a = 2.25 in, column a x 2a.
+    MartinMoyce,
+}
+
+#[derive(Parser, Debug)]
+#[command(about = "2D dam break (WCSPH, dummy-particle walls)", long_about = None)]
+struct Cli {
+    #[arg(long, value_enum, default_value_t = Geometry::Trixi)]
+    geometry: Geometry,
+    #[command(flatten)]
+    tank: TankArgs,
+}
+
+fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
+    let a = &cli.tank;
+    let mm = cli.geometry == Geometry::MartinMoyce;
+    let base = if mm {
+        TankSetup::martin_moyce(a.particles_per_height)
+    } else {
+        TankSetup::dam_break(a.particles_per_height)
+    };
+    let setup = a.apply(base)?;
+    let t_end = a.t_end.unwrap_or(if mm {
+        martin_moyce_time(9.3, setup.gravity)
+    } else {
+        5.7 / (setup.gravity / 0.6).sqrt()
+    });
+    let out = a.out.clone().unwrap_or_else(|| "out/dam_break_2d".into());
+    let interval = a.output_interval.unwrap_or(if mm { 0.01 } else { 0.02 });
+    let opts = RunOptions {
+        t_end,
+        integrator: a.integrator()?,
+        cfl: a.cfl()?,
+        vtk: Some((out.clone(), interval)),
+        quiet: a.quiet,
+    };
+    let threads = a.threads()?;
+    let result = a.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
+
+    // surge_front.csv, thinned to at most about 2000 rows.
+    let every = (result.front.len() / 2000).max(1);
+    let rows: Vec<Vec<f64>> = result
+        .front
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| i % every == 0 || *i + 1 == result.front.len())
+        .map(|(_, (t, x))| vec![*t, *x])
+        .collect();
+    sph::summary::write_csv(&out.join("surge_front.csv"), "time,x_front", &rows)?;
+
+    let mut s = sph::summary::summary(&result.tank.scene, &result.stats, threads, opts.integrator.name());
+    s.insert("geometry".into(), json!(if mm { "martin-moyce" } else { "trixi" }));
+    s.insert("fluid_particles".into(), json!(result.tank.scene.get(result.tank.fluid).x.len()));
+    s.insert("particle_spacing".into(), json!(setup.spacing));
+    s.insert("escaped_particles".into(), json!(result.max_escaped));
+    if mm {
+        let errs = surge_front_errors(&result.front, setup.gravity);
+        let max = errs.iter().map(|e| e.3).fold(0.0, f64::max);
+        let mean = errs.iter().map(|e| e.3).sum::<f64>() / errs.len().max(1) as f64;
+        s.insert(
+            "errors".into(),
+            json!({ "surge_front_max": max, "surge_front_mean": mean, "surge_front_points": errs.len() }),
+        );
+        s.insert(
+            "surge_front_comparison".into(),
+            json!(errs.iter().map(|e| json!({"T": e.0, "Z_experiment": e.1, "Z_simulated": e.2, "relative_error": e.3})).collect::<Vec<_>>()),
+        );
+        eprintln!("surge front vs Martin & Moyce: max relative error {:.1} %, mean {:.1} % over {} points", max * 100.0, mean * 100.0, errs.len());
+    }
+    sph::summary::write(&out.join("summary.json"), &s)?;
+    eprintln!(
+        "{} particles, {} steps, {:.1} s wall, {:.2} M particle-steps/s ({:.2} M particle-RHS/s); output in {}",
+        result.tank.scene.particles(),
+        result.stats.time_steps,
+        result.stats.wall_seconds,
+        s["particle_steps_per_second"].as_f64().unwrap_or(0.0) / 1e6,
+        s["particle_rhs_per_second"].as_f64().unwrap_or(0.0) / 1e6,
+        out.display()
+    );
+    Ok(())
+}
+
+fn main() {
+    let cli = Cli::parse();
+    if let Err(e) = sph::dispatch!(cli.tank, run(&cli)) {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
+}

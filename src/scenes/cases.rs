@@ -1,0 +1,141 @@
+//! The validation cases as functions: the examples add flags and files around them, the
+//! tests call them at small resolution and check the results.
+
+use super::tank::{TankScene, TankSetup, MARTIN_MOYCE_A};
+use crate::callbacks::{Callback, Progress, RunState, SaveSolution};
+use crate::integrators::{run, Integrator, RunStats, StepSize};
+use crate::{Kernel, Real, Result, Scene};
+use std::path::PathBuf;
+
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    pub t_end: f64,
+    pub integrator: Integrator,
+    pub cfl: f64,
+    /// VTK output folder and interval (none when `None` or the interval is 0).
+    pub vtk: Option<(PathBuf, f64)>,
+    pub quiet: bool,
+}
+
+pub struct CaseResult<T: Real, K: Kernel> {
+    pub tank: TankScene<T, K>,
+    pub stats: RunStats,
+    /// (t, largest fluid x) after every step, starting at t = 0.
+    pub front: Vec<(f64, f64)>,
+    /// Largest number of fluid particles outside the tank at any step.
+    pub max_escaped: usize,
+}
+
+struct Probe {
+    front: Vec<(f64, f64)>,
+    max_escaped: usize,
+    fluid: usize,
+    tank_size: [f64; 2],
+}
+
+impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
+    fn start(&mut self, scene: &Scene<T, 2, K>, state: &RunState) -> Result<()> {
+        self.step(scene, state)
+    }
+    fn step(&mut self, scene: &Scene<T, 2, K>, state: &RunState) -> Result<()> {
+        let x = scene.slots[self.fluid].system.positions();
+        let mut front = f64::NEG_INFINITY;
+        let mut escaped = 0;
+        for p in x {
+            let (px, py) = (p[0].f64(), p[1].f64());
+            front = front.max(px);
+            if px < -1e-9 || px > self.tank_size[0] + 1e-9 || py < -1e-9 {
+                escaped += 1;
+            }
+        }
+        self.front.push((state.t, front));
+        self.max_escaped = self.max_escaped.max(escaped);
+        Ok(())
+    }
+}
+
+/// Builds and runs a tank scene to `opts.t_end`.
+pub fn run_tank<T: Real, K: Kernel>(setup: &TankSetup, opts: &RunOptions) -> Result<CaseResult<T, K>> {
+    let mut tank = setup.build::<T, K>()?;
+    let step = StepSize {
+        cfl: opts.cfl,
+        sound_speed: setup.sound_speed,
+        gravity: setup.gravity,
+        viscosity: setup.viscosity(),
+        max: f64::INFINITY,
+    };
+    let mut probe = Probe { front: Vec::new(), max_escaped: 0, fluid: tank.fluid.index, tank_size: setup.tank_size };
+    let mut progress = Progress::new(opts.quiet);
+    let mut saver = opts.vtk.as_ref().filter(|(_, dt)| *dt > 0.0).map(|(dir, dt)| SaveSolution::new(dir, *dt));
+    let mut callbacks: Vec<&mut dyn Callback<T, 2, K>> = vec![&mut probe, &mut progress];
+    if let Some(s) = saver.as_mut() {
+        callbacks.push(s);
+    }
+    let stats = run(&mut tank.scene, opts.integrator, step, opts.t_end, &mut callbacks)?;
+    Ok(CaseResult { tank, stats, front: probe.front, max_escaped: probe.max_escaped })
+}
+
+/// The experiment's surge front, (T, Z), T = t sqrt(2 g / a), Z = x / a.
+pub fn martin_moyce_reference() -> Vec<(f64, f64)> {
+    include_str!("../../validation-data/martin_moyce_1952_surge_front.csv")
+        .lines()
+        .skip(1)
+        .filter_map(|l| {
+            let mut it = l.split(',').map(|v| v.trim().parse::<f64>());
+            Some((it.next()?.ok()?, it.next()?.ok()?))
+        })
+        .collect()
+}
+
+/// Linear interpolation of a time series at t (clamped to its ends).
+pub fn interpolate(series: &[(f64, f64)], t: f64) -> f64 {
+    match series.iter().position(|p| p.0 >= t) {
+        None => series.last().map(|p| p.1).unwrap_or(f64::NAN),
+        Some(0) => series[0].1,
+        Some(i) => {
+            let (a, b) = (series[i - 1], series[i]);
+            a.1 + (b.1 - a.1) * (t - a.0) / (b.0 - a.0)
+        }
+    }
+}
+
+/// For every experimental point within the simulated time: (T, Z_experiment, Z_simulated,
+/// relative error).
+pub fn surge_front_errors(front: &[(f64, f64)], gravity: f64) -> Vec<(f64, f64, f64, f64)> {
+    let a = MARTIN_MOYCE_A;
+    let scale = (2.0 * gravity / a).sqrt();
+    let t_max = front.last().map(|p| p.0).unwrap_or(0.0) * scale;
+    martin_moyce_reference()
+        .into_iter()
+        .filter(|(t, _)| *t <= t_max + 1e-9)
+        .map(|(t, z)| {
+            let zs = interpolate(front, t / scale) / a;
+            (t, z, zs, (zs - z).abs() / z)
+        })
+        .collect()
+}
+
+/// (y, p, p_exact) for every fluid particle, p_exact = rho0 g (H - y).
+pub fn pressure_profile<T: Real, K: Kernel>(tank: &TankScene<T, K>) -> Vec<(f64, f64, f64)> {
+    let f = tank.scene.get(tank.fluid);
+    let s = &tank.setup;
+    f.x.iter()
+        .zip(&f.p)
+        .map(|(x, p)| {
+            let y = x[1].f64();
+            (y, p.f64(), s.rho0 * s.gravity * (s.fluid_size[1] - y))
+        })
+        .collect()
+}
+
+/// Relative L2 error of the pressure over the column.
+pub fn pressure_l2_error(profile: &[(f64, f64, f64)]) -> f64 {
+    let num: f64 = profile.iter().map(|(_, p, e)| (p - e) * (p - e)).sum();
+    let den: f64 = profile.iter().map(|(_, _, e)| e * e).sum();
+    (num / den).sqrt()
+}
+
+/// The time scale of the Martin & Moyce comparison.
+pub fn martin_moyce_time(t_nondimensional: f64, gravity: f64) -> f64 {
+    t_nondimensional / (2.0 * gravity / MARTIN_MOYCE_A).sqrt()
+}

@@ -1,0 +1,4 @@
+//! Scenes shared by the examples and the tests.
+
+pub mod cases;
+pub mod tank;

@@ -1,0 +1,244 @@
+//! A water column in a rectangular tank with dummy-particle walls: the hydrostatic column
+//! and the dam break. The scene names its terms from what the setup asks for, so a run
+//! without density diffusion has no diffusion code in its loops and no diffusion fields.
+
+use crate::methods::boundary::*;
+use crate::methods::wcsph::*;
+use crate::setups::RectangularTank;
+use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DensityModel {
+    Continuity,
+    Summation,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DensityDiffusion {
+    None,
+    MolteniColagrossi,
+    Antuono,
+}
+
+impl DensityDiffusion {
+    pub fn parse(s: &str) -> Result<Self> {
+        match s {
+            "none" => Ok(Self::None),
+            "molteni-colagrossi" => Ok(Self::MolteniColagrossi),
+            "antuono" => Ok(Self::Antuono),
+            _ => input(format!("unknown density diffusion `{s}`: use none, molteni-colagrossi or antuono")),
+        }
+    }
+}
+
+/// Everything that defines a tank scene, in SI units.
+#[derive(Clone, Debug)]
+pub struct TankSetup {
+    pub fluid_size: [f64; 2],
+    pub tank_size: [f64; 2],
+    pub spacing: f64,
+    /// h / spacing.
+    pub smoothing_factor: f64,
+    pub wall_layers: usize,
+    pub rho0: f64,
+    pub gravity: f64,
+    pub sound_speed: f64,
+    pub gamma: f64,
+    /// Monaghan viscosity; 0 leaves the term out of the scene.
+    pub alpha: f64,
+    pub delta: f64,
+    pub density: DensityModel,
+    pub diffusion: DensityDiffusion,
+}
+
+impl TankSetup {
+    /// TrixiParticles' dam break: H = 0.6 m, W = 2H, floor 5.366 H, c0 = 20 sqrt(g H),
+    /// Tait exponent 1, alpha = 0.02, Molteni-Colagrossi delta = 0.1, tank 4 m high.
+    pub fn dam_break(particles_per_height: usize) -> Self {
+        let h = 0.6;
+        let g = 9.81;
+        let dp = h / particles_per_height as f64;
+        TankSetup {
+            fluid_size: [2.0 * h, h],
+            tank_size: [(5.366 * h / dp).floor() * dp, 4.0],
+            spacing: dp,
+            smoothing_factor: 1.0,
+            wall_layers: 4,
+            rho0: 1000.0,
+            gravity: g,
+            sound_speed: 20.0 * (g * h).sqrt(),
+            gamma: 1.0,
+            alpha: 0.02,
+            delta: 0.1,
+            density: DensityModel::Continuity,
+            diffusion: DensityDiffusion::MolteniColagrossi,
+        }
+    }
+
+    /// The experiment of Martin & Moyce (1952): a column a wide and 2a high, a = 2.25 in,
+    /// on a floor 16 a long.
+    pub fn martin_moyce(particles_per_height: usize) -> Self {
+        let a = MARTIN_MOYCE_A;
+        let mut s = Self::dam_break(particles_per_height);
+        let dp = 2.0 * a / particles_per_height as f64;
+        s.fluid_size = [a, 2.0 * a];
+        s.tank_size = [(16.0 * a / dp).round() * dp, 6.0 * a];
+        s.spacing = dp;
+        s.sound_speed = 20.0 * (s.gravity * 2.0 * a).sqrt();
+        s
+    }
+
+    /// A column at rest: the fluid fills the tank's width.
+    pub fn hydrostatic(particles_per_height: usize) -> Self {
+        let mut s = Self::dam_break(particles_per_height);
+        let h = 1.0;
+        let dp = h / particles_per_height as f64;
+        s.fluid_size = [h, h];
+        s.tank_size = [h, 1.5 * h];
+        s.spacing = dp;
+        s.sound_speed = 20.0 * (s.gravity * h).sqrt();
+        s.diffusion = DensityDiffusion::Antuono;
+        s
+    }
+
+    pub fn smoothing_length(&self) -> f64 {
+        self.smoothing_factor * self.spacing
+    }
+
+    /// Kinematic viscosity of the artificial viscosity (2D), for the step size.
+    pub fn viscosity(&self) -> f64 {
+        self.alpha * self.smoothing_length() * self.sound_speed / 8.0
+    }
+}
+
+pub const MARTIN_MOYCE_A: f64 = 0.05715;
+
+pub struct TankScene<T: Real, K: Kernel> {
+    pub scene: Scene<T, 2, K>,
+    pub fluid: Handle<WcsphFluid<T, 2>>,
+    pub wall: Handle<WallBoundary<T, 2>>,
+    pub setup: TankSetup,
+}
+
+impl TankSetup {
+    pub fn build<T: Real, K: Kernel>(&self) -> Result<TankScene<T, K>> {
+        for (name, v) in [
+            ("reference density", self.rho0),
+            ("sound speed", self.sound_speed),
+            ("Tait exponent", self.gamma),
+            ("smoothing length factor", self.smoothing_factor),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return input(format!("the {name} must be positive, got {v}"));
+            }
+        }
+        for (name, v) in [("alpha", self.alpha), ("delta", self.delta), ("gravity", self.gravity)] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return input(format!("{name} must be zero or positive, got {v}"));
+            }
+        }
+        let tank = RectangularTank::<T>::new(self.spacing, self.fluid_size, self.tank_size, self.wall_layers)?;
+        let dp = self.spacing;
+        let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
+        let b = self.rho0 * self.sound_speed * self.sound_speed / self.gamma;
+        let height = self.fluid_size[1];
+
+        let mut fluid = WcsphFluid::<T, 2>::new(tank.fluid);
+        // Hydrostatic initial pressure, density from the inverse equation of state, and a
+        // mass that keeps each particle's volume at dp^2.
+        fluid.rho = fluid
+            .x
+            .iter()
+            .map(|x| {
+                let p = self.rho0 * self.gravity * (height - x[1].f64());
+                T::of(self.rho0 * (p / b + 1.0).powf(1.0 / self.gamma))
+            })
+            .collect();
+        fluid.m = fluid.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
+        fluid.rho0 = T::of(self.rho0);
+        fluid.c0 = T::of(self.sound_speed);
+        fluid.gamma = T::of(self.gamma);
+        fluid.alpha = T::of(self.alpha);
+        fluid.delta = T::of(self.delta);
+        fluid.g = g;
+
+        let mut wall = WallBoundary::<T, 2>::new(tank.wall);
+        wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
+        wall.rho0 = fluid.rho0;
+        wall.c0 = fluid.c0;
+        wall.gamma = fluid.gamma;
+        wall.g = g;
+
+        let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
+        let f = scene.add("fluid", fluid);
+        let w = scene.add("wall", wall);
+
+        if self.density == DensityModel::Summation {
+            scene.pairs(f, f, (SummationDensity,));
+            scene.pairs(f, w, (SummationDensity,));
+            scene.update(f, (UseSummationDensity,));
+        }
+        scene.update(f, (TaitEquationOfState,));
+        scene.pairs(w, f, (AdamiPressureSums,));
+        scene.update(w, (AdamiPressureExtrapolation,));
+        if self.diffusion == DensityDiffusion::Antuono && self.delta > 0.0 {
+            scene.pairs(f, f, (DensityGradientSums,));
+            scene.update(f, (RenormalisedDensityGradient,));
+        }
+        let viscous = self.alpha > 0.0;
+        let diffusion = if self.delta > 0.0 { self.diffusion } else { DensityDiffusion::None };
+        let continuity = self.density == DensityModel::Continuity;
+        use DensityDiffusion as Dd;
+        match (continuity, viscous, diffusion) {
+            (true, true, Dd::None) => scene.pairs(f, f, (Continuity, PressureGradient, MonaghanViscosity)),
+            (true, true, Dd::MolteniColagrossi) => scene.pairs(
+                f,
+                f,
+                (Continuity, PressureGradient, MonaghanViscosity, DensityDiffusionMolteniColagrossi),
+            ),
+            (true, true, Dd::Antuono) => {
+                scene.pairs(f, f, (Continuity, PressureGradient, MonaghanViscosity, DensityDiffusionAntuono))
+            }
+            (true, false, Dd::None) => scene.pairs(f, f, (Continuity, PressureGradient)),
+            (true, false, Dd::MolteniColagrossi) => {
+                scene.pairs(f, f, (Continuity, PressureGradient, DensityDiffusionMolteniColagrossi))
+            }
+            (true, false, Dd::Antuono) => scene.pairs(f, f, (Continuity, PressureGradient, DensityDiffusionAntuono)),
+            // Summation density has no continuity equation, hence nothing to diffuse.
+            (false, true, _) => scene.pairs(f, f, (PressureGradient, MonaghanViscosity)),
+            (false, false, _) => scene.pairs(f, f, (PressureGradient,)),
+        }
+        if continuity {
+            scene.pairs(f, w, (Continuity, PressureGradient));
+        } else {
+            scene.pairs(f, w, (PressureGradient,));
+        }
+        if self.gravity > 0.0 {
+            scene.update(f, (Gravity,));
+        }
+        scene.prepare()?;
+        Ok(TankScene { scene, fluid: f, wall: w, setup: self.clone() })
+    }
+}
+
+impl<T: Real, K: Kernel> TankScene<T, K> {
+    /// The largest fluid x: the surge front, measured from the wall behind the column.
+    pub fn front(&self) -> f64 {
+        self.scene.get(self.fluid).x.iter().map(|x| x[0].f64()).fold(f64::NEG_INFINITY, f64::max)
+    }
+
+    /// The number of fluid particles outside the tank's walls (the inner box, open at the top).
+    pub fn escaped(&self) -> usize {
+        let s = &self.setup;
+        let tol = 1e-9;
+        self.scene
+            .get(self.fluid)
+            .x
+            .iter()
+            .filter(|x| {
+                let (px, py) = (x[0].f64(), x[1].f64());
+                px < -tol || px > s.tank_size[0] + tol || py < -tol
+            })
+            .count()
+    }
+}

@@ -1,0 +1,63 @@
+//! `summary.json`: the same keys for every example, so other tools read them alike.
+
+use crate::integrators::RunStats;
+use crate::{Kernel, Real, Result, Scene};
+use serde_json::{json, Map, Value};
+use std::path::Path;
+
+/// The common keys of a run's summary; add case-specific ones to `extra` and named errors
+/// against references (relative) to `errors`.
+pub fn summary<T: Real, const D: usize, K: Kernel>(
+    scene: &Scene<T, D, K>,
+    stats: &RunStats,
+    threads: usize,
+    integrator: &str,
+) -> Map<String, Value> {
+    let particles = scene.particles();
+    let per_second = |n: u64| {
+        if stats.wall_seconds > 0.0 {
+            particles as f64 * n as f64 / stats.wall_seconds
+        } else {
+            0.0
+        }
+    };
+    let mut m = Map::new();
+    m.insert("particles".into(), json!(particles));
+    m.insert("time_steps".into(), json!(stats.time_steps));
+    m.insert("rhs_evaluations".into(), json!(stats.rhs_evaluations));
+    m.insert("wall_seconds".into(), json!(stats.wall_seconds));
+    m.insert("particle_steps_per_second".into(), json!(per_second(stats.time_steps)));
+    m.insert("particle_rhs_per_second".into(), json!(per_second(stats.rhs_evaluations)));
+    m.insert("threads".into(), json!(threads));
+    m.insert("precision".into(), json!(T::NAME));
+    m.insert("backend".into(), json!("cpu"));
+    m.insert("terms".into(), json!(scene.terms()));
+    m.insert("passes".into(), json!(scene.describe()));
+    m.insert("kernel".into(), json!(K::NAME));
+    m.insert("smoothing_length".into(), json!(scene.kernel.h.f64()));
+    m.insert("integrator".into(), json!(integrator));
+    m.insert("simulated_time".into(), json!(stats.t));
+    m.insert("min_dt".into(), json!(stats.min_dt));
+    m.insert("max_dt".into(), json!(stats.max_dt));
+    m.insert("bytes_per_particle".into(), json!(scene.bytes() as f64 / particles.max(1) as f64));
+    m.insert("errors".into(), json!({}));
+    m
+}
+
+pub fn write(path: &Path, summary: &Map<String, Value>) -> Result<()> {
+    let text = serde_json::to_string_pretty(summary).expect("a JSON map always serialises");
+    crate::vtk::write_atomic(path, format!("{text}\n").as_bytes())
+}
+
+/// Writes a CSV file (header plus rows) atomically.
+pub fn write_csv(path: &Path, header: &str, rows: &[Vec<f64>]) -> Result<()> {
+    let mut s = String::with_capacity(rows.len() * 40 + header.len() + 1);
+    s.push_str(header);
+    s.push('\n');
+    for r in rows {
+        let line: Vec<String> = r.iter().map(|v| format!("{v:.9e}")).collect();
+        s.push_str(&line.join(","));
+        s.push('\n');
+    }
+    crate::vtk::write_atomic(path, s.as_bytes())
+}
