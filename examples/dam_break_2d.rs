@@ -66,9 +66,20 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         .collect();
     sph::summary::write_csv(&out.join("surge_front.csv"), "time,x_front", &rows)?;
 
-    let mut s = sph::summary::summary(&result.tank.scene, &result.stats, threads, opts.integrator.name());
-    s.insert("geometry".into(), json!(if mm { "martin-moyce" } else { "trixi" }));
-    s.insert("fluid_particles".into(), json!(result.tank.scene.get(result.tank.fluid).x.len()));
+    let mut s = sph::summary::summary(
+        &result.tank.scene,
+        &result.stats,
+        threads,
+        opts.integrator.name(),
+    );
+    s.insert(
+        "geometry".into(),
+        json!(if mm { "martin-moyce" } else { "trixi" }),
+    );
+    s.insert(
+        "fluid_particles".into(),
+        json!(result.tank.scene.get(result.tank.fluid).x.len()),
+    );
     s.insert("particle_spacing".into(), json!(setup.spacing));
     s.insert("escaped_particles".into(), json!(result.max_escaped));
     if mm {

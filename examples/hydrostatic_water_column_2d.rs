@@ -20,7 +20,10 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     let a = &cli.tank;
     let setup = a.apply(TankSetup::hydrostatic(a.particles_per_height))?;
     let t_end = a.t_end.unwrap_or(1.0);
-    let out = a.out.clone().unwrap_or_else(|| "out/hydrostatic_water_column_2d".into());
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| "out/hydrostatic_water_column_2d".into());
     let opts = RunOptions {
         t_end,
         integrator: a.integrator()?,
@@ -34,11 +37,20 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     let rows: Vec<Vec<f64>> = profile.iter().map(|(y, p, e)| vec![*y, *p, *e]).collect();
     sph::summary::write_csv(&out.join("pressure_profile.csv"), "y,p,p_exact", &rows)?;
     let l2 = pressure_l2_error(&profile);
-    let mut s = sph::summary::summary(&result.tank.scene, &result.stats, threads, opts.integrator.name());
+    let mut s = sph::summary::summary(
+        &result.tank.scene,
+        &result.stats,
+        threads,
+        opts.integrator.name(),
+    );
     s.insert("errors".into(), json!({ "pressure_l2": l2 }));
     s.insert("escaped_particles".into(), json!(result.max_escaped));
     sph::summary::write(&out.join("summary.json"), &s)?;
-    eprintln!("pressure: relative L2 error {:.2} % against rho0 g (H - y); output in {}", l2 * 100.0, out.display());
+    eprintln!(
+        "pressure: relative L2 error {:.2} % against rho0 g (H - y); output in {}",
+        l2 * 100.0,
+        out.display()
+    );
     Ok(())
 }
 

@@ -79,7 +79,10 @@ impl TankArgs {
     /// Applies the flags to a case's setup.
     pub fn apply(&self, mut s: TankSetup) -> Result<TankSetup> {
         if self.particles_per_height < 2 {
-            return input(format!("--particles-per-height must be at least 2, got {}", self.particles_per_height));
+            return input(format!(
+                "--particles-per-height must be at least 2, got {}",
+                self.particles_per_height
+            ));
         }
         s.smoothing_factor = self.smoothing_length;
         s.alpha = self.alpha;
@@ -87,7 +90,11 @@ impl TankArgs {
         s.density = match self.density.as_str() {
             "continuity" => DensityModel::Continuity,
             "summation" => DensityModel::Summation,
-            other => return input(format!("unknown --density `{other}`: use continuity or summation")),
+            other => {
+                return input(format!(
+                    "unknown --density `{other}`: use continuity or summation"
+                ))
+            }
         };
         if let Some(d) = &self.diffusion {
             s.diffusion = DensityDiffusion::parse(d)?;
@@ -111,7 +118,9 @@ impl TankArgs {
         match self.threads {
             Some(0) => input("--threads must be at least 1"),
             Some(n) => Ok(n),
-            None => Ok(std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)),
+            None => Ok(std::thread::available_parallelism()
+                .map(|n| n.get())
+                .unwrap_or(1)),
         }
     }
 
@@ -120,7 +129,12 @@ impl TankArgs {
         rayon_pool::ThreadPoolBuilder::new()
             .num_threads(self.threads()?)
             .build()
-            .map_err(|e| crate::Error::Input(format!("cannot start {} threads: {e}", self.threads().unwrap_or(0))))
+            .map_err(|e| {
+                crate::Error::Input(format!(
+                    "cannot start {} threads: {e}",
+                    self.threads().unwrap_or(0)
+                ))
+            })
     }
 }
 

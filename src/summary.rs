@@ -26,8 +26,14 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
     m.insert("time_steps".into(), json!(stats.time_steps));
     m.insert("rhs_evaluations".into(), json!(stats.rhs_evaluations));
     m.insert("wall_seconds".into(), json!(stats.wall_seconds));
-    m.insert("particle_steps_per_second".into(), json!(per_second(stats.time_steps)));
-    m.insert("particle_rhs_per_second".into(), json!(per_second(stats.rhs_evaluations)));
+    m.insert(
+        "particle_steps_per_second".into(),
+        json!(per_second(stats.time_steps)),
+    );
+    m.insert(
+        "particle_rhs_per_second".into(),
+        json!(per_second(stats.rhs_evaluations)),
+    );
     m.insert("threads".into(), json!(threads));
     m.insert("precision".into(), json!(T::NAME));
     m.insert("backend".into(), json!("cpu"));
@@ -39,7 +45,10 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
     m.insert("simulated_time".into(), json!(stats.t));
     m.insert("min_dt".into(), json!(stats.min_dt));
     m.insert("max_dt".into(), json!(stats.max_dt));
-    m.insert("bytes_per_particle".into(), json!(scene.bytes() as f64 / particles.max(1) as f64));
+    m.insert(
+        "bytes_per_particle".into(),
+        json!(scene.bytes() as f64 / particles.max(1) as f64),
+    );
     m.insert("errors".into(), json!({}));
     m
 }

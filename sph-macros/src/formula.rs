@@ -90,11 +90,7 @@ const LIBRARY: &[(&str, usize, &str, &str)] = &[
 ];
 
 pub fn library_names() -> String {
-    LIBRARY
-        .iter()
-        .map(|l| l.0)
-        .collect::<Vec<_>>()
-        .join(", ")
+    LIBRARY.iter().map(|l| l.0).collect::<Vec<_>>().join(", ")
 }
 
 fn err<T>(span: impl Spanned, msg: impl std::fmt::Display) -> R<T> {
@@ -168,17 +164,26 @@ impl Translator {
                     }
                 };
                 let Some(init) = &local.init else {
-                    return err(local, "a `let` in a formula needs a value: `let name = value;`");
+                    return err(
+                        local,
+                        "a `let` in a formula needs a value: `let name = value;`",
+                    );
                 };
                 if init.diverge.is_some() {
                     return err(local, "`let ... else` is not part of the DSL");
                 }
                 let name = ident.to_string();
                 if self.is_reserved(&name) {
-                    return err(&ident, format!("`{name}` names a system or the pair; choose another name"));
+                    return err(
+                        &ident,
+                        format!("`{name}` names a system or the pair; choose another name"),
+                    );
                 }
                 let (r, w) = self.expr(&init.expr)?;
-                self.locals.last_mut().unwrap().insert(name.clone(), mutable);
+                self.locals
+                    .last_mut()
+                    .unwrap()
+                    .insert(name.clone(), mutable);
                 let kw = if mutable { "var" } else { "let" };
                 wgsl.push_str(&format!("{}{kw} l_{name} = {w};\n", self.pad()));
                 Ok(if mutable {
@@ -213,7 +218,10 @@ impl Translator {
                     ),
                 }
             }
-            Stmt::Item(i) => err(i, "items (fn, struct, use, ...) cannot be declared inside a formula"),
+            Stmt::Item(i) => err(
+                i,
+                "items (fn, struct, use, ...) cannot be declared inside a formula",
+            ),
             Stmt::Macro(m) => err(
                 &m.mac.path,
                 "macros are not part of a formula: use the maths library instead",
@@ -281,7 +289,9 @@ impl Translator {
                     Some(false) => {
                         return err(
                             ident,
-                            format!("`{name}` is not mutable: declare it with `let mut {name} = ...;`"),
+                            format!(
+                                "`{name}` is not mutable: declare it with `let mut {name} = ...;`"
+                            ),
                         )
                     }
                     None => return err(ident, format!("unknown variable `{name}`")),
@@ -309,7 +319,10 @@ impl Translator {
                     return err(f, "the pair geometry is read only");
                 }
                 if Some(owner.as_str()) != self.names.a.as_deref() {
-                    return err(f, format!("`{owner}` is not a particle system of this declaration"));
+                    return err(
+                        f,
+                        format!("`{owner}` is not a particle system of this declaration"),
+                    );
                 }
                 self.usage.writes_a.insert(fname.clone());
                 match self.ctx {
@@ -345,13 +358,18 @@ impl Translator {
                     Context::Function => err(f, "a function cannot write particle fields"),
                 }
             }
-            other => err(other, "only a local variable or a field of `a` can be assigned"),
+            other => err(
+                other,
+                "only a local variable or a field of `a` can be assigned",
+            ),
         }
     }
 
     fn field_parts(&self, f: &syn::ExprField) -> R<(String, syn::Ident)> {
         let owner = match &*f.base {
-            Expr::Path(p) if p.path.get_ident().is_some() => p.path.get_ident().unwrap().to_string(),
+            Expr::Path(p) if p.path.get_ident().is_some() => {
+                p.path.get_ident().unwrap().to_string()
+            }
             other => return err(other, "fields are read as `a.name`, `b.name` or `k.name`"),
         };
         let field = match &f.member {
@@ -455,7 +473,10 @@ impl Translator {
             }
             other => return err(other, "only numbers and booleans are literals in a formula"),
         };
-        Ok((quote_spanned!(span=> ::sph::dsl::lit::<T>(#v)), float_text(v)))
+        Ok((
+            quote_spanned!(span=> ::sph::dsl::lit::<T>(#v)),
+            float_text(v),
+        ))
     }
 
     fn field_read(&mut self, f: &syn::ExprField) -> R<(TokenStream, String)> {
@@ -468,7 +489,10 @@ impl Translator {
                     .map(|q| format!("`{}.{}` ({})", owner, q.0, q.1))
                     .collect::<Vec<_>>()
                     .join(", ");
-                return err(&field, format!("the pair has no quantity `{name}`; it has {list}"));
+                return err(
+                    &field,
+                    format!("the pair has no quantity `{name}`; it has {list}"),
+                );
             }
             self.usage.pair.insert(name.clone());
             if name == "v_ab" {
@@ -490,9 +514,15 @@ impl Translator {
             self.usage.reads_b.insert(name.clone());
             (quote!(__b), quote!(__j), "B")
         } else if self.local(&owner).is_some() {
-            return err(f, "locals are reals, vectors or matrices: they have no fields");
+            return err(
+                f,
+                "locals are reals, vectors or matrices: they have no fields",
+            );
         } else {
-            return err(&f.base, format!("`{owner}` is not a particle system of this declaration"));
+            return err(
+                &f.base,
+                format!("`{owner}` is not a particle system of this declaration"),
+            );
         };
         if name.starts_with("d_") && self.ctx == Context::Pair {
             return err(
@@ -574,7 +604,10 @@ impl Translator {
                 other => return err(other, "the exponent of `powi` must be an integer literal; use `powf` for a real exponent"),
             };
             let span = ident.span();
-            return Ok((quote_spanned!(span=> ::sph::dsl::powi(#x, #n)), format!("powi({xw}, {n})")));
+            return Ok((
+                quote_spanned!(span=> ::sph::dsl::powi(#x, #n)),
+                format!("powi({xw}, {n})"),
+            ));
         }
         let mut rs = Vec::new();
         let mut ws = Vec::new();
@@ -585,7 +618,10 @@ impl Translator {
         }
         if let Some(lib) = LIBRARY.iter().find(|l| l.0 == name) {
             if lib.1 != rs.len() {
-                return err(c, format!("`{name}` takes {} argument(s), not {}", lib.1, rs.len()));
+                return err(
+                    c,
+                    format!("`{name}` takes {} argument(s), not {}", lib.1, rs.len()),
+                );
             }
             let f = syn::Ident::new(lib.2, ident.span());
             let span = ident.span();
@@ -600,7 +636,10 @@ impl Translator {
         // A user DSL function: it must be declared with #[sph::function]; the trait bound
         // makes the compiler say so at this call otherwise.
         self.usage.functions.insert(name.clone());
-        Ok((quote! { #ident(#(#rs),*) }, format!("{name}({})", ws.join(", "))))
+        Ok((
+            quote! { #ident(#(#rs),*) },
+            format!("{name}({})", ws.join(", ")),
+        ))
     }
 }
 
@@ -639,7 +678,10 @@ pub fn kind_of(ty: &syn::Type) -> R<Kind> {
             }
         }
     }
-    err(ty, "the DSL types are `Real`, `Vector` and `Matrix` (of the scene's dimension)")
+    err(
+        ty,
+        "the DSL types are `Real`, `Vector` and `Matrix` (of the scene's dimension)",
+    )
 }
 
 pub fn rust_type(k: Kind, span: Span) -> TokenStream {

@@ -23,7 +23,11 @@ fn no_args(attr: TokenStream, what: &str) -> syn::Result<()> {
         Ok(())
     } else {
         Err(syn::Error::new(
-            proc_macro2::TokenStream::from(attr).into_iter().next().unwrap().span(),
+            proc_macro2::TokenStream::from(attr)
+                .into_iter()
+                .next()
+                .unwrap()
+                .span(),
             format!("#[sph::{what}] takes no arguments"),
         ))
     }

@@ -34,7 +34,10 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         ));
     }
     let syn::Fields::Named(named) = &item.fields else {
-        return Err(syn::Error::new(item.span(), "a particle system is a struct with named fields"));
+        return Err(syn::Error::new(
+            item.span(),
+            "a particle system is a struct with named fields",
+        ));
     };
     let mut fields = Vec::new();
     for f in &named.named {
@@ -53,14 +56,22 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                     docs.push(a.clone());
                     continue;
                 }
-                _ => return Err(syn::Error::new(a.span(), format!("unknown field role; use {ROLES}"))),
+                _ => {
+                    return Err(syn::Error::new(
+                        a.span(),
+                        format!("unknown field role; use {ROLES}"),
+                    ))
+                }
             };
             if role.replace(r).is_some() {
                 return Err(syn::Error::new(a.span(), "a field has exactly one role"));
             }
         }
         let Some(role) = role else {
-            return Err(syn::Error::new(name.span(), format!("field `{name}` needs a role: {ROLES}")));
+            return Err(syn::Error::new(
+                name.span(),
+                format!("field `{name}` needs a role: {ROLES}"),
+            ));
         };
         if name.to_string().starts_with("d_") || name.to_string().starts_with("k_") {
             return Err(syn::Error::new(
@@ -70,12 +81,24 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         }
         let kind = kind_of(&f.ty)?;
         if matches!(role, Role::Position | Role::Velocity) && kind != Kind::Vector {
-            return Err(syn::Error::new(f.ty.span(), "a position or velocity is a `Vector`"));
+            return Err(syn::Error::new(
+                f.ty.span(),
+                "a position or velocity is a `Vector`",
+            ));
         }
         if role == Role::Param && kind == Kind::Matrix {
-            return Err(syn::Error::new(f.ty.span(), "a parameter is a `Real` or a `Vector`"));
+            return Err(syn::Error::new(
+                f.ty.span(),
+                "a parameter is a `Real` or a `Vector`",
+            ));
         }
-        fields.push(Field { name, kind, role, vis: f.vis.clone(), docs });
+        fields.push(Field {
+            name,
+            kind,
+            role,
+            vis: f.vis.clone(),
+            docs,
+        });
     }
     let positions: Vec<_> = fields.iter().filter(|f| f.role == Role::Position).collect();
     if positions.len() != 1 {
@@ -87,7 +110,10 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     let pos = positions[0].name.clone();
     let velocities: Vec<_> = fields.iter().filter(|f| f.role == Role::Velocity).collect();
     if velocities.len() > 1 {
-        return Err(syn::Error::new(velocities[1].name.span(), "at most one #[velocity] field"));
+        return Err(syn::Error::new(
+            velocities[1].name.span(),
+            "at most one #[velocity] field",
+        ));
     }
     let vel = velocities.first().map(|f| f.name.clone());
     // Derivatives of integrated fields (the position's derivative is the velocity).
@@ -105,7 +131,10 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     }
     fields.extend(derivs);
     if fields.len() > 64 {
-        return Err(syn::Error::new(item.ident.span(), "a particle system has at most 64 fields"));
+        return Err(syn::Error::new(
+            item.ident.span(),
+            "a particle system has at most 64 fields",
+        ));
     }
 
     let name = &item.ident;

@@ -10,7 +10,9 @@ fn camel(name: &str) -> String {
         .filter(|s| !s.is_empty())
         .map(|s| {
             let mut c = s.chars();
-            c.next().map(|f| f.to_uppercase().chain(c).collect::<String>()).unwrap_or_default()
+            c.next()
+                .map(|f| f.to_uppercase().chain(c).collect::<String>())
+                .unwrap_or_default()
         })
         .collect()
 }
@@ -29,11 +31,17 @@ fn arg(f: &FnArg) -> syn::Result<(String, &Type)> {
 fn system_types(ty: &Type, mutable: bool, what: &str) -> syn::Result<Vec<TokenStream>> {
     let Type::Reference(r) = ty else {
         let m = if mutable { "&mut " } else { "&" };
-        return Err(syn::Error::new(ty.span(), format!("{what} is passed by reference: `{m}SystemType`")));
+        return Err(syn::Error::new(
+            ty.span(),
+            format!("{what} is passed by reference: `{m}SystemType`"),
+        ));
     };
     if r.mutability.is_some() != mutable {
         let m = if mutable { "&mut " } else { "&" };
-        return Err(syn::Error::new(ty.span(), format!("{what} is `{m}SystemType`")));
+        return Err(syn::Error::new(
+            ty.span(),
+            format!("{what} is `{m}SystemType`"),
+        ));
     }
     let elems: Vec<&Type> = match &*r.elem {
         Type::Tuple(t) => t.elems.iter().collect(),
@@ -46,12 +54,18 @@ fn system_types(ty: &Type, mutable: bool, what: &str) -> syn::Result<Vec<TokenSt
                 let mut p = p.path.clone();
                 let last = p.segments.last_mut().unwrap();
                 if !last.arguments.is_empty() {
-                    return Err(syn::Error::new(last.arguments.span(), "write the system type without generics"));
+                    return Err(syn::Error::new(
+                        last.arguments.span(),
+                        "write the system type without generics",
+                    ));
                 }
                 last.arguments = syn::PathArguments::AngleBracketed(syn::parse_quote!(<T, D>));
                 Ok(quote!(#p))
             }
-            other => Err(syn::Error::new(other.span(), "expected a particle system type")),
+            other => Err(syn::Error::new(
+                other.span(),
+                "expected a particle system type",
+            )),
         })
         .collect()
 }
@@ -69,7 +83,10 @@ fn function_deps(set: &std::collections::BTreeSet<String>) -> TokenStream {
 fn check_plain(f: &ItemFn) -> syn::Result<()> {
     let sig = &f.sig;
     if !sig.generics.params.is_empty() {
-        return Err(syn::Error::new(sig.generics.span(), "a formula takes no generics"));
+        return Err(syn::Error::new(
+            sig.generics.span(),
+            "a formula takes no generics",
+        ));
     }
     if let Some(a) = &sig.asyncness {
         return Err(syn::Error::new(a.span(), "a formula cannot be async"));
@@ -94,11 +111,18 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     let (kn, _) = arg(args[2])?;
     let a_types = system_types(at, true, "the particle `a`")?;
     if a_types.len() != 1 {
-        return Err(syn::Error::new(at.span(), "a pair interaction writes one system type `a`"));
+        return Err(syn::Error::new(
+            at.span(),
+            "a pair interaction writes one system type `a`",
+        ));
     }
     let a_ty = &a_types[0];
     let b_types = system_types(bt, false, "the neighbour `b`")?;
-    let names = Names { a: Some(an), b: Some(bn), k: Some(kn) };
+    let names = Names {
+        a: Some(an),
+        b: Some(bn),
+        k: Some(kn),
+    };
     let mut tr = Translator::new(Context::Pair, names, &[]);
     let mut wgsl_body = String::new();
     let body = tr.block(&f.block, &mut wgsl_body)?;
@@ -107,13 +131,21 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
         "fn pair_{fname}(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {{\n{wgsl_body}}}\n"
     );
     let u = &tr.usage;
-    let (reads_a, reads_b, writes) = (str_list(&u.reads_a), str_list(&u.reads_b), str_list(&u.writes_a));
+    let (reads_a, reads_b, writes) = (
+        str_list(&u.reads_a),
+        str_list(&u.reads_b),
+        str_list(&u.writes_a),
+    );
     let uses_w = u.pair.contains("w");
     let uses_dw = u.pair.contains("dw") || u.pair.contains("grad_w");
     let deps = function_deps(&u.functions);
     let sname = format_ident!("{}", camel(&fname), span = f.sig.ident.span());
     let vis = &f.vis;
-    let docs: Vec<_> = f.attrs.iter().filter(|a| a.path().is_ident("doc")).collect();
+    let docs: Vec<_> = f
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("doc"))
+        .collect();
     let impls = b_types.iter().map(|b_ty| {
         quote! {
             impl<T: ::sph::Real, const D: usize> ::sph::PairTerm<T, D, #a_ty, #b_ty> for #sname {
@@ -152,11 +184,18 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
     check_plain(&f)?;
     let args: Vec<&FnArg> = f.sig.inputs.iter().collect();
     if args.len() != 1 {
-        return Err(syn::Error::new(f.sig.inputs.span(), "an update is `fn name(a: &mut System)`"));
+        return Err(syn::Error::new(
+            f.sig.inputs.span(),
+            "an update is `fn name(a: &mut System)`",
+        ));
     }
     let (an, at) = arg(args[0])?;
     let a_types = system_types(at, true, "the particle `a`")?;
-    let names = Names { a: Some(an), b: None, k: None };
+    let names = Names {
+        a: Some(an),
+        b: None,
+        k: None,
+    };
     let mut tr = Translator::new(Context::Update, names, &[]);
     let mut wgsl_body = String::new();
     let body = tr.block(&f.block, &mut wgsl_body)?;
@@ -167,7 +206,11 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
     let deps = function_deps(&u.functions);
     let sname = format_ident!("{}", camel(&fname), span = f.sig.ident.span());
     let vis = &f.vis;
-    let docs: Vec<_> = f.attrs.iter().filter(|a| a.path().is_ident("doc")).collect();
+    let docs: Vec<_> = f
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("doc"))
+        .collect();
     let impls = a_types.iter().map(|a_ty| {
         quote! {
             impl<T: ::sph::Real, const D: usize> ::sph::UpdateTerm<T, D, #a_ty> for #sname {
@@ -202,15 +245,25 @@ pub fn function(f: ItemFn) -> syn::Result<TokenStream> {
         params.push(n);
     }
     let syn::ReturnType::Type(_, ret) = &f.sig.output else {
-        return Err(syn::Error::new(f.sig.span(), "a DSL function returns a `Real`, `Vector` or `Matrix`"));
+        return Err(syn::Error::new(
+            f.sig.span(),
+            "a DSL function returns a `Real`, `Vector` or `Matrix`",
+        ));
     };
     let ret_kind = kind_of(ret)?;
-    let names = Names { a: None, b: None, k: None };
+    let names = Names {
+        a: None,
+        b: None,
+        k: None,
+    };
     let mut tr = Translator::new(Context::Function, names, &params);
     let mut wgsl_body = String::new();
     let body = tr.block(&f.block, &mut wgsl_body)?;
     if !wgsl_body.contains("return ") {
-        return Err(syn::Error::new(f.block.span(), "a DSL function ends with the expression it returns"));
+        return Err(syn::Error::new(
+            f.block.span(),
+            "a DSL function ends with the expression it returns",
+        ));
     }
     let fname = &f.sig.ident;
     let wgsl_params = params
@@ -219,8 +272,14 @@ pub fn function(f: ItemFn) -> syn::Result<TokenStream> {
         .map(|(p, k)| format!("l_{p}: {}", wgsl_type(*k)))
         .collect::<Vec<_>>()
         .join(", ");
-    let wgsl = format!("fn {fname}({wgsl_params}) -> {} {{\n{wgsl_body}}}\n", wgsl_type(ret_kind));
-    let uses_dim = kinds.iter().chain(std::iter::once(&ret_kind)).any(|k| *k != Kind::Real);
+    let wgsl = format!(
+        "fn {fname}({wgsl_params}) -> {} {{\n{wgsl_body}}}\n",
+        wgsl_type(ret_kind)
+    );
+    let uses_dim = kinds
+        .iter()
+        .chain(std::iter::once(&ret_kind))
+        .any(|k| *k != Kind::Real);
     let generics = if uses_dim {
         quote!(<T: ::sph::Real, const D: usize>)
     } else {

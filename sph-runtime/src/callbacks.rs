@@ -37,7 +37,11 @@ pub struct Every<F> {
 
 impl<F> Every<F> {
     pub fn new(every: f64, f: F) -> Self {
-        Every { every, next: 0.0, f }
+        Every {
+            every,
+            next: 0.0,
+            f,
+        }
     }
 }
 
@@ -77,7 +81,11 @@ pub struct Progress {
 
 impl Progress {
     pub fn new(quiet: bool) -> Self {
-        Progress { bar: None, quiet, next_line: 0.0 }
+        Progress {
+            bar: None,
+            quiet,
+            next_line: 0.0,
+        }
     }
     fn message(state: &RunState) -> String {
         let rate = if state.wall_seconds > 0.0 {
@@ -110,7 +118,10 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
             );
             self.bar = Some(bar);
         } else {
-            eprintln!("running {} particles to t = {} s", state.particles, state.t_end);
+            eprintln!(
+                "running {} particles to t = {} s",
+                state.particles, state.t_end
+            );
         }
         self.next_line = 0.1;
         Ok(())
@@ -119,7 +130,11 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
         if self.quiet {
             return Ok(());
         }
-        let done = if state.t_end > 0.0 { state.t / state.t_end } else { 1.0 };
+        let done = if state.t_end > 0.0 {
+            state.t / state.t_end
+        } else {
+            1.0
+        };
         match &self.bar {
             Some(bar) => {
                 if state.step % 10 == 0 || done >= 1.0 {
@@ -157,15 +172,28 @@ pub struct SaveSolution {
 
 impl SaveSolution {
     pub fn new(dir: impl Into<PathBuf>, every: f64) -> Self {
-        SaveSolution { dir: dir.into(), every, next: 0.0, count: 0, series: Vec::new() }
+        SaveSolution {
+            dir: dir.into(),
+            every,
+            next: 0.0,
+            count: 0,
+            series: Vec::new(),
+        }
     }
-    fn save<T: Real, const D: usize, K: Kernel>(&mut self, scene: &Scene<T, D, K>, t: f64) -> Result<()> {
+    fn save<T: Real, const D: usize, K: Kernel>(
+        &mut self,
+        scene: &Scene<T, D, K>,
+        t: f64,
+    ) -> Result<()> {
         self.series.resize(scene.slots.len(), Vec::new());
         for (s, slot) in scene.slots.iter().enumerate() {
             let file = format!("{}_{:04}.vtu", slot.name, self.count);
             crate::vtk::write_vtu(&self.dir.join(&file), slot.system.as_ref(), t)?;
             self.series[s].push((t, file));
-            crate::vtk::write_pvd(&self.dir.join(format!("{}.pvd", slot.name)), &self.series[s])?;
+            crate::vtk::write_pvd(
+                &self.dir.join(format!("{}.pvd", slot.name)),
+                &self.series[s],
+            )?;
         }
         self.count += 1;
         Ok(())
@@ -174,7 +202,8 @@ impl SaveSolution {
 
 impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SaveSolution {
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        std::fs::create_dir_all(&self.dir).map_err(|e| crate::Error::Io(self.dir.display().to_string(), e))?;
+        std::fs::create_dir_all(&self.dir)
+            .map_err(|e| crate::Error::Io(self.dir.display().to_string(), e))?;
         self.next = self.every;
         self.save(scene, state.t)
     }

@@ -106,7 +106,9 @@ impl<T: Real, const R: usize, const C: usize> DslMul<T> for SMatrix<T, R, C> {
     }
 }
 /// Matrix times vector and matrix times matrix (a vector is a one-column matrix).
-impl<T: Real, const R: usize, const C: usize, const C2: usize> DslMul<SMatrix<T, C, C2>> for SMatrix<T, R, C> {
+impl<T: Real, const R: usize, const C: usize, const C2: usize> DslMul<SMatrix<T, C, C2>>
+    for SMatrix<T, R, C>
+{
     type Out = SMatrix<T, R, C2>;
     #[inline(always)]
     fn mul(self, r: SMatrix<T, C, C2>) -> SMatrix<T, R, C2> {

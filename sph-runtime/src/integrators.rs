@@ -39,7 +39,9 @@ impl Integrator {
             "symplectic-euler" => Ok(Integrator::SymplecticEuler),
             "verlet" | "kdk" => Ok(Integrator::VerletKdk),
             "ck2n54" | "carpenter-kennedy" => Ok(Integrator::CarpenterKennedy2N54),
-            _ => input(format!("unknown integrator `{s}`: use symplectic-euler, verlet or ck2n54")),
+            _ => input(format!(
+                "unknown integrator `{s}`: use symplectic-euler, verlet or ck2n54"
+            )),
         }
     }
     pub fn name(&self) -> &'static str {
@@ -159,13 +161,26 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     callbacks: &mut [&mut dyn Callback<T, D, K>],
 ) -> Result<RunStats> {
     if !(t_end >= 0.0 && t_end.is_finite()) {
-        return input(format!("the end time must be a non-negative number of seconds, got {t_end}"));
+        return input(format!(
+            "the end time must be a non-negative number of seconds, got {t_end}"
+        ));
     }
     scene.prepare()?;
     let start = Instant::now();
     let rhs0 = scene.rhs_evaluations;
-    let mut state = RunState { t: 0.0, step: 0, dt: 0.0, t_end, rhs_evaluations: 0, wall_seconds: 0.0, particles: scene.particles() };
-    let mut stats = RunStats { min_dt: f64::INFINITY, ..Default::default() };
+    let mut state = RunState {
+        t: 0.0,
+        step: 0,
+        dt: 0.0,
+        t_end,
+        rhs_evaluations: 0,
+        wall_seconds: 0.0,
+        particles: scene.particles(),
+    };
+    let mut stats = RunStats {
+        min_dt: f64::INFINITY,
+        ..Default::default()
+    };
     for c in callbacks.iter_mut() {
         c.start(scene, &state)?;
     }

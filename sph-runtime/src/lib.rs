@@ -31,7 +31,15 @@ pub type Matrix<T, const D: usize> = nalgebra::SMatrix<T, D, D>;
 
 /// The floating-point precision of a scene: `f64` (the default on the CPU) or `f32`.
 pub trait Real:
-    nalgebra::RealField + Copy + Send + Sync + Default + std::fmt::Display + std::fmt::Debug + std::fmt::LowerExp + 'static
+    nalgebra::RealField
+    + Copy
+    + Send
+    + Sync
+    + Default
+    + std::fmt::Display
+    + std::fmt::Debug
+    + std::fmt::LowerExp
+    + 'static
 {
     /// `"f64"` or `"f32"`, for summaries.
     const NAME: &'static str;

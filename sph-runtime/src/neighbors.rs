@@ -18,7 +18,10 @@ pub struct AllPairs<T: Real, const D: usize> {
 
 impl<T: Real, const D: usize> AllPairs<T, D> {
     pub fn new(radius: T) -> Self {
-        AllPairs { radius2: radius * radius, points: Vec::new() }
+        AllPairs {
+            radius2: radius * radius,
+            points: Vec::new(),
+        }
     }
 }
 
@@ -106,7 +109,9 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
         let mut cell = self.radius.f64() * (1.0 + 1e-6);
         let limit = (8 * n).max(1 << 16) as f64;
         loop {
-            let cells: f64 = (0..D).map(|k| ((hi[k] - lo[k]) / cell).floor() + 1.0).product();
+            let cells: f64 = (0..D)
+                .map(|k| ((hi[k] - lo[k]) / cell).floor() + 1.0)
+                .product();
             if cells <= limit {
                 break;
             }

@@ -99,7 +99,10 @@ pub struct Slot<T: Real, const D: usize> {
 
 impl<T: Real, const D: usize> Slot<T, D> {
     fn moves(&self) -> bool {
-        self.system.fields().iter().any(|f| f.role == Role::Velocity)
+        self.system
+            .fields()
+            .iter()
+            .any(|f| f.role == Role::Velocity)
     }
 }
 
@@ -120,7 +123,9 @@ pub trait PairTerms<T: Real, const D: usize, A: ParticleSystem<T, D>, B: Particl
 }
 
 /// Several updates applied one after the other to each particle.
-pub trait UpdateTerms<T: Real, const D: usize, A: ParticleSystem<T, D>>: Send + Sync + 'static {
+pub trait UpdateTerms<T: Real, const D: usize, A: ParticleSystem<T, D>>:
+    Send + Sync + 'static
+{
     fn names() -> Vec<&'static str>;
     fn reads() -> Vec<&'static str>;
     fn writes() -> Vec<&'static str>;
@@ -216,7 +221,10 @@ fn mask_of(fields: &[FieldInfo], names: &[&str]) -> u64 {
 }
 
 fn downcast<S: 'static, T: Real, const D: usize>(slot: &mut Slot<T, D>) -> &mut S {
-    slot.system.as_any_mut().downcast_mut::<S>().expect("a handle points to a system of its own type")
+    slot.system
+        .as_any_mut()
+        .downcast_mut::<S>()
+        .expect("a handle points to a system of its own type")
 }
 
 impl<T, const D: usize, K, A, B, P> Pass<T, D, K> for PairPass<A, B, P>
@@ -230,7 +238,9 @@ where
     fn run(&self, slots: &mut [Slot<T, D>], kernel: &KernelAt<K, T>) {
         let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
         let pb: B::Ptrs = if self.a == self.b {
-            *(&pa as &dyn Any).downcast_ref::<B::Ptrs>().expect("same system, same type")
+            *(&pa as &dyn Any)
+                .downcast_ref::<B::Ptrs>()
+                .expect("same system, same type")
         } else {
             downcast::<B, T, D>(&mut slots[self.b]).ptrs()
         };
@@ -239,24 +249,38 @@ where
         let mask = self.mask;
         let h = kernel.h;
         let tiny = kernel.h * T::of(1e-9);
-        (0..n).into_par_iter().with_min_len(128).for_each(|i| unsafe {
-            let xi = A::position(&pa, i);
-            let mut acc = A::acc_zero();
-            grid.for_each_neighbor(&xi, |j, r_ab, r2| {
-                let r = r2.sqrt();
-                let w = if P::USES_W { kernel.w(r) } else { T::zero() };
-                let (dw, grad_w) = if P::USES_DW {
-                    let dw = kernel.dw(r);
-                    let g = if r > tiny { r_ab * (dw / r) } else { Vector::zeros() };
-                    (dw, g)
-                } else {
-                    (T::zero(), Vector::zeros())
-                };
-                let k = Pair { r_ab, r, w, dw, grad_w, h };
-                P::eval(&pa, i, &pb, j, &k, &mut acc);
+        (0..n)
+            .into_par_iter()
+            .with_min_len(128)
+            .for_each(|i| unsafe {
+                let xi = A::position(&pa, i);
+                let mut acc = A::acc_zero();
+                grid.for_each_neighbor(&xi, |j, r_ab, r2| {
+                    let r = r2.sqrt();
+                    let w = if P::USES_W { kernel.w(r) } else { T::zero() };
+                    let (dw, grad_w) = if P::USES_DW {
+                        let dw = kernel.dw(r);
+                        let g = if r > tiny {
+                            r_ab * (dw / r)
+                        } else {
+                            Vector::zeros()
+                        };
+                        (dw, g)
+                    } else {
+                        (T::zero(), Vector::zeros())
+                    };
+                    let k = Pair {
+                        r_ab,
+                        r,
+                        w,
+                        dw,
+                        grad_w,
+                        h,
+                    };
+                    P::eval(&pa, i, &pb, j, &k, &mut acc);
+                });
+                A::acc_add(&pa, i, &acc, mask);
             });
-            A::acc_add(&pa, i, &acc, mask);
-        });
     }
     fn describe(&self, slots: &[Slot<T, D>]) -> String {
         format!(
@@ -351,7 +375,9 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// A scene with kernel `K` at smoothing length `h`.
     pub fn new(h: f64) -> Result<Self> {
         if !(h > 0.0 && h.is_finite()) {
-            return input(format!("the smoothing length must be positive and finite, got {h}"));
+            return input(format!(
+                "the smoothing length must be positive and finite, got {h}"
+            ));
         }
         Ok(Scene {
             slots: Vec::new(),
@@ -372,7 +398,10 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             grid_built: false,
         });
         self.prepared = false;
-        Handle { index: self.slots.len() - 1, _s: PhantomData }
+        Handle {
+            index: self.slots.len() - 1,
+            _s: PhantomData,
+        }
     }
 
     /// Appends a fused pair pass: particles of `a` sum the terms `P` over neighbours in `b`.
@@ -383,7 +412,12 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         P: PairTerms<T, D, A, B>,
     {
         let mask = mask_of(A::FIELDS, &P::writes());
-        self.passes.push(Box::new(PairPass::<A, B, P> { a: a.index, b: b.index, mask, _p: PhantomData }));
+        self.passes.push(Box::new(PairPass::<A, B, P> {
+            a: a.index,
+            b: b.index,
+            mask,
+            _p: PhantomData,
+        }));
         self.prepared = false;
     }
 
@@ -393,12 +427,19 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         A: ParticleSystem<T, D>,
         U: UpdateTerms<T, D, A>,
     {
-        self.passes.push(Box::new(UpdatePass::<A, U> { a: a.index, _p: PhantomData }));
+        self.passes.push(Box::new(UpdatePass::<A, U> {
+            a: a.index,
+            _p: PhantomData,
+        }));
         self.prepared = false;
     }
 
     pub fn get<S: ParticleSystem<T, D>>(&self, h: Handle<S>) -> &S {
-        self.slots[h.index].system.as_any().downcast_ref::<S>().unwrap()
+        self.slots[h.index]
+            .system
+            .as_any()
+            .downcast_ref::<S>()
+            .unwrap()
     }
 
     /// Mutable access; the scene re-checks its storage before the next evaluation.
@@ -426,11 +467,17 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
 
     /// One WGSL module per pass, with the pass's description.
     pub fn wgsl_modules(&self) -> Vec<(String, String)> {
-        self.passes.iter().map(|p| (p.describe(&self.slots), p.wgsl_module())).collect()
+        self.passes
+            .iter()
+            .map(|p| (p.describe(&self.slots), p.wgsl_module()))
+            .collect()
     }
 
     pub fn describe(&self) -> Vec<String> {
-        self.passes.iter().map(|p| p.describe(&self.slots)).collect()
+        self.passes
+            .iter()
+            .map(|p| p.describe(&self.slots))
+            .collect()
     }
 
     /// Allocates what the terms use, checks that every pass reads only what it does not
@@ -565,13 +612,20 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 let fields = s.system.fields();
                 (0..fields.len())
                     .filter(|&i| fields[i].per_particle() && s.system.is_allocated(i))
-                    .map(|i| s.system.field_data(i).components() * std::mem::size_of::<T>() * s.system.len())
+                    .map(|i| {
+                        s.system.field_data(i).components()
+                            * std::mem::size_of::<T>()
+                            * s.system.len()
+                    })
                     .sum::<usize>()
             })
             .sum()
     }
 
     pub fn max_speed(&self) -> T {
-        self.slots.iter().map(|s| s.system.max_speed()).fold(T::zero(), |a, b| if b > a { b } else { a })
+        self.slots
+            .iter()
+            .map(|s| s.system.max_speed())
+            .fold(T::zero(), |a, b| if b > a { b } else { a })
     }
 }

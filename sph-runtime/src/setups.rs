@@ -16,16 +16,27 @@ pub struct RectangularTank<T: Real> {
 }
 
 impl<T: Real> RectangularTank<T> {
-    pub fn new(spacing: f64, fluid_size: [f64; 2], tank_size: [f64; 2], layers: usize) -> Result<Self> {
+    pub fn new(
+        spacing: f64,
+        fluid_size: [f64; 2],
+        tank_size: [f64; 2],
+        layers: usize,
+    ) -> Result<Self> {
         if !(spacing > 0.0 && spacing.is_finite()) {
-            return input(format!("the particle spacing must be positive, got {spacing}"));
+            return input(format!(
+                "the particle spacing must be positive, got {spacing}"
+            ));
         }
         for (name, size) in [("fluid", fluid_size), ("tank", tank_size)] {
             if !(size[0] > 0.0 && size[1] > 0.0 && size.iter().all(|v| v.is_finite())) {
-                return input(format!("the {name} size must be positive in both directions, got {size:?}"));
+                return input(format!(
+                    "the {name} size must be positive in both directions, got {size:?}"
+                ));
             }
         }
-        if fluid_size[0] > tank_size[0] * (1.0 + 1e-9) || fluid_size[1] > tank_size[1] * (1.0 + 1e-9) {
+        if fluid_size[0] > tank_size[0] * (1.0 + 1e-9)
+            || fluid_size[1] > tank_size[1] * (1.0 + 1e-9)
+        {
             return input(format!(
                 "the fluid ({} x {} m) does not fit in the tank ({} x {} m): make the tank larger or the fluid smaller",
                 fluid_size[0], fluid_size[1], tank_size[0], tank_size[1]
@@ -43,9 +54,17 @@ impl<T: Real> RectangularTank<T> {
             ));
         }
         if nx * ny > 200_000_000 {
-            return input(format!("{} fluid particles is more than this machine can hold; choose a larger spacing", nx * ny));
+            return input(format!(
+                "{} fluid particles is more than this machine can hold; choose a larger spacing",
+                nx * ny
+            ));
         }
-        let at = |i: i64, j: i64| Vector::<T, 2>::new(T::of((i as f64 + 0.5) * spacing), T::of((j as f64 + 0.5) * spacing));
+        let at = |i: i64, j: i64| {
+            Vector::<T, 2>::new(
+                T::of((i as f64 + 0.5) * spacing),
+                T::of((j as f64 + 0.5) * spacing),
+            )
+        };
         let mut fluid = Vec::with_capacity((nx * ny) as usize);
         for j in 0..ny {
             for i in 0..nx {
@@ -62,6 +81,12 @@ impl<T: Real> RectangularTank<T> {
                 }
             }
         }
-        Ok(RectangularTank { fluid, wall, spacing, fluid_size, tank_size })
+        Ok(RectangularTank {
+            fluid,
+            wall,
+            spacing,
+            fluid_size,
+            tank_size,
+        })
     }
 }

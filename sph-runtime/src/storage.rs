@@ -19,7 +19,9 @@ pub fn allocate<X: Zero + Clone>(v: &mut Vec<X>, n: usize) {
 }
 
 pub fn fill_zero<X: Zero + Clone + Send>(v: &mut [X]) {
-    v.par_iter_mut().with_min_len(MIN_CHUNK).for_each(|x| *x = X::zero());
+    v.par_iter_mut()
+        .with_min_len(MIN_CHUNK)
+        .for_each(|x| *x = X::zero());
 }
 
 /// `y += dt * dy`.

@@ -33,7 +33,11 @@ fn vtk_type<T: Real>() -> &'static str {
 
 /// One system at one time: points (z = 0 in 2D) and every allocated per-particle field;
 /// vectors have three components, matrices nine.
-pub fn write_vtu<T: Real, const D: usize>(path: &Path, sys: &dyn DynSystem<T, D>, time: f64) -> Result<()> {
+pub fn write_vtu<T: Real, const D: usize>(
+    path: &Path,
+    sys: &dyn DynSystem<T, D>,
+    time: f64,
+) -> Result<()> {
     let n = sys.len();
     let ty = vtk_type::<T>();
     let mut s = String::with_capacity(n * 200 + 1024);
@@ -62,7 +66,11 @@ pub fn write_vtu<T: Real, const D: usize>(path: &Path, sys: &dyn DynSystem<T, D>
             FieldData::Matrix(_) => (9, D),
             _ => continue,
         };
-        let _ = writeln!(s, "<DataArray type=\"{ty}\" Name=\"{}\" NumberOfComponents=\"{comps}\" format=\"ascii\">", f.name);
+        let _ = writeln!(
+            s,
+            "<DataArray type=\"{ty}\" Name=\"{}\" NumberOfComponents=\"{comps}\" format=\"ascii\">",
+            f.name
+        );
         for p in 0..n {
             match comps {
                 1 => {
@@ -77,7 +85,11 @@ pub fn write_vtu<T: Real, const D: usize>(path: &Path, sys: &dyn DynSystem<T, D>
                 _ => {
                     for r in 0..3 {
                         for c in 0..3 {
-                            let v = if r < D && c < D { data.get(p, r * D + c) } else { T::zero() };
+                            let v = if r < D && c < D {
+                                data.get(p, r * D + c)
+                            } else {
+                                T::zero()
+                            };
                             let _ = write!(s, "{v:e} ");
                         }
                     }
@@ -107,7 +119,10 @@ pub fn write_vtu<T: Real, const D: usize>(path: &Path, sys: &dyn DynSystem<T, D>
 pub fn write_pvd(path: &Path, entries: &[(f64, String)]) -> Result<()> {
     let mut s = String::from("<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n<Collection>\n");
     for (t, f) in entries {
-        let _ = writeln!(s, "<DataSet timestep=\"{t:e}\" group=\"\" part=\"0\" file=\"{f}\"/>");
+        let _ = writeln!(
+            s,
+            "<DataSet timestep=\"{t:e}\" group=\"\" part=\"0\" file=\"{f}\"/>"
+        );
     }
     s.push_str("</Collection>\n</VTKFile>\n");
     write_atomic(path, s.as_bytes())

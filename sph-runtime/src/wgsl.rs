@@ -9,7 +9,11 @@ use std::fmt::Write as _;
 
 /// Types and the maths library of the DSL in WGSL, for dimension `dim`.
 pub fn prelude(dim: usize) -> String {
-    let (v, m) = if dim == 2 { ("vec2<f32>", "mat2x2<f32>") } else { ("vec3<f32>", "mat3x3<f32>") };
+    let (v, m) = if dim == 2 {
+        ("vec2<f32>", "mat2x2<f32>")
+    } else {
+        ("vec3<f32>", "mat3x3<f32>")
+    };
     let mut s = format!(
         "alias Real = f32;\nalias VecN = {v};\nalias MatN = {m};\n\
          fn norm2(v: VecN) -> Real {{ return dot(v, v); }}\n\
@@ -82,7 +86,11 @@ fn accessors(side: &str, buffer: &str, fields: &[FieldInfo], dim: usize, writabl
                 };
                 let _ = write!(body, " {buffer}_data[o + {k}u] = {comp};");
             }
-            let _ = writeln!(s, "fn {side}_set_{}(i: u32, v: {ty}) {{ let o = {base};{body} }}", info.name);
+            let _ = writeln!(
+                s,
+                "fn {side}_set_{}(i: u32, v: {ty}) {{ let o = {base};{body} }}",
+                info.name
+            );
         }
     }
     s
@@ -102,7 +110,11 @@ fn acc_struct(fields: &[FieldInfo]) -> String {
 }
 
 fn position_name(fields: &[FieldInfo]) -> &'static str {
-    fields.iter().find(|f| f.role == Role::Position).map(|f| f.name).unwrap_or("x")
+    fields
+        .iter()
+        .find(|f| f.role == Role::Position)
+        .map(|f| f.name)
+        .unwrap_or("x")
 }
 
 /// The compute module of one fused pair pass: `a` gathers `terms` over the particles of
@@ -146,13 +158,23 @@ pub fn pair_module<K: Kernel>(
     for t in terms {
         s.push_str(t);
     }
-    let calls: String = names.iter().map(|n| format!("        pair_{n}(i, j, k, &acc);\n")).collect();
+    let calls: String = names
+        .iter()
+        .map(|n| format!("        pair_{n}(i, j, k, &acc);\n"))
+        .collect();
     let mut written: Vec<&str> = writes.to_vec();
     written.sort();
     written.dedup();
-    let stores: String = written.iter().map(|w| format!("    A_set_{w}(i, A_{w}(i) + acc.{w});\n")).collect();
+    let stores: String = written
+        .iter()
+        .map(|w| format!("    A_set_{w}(i, A_{w}(i) + acc.{w});\n"))
+        .collect();
     let (xa, xb) = (position_name(a), position_name(b));
-    let nb = if same_system { "A_meta[0]" } else { "B_meta[0]" };
+    let nb = if same_system {
+        "A_meta[0]"
+    } else {
+        "B_meta[0]"
+    };
     let _ = write!(
         s,
         "@compute @workgroup_size(64)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {{\n\
@@ -168,7 +190,13 @@ pub fn pair_module<K: Kernel>(
 }
 
 /// The compute module of an update pass.
-pub fn update_module(dim: usize, a: &[FieldInfo], names: &[&str], terms: &[&str], functions: &[&str]) -> String {
+pub fn update_module(
+    dim: usize,
+    a: &[FieldInfo],
+    names: &[&str],
+    terms: &[&str],
+    functions: &[&str],
+) -> String {
     let mut s = prelude(dim);
     s.push_str(
         "@group(0) @binding(0) var<storage, read_write> A_data: array<f32>;\n\
@@ -178,7 +206,10 @@ pub fn update_module(dim: usize, a: &[FieldInfo], names: &[&str], terms: &[&str]
     for f in functions.iter().chain(terms.iter()) {
         s.push_str(f);
     }
-    let calls: String = names.iter().map(|n| format!("    update_{n}(i);\n")).collect();
+    let calls: String = names
+        .iter()
+        .map(|n| format!("    update_{n}(i);\n"))
+        .collect();
     let _ = write!(
         s,
         "@compute @workgroup_size(64)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {{\n\

@@ -55,7 +55,10 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
 }
 
 /// Builds and runs a tank scene to `opts.t_end`.
-pub fn run_tank<T: Real, K: Kernel>(setup: &TankSetup, opts: &RunOptions) -> Result<CaseResult<T, K>> {
+pub fn run_tank<T: Real, K: Kernel>(
+    setup: &TankSetup,
+    opts: &RunOptions,
+) -> Result<CaseResult<T, K>> {
     let mut tank = setup.build::<T, K>()?;
     let step = StepSize {
         cfl: opts.cfl,
@@ -64,15 +67,35 @@ pub fn run_tank<T: Real, K: Kernel>(setup: &TankSetup, opts: &RunOptions) -> Res
         viscosity: setup.viscosity(),
         max: f64::INFINITY,
     };
-    let mut probe = Probe { front: Vec::new(), max_escaped: 0, fluid: tank.fluid.index, tank_size: setup.tank_size };
+    let mut probe = Probe {
+        front: Vec::new(),
+        max_escaped: 0,
+        fluid: tank.fluid.index,
+        tank_size: setup.tank_size,
+    };
     let mut progress = Progress::new(opts.quiet);
-    let mut saver = opts.vtk.as_ref().filter(|(_, dt)| *dt > 0.0).map(|(dir, dt)| SaveSolution::new(dir, *dt));
+    let mut saver = opts
+        .vtk
+        .as_ref()
+        .filter(|(_, dt)| *dt > 0.0)
+        .map(|(dir, dt)| SaveSolution::new(dir, *dt));
     let mut callbacks: Vec<&mut dyn Callback<T, 2, K>> = vec![&mut probe, &mut progress];
     if let Some(s) = saver.as_mut() {
         callbacks.push(s);
     }
-    let stats = run(&mut tank.scene, opts.integrator, step, opts.t_end, &mut callbacks)?;
-    Ok(CaseResult { tank, stats, front: probe.front, max_escaped: probe.max_escaped })
+    let stats = run(
+        &mut tank.scene,
+        opts.integrator,
+        step,
+        opts.t_end,
+        &mut callbacks,
+    )?;
+    Ok(CaseResult {
+        tank,
+        stats,
+        front: probe.front,
+        max_escaped: probe.max_escaped,
+    })
 }
 
 /// The experiment's surge front, (T, Z), T = t sqrt(2 g / a), Z = x / a.

@@ -26,7 +26,9 @@ impl DensityDiffusion {
             "none" => Ok(Self::None),
             "molteni-colagrossi" => Ok(Self::MolteniColagrossi),
             "antuono" => Ok(Self::Antuono),
-            _ => input(format!("unknown density diffusion `{s}`: use none, molteni-colagrossi or antuono")),
+            _ => input(format!(
+                "unknown density diffusion `{s}`: use none, molteni-colagrossi or antuono"
+            )),
         }
     }
 }
@@ -132,12 +134,21 @@ impl TankSetup {
                 return input(format!("the {name} must be positive, got {v}"));
             }
         }
-        for (name, v) in [("alpha", self.alpha), ("delta", self.delta), ("gravity", self.gravity)] {
+        for (name, v) in [
+            ("alpha", self.alpha),
+            ("delta", self.delta),
+            ("gravity", self.gravity),
+        ] {
             if !(v >= 0.0 && v.is_finite()) {
                 return input(format!("{name} must be zero or positive, got {v}"));
             }
         }
-        let tank = RectangularTank::<T>::new(self.spacing, self.fluid_size, self.tank_size, self.wall_layers)?;
+        let tank = RectangularTank::<T>::new(
+            self.spacing,
+            self.fluid_size,
+            self.tank_size,
+            self.wall_layers,
+        )?;
         let dp = self.spacing;
         let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
         let b = self.rho0 * self.sound_speed * self.sound_speed / self.gamma;
@@ -186,24 +197,52 @@ impl TankSetup {
             scene.update(f, (RenormalisedDensityGradient,));
         }
         let viscous = self.alpha > 0.0;
-        let diffusion = if self.delta > 0.0 { self.diffusion } else { DensityDiffusion::None };
+        let diffusion = if self.delta > 0.0 {
+            self.diffusion
+        } else {
+            DensityDiffusion::None
+        };
         let continuity = self.density == DensityModel::Continuity;
         use DensityDiffusion as Dd;
         match (continuity, viscous, diffusion) {
-            (true, true, Dd::None) => scene.pairs(f, f, (Continuity, PressureGradient, MonaghanViscosity)),
+            (true, true, Dd::None) => {
+                scene.pairs(f, f, (Continuity, PressureGradient, MonaghanViscosity))
+            }
             (true, true, Dd::MolteniColagrossi) => scene.pairs(
                 f,
                 f,
-                (Continuity, PressureGradient, MonaghanViscosity, DensityDiffusionMolteniColagrossi),
+                (
+                    Continuity,
+                    PressureGradient,
+                    MonaghanViscosity,
+                    DensityDiffusionMolteniColagrossi,
+                ),
             ),
-            (true, true, Dd::Antuono) => {
-                scene.pairs(f, f, (Continuity, PressureGradient, MonaghanViscosity, DensityDiffusionAntuono))
-            }
+            (true, true, Dd::Antuono) => scene.pairs(
+                f,
+                f,
+                (
+                    Continuity,
+                    PressureGradient,
+                    MonaghanViscosity,
+                    DensityDiffusionAntuono,
+                ),
+            ),
             (true, false, Dd::None) => scene.pairs(f, f, (Continuity, PressureGradient)),
-            (true, false, Dd::MolteniColagrossi) => {
-                scene.pairs(f, f, (Continuity, PressureGradient, DensityDiffusionMolteniColagrossi))
-            }
-            (true, false, Dd::Antuono) => scene.pairs(f, f, (Continuity, PressureGradient, DensityDiffusionAntuono)),
+            (true, false, Dd::MolteniColagrossi) => scene.pairs(
+                f,
+                f,
+                (
+                    Continuity,
+                    PressureGradient,
+                    DensityDiffusionMolteniColagrossi,
+                ),
+            ),
+            (true, false, Dd::Antuono) => scene.pairs(
+                f,
+                f,
+                (Continuity, PressureGradient, DensityDiffusionAntuono),
+            ),
             // Summation density has no continuity equation, hence nothing to diffuse.
             (false, true, _) => scene.pairs(f, f, (PressureGradient, MonaghanViscosity)),
             (false, false, _) => scene.pairs(f, f, (PressureGradient,)),
@@ -217,14 +256,24 @@ impl TankSetup {
             scene.update(f, (Gravity,));
         }
         scene.prepare()?;
-        Ok(TankScene { scene, fluid: f, wall: w, setup: self.clone() })
+        Ok(TankScene {
+            scene,
+            fluid: f,
+            wall: w,
+            setup: self.clone(),
+        })
     }
 }
 
 impl<T: Real, K: Kernel> TankScene<T, K> {
     /// The largest fluid x: the surge front, measured from the wall behind the column.
     pub fn front(&self) -> f64 {
-        self.scene.get(self.fluid).x.iter().map(|x| x[0].f64()).fold(f64::NEG_INFINITY, f64::max)
+        self.scene
+            .get(self.fluid)
+            .x
+            .iter()
+            .map(|x| x[0].f64())
+            .fold(f64::NEG_INFINITY, f64::max)
     }
 
     /// The number of fluid particles outside the tank's walls (the inner box, open at the top).

@@ -56,6 +56,9 @@ pub fn adami_pressure_extrapolation(a: &mut WallBoundary) {
     } else {
         a.p = a.p_bg;
     }
-    let ratio = max(1.0 + (a.p - a.p_bg) * a.gamma / (a.rho0 * a.c0 * a.c0), 0.001);
+    let ratio = max(
+        1.0 + (a.p - a.p_bg) * a.gamma / (a.rho0 * a.c0 * a.c0),
+        0.001,
+    );
     a.rho = a.rho0 * powf(ratio, 1.0 / a.gamma);
 }

@@ -4,7 +4,8 @@ use std::f64::consts::PI;
 /// Schoenberg M6 quintic spline: (3-q)^5 - 6 (2-q)^5 + 15 (1-q)^5 (terms only where positive).
 #[function]
 pub fn quintic_spline_shape(q: Real) -> Real {
-    powi(max(3.0 - q, 0.0), 5) - 6.0 * powi(max(2.0 - q, 0.0), 5) + 15.0 * powi(max(1.0 - q, 0.0), 5)
+    powi(max(3.0 - q, 0.0), 5) - 6.0 * powi(max(2.0 - q, 0.0), 5)
+        + 15.0 * powi(max(1.0 - q, 0.0), 5)
 }
 
 #[function]

@@ -1,0 +1,172 @@
+//! The DSL's generated code: conservation of the WCSPH pair terms, and every generated WGSL
+//! module passes naga validation.
+
+use sph::methods::boundary::*;
+use sph::methods::kernels::*;
+use sph::methods::wcsph::*;
+use sph::scenes::tank::{DensityDiffusion, DensityModel, TankSetup};
+use sph::{Kernel, Scene, Vector};
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Total momentum change of a random patch under pressure gradient and viscosity,
+/// relative to the sum of the magnitudes of the forces.
+fn momentum_imbalance<const D: usize>() -> f64 {
+    let dp = 0.1;
+    let side: usize = if D == 2 { 14 } else { 6 };
+    let mut rng = Rng(12345 + D as u64);
+    let mut x = Vec::new();
+    let count = side.pow(D as u32);
+    for idx in 0..count {
+        let mut c = idx;
+        x.push(Vector::<f64, D>::from_fn(|_, _| {
+            let i = c % side;
+            c /= side;
+            (i as f64 + 0.4 * (rng.next() - 0.5)) * dp
+        }));
+    }
+    let n = x.len();
+    let mut f = WcsphFluid::<f64, D>::new(x);
+    f.v = (0..n)
+        .map(|_| Vector::from_fn(|_, _| rng.next() - 0.5))
+        .collect();
+    f.rho = (0..n).map(|_| 990.0 + 20.0 * rng.next()).collect();
+    f.m = (0..n).map(|_| 10.0 * (0.8 + 0.4 * rng.next())).collect();
+    f.rho0 = 1000.0;
+    f.c0 = 20.0;
+    f.gamma = 7.0;
+    f.alpha = 0.1;
+    f.beta = 0.2;
+    f.delta = 0.1;
+    let mut scene = Scene::<f64, D, WendlandC2>::new(1.3 * dp).unwrap();
+    let h = scene.add("fluid", f);
+    scene.update(h, (TaitEquationOfState,));
+    scene.pairs(
+        h,
+        h,
+        (
+            Continuity,
+            PressureGradient,
+            MonaghanViscosity,
+            DensityDiffusionMolteniColagrossi,
+        ),
+    );
+    scene.rhs().unwrap();
+    let f = scene.get(h);
+    let mut total = Vector::<f64, D>::zeros();
+    let mut scale = 0.0;
+    for (m, a) in f.m.iter().zip(&f.d_v) {
+        total += *a * *m;
+        scale += (*a * *m).norm();
+    }
+    assert!(scale > 0.0);
+    total.norm() / scale
+}
+
+#[test]
+fn wcsph_pair_terms_conserve_linear_momentum_2d() {
+    let r = momentum_imbalance::<2>();
+    assert!(r < 1e-12, "relative momentum imbalance {r:e}");
+}
+
+#[test]
+fn wcsph_pair_terms_conserve_linear_momentum_3d() {
+    let r = momentum_imbalance::<3>();
+    assert!(r < 1e-12, "relative momentum imbalance {r:e}");
+}
+
+fn validate(name: &str, source: &str) {
+    let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|e| {
+        panic!(
+            "{name}: WGSL does not parse:\n{}\n{source}",
+            e.emit_to_string(source)
+        )
+    });
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::all(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{name}: WGSL does not validate: {e:?}\n{source}"));
+}
+
+fn validate_tank<K: Kernel>(setup: &TankSetup) -> usize {
+    let tank = setup.build::<f32, K>().unwrap();
+    let modules = tank.scene.wgsl_modules();
+    for (name, src) in &modules {
+        validate(name, src);
+    }
+    modules.len()
+}
+
+#[test]
+fn every_generated_wgsl_module_validates() {
+    let mut count = 0;
+    let base = TankSetup::martin_moyce(8);
+    for diffusion in [
+        DensityDiffusion::None,
+        DensityDiffusion::MolteniColagrossi,
+        DensityDiffusion::Antuono,
+    ] {
+        for alpha in [0.0, 0.02] {
+            let s = TankSetup {
+                diffusion,
+                alpha,
+                ..base.clone()
+            };
+            count += validate_tank::<WendlandC2>(&s);
+        }
+    }
+    let s = TankSetup {
+        density: DensityModel::Summation,
+        ..base.clone()
+    };
+    count += validate_tank::<WendlandC4>(&s);
+    count += validate_tank::<CubicSpline>(&base);
+    count += validate_tank::<QuinticSpline>(&base);
+    assert!(count >= 40, "{count} modules validated");
+}
+
+#[test]
+fn generated_wgsl_validates_in_3d_and_names_only_the_scene_terms() {
+    let x = vec![Vector::<f32, 3>::zeros(); 4];
+    let mut scene = Scene::<f32, 3, WendlandC2>::new(0.1).unwrap();
+    let mut fluid = WcsphFluid::<f32, 3>::new(x.clone());
+    fluid.rho = vec![1000.0; 4];
+    fluid.m = vec![1.0; 4];
+    let mut wall = WallBoundary::<f32, 3>::new(x);
+    wall.m = vec![1.0; 4];
+    let f = scene.add("fluid", fluid);
+    let w = scene.add("wall", wall);
+    scene.update(f, (TaitEquationOfState,));
+    scene.pairs(w, f, (AdamiPressureSums,));
+    scene.update(w, (AdamiPressureExtrapolation,));
+    scene.pairs(f, f, (DensityGradientSums,));
+    scene.update(f, (RenormalisedDensityGradient,));
+    scene.pairs(
+        f,
+        f,
+        (Continuity, PressureGradient, DensityDiffusionAntuono),
+    );
+    scene.pairs(f, w, (Continuity, PressureGradient));
+    scene.update(f, (Gravity,));
+    let modules = scene.wgsl_modules();
+    for (name, src) in &modules {
+        validate(name, src);
+        assert!(
+            !src.contains("pair_monaghan_viscosity"),
+            "{name}: a term the scene does not name is in its WGSL"
+        );
+    }
+    assert!(modules
+        .iter()
+        .any(|(_, s)| s.contains("fn pair_density_diffusion_antuono(")));
+}

@@ -1,0 +1,195 @@
+//! Validation at small resolution: the hydrostatic column, the Martin & Moyce dam break,
+//! determinism across thread counts, and clear errors for bad input.
+
+use sph::integrators::Integrator;
+use sph::methods::kernels::WendlandC2;
+use sph::scenes::cases::{
+    martin_moyce_time, pressure_l2_error, pressure_profile, run_tank, surge_front_errors,
+    RunOptions,
+};
+use sph::scenes::tank::TankSetup;
+use sph::Error;
+
+fn opts(t_end: f64) -> RunOptions {
+    RunOptions {
+        t_end,
+        integrator: Integrator::CarpenterKennedy2N54,
+        cfl: 0.9,
+        vtk: None,
+        quiet: true,
+    }
+}
+
+#[test]
+fn hydrostatic_column_matches_rho_g_depth() {
+    let setup = TankSetup {
+        smoothing_factor: 1.3,
+        ..TankSetup::hydrostatic(30)
+    };
+    let r = run_tank::<f64, WendlandC2>(&setup, &opts(2.0)).unwrap();
+    let l2 = pressure_l2_error(&pressure_profile(&r.tank));
+    println!(
+        "hydrostatic column, 30 particles per height, t = 2 s: pressure L2 error {:.2} %",
+        l2 * 100.0
+    );
+    assert!(l2 < 0.05, "relative L2 pressure error {l2}");
+    assert_eq!(r.max_escaped, 0, "particles left the tank");
+}
+
+#[test]
+fn dam_break_surge_front_follows_martin_moyce() {
+    let setup = TankSetup::martin_moyce(40);
+    let t_end = martin_moyce_time(3.4, setup.gravity);
+    let r = run_tank::<f64, WendlandC2>(&setup, &opts(t_end)).unwrap();
+    let errs = surge_front_errors(&r.front, setup.gravity);
+    assert_eq!(errs.len(), 5, "the five experimental points up to T = 3.4");
+    for (t, z, zs, e) in &errs {
+        println!(
+            "T = {t:.3}: Z experiment {z:.3}, simulated {zs:.3}, error {:.1} %",
+            e * 100.0
+        );
+        assert!(*e < 0.15, "surge front at T = {t}: {zs} vs {z}");
+    }
+    assert_eq!(r.max_escaped, 0, "particles left the tank");
+}
+
+#[test]
+fn results_are_bitwise_identical_with_one_and_two_threads() {
+    let setup = TankSetup::martin_moyce(16);
+    let t_end = martin_moyce_time(1.0, setup.gravity);
+    let run = |threads| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| run_tank::<f64, WendlandC2>(&setup, &opts(t_end)).unwrap())
+    };
+    let (a, b) = (run(1), run(2));
+    assert!(a.stats.time_steps > 50);
+    let (fa, fb) = (
+        a.tank.scene.get(a.tank.fluid),
+        b.tank.scene.get(b.tank.fluid),
+    );
+    let bits = |v: &[sph::Vector<f64, 2>]| {
+        v.iter()
+            .flat_map(|x| [x[0].to_bits(), x[1].to_bits()])
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(
+        bits(&fa.x),
+        bits(&fb.x),
+        "positions differ between 1 and 2 threads"
+    );
+    assert_eq!(
+        fa.rho.iter().map(|r| r.to_bits()).collect::<Vec<_>>(),
+        fb.rho.iter().map(|r| r.to_bits()).collect::<Vec<_>>()
+    );
+}
+
+fn input_error(setup: TankSetup) -> String {
+    match setup.build::<f64, WendlandC2>() {
+        Err(Error::Input(m)) => m,
+        Err(e) => panic!("expected an input error, got {e}"),
+        Ok(_) => panic!("bad input was accepted"),
+    }
+}
+
+#[test]
+fn bad_spacing_and_fluid_outside_the_tank_are_rejected() {
+    for spacing in [0.0, -0.01, f64::NAN] {
+        let m = input_error(TankSetup {
+            spacing,
+            ..TankSetup::martin_moyce(10)
+        });
+        assert!(m.contains("spacing must be positive"), "{m}");
+    }
+    let m = input_error(TankSetup {
+        fluid_size: [2.0, 0.1],
+        ..TankSetup::martin_moyce(10)
+    });
+    assert!(m.contains("does not fit in the tank"), "{m}");
+}
+
+#[test]
+fn the_watchdog_names_a_nan_in_initial_data() {
+    let mut tank = TankSetup::martin_moyce(10)
+        .build::<f64, WendlandC2>()
+        .unwrap();
+    tank.scene.get_mut(tank.fluid).rho[7] = f64::NAN;
+    let step = sph::integrators::StepSize {
+        cfl: 0.9,
+        sound_speed: 20.0,
+        gravity: 9.81,
+        viscosity: 0.0,
+        max: 1.0,
+    };
+    match sph::integrators::run(
+        &mut tank.scene,
+        Integrator::CarpenterKennedy2N54,
+        step,
+        0.01,
+        &mut [],
+    ) {
+        Err(Error::NonFinite {
+            system,
+            field,
+            particle,
+            time,
+            ..
+        }) => {
+            assert_eq!(
+                (system.as_str(), field.as_str(), particle, time),
+                ("fluid", "rho", 7, 0.0)
+            );
+        }
+        other => panic!(
+            "expected the watchdog to stop the run, got {:?}",
+            other.map(|s| s.time_steps)
+        ),
+    }
+}
+
+#[test]
+fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time() {
+    // A sound speed of NaN passes the initial check (it is a parameter, not particle data)
+    // and turns the first step's pressure, and from it everything, non-finite.
+    let mut tank = TankSetup::martin_moyce(10)
+        .build::<f64, WendlandC2>()
+        .unwrap();
+    tank.scene.get_mut(tank.fluid).c0 = f64::NAN;
+    let step = sph::integrators::StepSize {
+        cfl: 0.9,
+        sound_speed: 20.0,
+        gravity: 9.81,
+        viscosity: 0.0,
+        max: 1.0,
+    };
+    match sph::integrators::run(
+        &mut tank.scene,
+        Integrator::CarpenterKennedy2N54,
+        step,
+        0.01,
+        &mut [],
+    ) {
+        Err(e @ Error::NonFinite { .. }) => {
+            let msg = e.to_string();
+            let Error::NonFinite {
+                time, step, system, ..
+            } = e
+            else {
+                unreachable!()
+            };
+            assert!(
+                time > 0.0 && step == 1,
+                "stopped at t = {time}, step {step}"
+            );
+            assert_eq!(system, "fluid");
+            assert!(
+                msg.contains("field `") && msg.contains("particle") && msg.contains("t = "),
+                "{msg}"
+            );
+        }
+        Err(e) => panic!("unexpected error {e}"),
+        Ok(_) => panic!("a NaN sound speed must stop the run"),
+    }
+}
