@@ -537,7 +537,7 @@ impl Translator {
 
     fn binary(&mut self, b: &syn::ExprBinary) -> R<(TokenStream, String)> {
         if is_compound(&b.op) {
-            return err(&b.op, "an assignment is a statement: end it with `;`");
+            return err(b.op, "an assignment is a statement: end it with `;`");
         }
         let (l, lw) = self.expr(&b.left)?;
         let (r, rw) = self.expr(&b.right)?;
@@ -555,8 +555,8 @@ impl Translator {
             BinOp::Ne(_) => ("", "!="),
             BinOp::And(_) => ("", "&&"),
             BinOp::Or(_) => ("", "||"),
-            BinOp::Rem(_) => return err(&b.op, "`%` is not part of the maths library"),
-            _ => return err(&b.op, "bit operations are not part of a formula"),
+            BinOp::Rem(_) => return err(b.op, "`%` is not part of the maths library"),
+            _ => return err(b.op, "bit operations are not part of a formula"),
         };
         let w = format!("({lw} {sym} {rw})");
         if f.is_empty() {

@@ -137,7 +137,7 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
         };
         match &self.bar {
             Some(bar) => {
-                if state.step % 10 == 0 || done >= 1.0 {
+                if state.step.is_multiple_of(10) || done >= 1.0 {
                     bar.set_position((done * 1000.0) as u64);
                     bar.set_message(Self::message(state));
                 }

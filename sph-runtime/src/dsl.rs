@@ -229,7 +229,8 @@ pub fn outer<T: Real, const D: usize>(a: Vector<T, D>, b: Vector<T, D>) -> Matri
 #[inline(always)]
 pub fn inverse<T: Real, const D: usize>(m: Matrix<T, D>) -> Matrix<T, D> {
     let d = det(m);
-    if !(d.abs() >= T::of(1e-12)) {
+    // (written so that a NaN determinant also takes the identity)
+    if d.abs().partial_cmp(&T::of(1e-12)) != Some(std::cmp::Ordering::Greater) {
         return Matrix::identity();
     }
     // The adjugate over the determinant, as the WGSL prelude computes it.

@@ -193,7 +193,7 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
         } else if state.t + 1.5 * dt > t_end {
             dt = 0.5 * (t_end - state.t);
         }
-        if !(dt > 0.0) {
+        if dt.is_nan() || dt <= 0.0 {
             return input(format!("the step size became {dt} at t = {}", state.t));
         }
         integrator.step(scene, dt, &mut fresh)?;

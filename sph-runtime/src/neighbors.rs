@@ -170,8 +170,8 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
         loop {
             let mut row = 0usize;
             let mut stride = 1usize;
-            for k in 0..D {
-                row += if k == 0 { 0 } else { idx[k] * stride };
+            for (k, &i) in idx.iter().enumerate() {
+                row += if k == 0 { 0 } else { i * stride };
                 stride *= self.dims[k];
             }
             let start = self.cell_start[row + lo[0]] as usize;

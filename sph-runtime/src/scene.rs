@@ -18,6 +18,9 @@ pub trait DynSystem<T: Real, const D: usize>: Send + Sync {
     fn type_name(&self) -> &'static str;
     fn fields(&self) -> &'static [FieldInfo];
     fn len(&self) -> usize;
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
     fn positions(&self) -> &[Vector<T, D>];
     fn allocate(&mut self, field: usize);
     fn is_allocated(&self, field: usize) -> bool;
@@ -201,11 +204,14 @@ pub struct PassUsage {
     pub is_pair: bool,
 }
 
+/// The types a pair pass is monomorphised over: particle system, neighbour system, terms.
+type PairTypes<A, B, P> = PhantomData<fn() -> (A, B, P)>;
+
 pub struct PairPass<A, B, P> {
     pub a: usize,
     pub b: usize,
     mask: u64,
-    _p: PhantomData<fn() -> (A, B, P)>,
+    _p: PairTypes<A, B, P>,
 }
 
 pub struct UpdatePass<A, U> {
