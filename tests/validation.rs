@@ -193,3 +193,31 @@ fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time()
         Ok(_) => panic!("a NaN sound speed must stop the run"),
     }
 }
+
+/// Known failure, kept visible: with kick-drift-kick Verlet (CFL 0.25) fluid particles
+/// cross the wall at 16 particles per height and h = dp. Run with `--ignored`.
+#[test]
+#[ignore = "Verlet lets fluid particles through the dummy-particle walls at low resolution (open problem)"]
+fn the_three_integrators_agree_on_the_surge_front() {
+    let setup = TankSetup::martin_moyce(16);
+    let t_end = martin_moyce_time(2.0, setup.gravity);
+    let front = |integrator: Integrator| {
+        let o = RunOptions {
+            integrator,
+            cfl: integrator.default_cfl(),
+            ..opts(t_end)
+        };
+        let r = run_tank::<f64, WendlandC2>(&setup, &o).unwrap();
+        assert_eq!(r.max_escaped, 0, "{integrator:?}: particles left the tank");
+        r.front.last().unwrap().1
+    };
+    let reference = front(Integrator::CarpenterKennedy2N54);
+    for i in [Integrator::VerletKdk, Integrator::SymplecticEuler] {
+        let x = front(i);
+        println!("{i:?}: front {x:.5} m vs {reference:.5} m (ck2n54)");
+        assert!(
+            (x - reference).abs() < 0.03 * reference,
+            "{i:?}: front {x} vs {reference}"
+        );
+    }
+}
