@@ -7,15 +7,8 @@ use sph::methods::wcsph::*;
 use sph::scenes::tank::{DensityDiffusion, DensityModel, TankSetup};
 use sph::{Kernel, Scene, Vector};
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+mod common;
+use common::Rng;
 
 /// Total momentum change of a random patch under pressure gradient and viscosity,
 /// relative to the sum of the magnitudes of the forces.

@@ -3,16 +3,8 @@
 use sph::neighbors::{AllPairs, CellGrid, NeighborSearch};
 use sph::Vector;
 
-/// A small deterministic generator (xorshift), so the test needs no extra dependency.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+mod common;
+use common::Rng;
 
 fn sets<N: NeighborSearch<f64, D>, const D: usize>(
     ns: &N,

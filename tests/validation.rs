@@ -86,6 +86,26 @@ fn results_are_bitwise_identical_with_one_and_two_threads() {
     );
 }
 
+/// Runs a tank scene for 0.01 s without callbacks.
+fn run_briefly(
+    tank: &mut sph::scenes::tank::TankScene<f64, WendlandC2>,
+) -> sph::Result<sph::integrators::RunStats> {
+    let step = sph::integrators::StepSize {
+        cfl: 0.9,
+        sound_speed: 20.0,
+        gravity: 9.81,
+        viscosity: 0.0,
+        max: 1.0,
+    };
+    sph::integrators::run(
+        &mut tank.scene,
+        Integrator::CarpenterKennedy2N54,
+        step,
+        0.01,
+        &mut [],
+    )
+}
+
 fn input_error(setup: TankSetup) -> String {
     match setup.build::<f64, WendlandC2>() {
         Err(Error::Input(m)) => m,
@@ -116,20 +136,7 @@ fn the_watchdog_names_a_nan_in_initial_data() {
         .build::<f64, WendlandC2>()
         .unwrap();
     tank.scene.get_mut(tank.fluid).rho[7] = f64::NAN;
-    let step = sph::integrators::StepSize {
-        cfl: 0.9,
-        sound_speed: 20.0,
-        gravity: 9.81,
-        viscosity: 0.0,
-        max: 1.0,
-    };
-    match sph::integrators::run(
-        &mut tank.scene,
-        Integrator::CarpenterKennedy2N54,
-        step,
-        0.01,
-        &mut [],
-    ) {
+    match run_briefly(&mut tank) {
         Err(Error::NonFinite {
             system,
             field,
@@ -157,20 +164,7 @@ fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time()
         .build::<f64, WendlandC2>()
         .unwrap();
     tank.scene.get_mut(tank.fluid).c0 = f64::NAN;
-    let step = sph::integrators::StepSize {
-        cfl: 0.9,
-        sound_speed: 20.0,
-        gravity: 9.81,
-        viscosity: 0.0,
-        max: 1.0,
-    };
-    match sph::integrators::run(
-        &mut tank.scene,
-        Integrator::CarpenterKennedy2N54,
-        step,
-        0.01,
-        &mut [],
-    ) {
+    match run_briefly(&mut tank) {
         Err(e @ Error::NonFinite { .. }) => {
             let msg = e.to_string();
             let Error::NonFinite {
