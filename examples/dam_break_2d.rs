@@ -111,8 +111,5 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    if let Err(e) = sph::dispatch!(cli.tank, run(&cli)) {
-        eprintln!("error: {e}");
-        std::process::exit(1);
-    }
+    sph::cli::exit_on_error(sph::dispatch!(cli.tank, run(&cli)));
 }

@@ -158,3 +158,11 @@ macro_rules! dispatch {
         }
     }};
 }
+
+/// How every example ends: an error is printed as the user should read it, with exit status 1.
+pub fn exit_on_error(result: Result<()>) {
+    if let Err(e) = result {
+        eprintln!("error: {e}");
+        std::process::exit(1);
+    }
+}
