@@ -51,6 +51,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         cfl: a.cfl()?,
         vtk: Some((out.clone(), interval)),
         quiet: a.quiet,
+        backend: a.backend(),
     };
     let threads = a.threads()?;
     let result = a.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
@@ -71,6 +72,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         &result.stats,
         threads,
         opts.integrator.name(),
+        opts.backend,
     );
     s.insert(
         "geometry".into(),

@@ -30,6 +30,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         cfl: a.cfl()?,
         vtk: Some((out.clone(), a.output_interval.unwrap_or(0.05))),
         quiet: a.quiet,
+        backend: a.backend(),
     };
     let threads = a.threads()?;
     let result = a.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
@@ -42,6 +43,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         &result.stats,
         threads,
         opts.integrator.name(),
+        opts.backend,
     );
     s.insert("errors".into(), json!({ "pressure_l2": l2 }));
     s.insert("escaped_particles".into(), json!(result.max_escaped));

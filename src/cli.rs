@@ -23,7 +23,19 @@ pub enum KernelChoice {
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Backend {
+    /// rayon over the CPU's cores.
     Cpu,
+    /// WGSL compute kernels through wgpu (f32); lavapipe where there is no GPU.
+    Gpu,
+}
+
+impl From<Backend> for crate::integrators::Backend {
+    fn from(b: Backend) -> Self {
+        match b {
+            Backend::Cpu => Self::Cpu,
+            Backend::Gpu => Self::Gpu,
+        }
+    }
 }
 
 #[derive(Clone, Debug, Args)]
@@ -40,8 +52,9 @@ pub struct TankArgs {
     /// Worker threads [default: all cores].
     #[arg(long)]
     pub threads: Option<usize>,
-    #[arg(long, value_enum, default_value_t = Precision::F64)]
-    pub precision: Precision,
+    /// Floating-point precision [default: f64 on the CPU, f32 on the GPU].
+    #[arg(long, value_enum)]
+    pub precision: Option<Precision>,
     #[arg(long, value_enum, default_value_t = Backend::Cpu)]
     pub backend: Backend,
     #[arg(long, value_enum, default_value_t = KernelChoice::WendlandC2)]
@@ -102,6 +115,17 @@ impl TankArgs {
         Ok(s)
     }
 
+    pub fn precision(&self) -> Precision {
+        self.precision.unwrap_or(match self.backend {
+            Backend::Cpu => Precision::F64,
+            Backend::Gpu => Precision::F32,
+        })
+    }
+
+    pub fn backend(&self) -> crate::integrators::Backend {
+        self.backend.into()
+    }
+
     pub fn integrator(&self) -> Result<Integrator> {
         Integrator::parse(&self.integrator)
     }
@@ -146,7 +170,7 @@ macro_rules! dispatch {
     ($args:expr, $run:ident ( $($arg:expr),* )) => {{
         use $crate::cli::{KernelChoice as Kc, Precision as P};
         use $crate::methods::kernels::*;
-        match ($args.precision, $args.kernel) {
+        match ($args.precision(), $args.kernel) {
             (P::F64, Kc::WendlandC2) => $run::<f64, WendlandC2>($($arg),*),
             (P::F64, Kc::WendlandC4) => $run::<f64, WendlandC4>($($arg),*),
             (P::F64, Kc::CubicSpline) => $run::<f64, CubicSpline>($($arg),*),

@@ -12,6 +12,7 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
     stats: &RunStats,
     threads: usize,
     integrator: &str,
+    backend: crate::integrators::Backend,
 ) -> Map<String, Value> {
     let particles = scene.particles();
     let per_second = |n: u64| {
@@ -36,7 +37,12 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
     );
     m.insert("threads".into(), json!(threads));
     m.insert("precision".into(), json!(T::NAME));
-    m.insert("backend".into(), json!("cpu"));
+    m.insert("backend".into(), json!(backend.name()));
+    if backend == crate::integrators::Backend::Gpu {
+        if let Ok(gpu) = crate::gpu::gpu() {
+            m.insert("device".into(), json!(gpu.describe()));
+        }
+    }
     m.insert("terms".into(), json!(scene.terms()));
     m.insert("passes".into(), json!(scene.describe()));
     m.insert("kernel".into(), json!(K::NAME));

@@ -17,6 +17,7 @@ fn opts(t_end: f64) -> RunOptions {
         cfl: 0.9,
         vtk: None,
         quiet: true,
+        backend: Default::default(),
     }
 }
 

@@ -18,7 +18,31 @@ pub struct RunState {
     pub particles: usize,
 }
 
+impl RunState {
+    pub fn new(t_end: f64, particles: usize) -> Self {
+        RunState {
+            t: 0.0,
+            step: 0,
+            dt: 0.0,
+            t_end,
+            rhs_evaluations: 0,
+            wall_seconds: 0.0,
+            particles,
+        }
+    }
+}
+
 pub trait Callback<T: Real, const D: usize, K: Kernel> {
+    /// The next simulated time at which this callback needs to see the state (an output,
+    /// a probe). Steps land on it; the GPU backend brings the state back for it.
+    fn next_time(&self) -> Option<f64> {
+        None
+    }
+    /// Whether `step` reads the particles. On the GPU such callbacks are called at their
+    /// `next_time` only (and at the end); the others (progress) after every batch of steps.
+    fn needs_state(&self) -> bool {
+        true
+    }
     fn start(&mut self, _scene: &Scene<T, D, K>, _state: &RunState) -> Result<()> {
         Ok(())
     }
@@ -49,6 +73,9 @@ impl<T: Real, const D: usize, K: Kernel, F> Callback<T, D, K> for Every<F>
 where
     F: FnMut(&Scene<T, D, K>, &RunState) -> Result<()>,
 {
+    fn next_time(&self) -> Option<f64> {
+        Some(self.next)
+    }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         self.next = self.every;
         (self.f)(scene, state)
@@ -105,6 +132,9 @@ impl Progress {
 }
 
 impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
+    fn needs_state(&self) -> bool {
+        false
+    }
     fn start(&mut self, _scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         if self.quiet {
             return Ok(());
@@ -201,6 +231,9 @@ impl SaveSolution {
 }
 
 impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SaveSolution {
+    fn next_time(&self) -> Option<f64> {
+        Some(self.next)
+    }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         std::fs::create_dir_all(&self.dir)
             .map_err(|e| crate::Error::Io(self.dir.display().to_string(), e))?;

@@ -18,14 +18,14 @@ pub enum Integrator {
 }
 
 /// Carpenter & Kennedy (1994) 2N storage coefficients.
-const CK_A: [f64; 5] = [
+pub(crate) const CK_A: [f64; 5] = [
     0.0,
     -567301805773.0 / 1357537059087.0,
     -2404267990393.0 / 2016746695238.0,
     -3550918686646.0 / 2091501179385.0,
     -1275806237668.0 / 842570457699.0,
 ];
-const CK_B: [f64; 5] = [
+pub(crate) const CK_B: [f64; 5] = [
     1432997174477.0 / 9575080441755.0,
     5161836677717.0 / 13612068292357.0,
     1720146321549.0 / 2090206949498.0,
@@ -75,6 +75,8 @@ impl Integrator {
         fresh: &mut bool,
     ) -> Result<()> {
         let dt_t = T::of(dt);
+        let before = scene.times.neighbor_search + scene.times.interactions;
+        let start = Instant::now();
         match self {
             Integrator::SymplecticEuler => {
                 scene.rhs()?;
@@ -110,6 +112,8 @@ impl Integrator {
                 *fresh = false;
             }
         }
+        let rhs = scene.times.neighbor_search + scene.times.interactions - before;
+        scene.times.integration += start.elapsed().as_secs_f64() - rhs;
         Ok(())
     }
 }
@@ -151,8 +155,84 @@ pub struct RunStats {
     pub t: f64,
 }
 
-/// Runs the scene from t = 0 to `t_end`. The watchdog checks every field after every step
-/// and stops with the first non-finite value; callbacks see the state after each step.
+/// Where a run computes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Backend {
+    /// rayon over the machine's cores, in the scene's precision.
+    #[default]
+    Cpu,
+    /// wgpu compute kernels, in f32 (see `gpu`).
+    Gpu,
+}
+
+impl Backend {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Backend::Cpu => "cpu",
+            Backend::Gpu => "gpu",
+        }
+    }
+}
+
+/// Runs the scene on the chosen backend; the GPU computes in f32 and refuses an f64
+/// scene rather than silently rounding it.
+pub fn run_on<T: Real, const D: usize, K: Kernel>(
+    backend: Backend,
+    scene: &mut Scene<T, D, K>,
+    integrator: Integrator,
+    step: StepSize,
+    t_end: f64,
+    callbacks: &mut [&mut dyn Callback<T, D, K>],
+) -> Result<RunStats> {
+    match backend {
+        Backend::Cpu => run(scene, integrator, step, t_end, callbacks),
+        Backend::Gpu if T::NAME != "f32" => input(format!(
+            "the GPU computes in f32, but the scene is {}: use --precision f32 (the default on the GPU) or --backend cpu",
+            T::NAME
+        )),
+        Backend::Gpu => crate::gpu::run(scene, integrator, step, t_end, callbacks),
+    }
+}
+
+/// The next time a run stops at: the end, or the earliest time a callback asks to see.
+pub fn next_stop<T: Real, const D: usize, K: Kernel>(
+    callbacks: &[&mut dyn Callback<T, D, K>],
+    t: f64,
+    t_end: f64,
+) -> f64 {
+    let tiny = 1e-12 * t_end.max(1e-300);
+    callbacks
+        .iter()
+        .filter_map(|c| c.next_time())
+        .filter(|&s| s > t + tiny)
+        .fold(t_end, f64::min)
+}
+
+/// Lands on a stop `remaining` seconds away rather than stepping past it: the rest is
+/// taken whole within one step, and halved within 1.5 steps (no sliver of a last step).
+/// The device does the same in f32 (`gpu` step size).
+pub fn land(dt: f64, remaining: f64) -> (f64, bool) {
+    if dt >= remaining {
+        (remaining, true)
+    } else if 1.5 * dt > remaining {
+        (0.5 * remaining, false)
+    } else {
+        (dt, false)
+    }
+}
+
+pub(crate) fn check_end_time(t_end: f64) -> Result<()> {
+    if !(t_end >= 0.0 && t_end.is_finite()) {
+        return input(format!(
+            "the end time must be a non-negative number of seconds, got {t_end}"
+        ));
+    }
+    Ok(())
+}
+
+/// Runs the scene from t = 0 to `t_end` on the CPU. The watchdog checks every field after
+/// every step and stops with the first non-finite value; callbacks see the state after
+/// each step, and steps land on the times callbacks ask for (`Callback::next_time`).
 pub fn run<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
     integrator: Integrator,
@@ -160,23 +240,11 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     t_end: f64,
     callbacks: &mut [&mut dyn Callback<T, D, K>],
 ) -> Result<RunStats> {
-    if !(t_end >= 0.0 && t_end.is_finite()) {
-        return input(format!(
-            "the end time must be a non-negative number of seconds, got {t_end}"
-        ));
-    }
+    check_end_time(t_end)?;
     scene.prepare()?;
     let start = Instant::now();
     let rhs0 = scene.rhs_evaluations;
-    let mut state = RunState {
-        t: 0.0,
-        step: 0,
-        dt: 0.0,
-        t_end,
-        rhs_evaluations: 0,
-        wall_seconds: 0.0,
-        particles: scene.particles(),
-    };
+    let mut state = RunState::new(t_end, scene.particles());
     let mut stats = RunStats {
         min_dt: f64::INFINITY,
         ..Default::default()
@@ -186,25 +254,24 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     }
     let mut fresh = false;
     while state.t < t_end * (1.0 - 1e-12) {
-        let mut dt = step.dt(scene);
-        // Land on t_end rather than stepping past it.
-        if state.t + dt > t_end {
-            dt = t_end - state.t;
-        } else if state.t + 1.5 * dt > t_end {
-            dt = 0.5 * (t_end - state.t);
-        }
+        let t_stop = next_stop(callbacks, state.t, t_end);
+        let dt_start = Instant::now();
+        let (dt, landed) = land(step.dt(scene), t_stop - state.t);
+        scene.times.integration += dt_start.elapsed().as_secs_f64();
         if dt.is_nan() || dt <= 0.0 {
             return input(format!("the step size became {dt} at t = {}", state.t));
         }
         integrator.step(scene, dt, &mut fresh)?;
-        state.t += dt;
+        state.t = if landed { t_stop } else { state.t + dt };
         state.step += 1;
         state.dt = dt;
         state.rhs_evaluations = scene.rhs_evaluations - rhs0;
         state.wall_seconds = start.elapsed().as_secs_f64();
         stats.min_dt = stats.min_dt.min(dt);
         stats.max_dt = stats.max_dt.max(dt);
+        let check = Instant::now();
         scene.check_finite(state.t, state.step)?;
+        scene.times.integration += check.elapsed().as_secs_f64();
         for c in callbacks.iter_mut() {
             c.step(scene, &state)?;
         }

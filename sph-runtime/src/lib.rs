@@ -5,6 +5,7 @@
 pub mod callbacks;
 pub mod dsl;
 pub mod error;
+pub mod gpu;
 pub mod integrators;
 pub mod kernel;
 pub mod neighbors;

@@ -5,7 +5,7 @@
 use crate::error::{input, Error, Result};
 use crate::kernel::KernelAt;
 use crate::neighbors::{CellGrid, NeighborSearch};
-use crate::system::{FieldData, FieldInfo, Pair, PairTerm, ParticleSystem, Role, UpdateTerm};
+use crate::system::{FieldData, FieldDataMut, FieldInfo, Pair, PairTerm, ParticleSystem, Role, UpdateTerm};
 use crate::{Kernel, Real, Vector};
 use rayon::prelude::*;
 use std::any::Any;
@@ -26,6 +26,7 @@ pub trait DynSystem<T: Real, const D: usize>: Send + Sync {
     fn is_allocated(&self, field: usize) -> bool;
     fn zero_field(&mut self, field: usize);
     fn field_data(&self, field: usize) -> FieldData<'_, T, D>;
+    fn field_data_mut(&mut self, field: usize) -> FieldDataMut<'_, T, D>;
     fn kick(&mut self, dt: T);
     fn drift(&mut self, dt: T);
     fn lsrk_stage(&mut self, a: T, b: T, dt: T);
@@ -62,6 +63,9 @@ impl<T: Real, const D: usize, S: ParticleSystem<T, D>> DynSystem<T, D> for S {
     }
     fn field_data(&self, field: usize) -> FieldData<'_, T, D> {
         ParticleSystem::field_data(self, field)
+    }
+    fn field_data_mut(&mut self, field: usize) -> FieldDataMut<'_, T, D> {
+        ParticleSystem::field_data_mut(self, field)
     }
     fn kick(&mut self, dt: T) {
         ParticleSystem::kick(self, dt)
@@ -101,7 +105,11 @@ pub struct Slot<T: Real, const D: usize> {
 }
 
 impl<T: Real, const D: usize> Slot<T, D> {
-    fn moves(&self) -> bool {
+    /// Fields cleared before every right-hand side, as a bit mask over `fields()`.
+    pub fn cleared(&self) -> u64 {
+        self.cleared
+    }
+    pub fn moves(&self) -> bool {
         self.system
             .fields()
             .iter()
@@ -369,11 +377,28 @@ where
     }
 }
 
+/// Wall time by phase of the time step, in seconds: the neighbour search, the passes
+/// (pair interactions and updates), and the integration (stages, step size, watchdog).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct PhaseTimes {
+    pub neighbor_search: f64,
+    pub interactions: f64,
+    pub integration: f64,
+}
+
+impl PhaseTimes {
+    pub fn total(&self) -> f64 {
+        self.neighbor_search + self.interactions + self.integration
+    }
+}
+
 pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub slots: Vec<Slot<T, D>>,
     pub passes: Vec<Box<dyn Pass<T, D, K>>>,
     pub kernel: KernelAt<K, T>,
     pub rhs_evaluations: u64,
+    /// Where the CPU's time went (the GPU measures its own, see `gpu::DeviceScene::profile`).
+    pub times: PhaseTimes,
     prepared: bool,
 }
 
@@ -390,6 +415,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             passes: Vec::new(),
             kernel: KernelAt::new(h, D),
             rhs_evaluations: 0,
+            times: PhaseTimes::default(),
             prepared: false,
         })
     }
@@ -564,6 +590,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// One right-hand-side evaluation: neighbour search, then the passes in order.
     pub fn rhs(&mut self) -> Result<()> {
         self.prepare()?;
+        let start = std::time::Instant::now();
         for s in &mut self.slots {
             if s.moves() || !s.grid_built {
                 let pos = s.system.positions();
@@ -579,9 +606,12 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 }
             }
         }
+        let searched = std::time::Instant::now();
         for p in &self.passes {
             p.run(&mut self.slots, &self.kernel);
         }
+        self.times.neighbor_search += (searched - start).as_secs_f64();
+        self.times.interactions += searched.elapsed().as_secs_f64();
         self.rhs_evaluations += 1;
         Ok(())
     }

@@ -56,44 +56,68 @@ fn wgsl_type(kind: FieldKind) -> &'static str {
     }
 }
 
-/// Accessors `X_name(i)` (and setters `X_set_name(i, v)` where `writable`) for every field
-/// of a system stored in one `array<f32>` buffer; `meta[0]` is the particle count and
-/// `meta[1 + field]` the field's offset. Parameters are stored once.
-fn accessors(side: &str, buffer: &str, fields: &[FieldInfo], dim: usize, writable: bool) -> String {
-    let mut s = String::new();
-    for (f, info) in fields.iter().enumerate() {
-        let c = comps(info.kind, dim);
-        let ty = wgsl_type(info.kind);
-        let base = if info.role == Role::Param {
-            format!("{buffer}_meta[{}u]", f + 1)
-        } else {
-            format!("{buffer}_meta[{}u] + {c}u * i", f + 1)
-        };
-        let parts: Vec<String> = (0..c).map(|k| format!("{buffer}_data[o + {k}u]")).collect();
+/// One accessor `X_name(i)` (and a setter `X_set_name(i, v)` where `writable`) of a field
+/// stored in one `array<f32>` buffer at the offset `meta[slot]`: per-particle values lie
+/// `components` apart, a parameter is stored once. Matrices are column-major, as WGSL's.
+fn accessor(
+    side: &str,
+    buffer: &str,
+    name: &str,
+    slot: usize,
+    kind: FieldKind,
+    param: bool,
+    dim: usize,
+    writable: bool,
+) -> String {
+    let c = comps(kind, dim);
+    let ty = wgsl_type(kind);
+    let base = if param {
+        format!("{buffer}_meta[{slot}u]")
+    } else {
+        format!("{buffer}_meta[{slot}u] + {c}u * i")
+    };
+    let parts: Vec<String> = (0..c).map(|k| format!("{buffer}_data[o + {k}u]")).collect();
+    let mut s = format!(
+        "fn {side}_{name}(i: u32) -> {ty} {{ let o = {base}; return {ty}({}); }}\n",
+        parts.join(", ")
+    );
+    if writable && !param {
+        let mut body = String::new();
+        for k in 0..c {
+            let comp = match kind {
+                FieldKind::Scalar => "v".to_string(),
+                FieldKind::Vector => format!("v[{k}]"),
+                FieldKind::Matrix => format!("v[{}][{}]", k / dim, k % dim),
+            };
+            let _ = write!(body, " {buffer}_data[o + {k}u] = {comp};");
+        }
         let _ = writeln!(
             s,
-            "fn {side}_{}(i: u32) -> {ty} {{ let o = {base}; return {ty}({}); }}",
-            info.name,
-            parts.join(", ")
+            "fn {side}_set_{name}(i: u32, v: {ty}) {{ let o = {base};{body} }}"
         );
-        if writable && info.role != Role::Param {
-            let mut body = String::new();
-            for k in 0..c {
-                let comp = match info.kind {
-                    FieldKind::Scalar => "v".to_string(),
-                    FieldKind::Vector => format!("v[{k}]"),
-                    FieldKind::Matrix => format!("v[{}][{}]", k / dim, k % dim),
-                };
-                let _ = write!(body, " {buffer}_data[o + {k}u] = {comp};");
-            }
-            let _ = writeln!(
-                s,
-                "fn {side}_set_{}(i: u32, v: {ty}) {{ let o = {base};{body} }}",
-                info.name
-            );
-        }
     }
     s
+}
+
+/// Accessors for every field of a system; `meta[0]` is the particle count and
+/// `meta[1 + field]` the field's offset.
+fn accessors(side: &str, buffer: &str, fields: &[FieldInfo], dim: usize, writable: bool) -> String {
+    fields
+        .iter()
+        .enumerate()
+        .map(|(f, info)| {
+            accessor(
+                side,
+                buffer,
+                info.name,
+                f + 1,
+                info.kind,
+                info.role == Role::Param,
+                dim,
+                writable,
+            )
+        })
+        .collect()
 }
 
 fn acc_struct(fields: &[FieldInfo]) -> String {
@@ -117,8 +141,33 @@ fn position_name(fields: &[FieldInfo]) -> &'static str {
         .unwrap_or("x")
 }
 
-/// The compute module of one fused pair pass: `a` gathers `terms` over the particles of
-/// `b` within the kernel support (all pairs here; the GPU executor swaps in its grid).
+/// The cell of a position and the bucket of a cell in the hashed uniform grid the GPU
+/// neighbour search sorts particles into (cells of the kernel's support radius; a hash
+/// keeps the table a fixed size wherever particles go).
+pub fn grid_functions(dim: usize) -> String {
+    if dim == 2 {
+        "fn grid_cell(x: VecN, inv_cell: f32) -> vec2<i32> { return vec2<i32>(floor(x * inv_cell)); }\n\
+         fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u)) & mask;\n}\n\
+         fn grid_offset(c: u32) -> vec2<i32> { return vec2<i32>(i32(c % 3u) - 1, i32(c / 3u) - 1); }\n\
+         const GRID_NEIGHBOR_CELLS: u32 = 9u;\n"
+            .into()
+    } else {
+        "fn grid_cell(x: VecN, inv_cell: f32) -> vec3<i32> { return vec3<i32>(floor(x * inv_cell)); }\n\
+         fn grid_hash(c: vec3<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u) ^ (bitcast<u32>(c.z) * 83492791u)) & mask;\n}\n\
+         fn grid_offset(c: u32) -> vec3<i32> { return vec3<i32>(i32(c % 3u) - 1, i32((c / 3u) % 3u) - 1, i32(c / 9u) - 1); }\n\
+         const GRID_NEIGHBOR_CELLS: u32 = 27u;\n"
+            .into()
+    }
+}
+
+/// The particle index of an invocation: dispatches are two-dimensional when a system has
+/// more than 65535 workgroups of particles.
+pub const PARTICLE_INDEX: &str = "gid.x + gid.y * nwg.x * 64u";
+const ENTRY_ARGS: &str =
+    "@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>";
+
+/// The compute module of one fused pair pass: each particle of `a` gathers `terms` over
+/// the particles of `b` in the 3^D cells around its own, read from `b`'s sorted grid.
 #[allow(clippy::too_many_arguments)]
 pub fn pair_module<K: Kernel>(
     dim: usize,
@@ -132,11 +181,14 @@ pub fn pair_module<K: Kernel>(
 ) -> String {
     let mut s = prelude(dim);
     s.push_str(
-        "struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real }\n\
+        "struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real, inv_cell: Real, table_mask: u32, pad0: u32, pad1: u32 }\n\
          @group(0) @binding(0) var<storage, read_write> A_data: array<f32>;\n\
          @group(0) @binding(1) var<storage, read> A_meta: array<u32>;\n\
-         @group(0) @binding(4) var<uniform> kernel: Kernel;\n",
+         @group(0) @binding(4) var<uniform> kernel: Kernel;\n\
+         @group(0) @binding(5) var<storage, read> B_cell_start: array<u32>;\n\
+         @group(0) @binding(6) var<storage, read> B_sorted: array<u32>;\n",
     );
+    s.push_str(&grid_functions(dim));
     s.push_str(&accessors("A", "A", a, dim, true));
     if same_system {
         s.push_str(&accessors("B", "A", b, dim, false));
@@ -160,7 +212,7 @@ pub fn pair_module<K: Kernel>(
     }
     let calls: String = names
         .iter()
-        .map(|n| format!("        pair_{n}(i, j, k, &acc);\n"))
+        .map(|n| format!("            pair_{n}(i, j, k, &acc);\n"))
         .collect();
     let mut written: Vec<&str> = writes.to_vec();
     written.sort();
@@ -170,19 +222,23 @@ pub fn pair_module<K: Kernel>(
         .map(|w| format!("    A_set_{w}(i, A_{w}(i) + acc.{w});\n"))
         .collect();
     let (xa, xb) = (position_name(a), position_name(b));
-    let nb = if same_system {
-        "A_meta[0]"
-    } else {
-        "B_meta[0]"
-    };
     let _ = write!(
         s,
-        "@compute @workgroup_size(64)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {{\n\
-         \x20   let i = gid.x;\n    if (i >= A_meta[0]) {{ return; }}\n    var acc = AccA();\n    let xi = A_{xa}(i);\n\
-         \x20   for (var j = 0u; j < {nb}; j++) {{\n        let r_ab = xi - B_{xb}(j);\n        let r2 = dot(r_ab, r_ab);\n\
-         \x20       if (r2 >= kernel.radius * kernel.radius) {{ continue; }}\n        var k: Pair;\n        k.r_ab = r_ab;\n        k.r = sqrt(r2);\n        k.h = kernel.h;\n\
-         \x20       k.w = kernel.norm_w * {}(k.r / kernel.h);\n        k.dw = kernel.norm_dw * {}(k.r / kernel.h);\n\
-         \x20       k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);\n{calls}    }}\n{stores}}}\n",
+        "@compute @workgroup_size(64)\nfn main({ENTRY_ARGS}) {{\n\
+         \x20   let i = {PARTICLE_INDEX};\n    if (i >= A_meta[0]) {{ return; }}\n    var acc = AccA();\n    let xi = A_{xa}(i);\n\
+         \x20   let ci = grid_cell(xi, kernel.inv_cell);\n\
+         \x20   // Two neighbouring cells may share a bucket: visit each bucket once.\n\
+         \x20   var seen: array<u32, 27>;\n    var n_seen = 0u;\n\
+         \x20   for (var c = 0u; c < GRID_NEIGHBOR_CELLS; c++) {{\n\
+         \x20       let bucket = grid_hash(ci + grid_offset(c), kernel.table_mask);\n\
+         \x20       var dup = false;\n        for (var s = 0u; s < n_seen; s++) {{ dup = dup || seen[s] == bucket; }}\n\
+         \x20       if (dup) {{ continue; }}\n        seen[n_seen] = bucket;\n        n_seen++;\n\
+         \x20       let end = B_cell_start[bucket + 1u];\n\
+         \x20       for (var q = B_cell_start[bucket]; q < end; q++) {{\n\
+         \x20           let j = B_sorted[q];\n            let r_ab = xi - B_{xb}(j);\n            let r2 = dot(r_ab, r_ab);\n\
+         \x20           if (r2 >= kernel.radius * kernel.radius) {{ continue; }}\n            var k: Pair;\n            k.r_ab = r_ab;\n            k.r = sqrt(r2);\n            k.h = kernel.h;\n\
+         \x20           k.w = kernel.norm_w * {}(k.r / kernel.h);\n            k.dw = kernel.norm_dw * {}(k.r / kernel.h);\n\
+         \x20           k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);\n{calls}        }}\n    }}\n{stores}}}\n",
         K::SHAPE_FN,
         K::DERIVATIVE_FN
     );
@@ -204,7 +260,9 @@ pub fn update_module(
     );
     s.push_str(&accessors("A", "A", a, dim, true));
     for f in functions.iter().chain(terms.iter()) {
-        s.push_str(f);
+        if !s.contains(f) {
+            s.push_str(f);
+        }
     }
     let calls: String = names
         .iter()
@@ -212,8 +270,155 @@ pub fn update_module(
         .collect();
     let _ = write!(
         s,
-        "@compute @workgroup_size(64)\nfn main(@builtin(global_invocation_id) gid: vec3<u32>) {{\n\
-         \x20   let i = gid.x;\n    if (i >= A_meta[0]) {{ return; }}\n{calls}}}\n"
+        "@compute @workgroup_size(64)\nfn main({ENTRY_ARGS}) {{\n\
+         \x20   let i = {PARTICLE_INDEX};\n    if (i >= A_meta[0]) {{ return; }}\n{calls}}}\n"
+    );
+    s
+}
+
+/// The fields a time integrator advances, each with the field its rate is read from and
+/// its low-storage register: the position (rate: the velocity) first, then the velocity
+/// and state fields whose derivative some term writes.
+pub fn integrated_fields(fields: &[FieldInfo], allocated: &[bool]) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let vel = fields.iter().position(|f| f.role == Role::Velocity);
+    let pos = fields.iter().position(|f| f.role == Role::Position);
+    if let (Some(p), Some(v)) = (pos, vel) {
+        out.push((p, v));
+    }
+    for (i, f) in fields.iter().enumerate() {
+        if matches!(f.role, Role::Velocity | Role::State) {
+            let d = format!("d_{}", f.name);
+            if let Some(j) = fields.iter().position(|g| g.name == d) {
+                if allocated[j] {
+                    out.push((i, j));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The time integrator's stages for one system, as the CPU runs them
+/// (`ParticleSystem::kick`, `drift`, `lsrk_stage`): entry points `kick_full`, `kick_half`,
+/// `drift` and `lsrk_0` ... with the low-storage coefficients `lsrk` baked in. The step
+/// size is read from the device's step control, so a batch of steps needs no upload.
+pub fn integrate_module(
+    dim: usize,
+    fields: &[FieldInfo],
+    allocated: &[bool],
+    lsrk: &[(f64, f64)],
+) -> String {
+    let mut s = prelude(dim);
+    s.push_str(STEP_CONTROL);
+    s.push_str(
+        "@group(0) @binding(0) var<storage, read_write> A_data: array<f32>;\n\
+         @group(0) @binding(1) var<storage, read> A_meta: array<u32>;\n\
+         @group(0) @binding(2) var<storage, read> control: StepControl;\n",
+    );
+    let integrated = integrated_fields(fields, allocated);
+    for &(f, _) in &integrated {
+        s.push_str(&accessor("A", "A", fields[f].name, f + 1, fields[f].kind, false, dim, true));
+    }
+    for (r, &(f, rate)) in integrated.iter().enumerate() {
+        if !integrated.iter().any(|&(g, _)| g == rate) {
+            let info = &fields[rate];
+            s.push_str(&accessor("A", "A", info.name, rate + 1, info.kind, false, dim, false));
+        }
+        let reg = format!("k_{}", fields[f].name);
+        s.push_str(&accessor(
+            "A",
+            "A",
+            &reg,
+            fields.len() + 1 + r,
+            fields[f].kind,
+            false,
+            dim,
+            true,
+        ));
+    }
+    let head = |name: &str| {
+        format!(
+            "@compute @workgroup_size(64)\nfn {name}({ENTRY_ARGS}) {{\n    let i = {PARTICLE_INDEX};\n    if (i >= A_meta[0]) {{ return; }}\n    let dt = control.dt;\n"
+        )
+    };
+    // Kick: every integrated field but the position; drift: the position.
+    let pos = fields.iter().position(|f| f.role == Role::Position);
+    for (entry, factor) in [("kick_full", "1.0"), ("kick_half", "0.5")] {
+        s.push_str(&head(entry));
+        for &(f, rate) in &integrated {
+            if Some(f) != pos {
+                let (n, d) = (fields[f].name, fields[rate].name);
+                let _ = writeln!(s, "    A_set_{n}(i, A_{n}(i) + A_{d}(i) * ({factor} * dt));");
+            }
+        }
+        s.push_str("}\n");
+    }
+    s.push_str(&head("drift"));
+    for &(f, rate) in &integrated {
+        if Some(f) == pos {
+            let (n, v) = (fields[f].name, fields[rate].name);
+            let _ = writeln!(s, "    A_set_{n}(i, A_{n}(i) + A_{v}(i) * dt);");
+        }
+    }
+    s.push_str("}\n");
+    for (stage, (a, b)) in lsrk.iter().enumerate() {
+        s.push_str(&head(&format!("lsrk_{stage}")));
+        // All rates are read before any field moves: the position's rate is the velocity.
+        for &(f, rate) in &integrated {
+            let (n, d) = (fields[f].name, fields[rate].name);
+            let _ = writeln!(
+                s,
+                "    let k_{n} = A_k_{n}(i) * {a:e} + A_{d}(i) * dt;"
+            );
+            let _ = writeln!(s, "    A_set_k_{n}(i, k_{n});");
+        }
+        for &(f, _) in &integrated {
+            let n = fields[f].name;
+            let _ = writeln!(s, "    A_set_{n}(i, A_{n}(i) + k_{n} * {b:e});");
+        }
+        s.push_str("}\n");
+    }
+    s
+}
+
+/// The step control the device keeps between steps (see `gpu::step`).
+pub const STEP_CONTROL: &str = "struct StepControl {\n    dt: f32, remaining: f32, step: u32, landed: u32,\n    cfl_h: f32, sound_speed: f32, dt_limit: f32, systems: u32,\n    steps_taken: u32, failed: u32, pad0: u32, pad1: u32,\n}\n";
+
+/// The watchdog for one system: after every step, the first non-finite value of each
+/// allocated per-particle field, as `field * n + particle`, so the smallest key is the
+/// first field in declaration order and its first particle, as on the CPU.
+pub fn check_module(dim: usize, fields: &[FieldInfo], allocated: &[bool], system: usize) -> String {
+    let mut s = String::from(STEP_CONTROL);
+    s.push_str(
+        "@group(0) @binding(0) var<storage, read> A_data: array<f32>;\n\
+         @group(0) @binding(1) var<storage, read> A_meta: array<u32>;\n\
+         @group(0) @binding(2) var<storage, read> control: StepControl;\n\
+         @group(0) @binding(3) var<storage, read_write> status: array<atomic<u32>>;\n\
+         fn finite(x: f32) -> bool { return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u; }\n",
+    );
+    let _ = write!(
+        s,
+        "@compute @workgroup_size(64)\nfn main({ENTRY_ARGS}) {{\n    let i = {PARTICLE_INDEX};\n    let n = A_meta[0];\n    if (i >= n) {{ return; }}\n    var key = 0xffffffffu;\n"
+    );
+    for (f, info) in fields.iter().enumerate().rev() {
+        if !info.per_particle() || !allocated[f] {
+            continue;
+        }
+        let c = comps(info.kind, dim);
+        let _ = writeln!(
+            s,
+            "    for (var k = 0u; k < {c}u; k++) {{ if (!finite(A_data[A_meta[{}u] + {c}u * i + k])) {{ key = {f}u * n + i; }} }}",
+            f + 1
+        );
+    }
+    let _ = write!(
+        s,
+        "    if (key != 0xffffffffu) {{\n        let step = control.step - 1u;\n\
+         \x20       // Only the first step that went wrong is reported.\n\
+         \x20       if (atomicLoad(&status[{0}u]) >= step) {{\n            atomicMin(&status[{0}u], step);\n            atomicMin(&status[{1}u], key);\n        }}\n    }}\n}}\n",
+        2 * system,
+        2 * system + 1
     );
     s
 }

@@ -3,7 +3,7 @@
 
 use super::tank::{TankScene, TankSetup, MARTIN_MOYCE_A};
 use crate::callbacks::{Callback, Progress, RunState, SaveSolution};
-use crate::integrators::{run, Integrator, RunStats, StepSize};
+use crate::integrators::{run_on, Backend, Integrator, RunStats, StepSize};
 use crate::{Kernel, Real, Result, Scene};
 use std::path::PathBuf;
 
@@ -15,12 +15,17 @@ pub struct RunOptions {
     /// VTK output folder and interval (none when `None` or the interval is 0).
     pub vtk: Option<(PathBuf, f64)>,
     pub quiet: bool,
+    pub backend: Backend,
 }
+
+/// Samples of the surge front per run: steps land on these times (on the GPU the
+/// particles come back for them), so they are few, and the curve is interpolated.
+pub const FRONT_SAMPLES: f64 = 200.0;
 
 pub struct CaseResult<T: Real, K: Kernel> {
     pub tank: TankScene<T, K>,
     pub stats: RunStats,
-    /// (t, largest fluid x) after every step, starting at t = 0.
+    /// (t, largest fluid x) at `FRONT_SAMPLES` times, starting at t = 0.
     pub front: Vec<(f64, f64)>,
     /// Largest number of fluid particles outside the tank at any step.
     pub max_escaped: usize,
@@ -31,13 +36,32 @@ struct Probe {
     max_escaped: usize,
     fluid: usize,
     tank_size: [f64; 2],
+    every: f64,
+    next: f64,
 }
 
 impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
+    fn next_time(&self) -> Option<f64> {
+        Some(self.next)
+    }
     fn start(&mut self, scene: &Scene<T, 2, K>, state: &RunState) -> Result<()> {
+        self.next = 0.0;
         self.step(scene, state)
     }
+    fn finish(&mut self, scene: &Scene<T, 2, K>, state: &RunState) -> Result<()> {
+        if self.front.last().is_none_or(|f| f.0 < state.t) {
+            self.next = state.t;
+            return self.step(scene, state);
+        }
+        Ok(())
+    }
     fn step(&mut self, scene: &Scene<T, 2, K>, state: &RunState) -> Result<()> {
+        if state.t < self.next * (1.0 - 1e-9) {
+            return Ok(());
+        }
+        while self.next <= state.t * (1.0 + 1e-9) {
+            self.next += self.every;
+        }
         let x = scene.slots[self.fluid].system.positions();
         let mut front = f64::NEG_INFINITY;
         let mut escaped = 0;
@@ -72,6 +96,8 @@ pub fn run_tank<T: Real, K: Kernel>(
         max_escaped: 0,
         fluid: tank.fluid.index,
         tank_size: setup.tank_size,
+        every: opts.t_end / FRONT_SAMPLES,
+        next: 0.0,
     };
     let mut progress = Progress::new(opts.quiet);
     let mut saver = opts
@@ -83,7 +109,8 @@ pub fn run_tank<T: Real, K: Kernel>(
     if let Some(s) = saver.as_mut() {
         callbacks.push(s);
     }
-    let stats = run(
+    let stats = run_on(
+        opts.backend,
         &mut tank.scene,
         opts.integrator,
         step,

@@ -1,0 +1,611 @@
+//! The GPU executor: a scene's systems, passes and integrator as device buffers and
+//! pipelines, and the run loop that advances it in batches of steps between the times
+//! the callbacks need to see the particles.
+
+use super::layout::SystemLayout;
+use super::machinery::{ControlInit, DeviceGrid, StepMachinery, MAX_BATCH};
+use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Binding, Kernels};
+use super::Gpu;
+use crate::callbacks::{Callback, RunState};
+use crate::error::{input, Error, Result};
+pub use crate::scene::PhaseTimes;
+use crate::integrators::{check_end_time, next_stop, Integrator, RunStats, StepSize, CK_A, CK_B};
+use crate::scene::Scene;
+use crate::system::Role;
+use crate::wgsl::{check_module, integrate_module};
+use crate::{Kernel, Real};
+use std::time::Instant;
+
+struct DeviceSystem {
+    name: String,
+    layout: SystemLayout,
+    data: wgpu::Buffer,
+    staging: wgpu::Buffer,
+    grid: Option<DeviceGrid>,
+    moves: bool,
+    integrate: Option<Kernels>,
+    check: Kernels,
+    /// Byte ranges cleared before every right-hand side.
+    cleared: Vec<(u64, u64)>,
+}
+
+struct DevicePass {
+    kernels: Kernels,
+    particles: usize,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Phase {
+    Search,
+    Interactions,
+    Integration,
+}
+
+/// Records commands into one encoder; when profiling, submits and waits at every change
+/// of phase and charges the wall time to the phase that ran.
+struct Recorder<'g> {
+    gpu: &'g Gpu,
+    encoder: wgpu::CommandEncoder,
+    profile: Option<(PhaseTimes, Phase, Instant)>,
+}
+
+impl<'g> Recorder<'g> {
+    fn new(gpu: &'g Gpu, profile: bool) -> Self {
+        Recorder {
+            gpu,
+            encoder: gpu.device.create_command_encoder(&Default::default()),
+            profile: profile.then(|| (PhaseTimes::default(), Phase::Integration, Instant::now())),
+        }
+    }
+    fn phase(&mut self, next: Phase) {
+        let Some((_, current, _)) = self.profile else {
+            return;
+        };
+        if current == next {
+            return;
+        }
+        self.flush();
+        if let Some(p) = &mut self.profile {
+            p.1 = next;
+        }
+    }
+    fn flush(&mut self) {
+        let enc = std::mem::replace(
+            &mut self.encoder,
+            self.gpu.device.create_command_encoder(&Default::default()),
+        );
+        self.gpu.queue.submit([enc.finish()]);
+        if let Some((times, phase, since)) = &mut self.profile {
+            let _ = self.gpu.device.poll(wgpu::PollType::wait_indefinitely());
+            let dt = since.elapsed().as_secs_f64();
+            match phase {
+                Phase::Search => times.neighbor_search += dt,
+                Phase::Interactions => times.interactions += dt,
+                Phase::Integration => times.integration += dt,
+            }
+            *since = Instant::now();
+        }
+    }
+}
+
+/// A scene on the device.
+pub struct DeviceScene {
+    gpu: &'static Gpu,
+    systems: Vec<DeviceSystem>,
+    passes: Vec<DevicePass>,
+    step: StepMachinery,
+    readback: wgpu::Buffer,
+    integrator: Integrator,
+    fresh: bool,
+    grids_built: bool,
+    pub rhs_evaluations: u64,
+}
+
+/// What the device reports after a batch.
+struct BatchReport {
+    dts: Vec<f64>,
+    landed: bool,
+    /// (system, field, particle, step in the batch) of the first non-finite value.
+    bad: Option<(usize, usize, usize, usize)>,
+    failed_dt: Option<f64>,
+}
+
+const CONTROL_BYTES: u64 = 48;
+
+impl DeviceScene {
+    /// Uploads a prepared scene and builds its pipelines.
+    pub fn new<T: Real, const D: usize, K: Kernel>(
+        gpu: &'static Gpu,
+        scene: &mut Scene<T, D, K>,
+        integrator: Integrator,
+    ) -> Result<Self> {
+        scene.prepare()?;
+        let dev = &gpu.device;
+        let max_binding = gpu.limits.max_storage_buffer_binding_size as usize;
+        let usages: Vec<_> = scene.passes.iter().map(|p| p.usage()).collect();
+        let needs_grid: Vec<bool> = (0..scene.slots.len())
+            .map(|s| usages.iter().any(|u| u.is_pair && u.b == Some(s)))
+            .collect();
+        let h = scene.kernel.h.f64();
+        let radius = scene.kernel.radius.f64();
+        let lsrk: Vec<(f64, f64)> = CK_A.iter().copied().zip(CK_B.iter().copied()).collect();
+        let step_dummy = zeroed(dev, "unbound", 1);
+        let mut systems = Vec::new();
+        // The step control's buffers come first: the integrate and check kernels bind them.
+        let mut velocities = Vec::new();
+        let mut layouts = Vec::new();
+        let mut datas = Vec::new();
+        for slot in &scene.slots {
+            let layout = SystemLayout::new(slot.system.as_ref());
+            if 4 * layout.words > max_binding {
+                return input(format!(
+                    "system `{}` needs {} MB on the GPU, more than the adapter binds at once ({} MB)",
+                    slot.name,
+                    4 * layout.words / (1 << 20),
+                    max_binding / (1 << 20)
+                ));
+            }
+            let data = storage(dev, &slot.name, &floats(&layout.pack(slot.system.as_ref())));
+            layouts.push(layout);
+            datas.push(data);
+        }
+        for (s, slot) in scene.slots.iter().enumerate() {
+            let fields = slot.system.fields();
+            if let Some(v) = fields.iter().position(|f| f.role == Role::Velocity) {
+                if let Some(o) = layouts[s].offsets[v] {
+                    velocities.push((s, o));
+                }
+            }
+        }
+        let vel_refs: Vec<(&wgpu::Buffer, usize, u32)> = velocities
+            .iter()
+            .map(|&(s, o)| (&datas[s], layouts[s].n, o))
+            .collect();
+        let step = StepMachinery::new(gpu, D, scene.slots.len(), &vel_refs)?;
+        step.reset_watchdog(gpu, scene.slots.len());
+        let mut metas = Vec::new();
+        for (s, (slot, (layout, data))) in scene
+            .slots
+            .iter()
+            .zip(layouts.into_iter().zip(datas))
+            .enumerate()
+        {
+            let fields = slot.system.fields();
+            let meta = storage(dev, &format!("{} meta", slot.name), &words(&layout.meta));
+            let grid = if needs_grid[s] {
+                let x = fields.iter().position(|f| f.role == Role::Position).unwrap();
+                Some(DeviceGrid::new(
+                    gpu,
+                    &slot.name,
+                    D,
+                    &data,
+                    layout.n,
+                    layout.offsets[x].unwrap_or(0),
+                    radius as f32,
+                )?)
+            } else {
+                None
+            };
+            let integrate = if layout.integrated.is_empty() {
+                None
+            } else {
+                let mut entries = vec!["kick_full", "kick_half", "drift"];
+                let names: Vec<String> = (0..lsrk.len()).map(|i| format!("lsrk_{i}")).collect();
+                entries.extend(names.iter().map(|s| s.as_str()));
+                Some(Kernels::new(
+                    dev,
+                    &format!("integrate {}", slot.name),
+                    &integrate_module(D, fields, &layout.allocated, &lsrk),
+                    &entries,
+                    &[
+                        (Binding::ReadWrite, &data),
+                        (Binding::Read, &meta),
+                        (Binding::Read, &step.control),
+                    ],
+                )?)
+            };
+            let check = Kernels::new(
+                dev,
+                &format!("watchdog {}", slot.name),
+                &check_module(D, fields, &layout.allocated, s),
+                &["main"],
+                &[
+                    (Binding::Read, &data),
+                    (Binding::Read, &meta),
+                    (Binding::Read, &step.control),
+                    (Binding::ReadWrite, &step.status),
+                ],
+            )?;
+            let cleared = (0..fields.len())
+                .filter(|&f| slot.cleared() & (1 << f) != 0)
+                .filter_map(|f| layout.range(f, fields[f].kind, D))
+                .map(|(o, n)| (4 * o, 4 * n))
+                .filter(|r| r.1 > 0)
+                .collect();
+            let staging = dev.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("download"),
+                size: data.size(),
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            metas.push(meta);
+            systems.push(DeviceSystem {
+                name: slot.name.clone(),
+                moves: slot.moves(),
+                layout,
+                data,
+                staging,
+                grid,
+                integrate,
+                check,
+                cleared,
+            });
+        }
+        let sigma = K::sigma(D) / h.powi(D as i32);
+        let mut passes = Vec::new();
+        for (p, u) in scene.passes.iter().zip(&usages) {
+            let label = p.describe(&scene.slots);
+            let source = p.wgsl_module();
+            let a = &systems[u.a];
+            let kernels = if u.is_pair {
+                let b = u.b.unwrap();
+                let grid = systems[b].grid.as_ref().unwrap();
+                let mut k = floats(&[h as f32, radius as f32, sigma as f32, (sigma / h) as f32]);
+                k.extend(floats(&[1.0 / radius as f32]));
+                k.extend(words(&[grid.table - 1, 0, 0]));
+                let kernel = uniform(dev, "kernel", &k);
+                let same = b == u.a;
+                Kernels::new(
+                    dev,
+                    &label,
+                    &source,
+                    &["main"],
+                    &[
+                        (Binding::ReadWrite, &a.data),
+                        (Binding::Read, &metas[u.a]),
+                        (Binding::Read, if same { &step_dummy } else { &systems[b].data }),
+                        (Binding::Read, if same { &step_dummy } else { &metas[b] }),
+                        (Binding::Uniform, &kernel),
+                        (Binding::Read, &grid.cell_start),
+                        (Binding::Read, &grid.sorted),
+                    ],
+                )?
+            } else {
+                Kernels::new(
+                    dev,
+                    &label,
+                    &source,
+                    &["main"],
+                    &[(Binding::ReadWrite, &a.data), (Binding::Read, &metas[u.a])],
+                )?
+            };
+            passes.push(DevicePass {
+                kernels,
+                particles: a.layout.n,
+            });
+        }
+        let readback = dev.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("step report"),
+            size: CONTROL_BYTES + 8 * systems.len() as u64 + 4 * MAX_BATCH as u64,
+            usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        Ok(DeviceScene {
+            gpu,
+            systems,
+            passes,
+            step,
+            readback,
+            integrator,
+            fresh: false,
+            grids_built: false,
+            rhs_evaluations: 0,
+        })
+    }
+
+    fn encode_rhs(&mut self, rec: &mut Recorder<'_>) {
+        rec.phase(Phase::Search);
+        for s in &self.systems {
+            if let Some(g) = &s.grid {
+                if s.moves || !self.grids_built {
+                    g.encode(&mut rec.encoder);
+                }
+            }
+        }
+        self.grids_built = true;
+        rec.phase(Phase::Interactions);
+        for s in &self.systems {
+            for &(o, n) in &s.cleared {
+                rec.encoder.clear_buffer(&s.data, o, Some(n));
+            }
+        }
+        let mut pass = rec.encoder.begin_compute_pass(&Default::default());
+        for p in &self.passes {
+            p.kernels.dispatch(&mut pass, "main", groups64(p.particles));
+        }
+    }
+
+    fn encode_integrate(&self, rec: &mut Recorder<'_>, entry: &str) {
+        rec.phase(Phase::Integration);
+        let mut pass = rec.encoder.begin_compute_pass(&Default::default());
+        for s in &self.systems {
+            if let Some(k) = &s.integrate {
+                k.dispatch(&mut pass, entry, groups64(s.layout.n));
+            }
+        }
+    }
+
+    /// One step: its size from the current state, the integrator's stages, the watchdog.
+    fn encode_step(&mut self, rec: &mut Recorder<'_>) {
+        rec.phase(Phase::Integration);
+        {
+            let mut pass = rec.encoder.begin_compute_pass(&Default::default());
+            self.step.encode_step_size(&mut pass);
+        }
+        match self.integrator {
+            Integrator::SymplecticEuler => {
+                self.encode_rhs(rec);
+                rec.phase(Phase::Integration);
+                let mut pass = rec.encoder.begin_compute_pass(&Default::default());
+                for s in &self.systems {
+                    if let Some(k) = &s.integrate {
+                        k.dispatch(&mut pass, "kick_full", groups64(s.layout.n));
+                        k.dispatch(&mut pass, "drift", groups64(s.layout.n));
+                    }
+                }
+            }
+            Integrator::VerletKdk => {
+                if !self.fresh {
+                    self.encode_rhs(rec);
+                }
+                rec.phase(Phase::Integration);
+                {
+                    let mut pass = rec.encoder.begin_compute_pass(&Default::default());
+                    for s in &self.systems {
+                        if let Some(k) = &s.integrate {
+                            k.dispatch(&mut pass, "kick_half", groups64(s.layout.n));
+                            k.dispatch(&mut pass, "drift", groups64(s.layout.n));
+                        }
+                    }
+                }
+                self.encode_rhs(rec);
+                self.encode_integrate(rec, "kick_half");
+                self.fresh = true;
+            }
+            Integrator::CarpenterKennedy2N54 => {
+                for stage in 0..CK_A.len() {
+                    self.encode_rhs(rec);
+                    self.encode_integrate(rec, &format!("lsrk_{stage}"));
+                }
+            }
+        }
+        rec.phase(Phase::Integration);
+        let mut pass = rec.encoder.begin_compute_pass(&Default::default());
+        for s in &self.systems {
+            s.check.dispatch(&mut pass, "main", groups64(s.layout.n));
+        }
+    }
+
+    fn control(&self, step: &StepSize, h: f64, remaining: f64) -> ControlInit {
+        let mut limit = step.max;
+        if step.gravity > 0.0 {
+            limit = limit.min(0.25 * (h / step.gravity).sqrt());
+        }
+        if step.viscosity > 0.0 {
+            limit = limit.min(0.125 * h * h / step.viscosity);
+        }
+        ControlInit {
+            remaining: remaining as f32,
+            cfl_h: (step.cfl * h) as f32,
+            sound_speed: step.sound_speed as f32,
+            dt_limit: limit.min(f32::MAX as f64) as f32,
+            systems: self.systems.len() as u32,
+        }
+    }
+
+    /// Up to `steps` steps towards a stop `remaining` seconds away.
+    fn run_batch(&mut self, step: &StepSize, h: f64, remaining: f64, steps: usize) -> Result<BatchReport> {
+        let gpu = self.gpu;
+        self.step.start_batch(gpu, &self.control(step, h, remaining));
+        let mut rec = Recorder::new(gpu, false);
+        for _ in 0..steps.clamp(1, MAX_BATCH) {
+            self.encode_step(&mut rec);
+        }
+        let n = self.systems.len() as u64;
+        rec.encoder
+            .copy_buffer_to_buffer(&self.step.control, 0, &self.readback, 0, CONTROL_BYTES);
+        rec.encoder
+            .copy_buffer_to_buffer(&self.step.status, 0, &self.readback, CONTROL_BYTES, 8 * n);
+        rec.encoder.copy_buffer_to_buffer(
+            &self.step.dts,
+            0,
+            &self.readback,
+            CONTROL_BYTES + 8 * n,
+            4 * MAX_BATCH as u64,
+        );
+        rec.flush();
+        let bytes = read(gpu, &self.readback)?;
+        let word = |i: usize| u32::from_le_bytes(bytes[4 * i..4 * i + 4].try_into().unwrap());
+        let float = |i: usize| f32::from_bits(word(i)) as f64;
+        let (landed, taken, failed) = (word(3) != 0, word(8) as usize, word(9) != 0);
+        let dts_at = 12 + 2 * n as usize;
+        let dts: Vec<f64> = (0..taken).map(|s| float(dts_at + s)).collect();
+        let mut bad = None;
+        for s in 0..n as usize {
+            let (st, key) = (word(12 + 2 * s), word(13 + 2 * s));
+            if st != u32::MAX && bad.is_none_or(|b: (usize, usize, usize, usize)| (st as usize) < b.3) {
+                let count = self.systems[s].layout.n.max(1);
+                bad = Some((s, key as usize / count, key as usize % count, st as usize));
+            }
+        }
+        Ok(BatchReport {
+            dts,
+            landed,
+            bad,
+            failed_dt: failed.then(|| float(dts_at + taken)),
+        })
+    }
+
+    /// Brings every system's particle data back into the scene.
+    pub fn download<T: Real, const D: usize, K: Kernel>(&self, scene: &mut Scene<T, D, K>) -> Result<()> {
+        let mut enc = self.gpu.device.create_command_encoder(&Default::default());
+        for s in &self.systems {
+            enc.copy_buffer_to_buffer(&s.data, 0, &s.staging, 0, s.data.size());
+        }
+        self.gpu.queue.submit([enc.finish()]);
+        for (s, slot) in self.systems.iter().zip(&mut scene.slots) {
+            let bytes = read(self.gpu, &s.staging)?;
+            let data: Vec<f32> = bytes
+                .chunks_exact(4)
+                .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
+                .collect();
+            s.layout.unpack(slot.system.as_mut(), &data);
+        }
+        Ok(())
+    }
+
+    /// Runs `steps` steps of size set by `step`, waiting at each change of phase, and
+    /// returns where the time went. Slower than a batch: for the benchmark's breakdown.
+    pub fn profile(&mut self, step: &StepSize, h: f64, steps: usize) -> PhaseTimes {
+        let gpu = self.gpu;
+        self.step
+            .start_batch(gpu, &self.control(step, h, f64::MAX / 4.0));
+        let mut rec = Recorder::new(gpu, true);
+        rec.flush();
+        if let Some(p) = &mut rec.profile {
+            p.0 = PhaseTimes::default();
+        }
+        for _ in 0..steps {
+            self.encode_step(&mut rec);
+        }
+        rec.flush();
+        rec.profile.map(|p| p.0).unwrap_or_default()
+    }
+
+    pub fn system_names(&self) -> Vec<&str> {
+        self.systems.iter().map(|s| s.name.as_str()).collect()
+    }
+}
+
+/// As the CPU counts them: Verlet evaluates once more before its first step.
+fn rhs_evaluations(integrator: Integrator, steps: u64) -> u64 {
+    steps * integrator.stages() + u64::from(integrator == Integrator::VerletKdk && steps > 0)
+}
+
+fn read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
+    let (tx, rx) = std::sync::mpsc::channel();
+    buffer.map_async(wgpu::MapMode::Read, .., move |r| {
+        let _ = tx.send(r);
+    });
+    gpu.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| Error::Input(format!("the GPU stopped responding: {e}")))?;
+    rx.recv()
+        .map_err(|_| Error::Input("the GPU dropped a download".into()))?
+        .map_err(|e| Error::Input(format!("the GPU failed a download: {e}")))?;
+    let bytes = buffer
+        .get_mapped_range(..)
+        .map_err(|e| Error::Input(format!("the GPU failed a download: {e}")))?
+        .to_vec();
+    buffer.unmap();
+    Ok(bytes)
+}
+
+/// Runs the scene from t = 0 to `t_end` on the GPU, in f32, with the same integrator,
+/// step-size rule, landing on callback times, and watchdog as `integrators::run`.
+pub fn run<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    integrator: Integrator,
+    step: StepSize,
+    t_end: f64,
+    callbacks: &mut [&mut dyn Callback<T, D, K>],
+) -> Result<RunStats> {
+    check_end_time(t_end)?;
+    scene.prepare()?;
+    let gpu = super::gpu()?;
+    let start = Instant::now();
+    let mut dev = DeviceScene::new(gpu, scene, integrator)?;
+    let h = scene.kernel.h.f64();
+    let mut state = RunState::new(t_end, scene.particles());
+    let mut stats = RunStats {
+        min_dt: f64::INFINITY,
+        ..Default::default()
+    };
+    for c in callbacks.iter_mut() {
+        c.start(scene, &state)?;
+    }
+    let mut dt_estimate = step.dt(scene);
+    while state.t < t_end * (1.0 - 1e-12) {
+        let t_stop = next_stop(callbacks, state.t, t_end);
+        let remaining = t_stop - state.t;
+        // Enough steps to reach the stop if dt stays as it was, and one for the landing.
+        let steps = (remaining / dt_estimate).ceil().min(MAX_BATCH as f64) as usize + 1;
+        let t0 = state.t;
+        let report = dev.run_batch(&step, h, remaining, steps)?;
+        for (k, &dt) in report.dts.iter().enumerate() {
+            state.t += dt;
+            state.step += 1;
+            state.dt = dt;
+            stats.min_dt = stats.min_dt.min(dt);
+            stats.max_dt = stats.max_dt.max(dt);
+            if report.bad.is_some_and(|b| b.3 == k) {
+                break;
+            }
+        }
+        stats.rhs_evaluations = rhs_evaluations(integrator, state.step);
+        if report.landed {
+            state.t = t_stop;
+        }
+        if let Some((s, field, particle, _)) = report.bad {
+            dev.download(scene)?;
+            let fields = scene.slots[s].system.fields();
+            let value = scene.slots[s]
+                .system
+                .field_data(field)
+                .first_non_finite()
+                .map(|v| v.1.f64())
+                .unwrap_or(f64::NAN);
+            return Err(Error::NonFinite {
+                system: scene.slots[s].name.clone(),
+                field: fields[field].name.to_string(),
+                particle,
+                value,
+                time: state.t,
+                step: state.step,
+            });
+        }
+        if let Some(dt) = report.failed_dt {
+            return input(format!("the step size became {dt} at t = {}", state.t));
+        }
+        if state.t <= t0 && !report.landed {
+            return input(format!("the GPU made no progress at t = {}", state.t));
+        }
+        if let Some(&dt) = report.dts.last() {
+            dt_estimate = dt.max(1e-300);
+        }
+        state.rhs_evaluations = stats.rhs_evaluations;
+        state.wall_seconds = start.elapsed().as_secs_f64();
+        let synced = report.landed;
+        if synced {
+            dev.download(scene)?;
+        }
+        for c in callbacks.iter_mut() {
+            if synced || !c.needs_state() {
+                c.step(scene, &state)?;
+            }
+        }
+    }
+    dev.download(scene)?;
+    for c in callbacks.iter_mut() {
+        c.finish(scene, &state)?;
+    }
+    stats.time_steps = state.step;
+    stats.rhs_evaluations = rhs_evaluations(integrator, state.step);
+    stats.wall_seconds = start.elapsed().as_secs_f64();
+    stats.t = state.t;
+    scene.rhs_evaluations += stats.rhs_evaluations;
+    if stats.time_steps == 0 {
+        stats.min_dt = 0.0;
+    }
+    Ok(stats)
+}

@@ -1,0 +1,370 @@
+//! Hand-written runtime machinery on the device (no method code): the neighbour grid's
+//! counting sort and prefix sum, the largest speed and the step size.
+
+use super::pipelines::{groups64, uniform, words, zeroed, Binding, Kernels};
+use super::Gpu;
+use crate::error::Result;
+use crate::wgsl::{grid_functions, prelude, STEP_CONTROL};
+
+/// Counts per workgroup of the scan: 256 invocations of 4 cells each.
+const SCAN_BLOCK: u32 = 1024;
+
+const SORT: &str = r#"
+struct SortParams { n: u32, pos_offset: u32, table: u32, inv_cell: f32 }
+@group(0) @binding(0) var<storage, read> data: array<f32>;
+@group(0) @binding(1) var<uniform> params: SortParams;
+@group(0) @binding(2) var<storage, read_write> counts: array<atomic<u32>>;
+@group(0) @binding(3) var<storage, read_write> buckets: array<u32>;
+@group(0) @binding(4) var<storage, read_write> ranks: array<u32>;
+@group(0) @binding(5) var<storage, read_write> cell_start: array<u32>;
+@group(0) @binding(6) var<storage, read_write> sorted: array<u32>;
+@group(0) @binding(7) var<storage, read_write> block_sums: array<u32>;
+
+var<workgroup> tmp: array<u32, 256>;
+
+fn position(i: u32) -> VecN {
+    var x = VecN();
+    for (var k = 0u; k < DIM; k++) { x[k] = data[params.pos_offset + DIM * i + k]; }
+    return x;
+}
+
+// Each particle's bucket, and its rank among the particles of that bucket.
+@compute @workgroup_size(64)
+fn count(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = gid.x + gid.y * nwg.x * 64u;
+    if (i >= params.n) { return; }
+    let b = grid_hash(grid_cell(position(i), params.inv_cell), params.table - 1u);
+    buckets[i] = b;
+    ranks[i] = atomicAdd(&counts[b], 1u);
+}
+
+fn exclusive_scan(l: u32, v: u32) -> u32 {
+    tmp[l] = v;
+    workgroupBarrier();
+    for (var off = 1u; off < 256u; off = off << 1u) {
+        var t = 0u;
+        if (l >= off) { t = tmp[l - off]; }
+        workgroupBarrier();
+        tmp[l] = tmp[l] + t;
+        workgroupBarrier();
+    }
+    return tmp[l] - v;
+}
+
+// The prefix sum of the counts in three passes: block totals, their scan, the scan within
+// each block offset by its block's start.
+@compute @workgroup_size(256)
+fn scan_reduce(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let base = wid.x * 1024u + lid.x * 4u;
+    var s = 0u;
+    for (var k = 0u; k < 4u; k++) { s += atomicLoad(&counts[base + k]); }
+    let before = exclusive_scan(lid.x, s);
+    if (lid.x == 255u) { block_sums[wid.x] = before + s; }
+}
+
+@compute @workgroup_size(256)
+fn scan_blocks(@builtin(local_invocation_id) lid: vec3<u32>) {
+    let blocks = params.table / 1024u;
+    let per = (blocks + 255u) / 256u;
+    let first = lid.x * per;
+    var s = 0u;
+    for (var k = 0u; k < per; k++) { if (first + k < blocks) { s += block_sums[first + k]; } }
+    var run = exclusive_scan(lid.x, s);
+    for (var k = 0u; k < per; k++) {
+        if (first + k < blocks) {
+            let v = block_sums[first + k];
+            block_sums[first + k] = run;
+            run += v;
+        }
+    }
+}
+
+@compute @workgroup_size(256)
+fn scan_apply(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>) {
+    let base = wid.x * 1024u + lid.x * 4u;
+    var c: array<u32, 4>;
+    var s = 0u;
+    for (var k = 0u; k < 4u; k++) { c[k] = atomicLoad(&counts[base + k]); s += c[k]; }
+    var run = block_sums[wid.x] + exclusive_scan(lid.x, s);
+    for (var k = 0u; k < 4u; k++) { cell_start[base + k] = run; run += c[k]; }
+    if (wid.x == 0u && lid.x == 0u) { cell_start[params.table] = params.n; }
+}
+
+@compute @workgroup_size(64)
+fn scatter(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = gid.x + gid.y * nwg.x * 64u;
+    if (i >= params.n) { return; }
+    sorted[cell_start[buckets[i]] + ranks[i]] = i;
+}
+
+// Atomics hand out ranks in any order; sorting each bucket by particle index makes the
+// order of neighbours, hence of the sums, the same in every run.
+@compute @workgroup_size(64)
+fn order_buckets(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let b = gid.x + gid.y * nwg.x * 64u;
+    if (b >= params.table) { return; }
+    let first = cell_start[b];
+    let end = cell_start[b + 1u];
+    for (var q = first + 1u; q < end; q++) {
+        let v = sorted[q];
+        var p = q;
+        while (p > first && sorted[p - 1u] > v) {
+            sorted[p] = sorted[p - 1u];
+            p--;
+        }
+        sorted[p] = v;
+    }
+}
+"#;
+
+/// The neighbour grid of one system on the device, rebuilt from its positions.
+pub struct DeviceGrid {
+    pub table: u32,
+    pub cell_start: wgpu::Buffer,
+    pub sorted: wgpu::Buffer,
+    counts: wgpu::Buffer,
+    kernels: Kernels,
+    n: usize,
+}
+
+impl DeviceGrid {
+    pub fn new(
+        gpu: &Gpu,
+        name: &str,
+        dim: usize,
+        data: &wgpu::Buffer,
+        n: usize,
+        pos_offset: u32,
+        cell: f32,
+    ) -> Result<Self> {
+        let dev = &gpu.device;
+        // Twice as many buckets as particles keeps collisions rare; a power of two (at
+        // least one scan block) makes the hash a mask and the scan blocks whole.
+        let table = (2 * n).next_power_of_two().max(SCAN_BLOCK as usize) as u32;
+        let mut p = words(&[n as u32, pos_offset, table]);
+        p.extend((1.0 / cell).to_le_bytes());
+        let params = uniform(dev, "sort params", &p);
+        let counts = zeroed(dev, "grid counts", table as usize);
+        let buckets = zeroed(dev, "grid buckets", n);
+        let ranks = zeroed(dev, "grid ranks", n);
+        let cell_start = zeroed(dev, "grid cell start", table as usize + 1);
+        let sorted = zeroed(dev, "grid sorted", n);
+        let block_sums = zeroed(dev, "grid block sums", (table / SCAN_BLOCK) as usize);
+        let source = format!(
+            "{}{}const DIM: u32 = {dim}u;\n{SORT}",
+            prelude(dim),
+            grid_functions(dim)
+        );
+        let kernels = Kernels::new(
+            dev,
+            &format!("grid of {name}"),
+            &source,
+            &[
+                "count",
+                "scan_reduce",
+                "scan_blocks",
+                "scan_apply",
+                "scatter",
+                "order_buckets",
+            ],
+            &[
+                (Binding::Read, data),
+                (Binding::Uniform, &params),
+                (Binding::ReadWrite, &counts),
+                (Binding::ReadWrite, &buckets),
+                (Binding::ReadWrite, &ranks),
+                (Binding::ReadWrite, &cell_start),
+                (Binding::ReadWrite, &sorted),
+                (Binding::ReadWrite, &block_sums),
+            ],
+        )?;
+        Ok(DeviceGrid {
+            table,
+            cell_start,
+            sorted,
+            counts,
+            kernels,
+            n,
+        })
+    }
+
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.clear_buffer(&self.counts, 0, None);
+        let mut pass = encoder.begin_compute_pass(&Default::default());
+        let k = &self.kernels;
+        k.dispatch(&mut pass, "count", groups64(self.n));
+        k.dispatch(&mut pass, "scan_reduce", self.table / SCAN_BLOCK);
+        k.dispatch(&mut pass, "scan_blocks", 1);
+        k.dispatch(&mut pass, "scan_apply", self.table / SCAN_BLOCK);
+        k.dispatch(&mut pass, "scatter", groups64(self.n));
+        k.dispatch(&mut pass, "order_buckets", groups64(self.table as usize));
+    }
+}
+
+const SPEED: &str = r#"
+struct SpeedParams { n: u32, vel_offset: u32, pad0: u32, pad1: u32 }
+@group(0) @binding(0) var<storage, read> data: array<f32>;
+@group(0) @binding(1) var<uniform> params: SpeedParams;
+@group(0) @binding(2) var<storage, read_write> vmax: array<atomic<u32>>;
+var<workgroup> red: array<f32, 64>;
+
+@compute @workgroup_size(64)
+fn max_speed(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>,
+             @builtin(local_invocation_index) l: u32) {
+    let i = gid.x + gid.y * nwg.x * 64u;
+    var s = 0.0;
+    if (i < params.n) {
+        var v = VecN();
+        for (var k = 0u; k < DIM; k++) { v[k] = data[params.vel_offset + DIM * i + k]; }
+        s = length(v);
+    }
+    red[l] = s;
+    workgroupBarrier();
+    for (var off = 32u; off > 0u; off = off >> 1u) {
+        if (l < off) { red[l] = max(red[l], red[l + off]); }
+        workgroupBarrier();
+    }
+    // Non-negative floats order as their bits.
+    if (l == 0u) { atomicMax(&vmax[0], bitcast<u32>(red[0])); }
+}
+"#;
+
+const STEP: &str = r#"
+@group(0) @binding(0) var<storage, read_write> control: StepControl;
+@group(0) @binding(1) var<storage, read_write> vmax: array<atomic<u32>>;
+@group(0) @binding(2) var<storage, read_write> status: array<atomic<u32>>;
+@group(0) @binding(3) var<storage, read_write> dts: array<f32>;
+
+// dt = min(cfl h / (c0 + |v|max), the fixed limits), landing on the next stop: the
+// remaining time is taken whole when it is within one step, halved within 1.5 steps.
+@compute @workgroup_size(1)
+fn step_size() {
+    let s = control.step;
+    var dt = control.cfl_h / (control.sound_speed + bitcast<f32>(atomicLoad(&vmax[0])));
+    atomicStore(&vmax[0], 0u);
+    dt = min(dt, control.dt_limit);
+    var bad = false;
+    for (var k = 0u; k < control.systems; k++) {
+        bad = bad || atomicLoad(&status[2u * k]) != 0xffffffffu;
+    }
+    if (bad || control.landed != 0u || control.failed != 0u) {
+        dt = 0.0;
+    } else if (!(dt > 0.0) || dt > 3.0e38) {
+        control.failed = 1u;
+        dts[s] = dt;
+        dt = 0.0;
+    } else {
+        let rem = control.remaining;
+        if (dt >= rem) {
+            dt = rem;
+            control.landed = 1u;
+        } else if (1.5 * dt > rem) {
+            dt = 0.5 * rem;
+        }
+        control.remaining = rem - dt;
+        control.steps_taken += 1u;
+    }
+    control.dt = dt;
+    if (control.failed == 0u) { dts[s] = dt; }
+    control.step = s + 1u;
+}
+"#;
+
+/// The step control on the device: the largest speed, the step size of every step of a
+/// batch, and the watchdog's report.
+pub struct StepMachinery {
+    pub control: wgpu::Buffer,
+    pub status: wgpu::Buffer,
+    pub dts: wgpu::Buffer,
+    step: Kernels,
+    speeds: Vec<(Kernels, usize)>,
+}
+
+/// What the host sets before a batch.
+pub struct ControlInit {
+    pub remaining: f32,
+    pub cfl_h: f32,
+    pub sound_speed: f32,
+    pub dt_limit: f32,
+    pub systems: u32,
+}
+
+pub const MAX_BATCH: usize = 256;
+
+impl StepMachinery {
+    /// `velocities`: (data buffer, particle count, velocity offset) of each moving system.
+    pub fn new(
+        gpu: &Gpu,
+        dim: usize,
+        systems: usize,
+        velocities: &[(&wgpu::Buffer, usize, u32)],
+    ) -> Result<Self> {
+        let dev = &gpu.device;
+        let control = zeroed(dev, "step control", 12);
+        let status = zeroed(dev, "watchdog", 2 * systems);
+        let dts = zeroed(dev, "step sizes", MAX_BATCH);
+        let vmax = zeroed(dev, "largest speed", 1);
+        let step = Kernels::new(
+            dev,
+            "step size",
+            &format!("{STEP_CONTROL}{STEP}"),
+            &["step_size"],
+            &[
+                (Binding::ReadWrite, &control),
+                (Binding::ReadWrite, &vmax),
+                (Binding::ReadWrite, &status),
+                (Binding::ReadWrite, &dts),
+            ],
+        )?;
+        let source = format!("{}const DIM: u32 = {dim}u;\n{SPEED}", prelude(dim));
+        let mut speeds = Vec::new();
+        for &(data, n, offset) in velocities {
+            let params = uniform(dev, "speed params", &words(&[n as u32, offset, 0, 0]));
+            let k = Kernels::new(
+                dev,
+                "largest speed",
+                &source,
+                &["max_speed"],
+                &[
+                    (Binding::Read, data),
+                    (Binding::Uniform, &params),
+                    (Binding::ReadWrite, &vmax),
+                ],
+            )?;
+            speeds.push((k, n));
+        }
+        Ok(StepMachinery {
+            control,
+            status,
+            dts,
+            step,
+            speeds,
+        })
+    }
+
+    /// Resets the control for a batch (the watchdog keeps its report).
+    pub fn start_batch(&self, gpu: &Gpu, c: &ControlInit) {
+        let mut b = Vec::new();
+        b.extend(0f32.to_le_bytes()); // dt
+        b.extend(c.remaining.to_le_bytes());
+        b.extend(words(&[0, 0])); // step, landed
+        b.extend(c.cfl_h.to_le_bytes());
+        b.extend(c.sound_speed.to_le_bytes());
+        b.extend(c.dt_limit.to_le_bytes());
+        b.extend(words(&[c.systems, 0, 0, 0, 0])); // systems, steps_taken, failed, pad
+        gpu.queue.write_buffer(&self.control, 0, &b);
+    }
+
+    pub fn reset_watchdog(&self, gpu: &Gpu, systems: usize) {
+        gpu.queue
+            .write_buffer(&self.status, 0, &words(&vec![u32::MAX; 2 * systems]));
+    }
+
+    /// The step size of the next step, from the current velocities.
+    pub fn encode_step_size(&self, pass: &mut wgpu::ComputePass<'_>) {
+        for (k, n) in &self.speeds {
+            k.dispatch(pass, "max_speed", groups64(*n));
+        }
+        self.step.dispatch(pass, "step_size", 1);
+    }
+}
