@@ -1,10 +1,93 @@
-//! The cell grid finds exactly the neighbour sets of the all-pairs reference.
+//! The cell grid finds exactly the neighbour sets of the all-pairs reference; on both
+//! backends, the pair loops see exactly the neighbours within the support.
 
+use sph::integrators::Backend;
+use sph::methods::kernels::WendlandC2;
 use sph::neighbors::{AllPairs, CellGrid, NeighborSearch};
-use sph::Vector;
+use sph::{Kernel, Real, Scene, Vector};
 
 mod common;
 use common::Rng;
+
+/// Each particle counts its neighbours and sums their ids and squared ids: equal counts and
+/// sums mean equal neighbour sets (up to coincidences the random layout makes unlikely).
+#[sph::system]
+pub struct Counter {
+    #[position]
+    pub x: Vector,
+    #[constant]
+    pub id: Real,
+    #[aux]
+    pub count: Real,
+    #[aux]
+    pub id_sum: Real,
+    #[aux]
+    pub id_sq: Real,
+}
+
+#[sph::pair]
+fn count_neighbors(a: &mut Counter, b: &Counter, k: &Pair) {
+    a.count += 1.0;
+    a.id_sum += b.id;
+    a.id_sq += b.id * b.id;
+}
+
+/// Random points in a box, none within 1e-4 (relative) of the support radius from another,
+/// so that f32 and f64 agree on which pairs are neighbours.
+fn points<const D: usize>(n: usize, radius: f64, seed: u64) -> Vec<Vector<f64, D>> {
+    let mut rng = Rng(seed);
+    let side = (n as f64).powf(1.0 / D as f64) * radius / 2.5;
+    let mut out: Vec<Vector<f64, D>> = Vec::new();
+    while out.len() < n {
+        let p = Vector::<f64, D>::from_fn(|_, _| side * rng.next() - 0.3 * side);
+        if out
+            .iter()
+            .all(|q| ((p - q).norm() / radius - 1.0).abs() > 1e-4)
+        {
+            out.push(p);
+        }
+    }
+    out
+}
+
+fn device_neighbor_sets<T: Real, const D: usize>(backend: Backend) {
+    let h = 0.05;
+    let radius = h * WendlandC2::SUPPORT;
+    let x = points::<D>(if D == 2 { 400 } else { 300 }, radius, 7 + D as u64);
+    let n = x.len();
+    let mut c = Counter::<T, D>::new(x.iter().map(|p| p.map(T::of)).collect());
+    c.id = (0..n).map(|i| T::of(i as f64)).collect();
+    let mut scene = Scene::<T, D, WendlandC2>::new(h).unwrap();
+    let hc = scene.add("points", c);
+    scene.pairs(hc, hc, (CountNeighbors,));
+    common::evaluate(&mut scene, backend);
+    let c = scene.get(hc);
+    let mut with_neighbors = 0;
+    for i in 0..n {
+        let (mut count, mut sum, mut sq) = (0.0, 0.0, 0.0);
+        for (j, p) in x.iter().enumerate() {
+            if (x[i] - p).norm() < radius {
+                count += 1.0;
+                sum += j as f64;
+                sq += (j * j) as f64;
+            }
+        }
+        with_neighbors += usize::from(count > 1.0);
+        let got = (c.count[i].f64(), c.id_sum[i].f64(), c.id_sq[i].f64());
+        assert_eq!(got, (count, sum, sq), "{backend:?} {D}D: particle {i}");
+    }
+    assert!(
+        with_neighbors > n / 2,
+        "too sparse a test: {with_neighbors} of {n}"
+    );
+}
+
+fn the_pair_loops_see_exactly_the_neighbors_within_the_support<T: Real>(backend: Backend) {
+    device_neighbor_sets::<T, 2>(backend);
+    device_neighbor_sets::<T, 3>(backend);
+}
+
+on_both_backends!(the_pair_loops_see_exactly_the_neighbors_within_the_support);
 
 fn sets<N: NeighborSearch<f64, D>, const D: usize>(
     ns: &N,

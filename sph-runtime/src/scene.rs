@@ -5,7 +5,9 @@
 use crate::error::{input, Error, Result};
 use crate::kernel::KernelAt;
 use crate::neighbors::{CellGrid, NeighborSearch};
-use crate::system::{FieldData, FieldDataMut, FieldInfo, Pair, PairTerm, ParticleSystem, Role, UpdateTerm};
+use crate::system::{
+    FieldData, FieldDataMut, FieldInfo, Pair, PairTerm, ParticleSystem, Role, UpdateTerm,
+};
 use crate::{Kernel, Real, Vector};
 use rayon::prelude::*;
 use std::any::Any;

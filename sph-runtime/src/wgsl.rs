@@ -56,6 +56,7 @@ fn wgsl_type(kind: FieldKind) -> &'static str {
     }
 }
 
+#[allow(clippy::too_many_arguments)]
 /// One accessor `X_name(i)` (and a setter `X_set_name(i, v)` where `writable`) of a field
 /// stored in one `array<f32>` buffer at the offset `meta[slot]`: per-particle values lie
 /// `components` apart, a parameter is stored once. Matrices are column-major, as WGSL's.
@@ -227,15 +228,16 @@ pub fn pair_module<K: Kernel>(
         "@compute @workgroup_size(64)\nfn main({ENTRY_ARGS}) {{\n\
          \x20   let i = {PARTICLE_INDEX};\n    if (i >= A_meta[0]) {{ return; }}\n    var acc = AccA();\n    let xi = A_{xa}(i);\n\
          \x20   let ci = grid_cell(xi, kernel.inv_cell);\n\
-         \x20   // Two neighbouring cells may share a bucket: visit each bucket once.\n\
-         \x20   var seen: array<u32, 27>;\n    var n_seen = 0u;\n\
          \x20   for (var c = 0u; c < GRID_NEIGHBOR_CELLS; c++) {{\n\
-         \x20       let bucket = grid_hash(ci + grid_offset(c), kernel.table_mask);\n\
-         \x20       var dup = false;\n        for (var s = 0u; s < n_seen; s++) {{ dup = dup || seen[s] == bucket; }}\n\
-         \x20       if (dup) {{ continue; }}\n        seen[n_seen] = bucket;\n        n_seen++;\n\
+         \x20       let cell = ci + grid_offset(c);\n\
+         \x20       let bucket = grid_hash(cell, kernel.table_mask);\n\
          \x20       let end = B_cell_start[bucket + 1u];\n\
          \x20       for (var q = B_cell_start[bucket]; q < end; q++) {{\n\
-         \x20           let j = B_sorted[q];\n            let r_ab = xi - B_{xb}(j);\n            let r2 = dot(r_ab, r_ab);\n\
+         \x20           let j = B_sorted[q];\n            let xj = B_{xb}(j);\n\
+         \x20           // A bucket may hold other cells too (hash collisions): take each\n\
+         \x20           // particle from its own cell only, so none is visited twice.\n\
+         \x20           if (any(grid_cell(xj, kernel.inv_cell) != cell)) {{ continue; }}\n\
+         \x20           let r_ab = xi - xj;\n            let r2 = dot(r_ab, r_ab);\n\
          \x20           if (r2 >= kernel.radius * kernel.radius) {{ continue; }}\n            var k: Pair;\n            k.r_ab = r_ab;\n            k.r = sqrt(r2);\n            k.h = kernel.h;\n\
          \x20           k.w = kernel.norm_w * {}(k.r / kernel.h);\n            k.dw = kernel.norm_dw * {}(k.r / kernel.h);\n\
          \x20           k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);\n{calls}        }}\n    }}\n{stores}}}\n",
@@ -318,12 +320,30 @@ pub fn integrate_module(
     );
     let integrated = integrated_fields(fields, allocated);
     for &(f, _) in &integrated {
-        s.push_str(&accessor("A", "A", fields[f].name, f + 1, fields[f].kind, false, dim, true));
+        s.push_str(&accessor(
+            "A",
+            "A",
+            fields[f].name,
+            f + 1,
+            fields[f].kind,
+            false,
+            dim,
+            true,
+        ));
     }
     for (r, &(f, rate)) in integrated.iter().enumerate() {
         if !integrated.iter().any(|&(g, _)| g == rate) {
             let info = &fields[rate];
-            s.push_str(&accessor("A", "A", info.name, rate + 1, info.kind, false, dim, false));
+            s.push_str(&accessor(
+                "A",
+                "A",
+                info.name,
+                rate + 1,
+                info.kind,
+                false,
+                dim,
+                false,
+            ));
         }
         let reg = format!("k_{}", fields[f].name);
         s.push_str(&accessor(
@@ -349,7 +369,10 @@ pub fn integrate_module(
         for &(f, rate) in &integrated {
             if Some(f) != pos {
                 let (n, d) = (fields[f].name, fields[rate].name);
-                let _ = writeln!(s, "    A_set_{n}(i, A_{n}(i) + A_{d}(i) * ({factor} * dt));");
+                let _ = writeln!(
+                    s,
+                    "    A_set_{n}(i, A_{n}(i) + A_{d}(i) * ({factor} * dt));"
+                );
             }
         }
         s.push_str("}\n");
@@ -367,10 +390,7 @@ pub fn integrate_module(
         // All rates are read before any field moves: the position's rate is the velocity.
         for &(f, rate) in &integrated {
             let (n, d) = (fields[f].name, fields[rate].name);
-            let _ = writeln!(
-                s,
-                "    let k_{n} = A_k_{n}(i) * {a:e} + A_{d}(i) * dt;"
-            );
+            let _ = writeln!(s, "    let k_{n} = A_k_{n}(i) * {a:e} + A_{d}(i) * dt;");
             let _ = writeln!(s, "    A_set_k_{n}(i, k_{n});");
         }
         for &(f, _) in &integrated {

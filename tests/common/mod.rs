@@ -1,8 +1,10 @@
 //! Helpers shared by the integration tests.
 
 /// A small deterministic generator (xorshift), so the tests need no extra dependency.
+#[allow(dead_code)]
 pub struct Rng(pub u64);
 
+#[allow(dead_code)]
 impl Rng {
     /// A uniform number in [0, 1).
     pub fn next(&mut self) -> f64 {
@@ -10,5 +12,58 @@ impl Rng {
         self.0 ^= self.0 >> 7;
         self.0 ^= self.0 << 17;
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Whether the GPU tests can run. Outside CI a machine without an adapter skips them and
+/// says so; in CI (`CI` set) a missing adapter fails the test, so the GPU suite cannot
+/// pass by skipping.
+#[allow(dead_code)]
+pub fn gpu_available() -> bool {
+    match sph::gpu::gpu() {
+        Ok(_) => true,
+        Err(e) if std::env::var_os("CI").is_some() => panic!("CI is set, but {e}"),
+        Err(e) => {
+            eprintln!("SKIPPED (no GPU adapter; set CI=1 to make this a failure): {e}");
+            false
+        }
+    }
+}
+
+/// Instantiates a test case `fn name<T: Real>(backend: Backend)` per backend: `name::cpu`
+/// (in f64) and `name::gpu` (in f32, the GPU's precision).
+#[macro_export]
+macro_rules! on_both_backends {
+    ($($name:ident),+ $(,)?) => {$(
+        mod $name {
+            #[test]
+            fn cpu() {
+                super::$name::<f64>(sph::integrators::Backend::Cpu)
+            }
+            #[test]
+            fn gpu() {
+                if $crate::common::gpu_available() {
+                    super::$name::<f32>(sph::integrators::Backend::Gpu)
+                }
+            }
+        }
+    )+};
+}
+
+/// One right-hand-side evaluation of a scene on a backend, with the results in `scene`.
+#[allow(dead_code)]
+pub fn evaluate<T: sph::Real, const D: usize, K: sph::Kernel>(
+    scene: &mut sph::Scene<T, D, K>,
+    backend: sph::integrators::Backend,
+) {
+    match backend {
+        sph::integrators::Backend::Cpu => scene.rhs().unwrap(),
+        sph::integrators::Backend::Gpu => {
+            let gpu = sph::gpu::gpu().unwrap();
+            let integrator = sph::integrators::Integrator::SymplecticEuler;
+            let mut device = sph::gpu::DeviceScene::new(gpu, scene, integrator).unwrap();
+            device.evaluate();
+            device.download(scene).unwrap();
+        }
     }
 }

@@ -8,8 +8,8 @@ use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Bindin
 use super::Gpu;
 use crate::callbacks::{Callback, RunState};
 use crate::error::{input, Error, Result};
-pub use crate::scene::PhaseTimes;
 use crate::integrators::{check_end_time, next_stop, Integrator, RunStats, StepSize, CK_A, CK_B};
+pub use crate::scene::PhaseTimes;
 use crate::scene::Scene;
 use crate::system::Role;
 use crate::wgsl::{check_module, integrate_module};
@@ -173,7 +173,10 @@ impl DeviceScene {
             let fields = slot.system.fields();
             let meta = storage(dev, &format!("{} meta", slot.name), &words(&layout.meta));
             let grid = if needs_grid[s] {
-                let x = fields.iter().position(|f| f.role == Role::Position).unwrap();
+                let x = fields
+                    .iter()
+                    .position(|f| f.role == Role::Position)
+                    .unwrap();
                 Some(DeviceGrid::new(
                     gpu,
                     &slot.name,
@@ -263,7 +266,10 @@ impl DeviceScene {
                     &[
                         (Binding::ReadWrite, &a.data),
                         (Binding::Read, &metas[u.a]),
-                        (Binding::Read, if same { &step_dummy } else { &systems[b].data }),
+                        (
+                            Binding::Read,
+                            if same { &step_dummy } else { &systems[b].data },
+                        ),
                         (Binding::Read, if same { &step_dummy } else { &metas[b] }),
                         (Binding::Uniform, &kernel),
                         (Binding::Read, &grid.cell_start),
@@ -404,9 +410,16 @@ impl DeviceScene {
     }
 
     /// Up to `steps` steps towards a stop `remaining` seconds away.
-    fn run_batch(&mut self, step: &StepSize, h: f64, remaining: f64, steps: usize) -> Result<BatchReport> {
+    fn run_batch(
+        &mut self,
+        step: &StepSize,
+        h: f64,
+        remaining: f64,
+        steps: usize,
+    ) -> Result<BatchReport> {
         let gpu = self.gpu;
-        self.step.start_batch(gpu, &self.control(step, h, remaining));
+        self.step
+            .start_batch(gpu, &self.control(step, h, remaining));
         let mut rec = Recorder::new(gpu, false);
         for _ in 0..steps.clamp(1, MAX_BATCH) {
             self.encode_step(&mut rec);
@@ -414,8 +427,13 @@ impl DeviceScene {
         let n = self.systems.len() as u64;
         rec.encoder
             .copy_buffer_to_buffer(&self.step.control, 0, &self.readback, 0, CONTROL_BYTES);
-        rec.encoder
-            .copy_buffer_to_buffer(&self.step.status, 0, &self.readback, CONTROL_BYTES, 8 * n);
+        rec.encoder.copy_buffer_to_buffer(
+            &self.step.status,
+            0,
+            &self.readback,
+            CONTROL_BYTES,
+            8 * n,
+        );
         rec.encoder.copy_buffer_to_buffer(
             &self.step.dts,
             0,
@@ -433,7 +451,9 @@ impl DeviceScene {
         let mut bad = None;
         for s in 0..n as usize {
             let (st, key) = (word(12 + 2 * s), word(13 + 2 * s));
-            if st != u32::MAX && bad.is_none_or(|b: (usize, usize, usize, usize)| (st as usize) < b.3) {
+            if st != u32::MAX
+                && bad.is_none_or(|b: (usize, usize, usize, usize)| (st as usize) < b.3)
+            {
                 let count = self.systems[s].layout.n.max(1);
                 bad = Some((s, key as usize / count, key as usize % count, st as usize));
             }
@@ -447,7 +467,10 @@ impl DeviceScene {
     }
 
     /// Brings every system's particle data back into the scene.
-    pub fn download<T: Real, const D: usize, K: Kernel>(&self, scene: &mut Scene<T, D, K>) -> Result<()> {
+    pub fn download<T: Real, const D: usize, K: Kernel>(
+        &self,
+        scene: &mut Scene<T, D, K>,
+    ) -> Result<()> {
         let mut enc = self.gpu.device.create_command_encoder(&Default::default());
         for s in &self.systems {
             enc.copy_buffer_to_buffer(&s.data, 0, &s.staging, 0, s.data.size());
@@ -480,6 +503,35 @@ impl DeviceScene {
         }
         rec.flush();
         rec.profile.map(|p| p.0).unwrap_or_default()
+    }
+
+    /// One right-hand-side evaluation on the device (neighbour search and every pass),
+    /// without stepping; `download` then shows what the terms computed.
+    pub fn evaluate(&mut self) {
+        let mut rec = Recorder::new(self.gpu, false);
+        self.encode_rhs(&mut rec);
+        rec.flush();
+        self.rhs_evaluations += 1;
+    }
+
+    /// Runs `steps` steps with no stop in sight (for benchmarks), in batches, and returns
+    /// the simulated time they covered.
+    pub fn run_steps(&mut self, step: &StepSize, h: f64, steps: usize) -> Result<f64> {
+        let mut left = steps;
+        let mut t = 0.0;
+        while left > 0 {
+            let n = left.min(MAX_BATCH);
+            let report = self.run_batch(step, h, f64::MAX / 4.0, n)?;
+            if let Some((s, field, particle, _)) = report.bad {
+                return input(format!(
+                    "non-finite field {field} of system `{}` at particle {particle}",
+                    self.systems[s].name
+                ));
+            }
+            t += report.dts.iter().sum::<f64>();
+            left -= n;
+        }
+        Ok(t)
     }
 
     pub fn system_names(&self) -> Vec<&str> {

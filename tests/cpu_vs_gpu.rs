@@ -1,0 +1,118 @@
+//! The GPU against the CPU in the same precision (f32): the same dam break after the same
+//! steps, the surge-front curve, and the GPU's own determinism.
+
+use sph::callbacks::Callback;
+use sph::integrators::{run_on, Backend, Integrator, StepSize};
+use sph::methods::kernels::WendlandC2;
+use sph::scenes::cases::{martin_moyce_time, run_tank, RunOptions};
+use sph::scenes::tank::{TankScene, TankSetup};
+
+mod common;
+
+/// The Martin & Moyce dam break at 16 particles per height, `steps` steps of a fixed size
+/// (half the initial CFL step, so both backends take exactly the same steps).
+fn fixed_steps(backend: Backend, steps: usize) -> TankScene<f32, WendlandC2> {
+    let setup = TankSetup::martin_moyce(16);
+    let mut tank = setup.build::<f32, WendlandC2>().unwrap();
+    let mut rule = StepSize {
+        cfl: 0.9,
+        sound_speed: setup.sound_speed,
+        gravity: setup.gravity,
+        viscosity: setup.viscosity(),
+        max: f64::INFINITY,
+    };
+    // A step size that is a power of two lands exactly in f32 and f64 alike.
+    let dt = 2f64.powi((0.5 * rule.dt(&tank.scene)).log2().floor() as i32);
+    rule.max = dt;
+    let callbacks: &mut [&mut dyn Callback<f32, 2, WendlandC2>] = &mut [];
+    let stats = run_on(
+        backend,
+        &mut tank.scene,
+        Integrator::CarpenterKennedy2N54,
+        rule,
+        dt * steps as f64,
+        callbacks,
+    )
+    .unwrap();
+    assert_eq!(stats.time_steps, steps as u64, "{backend:?}");
+    tank
+}
+
+#[test]
+fn positions_agree_after_the_same_steps() {
+    if !common::gpu_available() {
+        return;
+    }
+    let steps = 300;
+    let cpu = fixed_steps(Backend::Cpu, steps);
+    let gpu = fixed_steps(Backend::Gpu, steps);
+    let dp = cpu.setup.spacing;
+    let (xc, xg) = (&cpu.scene.get(cpu.fluid).x, &gpu.scene.get(gpu.fluid).x);
+    let worst = xc
+        .iter()
+        .zip(xg)
+        .map(|(a, b)| ((a - b).norm() as f64) / dp)
+        .fold(0.0, f64::max);
+    let moved = xc
+        .iter()
+        .zip(&fixed_steps(Backend::Cpu, 0).scene.get(cpu.fluid).x)
+        .map(|(a, b)| ((a - b).norm() as f64) / dp)
+        .fold(0.0, f64::max);
+    println!("after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
+    assert!(moved > 0.5, "the test needs motion: {moved} dp");
+    // Both round in f32, but sum neighbours in different orders; 1e-3 dp is far above
+    // that rounding after 300 steps (a few 1e-6 dp here) and far below a real difference
+    // of method (a term or a sign wrong moves particles by a good part of dp).
+    assert!(worst < 1e-3, "positions differ by {worst} dp");
+}
+
+#[test]
+fn surge_front_curves_agree_within_one_percent() {
+    if !common::gpu_available() {
+        return;
+    }
+    let setup = TankSetup::martin_moyce(20);
+    let front = |backend| {
+        let o = RunOptions {
+            t_end: martin_moyce_time(3.4, setup.gravity),
+            integrator: Integrator::CarpenterKennedy2N54,
+            cfl: 0.9,
+            vtk: None,
+            quiet: true,
+            backend,
+        };
+        run_tank::<f32, WendlandC2>(&setup, &o).unwrap().front
+    };
+    let (cpu, gpu) = (front(Backend::Cpu), front(Backend::Gpu));
+    assert_eq!(cpu.len(), gpu.len(), "the same sample times");
+    let mut worst: f64 = 0.0;
+    for ((tc, xc), (tg, xg)) in cpu.iter().zip(&gpu) {
+        assert!((tc - tg).abs() < 1e-9, "sample times {tc} vs {tg}");
+        worst = worst.max((xc - xg).abs() / xc);
+    }
+    println!(
+        "surge front, CPU f32 vs GPU, {} samples: largest relative difference {:.3} %",
+        cpu.len(),
+        worst * 100.0
+    );
+    assert!(worst < 0.01, "fronts differ by {} %", worst * 100.0);
+}
+
+#[test]
+fn the_gpu_repeats_itself_bit_for_bit() {
+    if !common::gpu_available() {
+        return;
+    }
+    let a = fixed_steps(Backend::Gpu, 50);
+    let b = fixed_steps(Backend::Gpu, 50);
+    let bits = |t: &TankScene<f32, WendlandC2>| {
+        let f = t.scene.get(t.fluid);
+        (
+            f.x.iter()
+                .flat_map(|x| [x[0].to_bits(), x[1].to_bits()])
+                .collect::<Vec<_>>(),
+            f.rho.iter().map(|r| r.to_bits()).collect::<Vec<_>>(),
+        )
+    };
+    assert!(bits(&a) == bits(&b), "two GPU runs differ");
+}

@@ -1,0 +1,121 @@
+// pair fluid <- wall: summation_density
+alias Real = f32;
+alias VecN = vec2<f32>;
+alias MatN = mat2x2<f32>;
+fn norm2(v: VecN) -> Real { return dot(v, v); }
+fn powi(x: Real, n: i32) -> Real {
+    var r = 1.0;
+    for (var e = 0; e < abs(n); e++) { r = r * x; }
+    if (n < 0) { return 1.0 / r; }
+    return r;
+}
+fn zero_vector() -> VecN { return VecN(); }
+fn zero_matrix() -> MatN { return MatN(); }
+fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
+fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }
+fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
+fn inverse_or_identity(m: MatN) -> MatN {
+    let d = determinant(m);
+    if (abs(d) < 1e-12) { return identity(); }
+    return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);
+}
+struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
+struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real, inv_cell: Real, table_mask: u32, pad0: u32, pad1: u32 }
+@group(0) @binding(0) var<storage, read_write> A_data: array<f32>;
+@group(0) @binding(1) var<storage, read> A_meta: array<u32>;
+@group(0) @binding(4) var<uniform> kernel: Kernel;
+@group(0) @binding(5) var<storage, read> B_cell_start: array<u32>;
+@group(0) @binding(6) var<storage, read> B_sorted: array<u32>;
+fn grid_cell(x: VecN, inv_cell: f32) -> vec2<i32> { return vec2<i32>(floor(x * inv_cell)); }
+fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {
+    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u)) & mask;
+}
+fn grid_offset(c: u32) -> vec2<i32> { return vec2<i32>(i32(c % 3u) - 1, i32(c / 3u) - 1); }
+const GRID_NEIGHBOR_CELLS: u32 = 9u;
+fn A_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_x(i: u32, v: VecN) { let o = A_meta[1u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_v(i: u32, v: VecN) { let o = A_meta[2u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_rho(i: u32) -> Real { let o = A_meta[3u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_rho(i: u32, v: Real) { let o = A_meta[3u] + 1u * i; A_data[o + 0u] = v; }
+fn A_m(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_m(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
+fn A_p(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_p(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
+fn A_rho_sum(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_rho_sum(i: u32, v: Real) { let o = A_meta[6u] + 1u * i; A_data[o + 0u] = v; }
+fn A_grad_rho_raw(i: u32) -> VecN { let o = A_meta[7u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_grad_rho_raw(i: u32, v: VecN) { let o = A_meta[7u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_correction(i: u32) -> MatN { let o = A_meta[8u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_correction(i: u32, v: MatN) { let o = A_meta[8u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_grad_rho(i: u32) -> VecN { let o = A_meta[9u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_grad_rho(i: u32, v: VecN) { let o = A_meta[9u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_rho0(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
+fn A_c0(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
+fn A_gamma(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
+fn A_p_bg(i: u32) -> Real { let o = A_meta[13u]; return Real(A_data[o + 0u]); }
+fn A_alpha(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
+fn A_beta(i: u32) -> Real { let o = A_meta[15u]; return Real(A_data[o + 0u]); }
+fn A_delta(i: u32) -> Real { let o = A_meta[16u]; return Real(A_data[o + 0u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[17u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[18u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[18u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[19u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[19u] + 1u * i; A_data[o + 0u] = v; }
+@group(0) @binding(2) var<storage, read> B_data: array<f32>;
+@group(0) @binding(3) var<storage, read> B_meta: array<u32>;
+fn B_x(i: u32) -> VecN { let o = B_meta[1u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_m(i: u32) -> Real { let o = B_meta[2u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_rho(i: u32) -> Real { let o = B_meta[3u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_p(i: u32) -> Real { let o = B_meta[4u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_v(i: u32) -> VecN { let o = B_meta[5u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_sum_w(i: u32) -> Real { let o = B_meta[6u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_sum_pw(i: u32) -> Real { let o = B_meta[7u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_sum_rho_r_w(i: u32) -> VecN { let o = B_meta[8u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_rho0(i: u32) -> Real { let o = B_meta[9u]; return Real(B_data[o + 0u]); }
+fn B_c0(i: u32) -> Real { let o = B_meta[10u]; return Real(B_data[o + 0u]); }
+fn B_gamma(i: u32) -> Real { let o = B_meta[11u]; return Real(B_data[o + 0u]); }
+fn B_p_bg(i: u32) -> Real { let o = B_meta[12u]; return Real(B_data[o + 0u]); }
+fn B_g(i: u32) -> VecN { let o = B_meta[13u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+struct AccA { p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, d_v: VecN, d_rho: Real }
+fn cubic_spline_shape(l_q: Real) -> Real {
+    return ((powi(max((2.0 - l_q), 0.0), 3) / 4.0) - powi(max((1.0 - l_q), 0.0), 3));
+}
+fn cubic_spline_derivative(l_q: Real) -> Real {
+    return (((-0.75) * powi(max((2.0 - l_q), 0.0), 2)) + (3.0 * powi(max((1.0 - l_q), 0.0), 2)));
+}
+fn pair_summation_density(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
+    (*acc).rho_sum += (B_m(j) * k.w);
+}
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = gid.x + gid.y * nwg.x * 64u;
+    if (i >= A_meta[0]) { return; }
+    var acc = AccA();
+    let xi = A_x(i);
+    let ci = grid_cell(xi, kernel.inv_cell);
+    for (var c = 0u; c < GRID_NEIGHBOR_CELLS; c++) {
+        let cell = ci + grid_offset(c);
+        let bucket = grid_hash(cell, kernel.table_mask);
+        let end = B_cell_start[bucket + 1u];
+        for (var q = B_cell_start[bucket]; q < end; q++) {
+            let j = B_sorted[q];
+            let xj = B_x(j);
+            // A bucket may hold other cells too (hash collisions): take each
+            // particle from its own cell only, so none is visited twice.
+            if (any(grid_cell(xj, kernel.inv_cell) != cell)) { continue; }
+            let r_ab = xi - xj;
+            let r2 = dot(r_ab, r_ab);
+            if (r2 >= kernel.radius * kernel.radius) { continue; }
+            var k: Pair;
+            k.r_ab = r_ab;
+            k.r = sqrt(r2);
+            k.h = kernel.h;
+            k.w = kernel.norm_w * cubic_spline_shape(k.r / kernel.h);
+            k.dw = kernel.norm_dw * cubic_spline_derivative(k.r / kernel.h);
+            k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);
+            pair_summation_density(i, j, k, &acc);
+        }
+    }
+    A_set_rho_sum(i, A_rho_sum(i) + acc.rho_sum);
+}
