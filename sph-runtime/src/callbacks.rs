@@ -104,6 +104,7 @@ pub struct Progress {
     bar: Option<ProgressBar>,
     quiet: bool,
     next_line: f64,
+    last_draw: u64,
 }
 
 impl Progress {
@@ -112,6 +113,7 @@ impl Progress {
             bar: None,
             quiet,
             next_line: 0.0,
+            last_draw: 0,
         }
     }
     fn message(state: &RunState) -> String {
@@ -167,7 +169,9 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
         };
         match &self.bar {
             Some(bar) => {
-                if state.step.is_multiple_of(10) || done >= 1.0 {
+                // Every tenth step or so (the GPU reports once per batch of steps).
+                if state.step >= self.last_draw + 10 || done >= 1.0 {
+                    self.last_draw = state.step;
                     bar.set_position((done * 1000.0) as u64);
                     bar.set_message(Self::message(state));
                 }
