@@ -133,14 +133,19 @@ impl StepSize {
     pub fn dt<T: Real, const D: usize, K: Kernel>(&self, scene: &Scene<T, D, K>) -> f64 {
         let h = scene.kernel.h.f64();
         let v = scene.max_speed().f64();
-        let mut dt = self.cfl * h / (self.sound_speed + v);
+        (self.cfl * h / (self.sound_speed + v)).min(self.limit(h))
+    }
+
+    /// The bounds that do not depend on the velocities: gravity, viscosity, `max`.
+    pub fn limit(&self, h: f64) -> f64 {
+        let mut dt = self.max;
         if self.gravity > 0.0 {
             dt = dt.min(0.25 * (h / self.gravity).sqrt());
         }
         if self.viscosity > 0.0 {
             dt = dt.min(0.125 * h * h / self.viscosity);
         }
-        dt.min(self.max)
+        dt
     }
 }
 

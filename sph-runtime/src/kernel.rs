@@ -79,4 +79,8 @@ impl<K: Kernel, T: Real> KernelAt<K, T> {
     pub fn dw(&self, r: T) -> T {
         self.norm_dw * K::shape_derivative(r * self.inv_h)
     }
+    /// The factors of W = norm_w f(r / h) and dW/dr = norm_dw f'(r / h), for the GPU.
+    pub fn norms(&self) -> (T, T) {
+        (self.norm_w, self.norm_dw)
+    }
 }

@@ -20,6 +20,17 @@ pub enum FieldKind {
     Matrix,
 }
 
+impl FieldKind {
+    /// Reals per particle in `dim` dimensions.
+    pub fn components(self, dim: usize) -> usize {
+        match self {
+            FieldKind::Scalar => 1,
+            FieldKind::Vector => dim,
+            FieldKind::Matrix => dim * dim,
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 pub struct FieldInfo {
     pub name: &'static str,

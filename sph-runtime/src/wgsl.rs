@@ -40,14 +40,6 @@ pub fn prelude(dim: usize) -> String {
     s
 }
 
-fn comps(kind: FieldKind, dim: usize) -> usize {
-    match kind {
-        FieldKind::Scalar => 1,
-        FieldKind::Vector => dim,
-        FieldKind::Matrix => dim * dim,
-    }
-}
-
 fn wgsl_type(kind: FieldKind) -> &'static str {
     match kind {
         FieldKind::Scalar => "Real",
@@ -70,7 +62,7 @@ fn accessor(
     dim: usize,
     writable: bool,
 ) -> String {
-    let c = comps(kind, dim);
+    let c = kind.components(dim);
     let ty = wgsl_type(kind);
     let base = if param {
         format!("{buffer}_meta[{slot}u]")
@@ -402,7 +394,7 @@ pub fn integrate_module(
     s
 }
 
-/// The step control the device keeps between steps (see `gpu::step`).
+/// The step control the device keeps between steps (its step-size kernel is in `gpu::machinery`).
 pub const STEP_CONTROL: &str = "struct StepControl {\n    dt: f32, remaining: f32, step: u32, landed: u32,\n    cfl_h: f32, sound_speed: f32, dt_limit: f32, systems: u32,\n    steps_taken: u32, failed: u32, pad0: u32, pad1: u32,\n}\n";
 
 /// The watchdog for one system: after every step, the first non-finite value of each
@@ -425,7 +417,7 @@ pub fn check_module(dim: usize, fields: &[FieldInfo], allocated: &[bool], system
         if !info.per_particle() || !allocated[f] {
             continue;
         }
-        let c = comps(info.kind, dim);
+        let c = info.kind.components(dim);
         let _ = writeln!(
             s,
             "    for (var k = 0u; k < {c}u; k++) {{ if (!finite(A_data[A_meta[{}u] + {c}u * i + k])) {{ key = {f}u * n + i; }} }}",

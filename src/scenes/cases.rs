@@ -27,7 +27,7 @@ pub struct CaseResult<T: Real, K: Kernel> {
     pub stats: RunStats,
     /// (t, largest fluid x) at `FRONT_SAMPLES` times, starting at t = 0.
     pub front: Vec<(f64, f64)>,
-    /// Largest number of fluid particles outside the tank at any step.
+    /// Largest number of fluid particles outside the tank at any sample time.
     pub max_escaped: usize,
 }
 

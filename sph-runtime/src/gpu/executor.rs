@@ -11,13 +11,14 @@ use crate::error::{input, Error, Result};
 use crate::integrators::{check_end_time, next_stop, Integrator, RunStats, StepSize, CK_A, CK_B};
 pub use crate::scene::PhaseTimes;
 use crate::scene::Scene;
-use crate::system::Role;
+use crate::system::{FieldInfo, Role};
 use crate::wgsl::{check_module, integrate_module};
 use crate::{Kernel, Real};
 use std::time::Instant;
 
 struct DeviceSystem {
     name: String,
+    fields: &'static [FieldInfo],
     layout: SystemLayout,
     data: wgpu::Buffer,
     staging: wgpu::Buffer,
@@ -98,7 +99,6 @@ pub struct DeviceScene {
     integrator: Integrator,
     fresh: bool,
     grids_built: bool,
-    pub rhs_evaluations: u64,
 }
 
 /// What the device reports after a batch.
@@ -131,8 +131,6 @@ impl DeviceScene {
         let lsrk: Vec<(f64, f64)> = CK_A.iter().copied().zip(CK_B.iter().copied()).collect();
         let step_dummy = zeroed(dev, "unbound", 1);
         let mut systems = Vec::new();
-        // The step control's buffers come first: the integrate and check kernels bind them.
-        let mut velocities = Vec::new();
         let mut layouts = Vec::new();
         let mut datas = Vec::new();
         for slot in &scene.slots {
@@ -149,19 +147,22 @@ impl DeviceScene {
             layouts.push(layout);
             datas.push(data);
         }
-        for (s, slot) in scene.slots.iter().enumerate() {
-            let fields = slot.system.fields();
-            if let Some(v) = fields.iter().position(|f| f.role == Role::Velocity) {
-                if let Some(o) = layouts[s].offsets[v] {
-                    velocities.push((s, o));
-                }
-            }
-        }
-        let vel_refs: Vec<(&wgpu::Buffer, usize, u32)> = velocities
+        // The step control comes before the systems' kernels, which bind its buffers; the
+        // largest speed reads every allocated velocity.
+        let velocities: Vec<(&wgpu::Buffer, usize, u32)> = scene
+            .slots
             .iter()
-            .map(|&(s, o)| (&datas[s], layouts[s].n, o))
+            .enumerate()
+            .filter_map(|(s, slot)| {
+                let v = slot
+                    .system
+                    .fields()
+                    .iter()
+                    .position(|f| f.role == Role::Velocity)?;
+                Some((&datas[s], layouts[s].n, layouts[s].offsets[v]?))
+            })
             .collect();
-        let step = StepMachinery::new(gpu, D, scene.slots.len(), &vel_refs)?;
+        let step = StepMachinery::new(gpu, D, scene.slots.len(), &velocities)?;
         step.reset_watchdog(gpu, scene.slots.len());
         let mut metas = Vec::new();
         for (s, (slot, (layout, data))) in scene
@@ -234,6 +235,7 @@ impl DeviceScene {
             metas.push(meta);
             systems.push(DeviceSystem {
                 name: slot.name.clone(),
+                fields,
                 moves: slot.moves(),
                 layout,
                 data,
@@ -244,7 +246,7 @@ impl DeviceScene {
                 cleared,
             });
         }
-        let sigma = K::sigma(D) / h.powi(D as i32);
+        let (norm_w, norm_dw) = scene.kernel.norms();
         let mut passes = Vec::new();
         for (p, u) in scene.passes.iter().zip(&usages) {
             let label = p.describe(&scene.slots);
@@ -253,8 +255,13 @@ impl DeviceScene {
             let kernels = if u.is_pair {
                 let b = u.b.unwrap();
                 let grid = systems[b].grid.as_ref().unwrap();
-                let mut k = floats(&[h as f32, radius as f32, sigma as f32, (sigma / h) as f32]);
-                k.extend(floats(&[1.0 / radius as f32]));
+                let mut k = floats(&[
+                    h as f32,
+                    radius as f32,
+                    norm_w.f64() as f32,
+                    norm_dw.f64() as f32,
+                    1.0 / radius as f32,
+                ]);
                 k.extend(words(&[grid.table - 1, 0, 0]));
                 let kernel = uniform(dev, "kernel", &k);
                 let same = b == u.a;
@@ -305,7 +312,6 @@ impl DeviceScene {
             integrator,
             fresh: false,
             grids_built: false,
-            rhs_evaluations: 0,
         })
     }
 
@@ -331,12 +337,15 @@ impl DeviceScene {
         }
     }
 
-    fn encode_integrate(&self, rec: &mut Recorder<'_>, entry: &str) {
+    /// The integrator kernels `entries`, in order, on every system that integrates.
+    fn encode_integrate(&self, rec: &mut Recorder<'_>, entries: &[&str]) {
         rec.phase(Phase::Integration);
         let mut pass = rec.encoder.begin_compute_pass(&Default::default());
         for s in &self.systems {
             if let Some(k) = &s.integrate {
-                k.dispatch(&mut pass, entry, groups64(s.layout.n));
+                for entry in entries {
+                    k.dispatch(&mut pass, entry, groups64(s.layout.n));
+                }
             }
         }
     }
@@ -351,37 +360,21 @@ impl DeviceScene {
         match self.integrator {
             Integrator::SymplecticEuler => {
                 self.encode_rhs(rec);
-                rec.phase(Phase::Integration);
-                let mut pass = rec.encoder.begin_compute_pass(&Default::default());
-                for s in &self.systems {
-                    if let Some(k) = &s.integrate {
-                        k.dispatch(&mut pass, "kick_full", groups64(s.layout.n));
-                        k.dispatch(&mut pass, "drift", groups64(s.layout.n));
-                    }
-                }
+                self.encode_integrate(rec, &["kick_full", "drift"]);
             }
             Integrator::VerletKdk => {
                 if !self.fresh {
                     self.encode_rhs(rec);
                 }
-                rec.phase(Phase::Integration);
-                {
-                    let mut pass = rec.encoder.begin_compute_pass(&Default::default());
-                    for s in &self.systems {
-                        if let Some(k) = &s.integrate {
-                            k.dispatch(&mut pass, "kick_half", groups64(s.layout.n));
-                            k.dispatch(&mut pass, "drift", groups64(s.layout.n));
-                        }
-                    }
-                }
+                self.encode_integrate(rec, &["kick_half", "drift"]);
                 self.encode_rhs(rec);
-                self.encode_integrate(rec, "kick_half");
+                self.encode_integrate(rec, &["kick_half"]);
                 self.fresh = true;
             }
             Integrator::CarpenterKennedy2N54 => {
                 for stage in 0..CK_A.len() {
                     self.encode_rhs(rec);
-                    self.encode_integrate(rec, &format!("lsrk_{stage}"));
+                    self.encode_integrate(rec, &[&format!("lsrk_{stage}")]);
                 }
             }
         }
@@ -393,18 +386,11 @@ impl DeviceScene {
     }
 
     fn control(&self, step: &StepSize, h: f64, remaining: f64) -> ControlInit {
-        let mut limit = step.max;
-        if step.gravity > 0.0 {
-            limit = limit.min(0.25 * (h / step.gravity).sqrt());
-        }
-        if step.viscosity > 0.0 {
-            limit = limit.min(0.125 * h * h / step.viscosity);
-        }
         ControlInit {
             remaining: remaining as f32,
             cfl_h: (step.cfl * h) as f32,
             sound_speed: step.sound_speed as f32,
-            dt_limit: limit.min(f32::MAX as f64) as f32,
+            dt_limit: step.limit(h).min(f32::MAX as f64) as f32,
             systems: self.systems.len() as u32,
         }
     }
@@ -511,7 +497,6 @@ impl DeviceScene {
         let mut rec = Recorder::new(self.gpu, false);
         self.encode_rhs(&mut rec);
         rec.flush();
-        self.rhs_evaluations += 1;
     }
 
     /// Runs `steps` steps with no stop in sight (for benchmarks), in batches, and returns
@@ -523,19 +508,16 @@ impl DeviceScene {
             let n = left.min(MAX_BATCH);
             let report = self.run_batch(step, h, f64::MAX / 4.0, n)?;
             if let Some((s, field, particle, _)) = report.bad {
+                let s = &self.systems[s];
                 return input(format!(
-                    "non-finite field {field} of system `{}` at particle {particle}",
-                    self.systems[s].name
+                    "field `{}` of system `{}` turned non-finite at particle {particle}",
+                    s.fields[field].name, s.name
                 ));
             }
             t += report.dts.iter().sum::<f64>();
             left -= n;
         }
         Ok(t)
-    }
-
-    pub fn system_names(&self) -> Vec<&str> {
-        self.systems.iter().map(|s| s.name.as_str()).collect()
     }
 }
 
@@ -594,15 +576,14 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
         let steps = (remaining / dt_estimate).ceil().min(MAX_BATCH as f64) as usize + 1;
         let t0 = state.t;
         let report = dev.run_batch(&step, h, remaining, steps)?;
-        for (k, &dt) in report.dts.iter().enumerate() {
+        // Only steps taken come back: after a non-finite step or the landing the device
+        // steps by zero.
+        for &dt in &report.dts {
             state.t += dt;
             state.step += 1;
             state.dt = dt;
             stats.min_dt = stats.min_dt.min(dt);
             stats.max_dt = stats.max_dt.max(dt);
-            if report.bad.is_some_and(|b| b.3 == k) {
-                break;
-            }
         }
         stats.rhs_evaluations = rhs_evaluations(integrator, state.step);
         if report.landed {

@@ -19,14 +19,6 @@ pub struct SystemLayout {
     pub words: usize,
 }
 
-fn components(kind: FieldKind, d: usize) -> usize {
-    match kind {
-        FieldKind::Scalar => 1,
-        FieldKind::Vector => d,
-        FieldKind::Matrix => d * d,
-    }
-}
-
 /// Component `k` of the device's (column-major) order is row `k % D`, column `k / D`;
 /// `FieldData::get` numbers row-major.
 fn host_component(kind: FieldKind, d: usize, k: usize) -> usize {
@@ -46,7 +38,7 @@ impl SystemLayout {
         let mut words = 0usize;
         let mut offsets = Vec::with_capacity(fields.len());
         for (f, info) in fields.iter().enumerate() {
-            let c = components(info.kind, D);
+            let c = info.kind.components(D);
             if !allocated[f] {
                 offsets.push(None);
                 continue;
@@ -59,7 +51,7 @@ impl SystemLayout {
         meta.extend(offsets.iter().map(|o| o.unwrap_or(0)));
         for &(f, _) in &integrated {
             meta.push(words as u32);
-            words += components(fields[f].kind, D) * n;
+            words += fields[f].kind.components(D) * n;
         }
         SystemLayout {
             n,
@@ -76,7 +68,7 @@ impl SystemLayout {
         let mut out = vec![0f32; self.words.max(1)];
         for (f, info) in sys.fields().iter().enumerate() {
             let Some(o) = self.offsets[f] else { continue };
-            let c = components(info.kind, D);
+            let c = info.kind.components(D);
             let data = sys.field_data(f);
             let count = if info.per_particle() { self.n } else { 1 };
             if matches!(data, FieldData::Missing) {
@@ -101,7 +93,7 @@ impl SystemLayout {
                 continue;
             }
             let o = o as usize;
-            let c = components(info.kind, D);
+            let c = info.kind.components(D);
             let at = |i: usize, k: usize| T::of(data[o + c * i + k] as f64);
             match sys.field_data_mut(f) {
                 FieldDataMut::Scalar(v) => {
@@ -130,6 +122,6 @@ impl SystemLayout {
 
     /// Offset and length (in f32) of a per-particle field on the device.
     pub fn range(&self, field: usize, kind: FieldKind, d: usize) -> Option<(u64, u64)> {
-        self.offsets[field].map(|o| (o as u64, (components(kind, d) * self.n) as u64))
+        self.offsets[field].map(|o| (o as u64, (kind.components(d) * self.n) as u64))
     }
 }
