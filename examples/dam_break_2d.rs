@@ -21,7 +21,7 @@ enum Geometry {
 }
 
 #[derive(Parser, Debug)]
-#[command(about = "2D dam break (WCSPH, dummy-particle walls)", long_about = None)]
+#[command(about = "2D dam break (WCSPH or EDAC, dummy-particle walls)", long_about = None)]
 struct Cli {
     #[arg(long, value_enum, default_value_t = Geometry::Trixi)]
     geometry: Geometry,
@@ -38,23 +38,30 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         TankSetup::dam_break(a.particles_per_height)
     };
     let setup = a.apply(base)?;
-    let t_end = a.t_end.unwrap_or(if mm {
+    let t_end = a.run.t_end.unwrap_or(if mm {
         martin_moyce_time(9.3, setup.gravity)
     } else {
         5.7 / (setup.gravity / 0.6).sqrt()
     });
-    let out = a.out.clone().unwrap_or_else(|| "out/dam_break_2d".into());
-    let interval = a.output_interval.unwrap_or(if mm { 0.01 } else { 0.02 });
+    let out = a
+        .run
+        .out
+        .clone()
+        .unwrap_or_else(|| "out/dam_break_2d".into());
+    let interval = a
+        .run
+        .output_interval
+        .unwrap_or(if mm { 0.01 } else { 0.02 });
     let opts = RunOptions {
         t_end,
-        integrator: a.integrator()?,
-        cfl: a.cfl()?,
+        integrator: a.run.integrator()?,
+        cfl: a.run.cfl()?,
         vtk: Some((out.clone(), interval)),
-        quiet: a.quiet,
-        backend: a.backend(),
+        quiet: a.run.quiet,
+        backend: a.run.backend(),
     };
-    let threads = a.threads()?;
-    let result = a.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
+    let threads = a.run.threads()?;
+    let result = a.run.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
 
     // surge_front.csv, thinned to at most about 2000 rows.
     let every = (result.front.len() / 2000).max(1);
@@ -80,7 +87,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     );
     s.insert(
         "fluid_particles".into(),
-        json!(result.tank.scene.get(result.tank.fluid).x.len()),
+        json!(result.tank.positions().len()),
     );
     s.insert("particle_spacing".into(), json!(setup.spacing));
     s.insert("escaped_particles".into(), json!(result.max_escaped));
@@ -113,5 +120,9 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(cli.tank, run(&cli)));
+    sph::cli::exit_on_error(sph::dispatch!(
+        cli.tank.run,
+        sph::cli::KernelChoice::WendlandC2,
+        run(&cli)
+    ));
 }

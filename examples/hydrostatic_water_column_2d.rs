@@ -10,7 +10,7 @@ use sph::scenes::tank::TankSetup;
 use sph::{Kernel, Real};
 
 #[derive(Parser, Debug)]
-#[command(about = "2D hydrostatic water column (WCSPH, dummy-particle walls)", long_about = None)]
+#[command(about = "2D hydrostatic water column (WCSPH or EDAC, dummy-particle walls)", long_about = None)]
 struct Cli {
     #[command(flatten)]
     tank: TankArgs,
@@ -19,21 +19,22 @@ struct Cli {
 fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     let a = &cli.tank;
     let setup = a.apply(TankSetup::hydrostatic(a.particles_per_height))?;
-    let t_end = a.t_end.unwrap_or(1.0);
+    let t_end = a.run.t_end.unwrap_or(1.0);
     let out = a
+        .run
         .out
         .clone()
         .unwrap_or_else(|| "out/hydrostatic_water_column_2d".into());
     let opts = RunOptions {
         t_end,
-        integrator: a.integrator()?,
-        cfl: a.cfl()?,
-        vtk: Some((out.clone(), a.output_interval.unwrap_or(0.05))),
-        quiet: a.quiet,
-        backend: a.backend(),
+        integrator: a.run.integrator()?,
+        cfl: a.run.cfl()?,
+        vtk: Some((out.clone(), a.run.output_interval.unwrap_or(0.05))),
+        quiet: a.run.quiet,
+        backend: a.run.backend(),
     };
-    let threads = a.threads()?;
-    let result = a.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
+    let threads = a.run.threads()?;
+    let result = a.run.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
     let profile = pressure_profile(&result.tank);
     let rows: Vec<Vec<f64>> = profile.iter().map(|(y, p, e)| vec![*y, *p, *e]).collect();
     sph::summary::write_csv(&out.join("pressure_profile.csv"), "y,p,p_exact", &rows)?;
@@ -58,5 +59,9 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(cli.tank, run(&cli)));
+    sph::cli::exit_on_error(sph::dispatch!(
+        cli.tank.run,
+        sph::cli::KernelChoice::WendlandC2,
+        run(&cli)
+    ));
 }

@@ -1,8 +1,9 @@
-//! Flags shared by the tank examples, and the dispatch from flags to a monomorphised run
+//! Flags shared by the examples, and the dispatch from flags to a monomorphised run
 //! (precision x kernel).
 
 use crate::integrators::Integrator;
-use crate::scenes::tank::{DensityDiffusion, DensityModel, TankSetup};
+use crate::scenes::fluid::PhysicalViscosity;
+use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
 use crate::{input, Result};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
@@ -38,11 +39,9 @@ impl From<Backend> for crate::integrators::Backend {
     }
 }
 
+/// The flags every example shares: where and how to run, and what to write.
 #[derive(Clone, Debug, Args)]
-pub struct TankArgs {
-    /// Fluid particles across the column height.
-    #[arg(long, default_value_t = 40)]
-    pub particles_per_height: usize,
+pub struct RunArgs {
     /// Simulated time in seconds [default: the case's own].
     #[arg(long)]
     pub t_end: Option<f64>,
@@ -57,21 +56,39 @@ pub struct TankArgs {
     pub precision: Option<Precision>,
     #[arg(long, value_enum, default_value_t = Backend::Cpu)]
     pub backend: Backend,
-    #[arg(long, value_enum, default_value_t = KernelChoice::WendlandC2)]
-    pub kernel: KernelChoice,
-    /// Smoothing length over particle spacing.
-    #[arg(long, default_value_t = 1.0)]
-    pub smoothing_length: f64,
+    /// Smoothing kernel [default: the case's own].
+    #[arg(long, value_enum)]
+    pub kernel: Option<KernelChoice>,
+    /// Smoothing length over particle spacing [default: the case's own].
+    #[arg(long)]
+    pub smoothing_length: Option<f64>,
     /// Time integrator: ck2n54 (Carpenter-Kennedy low-storage RK4), verlet, symplectic-euler.
     #[arg(long, default_value = "ck2n54")]
     pub integrator: String,
     /// CFL number [default: 0.9 for ck2n54, 0.25 otherwise].
     #[arg(long)]
     pub cfl: Option<f64>,
-    /// Density: continuity or summation.
+    /// Seconds of simulated time between VTK outputs (0: none) [default: the case's own].
+    #[arg(long)]
+    pub output_interval: Option<f64>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// The flags of the tank examples (hydrostatic column, dam break).
+#[derive(Clone, Debug, Args)]
+pub struct TankArgs {
+    /// Fluid particles across the column height.
+    #[arg(long, default_value_t = 40)]
+    pub particles_per_height: usize,
+    /// Scheme: wcsph (Tait equation of state) or edac (pressure evolution, summation density).
+    #[arg(long, default_value = "wcsph")]
+    pub scheme: String,
+    /// Density (WCSPH): continuity or summation.
     #[arg(long, default_value = "continuity")]
     pub density: String,
-    /// Density diffusion: molteni-colagrossi, antuono or none [default: the case's own].
+    /// Density diffusion (WCSPH): molteni-colagrossi, antuono or none [default: the case's own].
     #[arg(long)]
     pub diffusion: Option<String>,
     /// Density diffusion coefficient delta.
@@ -80,12 +97,8 @@ pub struct TankArgs {
     /// Monaghan artificial viscosity alpha (0 removes the term).
     #[arg(long, default_value_t = 0.02)]
     pub alpha: f64,
-    /// Seconds of simulated time between VTK outputs (0: none).
-    #[arg(long)]
-    pub output_interval: Option<f64>,
-    /// No progress bar.
-    #[arg(long)]
-    pub quiet: bool,
+    #[command(flatten)]
+    pub run: RunArgs,
 }
 
 impl TankArgs {
@@ -97,9 +110,10 @@ impl TankArgs {
                 self.particles_per_height
             ));
         }
-        s.smoothing_factor = self.smoothing_length;
+        s.smoothing_factor = self.run.smoothing_length.unwrap_or(1.0);
         s.alpha = self.alpha;
         s.delta = self.delta;
+        s.scheme = Scheme::parse(&self.scheme)?;
         s.density = match self.density.as_str() {
             "continuity" => DensityModel::Continuity,
             "summation" => DensityModel::Summation,
@@ -114,7 +128,9 @@ impl TankArgs {
         }
         Ok(s)
     }
+}
 
+impl RunArgs {
     pub fn precision(&self) -> Precision {
         self.precision.unwrap_or(match self.backend {
             Backend::Cpu => Precision::F64,
@@ -162,15 +178,74 @@ impl TankArgs {
     }
 }
 
+/// The flow-model flags of the viscous examples (Taylor-Green vortex, cavity).
+#[derive(Clone, Debug, Args)]
+pub struct FlowArgs {
+    /// Particles along each side of the unit square.
+    #[arg(long, default_value_t = 50)]
+    pub particles_per_side: usize,
+    /// Reynolds number U L / nu.
+    #[arg(long, default_value_t = 100.0)]
+    pub reynolds: f64,
+    /// Scheme: edac or wcsph.
+    #[arg(long, default_value = "edac")]
+    pub scheme: String,
+    /// Physical viscosity: adami or morris.
+    #[arg(long, default_value = "adami")]
+    pub viscosity: String,
+    /// The transport-velocity formulation (Adami et al. 2013): on or off.
+    #[arg(long, default_value = "on")]
+    pub transport_velocity: String,
+    /// EDAC: subtract the neighbours' average pressure in the pressure gradient: on or off.
+    #[arg(long, default_value = "on")]
+    pub average_pressure: String,
+    /// EDAC pressure damping alpha (nu_edac = alpha h c0 / 8).
+    #[arg(long, default_value_t = 0.5)]
+    pub edac_alpha: f64,
+}
+
+/// The choices `FlowArgs` parse to.
+pub struct Flow {
+    pub scheme: Scheme,
+    pub viscosity: PhysicalViscosity,
+    pub transport_velocity: bool,
+    pub average_pressure: bool,
+}
+
+impl FlowArgs {
+    pub fn parse(&self) -> Result<Flow> {
+        let viscosity = PhysicalViscosity::parse(&self.viscosity)?;
+        if viscosity == PhysicalViscosity::None {
+            return input("a viscous flow needs a viscosity: adami or morris");
+        }
+        Ok(Flow {
+            scheme: Scheme::parse(&self.scheme)?,
+            viscosity,
+            transport_velocity: on_off("transport-velocity", &self.transport_velocity)?,
+            average_pressure: on_off("average-pressure", &self.average_pressure)?,
+        })
+    }
+}
+
+/// A flag that is `on` or `off`.
+pub fn on_off(name: &str, v: &str) -> Result<bool> {
+    match v {
+        "on" => Ok(true),
+        "off" => Ok(false),
+        _ => input(format!("--{name} is on or off, got `{v}`")),
+    }
+}
+
 pub use crate::rayon_pool;
 
-/// Calls `$run::<T, K>($($arg),*)` with the precision and kernel the flags chose.
+/// Calls `$run::<T, K>($($arg),*)` with the precision and kernel the flags (`RunArgs`)
+/// chose, the kernel `$default` where they name none.
 #[macro_export]
 macro_rules! dispatch {
-    ($args:expr, $run:ident ( $($arg:expr),* )) => {{
+    ($args:expr, $default:expr, $run:ident ( $($arg:expr),* )) => {{
         use $crate::cli::{KernelChoice as Kc, Precision as P};
         use $crate::methods::kernels::*;
-        match ($args.precision(), $args.kernel) {
+        match ($args.precision(), $args.kernel.unwrap_or($default)) {
             (P::F64, Kc::WendlandC2) => $run::<f64, WendlandC2>($($arg),*),
             (P::F64, Kc::WendlandC4) => $run::<f64, WendlandC4>($($arg),*),
             (P::F64, Kc::CubicSpline) => $run::<f64, CubicSpline>($($arg),*),

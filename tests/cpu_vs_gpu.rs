@@ -47,7 +47,7 @@ fn positions_agree_after_the_same_steps() {
     let cpu = fixed_steps(Backend::Cpu, steps);
     let gpu = fixed_steps(Backend::Gpu, steps);
     let dp = cpu.setup.spacing;
-    let (xc, xg) = (&cpu.scene.get(cpu.fluid).x, &gpu.scene.get(gpu.fluid).x);
+    let (xc, xg) = (cpu.positions(), gpu.positions());
     let worst = xc
         .iter()
         .zip(xg)
@@ -55,7 +55,7 @@ fn positions_agree_after_the_same_steps() {
         .fold(0.0, f64::max);
     let moved = xc
         .iter()
-        .zip(&fixed_steps(Backend::Cpu, 0).scene.get(cpu.fluid).x)
+        .zip(fixed_steps(Backend::Cpu, 0).positions())
         .map(|(a, b)| ((a - b).norm() as f64) / dp)
         .fold(0.0, f64::max);
     println!("after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
@@ -106,7 +106,7 @@ fn the_gpu_repeats_itself_bit_for_bit() {
     let a = fixed_steps(Backend::Gpu, 50);
     let b = fixed_steps(Backend::Gpu, 50);
     let bits = |t: &TankScene<f32, WendlandC2>| {
-        let f = t.scene.get(t.fluid);
+        let f = t.wcsph();
         (
             f.x.iter()
                 .flat_map(|x| [x[0].to_bits(), x[1].to_bits()])

@@ -2,6 +2,7 @@
 //! module passes naga validation.
 
 use sph::methods::boundary::*;
+use sph::methods::fluid::*;
 use sph::methods::kernels::*;
 use sph::methods::wcsph::*;
 use sph::scenes::tank::{DensityDiffusion, DensityModel, TankSetup};

@@ -32,17 +32,41 @@ fn count_neighbors(a: &mut Counter, b: &Counter, k: &Pair) {
     a.id_sq += b.id * b.id;
 }
 
-/// Random points in a box, none within 1e-4 (relative) of the support radius from another,
-/// so that f32 and f64 agree on which pairs are neighbours.
-fn points<const D: usize>(n: usize, radius: f64, seed: u64) -> Vec<Vector<f64, D>> {
+/// The side of the box `points` fills.
+fn side<const D: usize>(n: usize, radius: f64) -> f64 {
+    (n as f64).powf(1.0 / D as f64) * radius / 2.5
+}
+
+/// The distance of two points, across the faces of the box along `periodic` axes.
+fn distance<const D: usize>(
+    p: &Vector<f64, D>,
+    q: &Vector<f64, D>,
+    side: f64,
+    periodic: &[usize],
+) -> f64 {
+    let mut r = p - q;
+    for &k in periodic {
+        r[k] -= side * (r[k] / side).round();
+    }
+    r.norm()
+}
+
+/// Random points in the box [-0.3, 0.7) side, none within 1e-4 (relative) of the support
+/// radius from another, so that f32 and f64 agree on which pairs are neighbours.
+fn points<const D: usize>(
+    n: usize,
+    radius: f64,
+    seed: u64,
+    periodic: &[usize],
+) -> Vec<Vector<f64, D>> {
     let mut rng = Rng(seed);
-    let side = (n as f64).powf(1.0 / D as f64) * radius / 2.5;
+    let side = side::<D>(n, radius);
     let mut out: Vec<Vector<f64, D>> = Vec::new();
     while out.len() < n {
         let p = Vector::<f64, D>::from_fn(|_, _| side * rng.next() - 0.3 * side);
         if out
             .iter()
-            .all(|q| ((p - q).norm() / radius - 1.0).abs() > 1e-4)
+            .all(|q| (distance(&p, q, side, periodic) / radius - 1.0).abs() > 1e-4)
         {
             out.push(p);
         }
@@ -50,23 +74,33 @@ fn points<const D: usize>(n: usize, radius: f64, seed: u64) -> Vec<Vector<f64, D
     out
 }
 
-fn device_neighbor_sets<T: Real, const D: usize>(backend: Backend) {
+/// Exact neighbour sets on a backend, across the faces of the box along `periodic`.
+fn device_neighbor_sets<T: Real, const D: usize>(backend: Backend, periodic: &[usize]) {
     let h = 0.05;
     let radius = h * WendlandC2::SUPPORT;
-    let x = points::<D>(if D == 2 { 400 } else { 300 }, radius, 7 + D as u64);
-    let n = x.len();
+    let n = if D == 2 { 400 } else { 600 };
+    let x = points::<D>(n, radius, 7 + D as u64, periodic);
+    let side = side::<D>(n, radius);
     let mut c = Counter::<T, D>::new(x.iter().map(|p| p.map(T::of)).collect());
     c.id = (0..n).map(|i| T::of(i as f64)).collect();
     let mut scene = Scene::<T, D, WendlandC2>::new(h).unwrap();
     let hc = scene.add("points", c);
     scene.pairs(hc, hc, (CountNeighbors,));
+    if !periodic.is_empty() {
+        scene
+            .set_periodic([-0.3 * side; D], [0.7 * side; D], periodic)
+            .unwrap();
+    }
     common::evaluate(&mut scene, backend);
     let c = scene.get(hc);
     let mut with_neighbors = 0;
+    let mut across = 0;
     for i in 0..n {
         let (mut count, mut sum, mut sq) = (0.0, 0.0, 0.0);
         for (j, p) in x.iter().enumerate() {
-            if (x[i] - p).norm() < radius {
+            let d = distance(&x[i], p, side, periodic);
+            across += usize::from(d < radius && (x[i] - p).norm() >= radius);
+            if d < radius {
                 count += 1.0;
                 sum += j as f64;
                 sq += (j * j) as f64;
@@ -74,20 +108,38 @@ fn device_neighbor_sets<T: Real, const D: usize>(backend: Backend) {
         }
         with_neighbors += usize::from(count > 1.0);
         let got = (c.count[i].f64(), c.id_sum[i].f64(), c.id_sq[i].f64());
-        assert_eq!(got, (count, sum, sq), "{backend:?} {D}D: particle {i}");
+        assert_eq!(
+            got,
+            (count, sum, sq),
+            "{backend:?} {D}D periodic {periodic:?}: particle {i}"
+        );
     }
     assert!(
         with_neighbors > n / 2,
         "too sparse a test: {with_neighbors} of {n}"
     );
+    assert_eq!(
+        across > 0,
+        !periodic.is_empty(),
+        "pairs across the faces: {across}"
+    );
 }
 
 fn the_pair_loops_see_exactly_the_neighbors_within_the_support<T: Real>(backend: Backend) {
-    device_neighbor_sets::<T, 2>(backend);
-    device_neighbor_sets::<T, 3>(backend);
+    device_neighbor_sets::<T, 2>(backend, &[]);
+    device_neighbor_sets::<T, 3>(backend, &[]);
 }
 
-on_both_backends!(the_pair_loops_see_exactly_the_neighbors_within_the_support);
+/// Periodic along both axes in 2D, along a subset (x and z) in 3D.
+fn periodic_pair_loops_find_neighbors_across_the_faces<T: Real>(backend: Backend) {
+    device_neighbor_sets::<T, 2>(backend, &[0, 1]);
+    device_neighbor_sets::<T, 3>(backend, &[0, 2]);
+}
+
+on_both_backends!(
+    the_pair_loops_see_exactly_the_neighbors_within_the_support,
+    periodic_pair_loops_find_neighbors_across_the_faces
+);
 
 fn sets<N: NeighborSearch<f64, D>, const D: usize>(
     ns: &N,

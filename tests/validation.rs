@@ -108,10 +108,7 @@ fn results_are_bitwise_identical_with_one_and_two_threads() {
     };
     let (a, b) = (run(1), run(2));
     assert!(a.stats.time_steps > 50);
-    let (fa, fb) = (
-        a.tank.scene.get(a.tank.fluid),
-        b.tank.scene.get(b.tank.fluid),
-    );
+    let (fa, fb) = (a.tank.wcsph(), b.tank.wcsph());
     let bits = |v: &[sph::Vector<f64, 2>]| {
         v.iter()
             .flat_map(|x| [x[0].to_bits(), x[1].to_bits()])
@@ -178,7 +175,7 @@ fn the_watchdog_names_a_nan_in_initial_data<T: Real>(backend: Backend) {
     let mut tank = TankSetup::martin_moyce(10)
         .build::<T, WendlandC2>()
         .unwrap();
-    tank.scene.get_mut(tank.fluid).rho[7] = T::of(f64::NAN);
+    tank.wcsph_mut().rho[7] = T::of(f64::NAN);
     match run_briefly(&mut tank, backend) {
         Err(Error::NonFinite {
             system,
@@ -207,7 +204,7 @@ fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time<T
     let mut tank = TankSetup::martin_moyce(10)
         .build::<T, WendlandC2>()
         .unwrap();
-    tank.scene.get_mut(tank.fluid).c0 = T::of(f64::NAN);
+    tank.wcsph_mut().c0 = T::of(f64::NAN);
     match run_briefly(&mut tank, backend) {
         Err(e @ Error::NonFinite { .. }) => {
             let msg = e.to_string();

@@ -6,5 +6,7 @@
 extern crate sph_runtime as sph;
 
 pub mod boundary;
+pub mod edac;
+pub mod fluid;
 pub mod kernels;
 pub mod wcsph;

@@ -14,6 +14,7 @@ enum Role {
     Constant,
     Param,
     Derivative,
+    Advection,
 }
 
 struct Field {
@@ -24,7 +25,8 @@ struct Field {
     docs: Vec<syn::Attribute>,
 }
 
-const ROLES: &str = "#[position], #[velocity], #[state], #[aux], #[constant] or #[param]";
+const ROLES: &str =
+    "#[position], #[velocity], #[advection], #[state], #[aux], #[constant] or #[param]";
 
 pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     if !item.generics.params.is_empty() {
@@ -48,6 +50,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             let r = match a.path().get_ident().map(|i| i.to_string()).as_deref() {
                 Some("position") => Role::Position,
                 Some("velocity") => Role::Velocity,
+                Some("advection") => Role::Advection,
                 Some("state") => Role::State,
                 Some("aux") => Role::Aux,
                 Some("constant") => Role::Constant,
@@ -80,10 +83,11 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             ));
         }
         let kind = kind_of(&f.ty)?;
-        if matches!(role, Role::Position | Role::Velocity) && kind != Kind::Vector {
+        if matches!(role, Role::Position | Role::Velocity | Role::Advection) && kind != Kind::Vector
+        {
             return Err(syn::Error::new(
                 f.ty.span(),
-                "a position or velocity is a `Vector`",
+                "a position, velocity or advection velocity is a `Vector`",
             ));
         }
         if role == Role::Param && kind == Kind::Matrix {
@@ -116,6 +120,19 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         ));
     }
     let vel = velocities.first().map(|f| f.name.clone());
+    // The advection velocity (a transport velocity) moves the particles instead of the
+    // velocity, in scenes whose terms compute it (it is allocated only then).
+    let advections: Vec<_> = fields
+        .iter()
+        .filter(|f| f.role == Role::Advection)
+        .collect();
+    if advections.len() > 1 || (!advections.is_empty() && vel.is_none()) {
+        return Err(syn::Error::new(
+            advections.last().unwrap().name.span(),
+            "at most one #[advection] field, in a system with a #[velocity] field",
+        ));
+    }
+    let adv = advections.first().map(|f| f.name.clone());
     // Derivatives of integrated fields (the position's derivative is the velocity).
     let mut derivs = Vec::new();
     for f in &fields {
@@ -148,7 +165,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     let params: Vec<&Field> = fields.iter().filter(|f| f.role == Role::Param).collect();
     let accumulated: Vec<&Field> = fields
         .iter()
-        .filter(|f| matches!(f.role, Role::Aux | Role::Derivative))
+        .filter(|f| matches!(f.role, Role::Aux | Role::Advection | Role::Derivative))
         .collect();
     let integrated: Vec<&Field> = fields
         .iter()
@@ -190,6 +207,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             Role::Constant => quote!(Constant),
             Role::Param => quote!(Param),
             Role::Derivative => quote!(Derivative),
+            Role::Advection => quote!(Advection),
         };
         let kind = match f.kind {
             Kind::Real => quote!(Scalar),
@@ -291,15 +309,26 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         let d = format_ident!("d_{}", n);
         quote! { ::sph::storage::axpy(&mut self.#n, &self.#d, dt); }
     });
+    // The position's rate: the advection velocity where a term computes it, else the velocity.
+    let rate = |v: &Ident| match &adv {
+        Some(a) => quote! {
+            if self.#a.len() == self.#pos.len() { &self.#a } else { &self.#v }
+        },
+        None => quote! { &self.#v },
+    };
     let drift = match &vel {
-        Some(v) => quote! { ::sph::storage::axpy(&mut self.#pos, &self.#v, dt); },
+        Some(v) => {
+            let r = rate(v);
+            quote! { let rate = #r; ::sph::storage::axpy(&mut self.#pos, rate, dt); }
+        }
         None => quote! {},
     };
     let lsrk = {
         let mut steps = Vec::new();
         if let Some(v) = &vel {
             let k = format_ident!("k_{}", pos);
-            steps.push(quote! { ::sph::storage::lsrk_stage(&mut self.#pos, &mut self.#k, &self.#v, a, b, dt); });
+            let r = rate(v);
+            steps.push(quote! { let rate = #r; ::sph::storage::lsrk_stage(&mut self.#pos, &mut self.#k, rate, a, b, dt); });
         }
         for f in &integrated {
             let n = &f.name;

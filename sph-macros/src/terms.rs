@@ -109,14 +109,8 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     let (an, at) = arg(args[0])?;
     let (bn, bt) = arg(args[1])?;
     let (kn, _) = arg(args[2])?;
+    // Several `a` types (`&mut (FluidA, FluidB)`) share the formula: one impl per pair of types.
     let a_types = system_types(at, true, "the particle `a`")?;
-    if a_types.len() != 1 {
-        return Err(syn::Error::new(
-            at.span(),
-            "a pair interaction writes one system type `a`",
-        ));
-    }
-    let a_ty = &a_types[0];
     let b_types = system_types(bt, false, "the neighbour `b`")?;
     let names = Names {
         a: Some(an),
@@ -146,7 +140,10 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
         .iter()
         .filter(|a| a.path().is_ident("doc"))
         .collect();
-    let impls = b_types.iter().map(|b_ty| {
+    let combos = a_types
+        .iter()
+        .flat_map(|a| b_types.iter().map(move |b| (a, b)));
+    let impls = combos.map(|(a_ty, b_ty)| {
         quote! {
             impl<T: ::sph::Real, const D: usize> ::sph::PairTerm<T, D, #a_ty, #b_ty> for #sname {
                 const NAME: &'static str = #fname;

@@ -84,6 +84,7 @@ impl Integrator {
                     s.system.kick(dt_t);
                     s.system.drift(dt_t);
                 }
+                scene.wrap_positions();
                 *fresh = false;
             }
             Integrator::VerletKdk => {
@@ -95,6 +96,7 @@ impl Integrator {
                     s.system.kick(half);
                     s.system.drift(dt_t);
                 }
+                scene.wrap_positions();
                 scene.rhs()?;
                 for s in &mut scene.slots {
                     s.system.kick(half);
@@ -108,6 +110,7 @@ impl Integrator {
                     for s in &mut scene.slots {
                         s.system.lsrk_stage(a, b, dt_t);
                     }
+                    scene.wrap_positions();
                 }
                 *fresh = false;
             }

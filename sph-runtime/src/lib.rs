@@ -9,6 +9,7 @@ pub mod gpu;
 pub mod integrators;
 pub mod kernel;
 pub mod neighbors;
+pub mod periodic;
 pub mod scene;
 pub mod setups;
 pub mod storage;

@@ -1,6 +1,7 @@
 //! Neighbour search. Every strategy answers the same question (which points lie strictly
 //! within `radius` of x) with the same arithmetic, so their answers are identical sets.
 
+use crate::periodic::Periodic;
 use crate::{Real, Vector};
 
 pub trait NeighborSearch<T: Real, const D: usize>: Send + Sync {
@@ -44,10 +45,13 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for AllPairs<T, D> {
 /// counting sort, so the order of neighbours, and hence every sum, is deterministic).
 /// The box is the points' bounding box, recomputed on every update, so points may go
 /// anywhere. Sorted copies of the positions keep the distance tests cache-friendly.
+/// Along periodic axes the grid spans the box with a whole number of cells, cell indices
+/// wrap, and distances take the nearest image.
 pub struct CellGrid<T: Real, const D: usize> {
     radius: T,
     radius2: T,
-    cell: f64,
+    cell: [f64; D],
+    periodic: Periodic,
     origin: [f64; D],
     dims: [usize; D],
     /// `cell_start[c]..cell_start[c + 1]` are the sorted slots of cell c.
@@ -62,7 +66,8 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         CellGrid {
             radius,
             radius2: radius * radius,
-            cell: radius.f64(),
+            cell: [radius.f64(); D],
+            periodic: Periodic::default(),
             origin: [0.0; D],
             dims: [1; D],
             cell_start: vec![0, 0],
@@ -76,13 +81,93 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         self.radius
     }
 
+    /// Wraps cells and distances across the faces of this box (see `Scene::set_periodic`).
+    pub fn set_periodic(&mut self, periodic: Periodic) {
+        self.periodic = periodic;
+    }
+
     pub fn cells(&self) -> usize {
         self.dims.iter().product()
     }
 
     #[inline(always)]
     fn coord(&self, x: &Vector<T, D>, k: usize) -> i64 {
-        ((x[k].f64() - self.origin[k]) / self.cell).floor() as i64
+        ((x[k].f64() - self.origin[k]) / self.cell[k]).floor() as i64
+    }
+
+    /// The cell index along axis k: wrapped on periodic axes, clamped on the others.
+    #[inline(always)]
+    fn cell_index(&self, x: &Vector<T, D>, k: usize, periodic: bool) -> usize {
+        let c = self.coord(x, k);
+        if periodic {
+            c.rem_euclid(self.dims[k] as i64) as usize
+        } else {
+            (c.max(0) as usize).min(self.dims[k] - 1)
+        }
+    }
+
+    fn is_periodic(&self, k: usize) -> bool {
+        self.periodic.axis(k).is_some()
+    }
+
+    /// The neighbour loop across periodic faces: up to three cells per axis, wrapped,
+    /// each scanned on its own, and the nearest image of every distance.
+    fn for_each_neighbor_periodic<F: FnMut(usize, Vector<T, D>, T)>(
+        &self,
+        x: &Vector<T, D>,
+        mut f: F,
+    ) {
+        let mut cells = [[0usize; 3]; D];
+        let mut count = [0usize; D];
+        for k in 0..D {
+            let n = self.dims[k] as i64;
+            let c = self.coord(x, k);
+            if self.is_periodic(k) {
+                let c = c.rem_euclid(n);
+                for (q, d) in [-1i64, 0, 1].iter().enumerate() {
+                    cells[k][q] = (c + d).rem_euclid(n) as usize;
+                }
+                count[k] = 3;
+            } else {
+                let (l, h) = ((c - 1).max(0), (c + 1).min(n - 1));
+                if l > h {
+                    return;
+                }
+                for (q, v) in (l..=h).enumerate() {
+                    cells[k][q] = v as usize;
+                }
+                count[k] = (h - l + 1) as usize;
+            }
+        }
+        let mut idx = [0usize; D];
+        loop {
+            let mut c = 0usize;
+            let mut stride = 1usize;
+            for k in 0..D {
+                c += cells[k][idx[k]] * stride;
+                stride *= self.dims[k];
+            }
+            let (start, end) = (self.cell_start[c] as usize, self.cell_start[c + 1] as usize);
+            for s in start..end {
+                let r = self.periodic.nearest(x - self.sorted_x[s]);
+                let r2 = r.norm_squared();
+                if r2 < self.radius2 {
+                    f(self.sorted[s] as usize, r, r2);
+                }
+            }
+            let mut k = 0;
+            loop {
+                if k == D {
+                    return;
+                }
+                if idx[k] + 1 < count[k] {
+                    idx[k] += 1;
+                    break;
+                }
+                idx[k] = 0;
+                k += 1;
+            }
+        }
     }
 }
 
@@ -108,19 +193,28 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
         // (larger cells stay correct, only slower).
         let mut cell = self.radius.f64() * (1.0 + 1e-6);
         let limit = (8 * n).max(1 << 16) as f64;
+        let periodic_cells: f64 = self.periodic.axes.iter().map(|a| a.cells as f64).product();
         loop {
             let cells: f64 = (0..D)
+                .filter(|&k| !self.is_periodic(k))
                 .map(|k| ((hi[k] - lo[k]) / cell).floor() + 1.0)
-                .product();
-            if cells <= limit {
+                .product::<f64>()
+                * periodic_cells;
+            if cells <= limit.max(periodic_cells) {
                 break;
             }
             cell *= (cells / limit).powf(1.0 / D as f64).max(1.01);
         }
-        self.cell = cell;
-        self.origin = lo;
         for k in 0..D {
+            self.cell[k] = cell;
+            self.origin[k] = lo[k];
             self.dims[k] = ((hi[k] - lo[k]) / cell).floor() as usize + 1;
+        }
+        // Periodic axes: the box, in whole cells of at least the support radius.
+        for a in &self.periodic.axes {
+            self.origin[a.axis] = a.lo;
+            self.dims[a.axis] = a.cells;
+            self.cell[a.axis] = a.length / a.cells as f64;
         }
         let ncells = self.cells();
         self.cell_start.clear();
@@ -130,8 +224,7 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
             let mut c = 0usize;
             let mut stride = 1usize;
             for k in 0..D {
-                let ck = (self.coord(p, k).max(0) as usize).min(self.dims[k] - 1);
-                c += ck * stride;
+                c += self.cell_index(p, k, self.is_periodic(k)) * stride;
                 stride *= self.dims[k];
             }
             self.cell_of[i] = c as u32;
@@ -153,6 +246,9 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
 
     #[inline]
     fn for_each_neighbor<F: FnMut(usize, Vector<T, D>, T)>(&self, x: &Vector<T, D>, mut f: F) {
+        if !self.periodic.is_empty() {
+            return self.for_each_neighbor_periodic(x, f);
+        }
         let mut lo = [0usize; D];
         let mut hi = [0usize; D];
         for k in 0..D {

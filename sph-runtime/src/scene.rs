@@ -5,6 +5,7 @@
 use crate::error::{input, Error, Result};
 use crate::kernel::KernelAt;
 use crate::neighbors::{CellGrid, NeighborSearch};
+use crate::periodic::Periodic;
 use crate::system::{
     FieldData, FieldDataMut, FieldInfo, Pair, PairTerm, ParticleSystem, Role, UpdateTerm,
 };
@@ -198,8 +199,8 @@ pub trait Pass<T: Real, const D: usize, K: Kernel>: Send + Sync {
     fn describe(&self, slots: &[Slot<T, D>]) -> String;
     fn term_names(&self) -> Vec<&'static str>;
     /// The WGSL compute module of this pass: only its terms, the functions they call and
-    /// the layout of the systems they touch.
-    fn wgsl_module(&self) -> String;
+    /// the layout of the systems they touch (and the periodic box of a periodic scene).
+    fn wgsl_module(&self, periodic: Option<&Periodic>) -> String;
     /// (system, fields) pairs this pass reads and writes.
     fn usage(&self) -> PassUsage;
     fn as_any(&self) -> &dyn Any;
@@ -309,7 +310,7 @@ where
     fn term_names(&self) -> Vec<&'static str> {
         P::names()
     }
-    fn wgsl_module(&self) -> String {
+    fn wgsl_module(&self, periodic: Option<&Periodic>) -> String {
         let (mut terms, mut functions) = (Vec::new(), Vec::new());
         P::wgsl(&mut terms, &mut functions);
         crate::wgsl::pair_module::<K>(
@@ -321,6 +322,7 @@ where
             &terms,
             &functions,
             &P::writes(),
+            periodic,
         )
     }
     fn usage(&self) -> PassUsage {
@@ -359,7 +361,7 @@ where
     fn term_names(&self) -> Vec<&'static str> {
         U::names()
     }
-    fn wgsl_module(&self) -> String {
+    fn wgsl_module(&self, _periodic: Option<&Periodic>) -> String {
         let (mut terms, mut functions) = (Vec::new(), Vec::new());
         U::wgsl(&mut terms, &mut functions);
         crate::wgsl::update_module(D, A::FIELDS, &U::names(), &terms, &functions)
@@ -401,6 +403,8 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub rhs_evaluations: u64,
     /// Where the CPU's time went (the GPU measures its own, see `gpu::DeviceScene::profile`).
     pub times: PhaseTimes,
+    /// The periodic axes, if any (`Scene::set_periodic`).
+    pub periodic: Option<Periodic>,
     prepared: bool,
 }
 
@@ -418,15 +422,55 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             kernel: KernelAt::new(h, D),
             rhs_evaluations: 0,
             times: PhaseTimes::default(),
+            periodic: None,
             prepared: false,
         })
     }
 
+    /// Makes the scene periodic along `axes` of the box `lo`..`hi`: particles leaving
+    /// through a face re-enter through the opposite one, and interact across it. Every
+    /// particle must start inside the box along those axes.
+    pub fn set_periodic(&mut self, lo: [f64; D], hi: [f64; D], axes: &[usize]) -> Result<()> {
+        let p = Periodic::new(&lo, &hi, axes, self.kernel.radius.f64())?;
+        for s in &mut self.slots {
+            s.grid.set_periodic(p.clone());
+            s.grid_built = false;
+        }
+        self.periodic = Some(p).filter(|p| !p.is_empty());
+        self.prepared = false;
+        Ok(())
+    }
+
+    /// Wraps the moving systems' positions back into the periodic box (after a move).
+    pub fn wrap_positions(&mut self) {
+        let Some(p) = &self.periodic else { return };
+        for s in &mut self.slots {
+            if !s.moves() {
+                continue;
+            }
+            let x = s
+                .system
+                .fields()
+                .iter()
+                .position(|f| f.role == Role::Position)
+                .expect("a system has a position");
+            if let FieldDataMut::Vector(x) = s.system.field_data_mut(x) {
+                x.par_iter_mut()
+                    .with_min_len(crate::storage::MIN_CHUNK)
+                    .for_each(|x| p.wrap(x));
+            }
+        }
+    }
+
     pub fn add<S: ParticleSystem<T, D>>(&mut self, name: &str, system: S) -> Handle<S> {
+        let mut grid = CellGrid::new(self.kernel.radius);
+        if let Some(p) = &self.periodic {
+            grid.set_periodic(p.clone());
+        }
         self.slots.push(Slot {
             name: name.to_string(),
             system: Box::new(system),
-            grid: CellGrid::new(self.kernel.radius),
+            grid,
             used: 0,
             cleared: 0,
             grid_built: false,
@@ -468,6 +512,19 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         self.prepared = false;
     }
 
+    /// The handle of system `index` if it is of type `S`.
+    pub fn handle<S: ParticleSystem<T, D>>(&self, index: usize) -> Option<Handle<S>> {
+        self.slots
+            .get(index)?
+            .system
+            .as_any()
+            .is::<S>()
+            .then_some(Handle {
+                index,
+                _s: PhantomData,
+            })
+    }
+
     pub fn get<S: ParticleSystem<T, D>>(&self, h: Handle<S>) -> &S {
         self.slots[h.index]
             .system
@@ -480,6 +537,14 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     pub fn get_mut<S: ParticleSystem<T, D>>(&mut self, h: Handle<S>) -> &mut S {
         self.prepared = false;
         downcast::<S, T, D>(&mut self.slots[h.index])
+    }
+
+    /// A field of system `slot` by name, if the system has it and it is allocated.
+    pub fn field(&self, slot: usize, name: &str) -> Option<FieldData<'_, T, D>> {
+        let s = &self.slots[slot].system;
+        let i = s.fields().iter().position(|f| f.name == name)?;
+        let data = s.field_data(i);
+        (!matches!(data, FieldData::Missing)).then_some(data)
     }
 
     pub fn particles(&self) -> usize {
@@ -503,7 +568,12 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     pub fn wgsl_modules(&self) -> Vec<(String, String)> {
         self.passes
             .iter()
-            .map(|p| (p.describe(&self.slots), p.wgsl_module()))
+            .map(|p| {
+                (
+                    p.describe(&self.slots),
+                    p.wgsl_module(self.periodic.as_ref()),
+                )
+            })
             .collect()
     }
 
@@ -585,6 +655,20 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             }
         }
         self.check_finite(0.0, 0)?;
+        if let Some(p) = &self.periodic {
+            for s in &self.slots {
+                for (i, x) in s.system.positions().iter().enumerate() {
+                    let xs: Vec<f64> = x.iter().map(|v| v.f64()).collect();
+                    if let Some(axis) = p.contains(&xs) {
+                        return input(format!(
+                            "particle {i} of system `{}` at {xs:?} is outside the periodic box \
+                             along axis {axis}: place every particle inside the box",
+                            s.name
+                        ));
+                    }
+                }
+            }
+        }
         self.prepared = true;
         Ok(())
     }

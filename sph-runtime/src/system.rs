@@ -6,6 +6,8 @@ use crate::{Matrix, Real, Vector};
 pub enum Role {
     Position,
     Velocity,
+    /// The velocity particles move with where a term computes it (transport velocity).
+    Advection,
     State,
     Derivative,
     Aux,

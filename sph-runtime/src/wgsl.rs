@@ -3,6 +3,7 @@
 //! the maths prelude and a gather loop into one compute module per pass. Only the terms a
 //! scene names are in its modules. (Executing them is the GPU executor's job.)
 
+use crate::periodic::Periodic;
 use crate::system::{FieldInfo, FieldKind, Role};
 use crate::Kernel;
 use std::fmt::Write as _;
@@ -116,7 +117,7 @@ fn accessors(side: &str, buffer: &str, fields: &[FieldInfo], dim: usize, writabl
 fn acc_struct(fields: &[FieldInfo]) -> String {
     let members: Vec<String> = fields
         .iter()
-        .filter(|f| matches!(f.role, Role::Aux | Role::Derivative))
+        .filter(|f| matches!(f.role, Role::Aux | Role::Advection | Role::Derivative))
         .map(|f| format!("{}: {}", f.name, wgsl_type(f.kind)))
         .collect();
     if members.is_empty() {
@@ -136,21 +137,31 @@ fn position_name(fields: &[FieldInfo]) -> &'static str {
 
 /// The cell of a position and the bucket of a cell in the hashed uniform grid the GPU
 /// neighbour search sorts particles into (cells of the kernel's support radius; a hash
-/// keeps the table a fixed size wherever particles go).
-pub fn grid_functions(dim: usize) -> String {
-    if dim == 2 {
-        "fn grid_cell(x: VecN, inv_cell: f32) -> vec2<i32> { return vec2<i32>(floor(x * inv_cell)); }\n\
-         fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u)) & mask;\n}\n\
+/// keeps the table a fixed size wherever particles go). Along periodic axes the box holds
+/// a whole number of cells and cell indices wrap (see `Periodic::wgsl`).
+pub fn grid_functions(dim: usize, periodic: Option<&Periodic>) -> String {
+    let mut s: String = if dim == 2 {
+        "fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u)) & mask;\n}\n\
          fn grid_offset(c: u32) -> vec2<i32> { return vec2<i32>(i32(c % 3u) - 1, i32(c / 3u) - 1); }\n\
          const GRID_NEIGHBOR_CELLS: u32 = 9u;\n"
             .into()
     } else {
-        "fn grid_cell(x: VecN, inv_cell: f32) -> vec3<i32> { return vec3<i32>(floor(x * inv_cell)); }\n\
-         fn grid_hash(c: vec3<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u) ^ (bitcast<u32>(c.z) * 83492791u)) & mask;\n}\n\
+        "fn grid_hash(c: vec3<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u) ^ (bitcast<u32>(c.z) * 83492791u)) & mask;\n}\n\
          fn grid_offset(c: u32) -> vec3<i32> { return vec3<i32>(i32(c % 3u) - 1, i32((c / 3u) % 3u) - 1, i32(c / 9u) - 1); }\n\
          const GRID_NEIGHBOR_CELLS: u32 = 27u;\n"
             .into()
+    };
+    match periodic.filter(|p| !p.is_empty()) {
+        Some(p) => s.insert_str(0, &p.wgsl(dim)),
+        None => {
+            let ivec = if dim == 2 { "vec2<i32>" } else { "vec3<i32>" };
+            s.insert_str(
+                0,
+                &format!("fn grid_cell(x: VecN, inv_cell: f32) -> {ivec} {{ return {ivec}(floor(x * inv_cell)); }}\n"),
+            );
+        }
     }
+    s
 }
 
 /// The particle index of an invocation: dispatches are two-dimensional when a system has
@@ -171,7 +182,9 @@ pub fn pair_module<K: Kernel>(
     terms: &[&str],
     functions: &[&str],
     writes: &[&str],
+    periodic: Option<&Periodic>,
 ) -> String {
+    let periodic = periodic.filter(|p| !p.is_empty());
     let mut s = prelude(dim);
     s.push_str(
         "struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real, inv_cell: Real, table_mask: u32, pad0: u32, pad1: u32 }\n\
@@ -181,7 +194,7 @@ pub fn pair_module<K: Kernel>(
          @group(0) @binding(5) var<storage, read> B_cell_start: array<u32>;\n\
          @group(0) @binding(6) var<storage, read> B_sorted: array<u32>;\n",
     );
-    s.push_str(&grid_functions(dim));
+    s.push_str(&grid_functions(dim, periodic));
     s.push_str(&accessors("A", "A", a, dim, true));
     if same_system {
         s.push_str(&accessors("B", "A", b, dim, false));
@@ -215,13 +228,19 @@ pub fn pair_module<K: Kernel>(
         .map(|w| format!("    A_set_{w}(i, A_{w}(i) + acc.{w});\n"))
         .collect();
     let (xa, xb) = (position_name(a), position_name(b));
+    // Across periodic faces: neighbour cells wrap, distances take the nearest image.
+    let (cell, r_ab) = if periodic.is_some() {
+        ("grid_wrap(ci + grid_offset(c))", "nearest_image(xi - xj)")
+    } else {
+        ("ci + grid_offset(c)", "xi - xj")
+    };
     let _ = write!(
         s,
         "@compute @workgroup_size(64)\nfn main({ENTRY_ARGS}) {{\n\
          \x20   let i = {PARTICLE_INDEX};\n    if (i >= A_meta[0]) {{ return; }}\n    var acc = AccA();\n    let xi = A_{xa}(i);\n\
          \x20   let ci = grid_cell(xi, kernel.inv_cell);\n\
          \x20   for (var c = 0u; c < GRID_NEIGHBOR_CELLS; c++) {{\n\
-         \x20       let cell = ci + grid_offset(c);\n\
+         \x20       let cell = {cell};\n\
          \x20       let bucket = grid_hash(cell, kernel.table_mask);\n\
          \x20       let end = B_cell_start[bucket + 1u];\n\
          \x20       for (var q = B_cell_start[bucket]; q < end; q++) {{\n\
@@ -229,7 +248,7 @@ pub fn pair_module<K: Kernel>(
          \x20           // A bucket may hold other cells too (hash collisions): take each\n\
          \x20           // particle from its own cell only, so none is visited twice.\n\
          \x20           if (any(grid_cell(xj, kernel.inv_cell) != cell)) {{ continue; }}\n\
-         \x20           let r_ab = xi - xj;\n            let r2 = dot(r_ab, r_ab);\n\
+         \x20           let r_ab = {r_ab};\n            let r2 = dot(r_ab, r_ab);\n\
          \x20           if (r2 >= kernel.radius * kernel.radius) {{ continue; }}\n            var k: Pair;\n            k.r_ab = r_ab;\n            k.r = sqrt(r2);\n            k.h = kernel.h;\n\
          \x20           k.w = kernel.norm_w * {}(k.r / kernel.h);\n            k.dw = kernel.norm_dw * {}(k.r / kernel.h);\n\
          \x20           k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);\n{calls}        }}\n    }}\n{stores}}}\n",
@@ -277,7 +296,12 @@ pub fn integrated_fields(fields: &[FieldInfo], allocated: &[bool]) -> Vec<(usize
     let mut out = Vec::new();
     let vel = fields.iter().position(|f| f.role == Role::Velocity);
     let pos = fields.iter().position(|f| f.role == Role::Position);
-    if let (Some(p), Some(v)) = (pos, vel) {
+    // The advection velocity moves the particles where a term computes it.
+    let adv = fields
+        .iter()
+        .position(|f| f.role == Role::Advection)
+        .filter(|&a| allocated[a]);
+    if let (Some(p), Some(v)) = (pos, adv.or(vel)) {
         out.push((p, v));
     }
     for (i, f) in fields.iter().enumerate() {
@@ -302,8 +326,13 @@ pub fn integrate_module(
     fields: &[FieldInfo],
     allocated: &[bool],
     lsrk: &[(f64, f64)],
+    periodic: Option<&Periodic>,
 ) -> String {
+    let periodic = periodic.filter(|p| !p.is_empty());
     let mut s = prelude(dim);
+    if let Some(p) = periodic {
+        s.push_str(&p.wgsl(dim));
+    }
     s.push_str(STEP_CONTROL);
     s.push_str(
         "@group(0) @binding(0) var<storage, read_write> A_data: array<f32>;\n\
@@ -369,11 +398,20 @@ pub fn integrate_module(
         }
         s.push_str("}\n");
     }
+    // A position that moved is wrapped back into a periodic box.
+    let moved = |f: usize, value: String| {
+        if Some(f) == pos && periodic.is_some() {
+            format!("wrap_position({value})")
+        } else {
+            value
+        }
+    };
     s.push_str(&head("drift"));
     for &(f, rate) in &integrated {
         if Some(f) == pos {
             let (n, v) = (fields[f].name, fields[rate].name);
-            let _ = writeln!(s, "    A_set_{n}(i, A_{n}(i) + A_{v}(i) * dt);");
+            let value = moved(f, format!("A_{n}(i) + A_{v}(i) * dt"));
+            let _ = writeln!(s, "    A_set_{n}(i, {value});");
         }
     }
     s.push_str("}\n");
@@ -387,7 +425,8 @@ pub fn integrate_module(
         }
         for &(f, _) in &integrated {
             let n = fields[f].name;
-            let _ = writeln!(s, "    A_set_{n}(i, A_{n}(i) + k_{n} * {b:e});");
+            let value = moved(f, format!("A_{n}(i) + k_{n} * {b:e}"));
+            let _ = writeln!(s, "    A_set_{n}(i, {value});");
         }
         s.push_str("}\n");
     }

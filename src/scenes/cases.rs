@@ -1,7 +1,7 @@
 //! The validation cases as functions: the examples add flags and files around them, the
 //! tests call them at small resolution and check the results.
 
-use super::tank::{TankScene, TankSetup, MARTIN_MOYCE_A};
+use super::tank::{escaped, front, TankScene, TankSetup, MARTIN_MOYCE_A};
 use crate::callbacks::{Callback, Progress, RunState, SaveSolution};
 use crate::integrators::{run_on, Backend, Integrator, RunStats, StepSize};
 use crate::{Kernel, Real, Result, Scene};
@@ -63,17 +63,8 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
             self.next += self.every;
         }
         let x = scene.slots[self.fluid].system.positions();
-        let mut front = f64::NEG_INFINITY;
-        let mut escaped = 0;
-        for p in x {
-            let (px, py) = (p[0].f64(), p[1].f64());
-            front = front.max(px);
-            if px < -1e-9 || px > self.tank_size[0] + 1e-9 || py < -1e-9 {
-                escaped += 1;
-            }
-        }
-        self.front.push((state.t, front));
-        self.max_escaped = self.max_escaped.max(escaped);
+        self.front.push((state.t, front(x)));
+        self.max_escaped = self.max_escaped.max(escaped(x, self.tank_size));
         Ok(())
     }
 }
@@ -94,7 +85,7 @@ pub fn run_tank<T: Real, K: Kernel>(
     let mut probe = Probe {
         front: Vec::new(),
         max_escaped: 0,
-        fluid: tank.fluid.index,
+        fluid: tank.fluid,
         tank_size: setup.tank_size,
         every: opts.t_end / FRONT_SAMPLES,
         next: 0.0,
@@ -167,13 +158,13 @@ pub fn surge_front_errors(front: &[(f64, f64)], gravity: f64) -> Vec<(f64, f64, 
 
 /// (y, p, p_exact) for every fluid particle, p_exact = rho0 g (H - y).
 pub fn pressure_profile<T: Real, K: Kernel>(tank: &TankScene<T, K>) -> Vec<(f64, f64, f64)> {
-    let f = tank.scene.get(tank.fluid);
     let s = &tank.setup;
-    f.x.iter()
-        .zip(&f.p)
+    tank.positions()
+        .iter()
+        .zip(tank.pressure())
         .map(|(x, p)| {
             let y = x[1].f64();
-            (y, p.f64(), s.rho0 * s.gravity * (s.fluid_size[1] - y))
+            (y, p, s.rho0 * s.gravity * (s.fluid_size[1] - y))
         })
         .collect()
 }

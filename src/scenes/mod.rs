@@ -1,4 +1,7 @@
 //! Scenes shared by the examples and the tests.
 
 pub mod cases;
+pub mod cavity;
+pub mod fluid;
 pub mod tank;
+pub mod taylor_green;

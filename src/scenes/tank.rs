@@ -2,36 +2,13 @@
 //! and the dam break. The scene names its terms from what the setup asks for, so a run
 //! without density diffusion has no diffusion code in its loops and no diffusion fields.
 
+use super::fluid::{add_edac, add_wcsph, FluidTerms, PhysicalViscosity};
+pub use super::fluid::{DensityDiffusion, DensityModel, Scheme};
 use crate::methods::boundary::*;
+use crate::methods::edac::*;
 use crate::methods::wcsph::*;
 use crate::setups::RectangularTank;
-use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DensityModel {
-    Continuity,
-    Summation,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DensityDiffusion {
-    None,
-    MolteniColagrossi,
-    Antuono,
-}
-
-impl DensityDiffusion {
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "none" => Ok(Self::None),
-            "molteni-colagrossi" => Ok(Self::MolteniColagrossi),
-            "antuono" => Ok(Self::Antuono),
-            _ => input(format!(
-                "unknown density diffusion `{s}`: use none, molteni-colagrossi or antuono"
-            )),
-        }
-    }
-}
+use crate::{input, Kernel, Real, Result, Scene, Vector};
 
 /// Everything that defines a tank scene, in SI units.
 #[derive(Clone, Debug)]
@@ -51,6 +28,10 @@ pub struct TankSetup {
     pub delta: f64,
     pub density: DensityModel,
     pub diffusion: DensityDiffusion,
+    /// WCSPH or EDAC (which always sums the density and has no density diffusion).
+    pub scheme: Scheme,
+    /// EDAC's pressure damping: nu_edac = edac_alpha h c0 / 8.
+    pub edac_alpha: f64,
 }
 
 impl TankSetup {
@@ -74,6 +55,8 @@ impl TankSetup {
             delta: 0.1,
             density: DensityModel::Continuity,
             diffusion: DensityDiffusion::MolteniColagrossi,
+            scheme: Scheme::Wcsph,
+            edac_alpha: 0.5,
         }
     }
 
@@ -117,8 +100,9 @@ pub const MARTIN_MOYCE_A: f64 = 0.05715;
 
 pub struct TankScene<T: Real, K: Kernel> {
     pub scene: Scene<T, 2, K>,
-    pub fluid: Handle<WcsphFluid<T, 2>>,
-    pub wall: Handle<WallBoundary<T, 2>>,
+    /// The fluid's system (a `WcsphFluid` or an `EdacFluid`, by the setup's scheme).
+    pub fluid: usize,
+    pub wall: usize,
     pub setup: TankSetup,
 }
 
@@ -138,6 +122,7 @@ impl TankSetup {
             ("alpha", self.alpha),
             ("delta", self.delta),
             ("gravity", self.gravity),
+            ("EDAC alpha", self.edac_alpha),
         ] {
             if !(v >= 0.0 && v.is_finite()) {
                 return input(format!("{name} must be zero or positive, got {v}"));
@@ -151,143 +136,133 @@ impl TankSetup {
         )?;
         let dp = self.spacing;
         let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
-        let b = self.rho0 * self.sound_speed * self.sound_speed / self.gamma;
         let height = self.fluid_size[1];
-
-        let mut fluid = WcsphFluid::<T, 2>::new(tank.fluid);
-        // Hydrostatic initial pressure, density from the inverse equation of state, and a
-        // mass that keeps each particle's volume at dp^2.
-        fluid.rho = fluid
-            .x
-            .iter()
-            .map(|x| {
-                let p = self.rho0 * self.gravity * (height - x[1].f64());
-                T::of(self.rho0 * (p / b + 1.0).powf(1.0 / self.gamma))
-            })
-            .collect();
-        fluid.m = fluid.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
-        fluid.rho0 = T::of(self.rho0);
-        fluid.c0 = T::of(self.sound_speed);
-        fluid.gamma = T::of(self.gamma);
-        fluid.alpha = T::of(self.alpha);
-        fluid.delta = T::of(self.delta);
-        fluid.g = g;
+        let hydrostatic = |x: &Vector<T, 2>| self.rho0 * self.gravity * (height - x[1].f64());
+        let terms = FluidTerms {
+            scheme: self.scheme,
+            density: self.density,
+            diffusion: if self.delta > 0.0 {
+                self.diffusion
+            } else {
+                DensityDiffusion::None
+            },
+            artificial_viscosity: self.alpha > 0.0,
+            viscosity: PhysicalViscosity::None,
+            transport_velocity: false,
+            average_pressure: false,
+            no_slip: false,
+            gravity: self.gravity > 0.0,
+        };
 
         let mut wall = WallBoundary::<T, 2>::new(tank.wall);
         wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
-        wall.rho0 = fluid.rho0;
-        wall.c0 = fluid.c0;
-        wall.gamma = fluid.gamma;
+        wall.rho0 = T::of(self.rho0);
+        wall.c0 = T::of(self.sound_speed);
         wall.g = g;
-
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
-        let f = scene.add("fluid", fluid);
-        let w = scene.add("wall", wall);
-
-        if self.density == DensityModel::Summation {
-            scene.pairs(f, f, (SummationDensity,));
-            scene.pairs(f, w, (SummationDensity,));
-            scene.update(f, (UseSummationDensity,));
-        }
-        scene.update(f, (TaitEquationOfState,));
-        scene.pairs(w, f, (AdamiPressureSums,));
-        scene.update(w, (AdamiPressureExtrapolation,));
-        if self.diffusion == DensityDiffusion::Antuono && self.delta > 0.0 {
-            scene.pairs(f, f, (DensityGradientSums,));
-            scene.update(f, (RenormalisedDensityGradient,));
-        }
-        let viscous = self.alpha > 0.0;
-        let diffusion = if self.delta > 0.0 {
-            self.diffusion
-        } else {
-            DensityDiffusion::None
-        };
-        let continuity = self.density == DensityModel::Continuity;
-        use DensityDiffusion as Dd;
-        match (continuity, viscous, diffusion) {
-            (true, true, Dd::None) => {
-                scene.pairs(f, f, (Continuity, PressureGradient, MonaghanViscosity))
+        let (fluid, wall_index) = match self.scheme {
+            Scheme::Wcsph => {
+                let b = self.rho0 * self.sound_speed * self.sound_speed / self.gamma;
+                let mut fluid = WcsphFluid::<T, 2>::new(tank.fluid);
+                // Hydrostatic initial pressure, density from the inverse equation of state,
+                // and a mass that keeps each particle's volume at dp^2.
+                fluid.rho = fluid
+                    .x
+                    .iter()
+                    .map(|x| T::of(self.rho0 * (hydrostatic(x) / b + 1.0).powf(1.0 / self.gamma)))
+                    .collect();
+                fluid.m = fluid.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
+                fluid.rho0 = T::of(self.rho0);
+                fluid.c0 = T::of(self.sound_speed);
+                fluid.gamma = T::of(self.gamma);
+                fluid.alpha = T::of(self.alpha);
+                fluid.delta = T::of(self.delta);
+                fluid.g = g;
+                wall.gamma = fluid.gamma;
+                let f = scene.add("fluid", fluid);
+                let w = scene.add("wall", wall);
+                add_wcsph(&mut scene, f, Some(w), &terms);
+                (f.index, w.index)
             }
-            (true, true, Dd::MolteniColagrossi) => scene.pairs(
-                f,
-                f,
-                (
-                    Continuity,
-                    PressureGradient,
-                    MonaghanViscosity,
-                    DensityDiffusionMolteniColagrossi,
-                ),
-            ),
-            (true, true, Dd::Antuono) => scene.pairs(
-                f,
-                f,
-                (
-                    Continuity,
-                    PressureGradient,
-                    MonaghanViscosity,
-                    DensityDiffusionAntuono,
-                ),
-            ),
-            (true, false, Dd::None) => scene.pairs(f, f, (Continuity, PressureGradient)),
-            (true, false, Dd::MolteniColagrossi) => scene.pairs(
-                f,
-                f,
-                (
-                    Continuity,
-                    PressureGradient,
-                    DensityDiffusionMolteniColagrossi,
-                ),
-            ),
-            (true, false, Dd::Antuono) => scene.pairs(
-                f,
-                f,
-                (Continuity, PressureGradient, DensityDiffusionAntuono),
-            ),
-            // Summation density has no continuity equation, hence nothing to diffuse.
-            (false, true, _) => scene.pairs(f, f, (PressureGradient, MonaghanViscosity)),
-            (false, false, _) => scene.pairs(f, f, (PressureGradient,)),
-        }
-        if continuity {
-            scene.pairs(f, w, (Continuity, PressureGradient));
-        } else {
-            scene.pairs(f, w, (PressureGradient,));
-        }
-        if self.gravity > 0.0 {
-            scene.update(f, (Gravity,));
-        }
+            Scheme::Edac => {
+                let mut fluid = EdacFluid::<T, 2>::new(tank.fluid);
+                fluid.p = fluid.x.iter().map(|x| T::of(hydrostatic(x))).collect();
+                fluid.m = vec![T::of(self.rho0 * dp * dp); fluid.x.len()];
+                fluid.rho0 = T::of(self.rho0);
+                fluid.c0 = T::of(self.sound_speed);
+                fluid.nu_edac =
+                    T::of(self.edac_alpha * self.smoothing_length() * self.sound_speed / 8.0);
+                fluid.alpha = T::of(self.alpha);
+                fluid.g = g;
+                // The walls' density from their pressure by the linear equation of state
+                // p = c0^2 (rho - rho0), the one EDAC's pressure equation linearises.
+                wall.gamma = T::one();
+                let f = scene.add("fluid", fluid);
+                let w = scene.add("wall", wall);
+                add_edac(&mut scene, f, Some(w), &terms);
+                (f.index, w.index)
+            }
+        };
         scene.prepare()?;
         Ok(TankScene {
             scene,
-            fluid: f,
-            wall: w,
+            fluid,
+            wall: wall_index,
             setup: self.clone(),
         })
     }
 }
 
 impl<T: Real, K: Kernel> TankScene<T, K> {
+    pub fn positions(&self) -> &[Vector<T, 2>] {
+        self.scene.slots[self.fluid].system.positions()
+    }
+
+    /// The fluid's pressure, whichever its scheme.
+    pub fn pressure(&self) -> Vec<f64> {
+        self.scene
+            .field(self.fluid, "p")
+            .map(|d| (0..d.len()).map(|i| d.get(i, 0).f64()).collect())
+            .unwrap_or_default()
+    }
+
+    /// The WCSPH fluid (panics for an EDAC scene).
+    pub fn wcsph(&self) -> &WcsphFluid<T, 2> {
+        self.scene
+            .get(self.scene.handle(self.fluid).expect("a WCSPH tank"))
+    }
+
+    /// Mutable access (the scene re-checks its data before the next evaluation).
+    pub fn wcsph_mut(&mut self) -> &mut WcsphFluid<T, 2> {
+        let h = self.scene.handle(self.fluid).expect("a WCSPH tank");
+        self.scene.get_mut(h)
+    }
+
     /// The largest fluid x: the surge front, measured from the wall behind the column.
     pub fn front(&self) -> f64 {
-        self.scene
-            .get(self.fluid)
-            .x
-            .iter()
-            .map(|x| x[0].f64())
-            .fold(f64::NEG_INFINITY, f64::max)
+        front(self.positions())
     }
 
     /// The number of fluid particles outside the tank's walls (the inner box, open at the top).
     pub fn escaped(&self) -> usize {
-        let s = &self.setup;
-        let tol = 1e-9;
-        self.scene
-            .get(self.fluid)
-            .x
-            .iter()
-            .filter(|x| {
-                let (px, py) = (x[0].f64(), x[1].f64());
-                px < -tol || px > s.tank_size[0] + tol || py < -tol
-            })
-            .count()
+        escaped(self.positions(), self.setup.tank_size)
     }
+}
+
+/// The largest x of these positions.
+pub fn front<T: Real>(x: &[Vector<T, 2>]) -> f64 {
+    x.iter()
+        .map(|x| x[0].f64())
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// How many of these positions are outside a tank (open at the top) of this size.
+pub fn escaped<T: Real>(x: &[Vector<T, 2>], tank_size: [f64; 2]) -> usize {
+    let tol = 1e-9;
+    x.iter()
+        .filter(|x| {
+            let (px, py) = (x[0].f64(), x[1].f64());
+            px < -tol || px > tank_size[0] + tol || py < -tol
+        })
+        .count()
 }

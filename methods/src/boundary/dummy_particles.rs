@@ -2,7 +2,13 @@
 //! wall particle takes the kernel-weighted fluid pressure plus the hydrostatic part
 //! between it and the fluid, and its density from the inverse equation of state. The
 //! fluid then sees walls through the same continuity and pressure-gradient terms.
+//!
+//! No-slip walls (Adami et al. 2012): the velocity the fluid's viscous terms see on a wall
+//! particle is 2 v_wall - (the kernel average of the fluid velocity), so the velocity
+//! interpolated at the wall surface is the wall's own; `v_wall` is prescribed per
+//! particle (zero for fixed walls, the lid's velocity for a driven lid).
 
+use crate::edac::EdacFluid;
 use crate::wcsph::WcsphFluid;
 use sph::{pair, system, update};
 
@@ -16,9 +22,15 @@ pub struct WallBoundary {
     pub rho: Real,
     #[aux]
     pub p: Real,
-    /// The wall velocity the fluid sees (zero for fixed walls).
+    /// The wall velocity the fluid sees: zero for fixed free-slip walls, the no-slip
+    /// velocity where the scene names `NoSlipWallVelocity`.
     #[aux]
     pub v: Vector,
+    /// The wall's own (prescribed) velocity, for no-slip walls.
+    #[constant]
+    pub v_wall: Vector,
+    #[aux]
+    pub sum_vw: Vector,
     #[aux]
     pub sum_w: Real,
     #[aux]
@@ -41,7 +53,7 @@ pub struct WallBoundary {
 
 /// The fluid sums of the extrapolation (a = wall particle, b = fluid neighbour).
 #[pair]
-pub fn adami_pressure_sums(a: &mut WallBoundary, b: &WcsphFluid, k: &Pair) {
+pub fn adami_pressure_sums(a: &mut WallBoundary, b: &(WcsphFluid, EdacFluid), k: &Pair) {
     a.sum_w += k.w;
     a.sum_pw += b.p * k.w;
     a.sum_rho_r_w += b.rho * k.w * k.r_ab;
@@ -61,4 +73,22 @@ pub fn adami_pressure_extrapolation(a: &mut WallBoundary) {
         0.001,
     );
     a.rho = a.rho0 * powf(ratio, 1.0 / a.gamma);
+}
+
+/// The kernel sum of the fluid velocity around a wall particle (with `AdamiPressureSums`,
+/// which sums the weights).
+#[pair]
+pub fn adami_velocity_sums(a: &mut WallBoundary, b: &(WcsphFluid, EdacFluid), k: &Pair) {
+    a.sum_vw += b.v * k.w;
+}
+
+/// v = 2 v_wall - sum_f v_f W_wf / sum_f W_wf: the fluid's velocity mirrored about the
+/// wall's, so that viscous terms see no slip.
+#[update]
+pub fn no_slip_wall_velocity(a: &mut WallBoundary) {
+    if a.sum_w > 0.0 {
+        a.v = 2.0 * a.v_wall - a.sum_vw / a.sum_w;
+    } else {
+        a.v = a.v_wall;
+    }
 }

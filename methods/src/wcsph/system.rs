@@ -1,14 +1,17 @@
 use sph::system;
 
 /// A weakly compressible fluid. Fields used only by optional terms (`rho_sum` by summation
-/// density, `grad_rho` and `correction` by Antuono's diffusion) are allocated only in
-/// scenes that name those terms.
+/// density, `grad_rho` and `correction` by Antuono's diffusion, `v_adv` and `a_tv` by the
+/// transport velocity) are allocated only in scenes that name those terms.
 #[system]
 pub struct WcsphFluid {
     #[position]
     pub x: Vector,
     #[velocity]
     pub v: Vector,
+    /// The transport velocity the particles move with, where the scene names it.
+    #[advection]
+    pub v_adv: Vector,
     #[state]
     pub rho: Real,
     #[constant]
@@ -27,6 +30,9 @@ pub struct WcsphFluid {
     /// Renormalised density gradient (Antuono's density diffusion).
     #[aux]
     pub grad_rho: Vector,
+    /// Acceleration by the background pressure (transport velocity).
+    #[aux]
+    pub a_tv: Vector,
     /// Reference density.
     #[param]
     pub rho0: Real,
@@ -47,6 +53,14 @@ pub struct WcsphFluid {
     /// Density diffusion coefficient.
     #[param]
     pub delta: Real,
+    /// Kinematic viscosity of the physical viscosity terms.
+    #[param]
+    pub nu: Real,
+    /// Background pressure and time scale of the transport velocity.
+    #[param]
+    pub p_tv: Real,
+    #[param]
+    pub tv_time: Real,
     /// Body force per unit mass.
     #[param]
     pub g: Vector,

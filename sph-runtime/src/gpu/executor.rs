@@ -186,6 +186,7 @@ impl DeviceScene {
                     layout.n,
                     layout.offsets[x].unwrap_or(0),
                     radius as f32,
+                    scene.periodic.as_ref(),
                 )?)
             } else {
                 None
@@ -199,7 +200,7 @@ impl DeviceScene {
                 Some(Kernels::new(
                     dev,
                     &format!("integrate {}", slot.name),
-                    &integrate_module(D, fields, &layout.allocated, &lsrk),
+                    &integrate_module(D, fields, &layout.allocated, &lsrk, scene.periodic.as_ref()),
                     &entries,
                     &[
                         (Binding::ReadWrite, &data),
@@ -250,7 +251,7 @@ impl DeviceScene {
         let mut passes = Vec::new();
         for (p, u) in scene.passes.iter().zip(&usages) {
             let label = p.describe(&scene.slots);
-            let source = p.wgsl_module();
+            let source = p.wgsl_module(scene.periodic.as_ref());
             let a = &systems[u.a];
             let kernels = if u.is_pair {
                 let b = u.b.unwrap();

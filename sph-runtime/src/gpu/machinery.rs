@@ -4,6 +4,7 @@
 use super::pipelines::{groups64, uniform, words, zeroed, Binding, Kernels};
 use super::Gpu;
 use crate::error::Result;
+use crate::periodic::Periodic;
 use crate::wgsl::{grid_functions, prelude, STEP_CONTROL};
 
 /// Counts per workgroup of the scan: 256 invocations of 4 cells each.
@@ -128,6 +129,7 @@ pub struct DeviceGrid {
 }
 
 impl DeviceGrid {
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         gpu: &Gpu,
         name: &str,
@@ -136,6 +138,7 @@ impl DeviceGrid {
         n: usize,
         pos_offset: u32,
         cell: f32,
+        periodic: Option<&Periodic>,
     ) -> Result<Self> {
         let dev = &gpu.device;
         // Twice as many buckets as particles keeps collisions rare; a power of two (at
@@ -153,7 +156,7 @@ impl DeviceGrid {
         let source = format!(
             "{}{}const DIM: u32 = {dim}u;\n{SORT}",
             prelude(dim),
-            grid_functions(dim)
+            grid_functions(dim, periodic)
         );
         let kernels = Kernels::new(
             dev,

@@ -36,32 +36,39 @@ fn A_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u]
 fn A_set_x(i: u32, v: VecN) { let o = A_meta[1u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
 fn A_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_set_v(i: u32, v: VecN) { let o = A_meta[2u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_rho(i: u32) -> Real { let o = A_meta[3u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_rho(i: u32, v: Real) { let o = A_meta[3u] + 1u * i; A_data[o + 0u] = v; }
-fn A_m(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_m(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
-fn A_p(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_p(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
-fn A_rho_sum(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_rho_sum(i: u32, v: Real) { let o = A_meta[6u] + 1u * i; A_data[o + 0u] = v; }
-fn A_grad_rho_raw(i: u32) -> VecN { let o = A_meta[7u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_grad_rho_raw(i: u32, v: VecN) { let o = A_meta[7u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_correction(i: u32) -> MatN { let o = A_meta[8u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
-fn A_set_correction(i: u32, v: MatN) { let o = A_meta[8u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
-fn A_grad_rho(i: u32) -> VecN { let o = A_meta[9u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_grad_rho(i: u32, v: VecN) { let o = A_meta[9u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_rho0(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
-fn A_c0(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
-fn A_gamma(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
-fn A_p_bg(i: u32) -> Real { let o = A_meta[13u]; return Real(A_data[o + 0u]); }
-fn A_alpha(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
-fn A_beta(i: u32) -> Real { let o = A_meta[15u]; return Real(A_data[o + 0u]); }
-fn A_delta(i: u32) -> Real { let o = A_meta[16u]; return Real(A_data[o + 0u]); }
-fn A_g(i: u32) -> VecN { let o = A_meta[17u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[18u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[18u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[19u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[19u] + 1u * i; A_data[o + 0u] = v; }
+fn A_v_adv(i: u32) -> VecN { let o = A_meta[3u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_v_adv(i: u32, v: VecN) { let o = A_meta[3u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_rho(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_rho(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
+fn A_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_m(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
+fn A_p(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_p(i: u32, v: Real) { let o = A_meta[6u] + 1u * i; A_data[o + 0u] = v; }
+fn A_rho_sum(i: u32) -> Real { let o = A_meta[7u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_rho_sum(i: u32, v: Real) { let o = A_meta[7u] + 1u * i; A_data[o + 0u] = v; }
+fn A_grad_rho_raw(i: u32) -> VecN { let o = A_meta[8u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_grad_rho_raw(i: u32, v: VecN) { let o = A_meta[8u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_correction(i: u32) -> MatN { let o = A_meta[9u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_correction(i: u32, v: MatN) { let o = A_meta[9u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_grad_rho(i: u32) -> VecN { let o = A_meta[10u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_grad_rho(i: u32, v: VecN) { let o = A_meta[10u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_a_tv(i: u32) -> VecN { let o = A_meta[11u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_a_tv(i: u32, v: VecN) { let o = A_meta[11u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_rho0(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
+fn A_c0(i: u32) -> Real { let o = A_meta[13u]; return Real(A_data[o + 0u]); }
+fn A_gamma(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
+fn A_p_bg(i: u32) -> Real { let o = A_meta[15u]; return Real(A_data[o + 0u]); }
+fn A_alpha(i: u32) -> Real { let o = A_meta[16u]; return Real(A_data[o + 0u]); }
+fn A_beta(i: u32) -> Real { let o = A_meta[17u]; return Real(A_data[o + 0u]); }
+fn A_delta(i: u32) -> Real { let o = A_meta[18u]; return Real(A_data[o + 0u]); }
+fn A_nu(i: u32) -> Real { let o = A_meta[19u]; return Real(A_data[o + 0u]); }
+fn A_p_tv(i: u32) -> Real { let o = A_meta[20u]; return Real(A_data[o + 0u]); }
+fn A_tv_time(i: u32) -> Real { let o = A_meta[21u]; return Real(A_data[o + 0u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[22u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[23u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[23u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[24u] + 1u * i; A_data[o + 0u] = v; }
 @group(0) @binding(2) var<storage, read> B_data: array<f32>;
 @group(0) @binding(3) var<storage, read> B_meta: array<u32>;
 fn B_x(i: u32) -> VecN { let o = B_meta[1u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
@@ -69,15 +76,17 @@ fn B_m(i: u32) -> Real { let o = B_meta[2u] + 1u * i; return Real(B_data[o + 0u]
 fn B_rho(i: u32) -> Real { let o = B_meta[3u] + 1u * i; return Real(B_data[o + 0u]); }
 fn B_p(i: u32) -> Real { let o = B_meta[4u] + 1u * i; return Real(B_data[o + 0u]); }
 fn B_v(i: u32) -> VecN { let o = B_meta[5u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_sum_w(i: u32) -> Real { let o = B_meta[6u] + 1u * i; return Real(B_data[o + 0u]); }
-fn B_sum_pw(i: u32) -> Real { let o = B_meta[7u] + 1u * i; return Real(B_data[o + 0u]); }
-fn B_sum_rho_r_w(i: u32) -> VecN { let o = B_meta[8u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_rho0(i: u32) -> Real { let o = B_meta[9u]; return Real(B_data[o + 0u]); }
-fn B_c0(i: u32) -> Real { let o = B_meta[10u]; return Real(B_data[o + 0u]); }
-fn B_gamma(i: u32) -> Real { let o = B_meta[11u]; return Real(B_data[o + 0u]); }
-fn B_p_bg(i: u32) -> Real { let o = B_meta[12u]; return Real(B_data[o + 0u]); }
-fn B_g(i: u32) -> VecN { let o = B_meta[13u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-struct AccA { p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, d_v: VecN, d_rho: Real }
+fn B_v_wall(i: u32) -> VecN { let o = B_meta[6u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_sum_vw(i: u32) -> VecN { let o = B_meta[7u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_sum_w(i: u32) -> Real { let o = B_meta[8u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_sum_pw(i: u32) -> Real { let o = B_meta[9u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_sum_rho_r_w(i: u32) -> VecN { let o = B_meta[10u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_rho0(i: u32) -> Real { let o = B_meta[11u]; return Real(B_data[o + 0u]); }
+fn B_c0(i: u32) -> Real { let o = B_meta[12u]; return Real(B_data[o + 0u]); }
+fn B_gamma(i: u32) -> Real { let o = B_meta[13u]; return Real(B_data[o + 0u]); }
+fn B_p_bg(i: u32) -> Real { let o = B_meta[14u]; return Real(B_data[o + 0u]); }
+fn B_g(i: u32) -> VecN { let o = B_meta[15u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, d_v: VecN, d_rho: Real }
 fn cubic_spline_shape(l_q: Real) -> Real {
     return ((powi(max((2.0 - l_q), 0.0), 3) / 4.0) - powi(max((1.0 - l_q), 0.0), 3));
 }

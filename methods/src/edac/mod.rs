@@ -1,0 +1,13 @@
+//! Entropically damped artificial compressibility (Clausen 2013; in SPH, Ramachandran &
+//! Puri 2019): the pressure evolves by its own equation, with a damping term that keeps it
+//! smooth, instead of following the density through an equation of state; the density is
+//! the kernel sum. The momentum equation, viscosities and transport velocity are the
+//! shared fluid terms (`crate::fluid`).
+
+mod average_pressure;
+mod pressure_evolution;
+mod system;
+
+pub use average_pressure::*;
+pub use pressure_evolution::*;
+pub use system::*;
