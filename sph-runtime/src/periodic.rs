@@ -107,7 +107,8 @@ impl Periodic {
         self.axes
             .iter()
             .find(|a| {
-                let tol = 1e-9 * a.length;
+                // f32 positions may round a hair outside a face.
+                let tol = 1e-6 * a.length;
                 x[a.axis] < a.lo - tol || x[a.axis] > a.lo + a.length + tol
             })
             .map(|a| a.axis)
