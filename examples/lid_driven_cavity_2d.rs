@@ -8,7 +8,8 @@
 use clap::Parser;
 use serde_json::json;
 use sph::cli::{FlowArgs, KernelChoice, RunArgs};
-use sph::scenes::cavity::{run_cavity, CavityOptions, CavitySetup, GHIA_RE100_U};
+use sph::scenes::cases::RunOptions;
+use sph::scenes::cavity::{run_cavity, CavitySetup, GHIA_RE100_U};
 use sph::{Kernel, Real};
 
 #[derive(Parser, Debug)]
@@ -37,7 +38,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         .unwrap_or_else(|| "out/lid_driven_cavity_2d".into());
     // Time to a steady state: about 10 s at Re = 100, longer as Re grows.
     let t_end = a.t_end.unwrap_or((setup.reynolds / 10.0).max(10.0));
-    let opts = CavityOptions {
+    let opts = RunOptions {
         t_end,
         integrator: a.integrator()?,
         cfl: a.cfl()?,

@@ -7,7 +7,8 @@
 use clap::Parser;
 use serde_json::json;
 use sph::cli::{FlowArgs, KernelChoice, RunArgs};
-use sph::scenes::taylor_green::{run_taylor_green, TaylorGreenOptions, TaylorGreenSetup};
+use sph::scenes::cases::RunOptions;
+use sph::scenes::taylor_green::{run_taylor_green, TaylorGreenSetup};
 use sph::{Kernel, Real};
 
 #[derive(Parser, Debug)]
@@ -35,19 +36,18 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
         .clone()
         .unwrap_or_else(|| "out/taylor_green_vortex_2d".into());
     let t_end = a.t_end.unwrap_or(2.0);
-    let opts = TaylorGreenOptions {
+    let opts = RunOptions {
         t_end,
         integrator: a.integrator()?,
         cfl: a.cfl()?,
         vtk: Some((out.clone(), a.output_interval.unwrap_or(t_end / 50.0))),
         quiet: a.quiet,
         backend: a.backend(),
-        samples: 200,
     };
     let threads = a.threads()?;
     let result = a
         .pool()?
-        .install(|| run_taylor_green::<T, K>(&setup, &opts))?;
+        .install(|| run_taylor_green::<T, K>(&setup, &opts, 200))?;
     let rows: Vec<Vec<f64>> = result.decay.iter().map(|d| vec![d.0, d.1, d.2]).collect();
     sph::summary::write_csv(&out.join("decay.csv"), "time,max_velocity,exact", &rows)?;
 

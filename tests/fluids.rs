@@ -5,9 +5,9 @@
 use sph::integrators::{Backend, Integrator};
 use sph::methods::kernels::{QuinticSpline, WendlandC2};
 use sph::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors, RunOptions};
-use sph::scenes::cavity::{run_cavity, CavityOptions, CavitySetup};
+use sph::scenes::cavity::{run_cavity, CavitySetup};
 use sph::scenes::tank::{Scheme, TankSetup};
-use sph::scenes::taylor_green::{run_taylor_green, TaylorGreenOptions, TaylorGreenSetup};
+use sph::scenes::taylor_green::{run_taylor_green, TaylorGreenSetup};
 use sph::Real;
 
 mod common;
@@ -26,16 +26,15 @@ on_both_backends!(
 /// issue's 0.5 dp is not reached by either code (see the README).
 fn taylor_green_vortex_decays_at_the_viscous_rate<T: Real>(backend: Backend) {
     let setup = TaylorGreenSetup::new(30);
-    let opts = TaylorGreenOptions {
+    let opts = RunOptions {
         t_end: 0.5,
         integrator: Integrator::CarpenterKennedy2N54,
         cfl: 0.9,
         vtk: None,
         quiet: true,
         backend,
-        samples: 50,
     };
-    let r = run_taylor_green::<T, QuinticSpline>(&setup, &opts).unwrap();
+    let r = run_taylor_green::<T, QuinticSpline>(&setup, &opts, 50).unwrap();
     let rate = r.fitted_decay_rate();
     let exact = setup.decay_rate();
     let l1 = r.tgv.velocity_l1_error(r.stats.t);
@@ -67,16 +66,15 @@ fn taylor_green_vortex_decays_at_the_viscous_rate<T: Real>(backend: Backend) {
 #[test]
 fn periodic_particles_stay_in_the_box() {
     let setup = TaylorGreenSetup::new(16);
-    let opts = TaylorGreenOptions {
+    let opts = RunOptions {
         t_end: 0.2,
         integrator: Integrator::CarpenterKennedy2N54,
         cfl: 0.9,
         vtk: None,
         quiet: true,
         backend: Backend::Cpu,
-        samples: 10,
     };
-    let r = run_taylor_green::<f64, QuinticSpline>(&setup, &opts).unwrap();
+    let r = run_taylor_green::<f64, QuinticSpline>(&setup, &opts, 10).unwrap();
     let x = r.tgv.positions();
     assert_eq!(x.len(), 256);
     for p in x {
@@ -123,7 +121,7 @@ fn edac_dam_break_follows_martin_moyce<T: Real>(backend: Backend) {
 #[test]
 fn lid_driven_cavity_matches_ghia_on_the_centre_line() {
     let setup = CavitySetup::new(30);
-    let opts = CavityOptions {
+    let opts = RunOptions {
         t_end: 5.0,
         integrator: Integrator::CarpenterKennedy2N54,
         cfl: 0.9,

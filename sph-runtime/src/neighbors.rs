@@ -97,9 +97,9 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
 
     /// The cell index along axis k: wrapped on periodic axes, clamped on the others.
     #[inline(always)]
-    fn cell_index(&self, x: &Vector<T, D>, k: usize, periodic: bool) -> usize {
+    fn cell_index(&self, x: &Vector<T, D>, k: usize) -> usize {
         let c = self.coord(x, k);
-        if periodic {
+        if self.is_periodic(k) {
             c.rem_euclid(self.dims[k] as i64) as usize
         } else {
             (c.max(0) as usize).min(self.dims[k] - 1)
@@ -224,7 +224,7 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
             let mut c = 0usize;
             let mut stride = 1usize;
             for k in 0..D {
-                c += self.cell_index(p, k, self.is_periodic(k)) * stride;
+                c += self.cell_index(p, k) * stride;
                 stride *= self.dims[k];
             }
             self.cell_of[i] = c as u32;

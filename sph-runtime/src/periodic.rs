@@ -102,8 +102,8 @@ impl Periodic {
         r
     }
 
-    /// Whether x lies in the box along the periodic axes (up to rounding).
-    pub fn contains(&self, x: &[f64]) -> Option<usize> {
+    /// The first periodic axis along which x lies outside the box (beyond rounding).
+    pub fn axis_outside(&self, x: &[f64]) -> Option<usize> {
         self.axes
             .iter()
             .find(|a| {

@@ -659,7 +659,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             for s in &self.slots {
                 for (i, x) in s.system.positions().iter().enumerate() {
                     let xs: Vec<f64> = x.iter().map(|v| v.f64()).collect();
-                    if let Some(axis) = p.contains(&xs) {
+                    if let Some(axis) = p.axis_outside(&xs) {
                         return input(format!(
                             "particle {i} of system `{}` at {xs:?} is outside the periodic box \
                              along axis {axis}: place every particle inside the box",

@@ -69,6 +69,34 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
     }
 }
 
+/// Runs a scene to `opts.t_end` with a probe, the progress bar and the VTK output the
+/// options ask for: what every case's run shares.
+pub fn run_scene<T: Real, K: Kernel>(
+    scene: &mut Scene<T, 2, K>,
+    opts: &RunOptions,
+    step: StepSize,
+    probe: &mut dyn Callback<T, 2, K>,
+) -> Result<RunStats> {
+    let mut progress = Progress::new(opts.quiet);
+    let mut saver = opts
+        .vtk
+        .as_ref()
+        .filter(|(_, dt)| *dt > 0.0)
+        .map(|(dir, dt)| SaveSolution::new(dir, *dt));
+    let mut callbacks: Vec<&mut dyn Callback<T, 2, K>> = vec![probe, &mut progress];
+    if let Some(s) = saver.as_mut() {
+        callbacks.push(s);
+    }
+    run_on(
+        opts.backend,
+        scene,
+        opts.integrator,
+        step,
+        opts.t_end,
+        &mut callbacks,
+    )
+}
+
 /// Builds and runs a tank scene to `opts.t_end`.
 pub fn run_tank<T: Real, K: Kernel>(
     setup: &TankSetup,
@@ -90,24 +118,7 @@ pub fn run_tank<T: Real, K: Kernel>(
         every: opts.t_end / FRONT_SAMPLES,
         next: 0.0,
     };
-    let mut progress = Progress::new(opts.quiet);
-    let mut saver = opts
-        .vtk
-        .as_ref()
-        .filter(|(_, dt)| *dt > 0.0)
-        .map(|(dir, dt)| SaveSolution::new(dir, *dt));
-    let mut callbacks: Vec<&mut dyn Callback<T, 2, K>> = vec![&mut probe, &mut progress];
-    if let Some(s) = saver.as_mut() {
-        callbacks.push(s);
-    }
-    let stats = run_on(
-        opts.backend,
-        &mut tank.scene,
-        opts.integrator,
-        step,
-        opts.t_end,
-        &mut callbacks,
-    )?;
+    let stats = run_scene(&mut tank.scene, opts, step, &mut probe)?;
     Ok(CaseResult {
         tank,
         stats,

@@ -2,16 +2,16 @@
 //! slides at U = 1, run to a steady state and compared with Ghia, Ghia & Shin (1982) along
 //! the vertical centre line. EDAC with the transport velocity by default, WCSPH on request.
 
+use super::cases::{run_scene, RunOptions};
 use super::fluid::{
     add_viscous_fluid, check_viscous_flow, DensityDiffusion, DensityModel, FluidTerms, ViscousFluid,
 };
 pub use super::fluid::{PhysicalViscosity, Scheme};
-use crate::callbacks::{Callback, Every, Progress, RunState, SaveSolution};
-use crate::integrators::{run_on, Backend, Integrator, RunStats, StepSize};
+use crate::callbacks::{Every, RunState};
+use crate::integrators::{RunStats, StepSize};
 use crate::methods::boundary::WallBoundary;
 use crate::setups::RectangularTank;
 use crate::{Kernel, Real, Result, Scene, Vector};
-use std::path::PathBuf;
 
 pub const SIDE: f64 = 1.0;
 pub const LID_VELOCITY: f64 = 1.0;
@@ -259,16 +259,6 @@ pub fn kinetic_energy<T: Real, const D: usize, K: Kernel>(scene: &Scene<T, D, K>
         .sum()
 }
 
-#[derive(Clone, Debug)]
-pub struct CavityOptions {
-    pub t_end: f64,
-    pub integrator: Integrator,
-    pub cfl: f64,
-    pub vtk: Option<(PathBuf, f64)>,
-    pub quiet: bool,
-    pub backend: Backend,
-}
-
 pub struct CavityResult<T: Real, K: Kernel> {
     pub cavity: CavityScene<T, K>,
     pub stats: RunStats,
@@ -296,7 +286,7 @@ impl<T: Real, K: Kernel> CavityResult<T, K> {
 
 pub fn run_cavity<T: Real, K: Kernel>(
     setup: &CavitySetup,
-    opts: &CavityOptions,
+    opts: &RunOptions,
 ) -> Result<CavityResult<T, K>> {
     let mut cavity = setup.build::<T, K>()?;
     let fluid = cavity.fluid;
@@ -308,25 +298,12 @@ pub fn run_cavity<T: Real, K: Kernel>(
             Ok(())
         },
     );
-    let mut progress = Progress::new(opts.quiet);
-    let mut saver = opts
-        .vtk
-        .as_ref()
-        .filter(|(_, dt)| *dt > 0.0)
-        .map(|(dir, dt)| SaveSolution::new(dir, *dt));
-    let mut callbacks: Vec<&mut dyn Callback<T, 2, K>> = vec![&mut probe, &mut progress];
-    if let Some(s) = saver.as_mut() {
-        callbacks.push(s);
-    }
-    let stats = run_on(
-        opts.backend,
+    let stats = run_scene(
         &mut cavity.scene,
-        opts.integrator,
+        opts,
         setup.step_size(opts.cfl),
-        opts.t_end,
-        &mut callbacks,
+        &mut probe,
     )?;
-    drop(callbacks);
     Ok(CavityResult {
         cavity,
         stats,

@@ -3,16 +3,16 @@
 //! walls. u = -U e^{bt} cos(2 pi x) sin(2 pi y), v = U e^{bt} sin(2 pi x) cos(2 pi y),
 //! p = -rho U^2 e^{2bt} (cos(4 pi x) + cos(4 pi y)) / 4, b = -8 pi^2 / Re.
 
+use super::cases::{run_scene, RunOptions};
 use super::fluid::{
     add_viscous_fluid, check_viscous_flow, DensityDiffusion, DensityModel, FluidTerms, ViscousFluid,
 };
 pub use super::fluid::{PhysicalViscosity, Scheme};
-use crate::callbacks::{Callback, Every, Progress, SaveSolution};
-use crate::integrators::{run_on, Backend, Integrator, RunStats, StepSize};
+use crate::callbacks::{Every, RunState};
+use crate::integrators::{RunStats, StepSize};
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::{Kernel, Real, Result, Scene, Vector};
 use std::f64::consts::PI;
-use std::path::PathBuf;
 
 #[derive(Clone, Debug)]
 pub struct TaylorGreenSetup {
@@ -194,18 +194,6 @@ pub fn max_speed<T: Real, K: Kernel>(scene: &Scene<T, 2, K>, fluid: usize) -> f6
         .fold(0.0, f64::max)
 }
 
-#[derive(Clone, Debug)]
-pub struct TaylorGreenOptions {
-    pub t_end: f64,
-    pub integrator: Integrator,
-    pub cfl: f64,
-    pub vtk: Option<(PathBuf, f64)>,
-    pub quiet: bool,
-    pub backend: Backend,
-    /// Samples of the peak velocity over the run.
-    pub samples: usize,
-}
-
 pub struct TaylorGreenResult<T: Real, K: Kernel> {
     pub tgv: TaylorGreenScene<T, K>,
     pub stats: RunStats,
@@ -231,9 +219,12 @@ impl<T: Real, K: Kernel> TaylorGreenResult<T, K> {
     }
 }
 
+/// Runs the vortex to `opts.t_end`, sampling the peak velocity and the smallest pair
+/// distance `samples` times.
 pub fn run_taylor_green<T: Real, K: Kernel>(
     setup: &TaylorGreenSetup,
-    opts: &TaylorGreenOptions,
+    opts: &RunOptions,
+    samples: usize,
 ) -> Result<TaylorGreenResult<T, K>> {
     let mut tgv = setup.build::<T, K>()?;
     let fluid = tgv.fluid;
@@ -242,32 +233,14 @@ pub fn run_taylor_green<T: Real, K: Kernel>(
     let mut min_distance = f64::INFINITY;
     let spacing = setup.spacing();
     let mut probe = Every::new(
-        opts.t_end / opts.samples.max(1) as f64,
-        |scene: &Scene<T, 2, K>, state: &crate::callbacks::RunState| {
+        opts.t_end / samples.max(1) as f64,
+        |scene: &Scene<T, 2, K>, state: &RunState| {
             decay.push((state.t, max_speed(scene, fluid), U * (b * state.t).exp()));
             min_distance = min_distance.min(min_pair_distance(scene, fluid, spacing));
             Ok(())
         },
     );
-    let mut progress = Progress::new(opts.quiet);
-    let mut saver = opts
-        .vtk
-        .as_ref()
-        .filter(|(_, dt)| *dt > 0.0)
-        .map(|(dir, dt)| SaveSolution::new(dir, *dt));
-    let mut callbacks: Vec<&mut dyn Callback<T, 2, K>> = vec![&mut probe, &mut progress];
-    if let Some(s) = saver.as_mut() {
-        callbacks.push(s);
-    }
-    let stats = run_on(
-        opts.backend,
-        &mut tgv.scene,
-        opts.integrator,
-        setup.step_size(opts.cfl),
-        opts.t_end,
-        &mut callbacks,
-    )?;
-    drop(callbacks);
+    let stats = run_scene(&mut tgv.scene, opts, setup.step_size(opts.cfl), &mut probe)?;
     Ok(TaylorGreenResult {
         tgv,
         stats,
