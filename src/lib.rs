@@ -10,6 +10,7 @@ pub use sph_methods as methods;
 pub use sph_runtime::*;
 
 pub mod cli;
+pub mod plot;
 #[doc(hidden)]
 pub use rayon as rayon_pool;
 pub mod scenes;

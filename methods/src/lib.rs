@@ -9,4 +9,5 @@ pub mod boundary;
 pub mod edac;
 pub mod fluid;
 pub mod kernels;
+pub mod tlsph;
 pub mod wcsph;

@@ -15,6 +15,7 @@ enum Role {
     Param,
     Derivative,
     Advection,
+    Reference,
 }
 
 struct Field {
@@ -26,7 +27,7 @@ struct Field {
 }
 
 const ROLES: &str =
-    "#[position], #[velocity], #[advection], #[state], #[aux], #[constant] or #[param]";
+    "#[position], #[velocity], #[advection], #[reference], #[state], #[aux], #[constant] or #[param]";
 
 pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     if !item.generics.params.is_empty() {
@@ -51,6 +52,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 Some("position") => Role::Position,
                 Some("velocity") => Role::Velocity,
                 Some("advection") => Role::Advection,
+                Some("reference") => Role::Reference,
                 Some("state") => Role::State,
                 Some("aux") => Role::Aux,
                 Some("constant") => Role::Constant,
@@ -83,11 +85,14 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             ));
         }
         let kind = kind_of(&f.ty)?;
-        if matches!(role, Role::Position | Role::Velocity | Role::Advection) && kind != Kind::Vector
+        if matches!(
+            role,
+            Role::Position | Role::Velocity | Role::Advection | Role::Reference
+        ) && kind != Kind::Vector
         {
             return Err(syn::Error::new(
                 f.ty.span(),
-                "a position, velocity or advection velocity is a `Vector`",
+                "a position, velocity, advection velocity or reference position is a `Vector`",
             ));
         }
         if role == Role::Param && kind == Kind::Matrix {
@@ -133,6 +138,19 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         ));
     }
     let adv = advections.first().map(|f| f.name.clone());
+    // The reference (initial) positions, where pair terms with `k: &InitialPair` take their
+    // geometry (total Lagrangian formulations).
+    let references: Vec<_> = fields
+        .iter()
+        .filter(|f| f.role == Role::Reference)
+        .collect();
+    if references.len() > 1 {
+        return Err(syn::Error::new(
+            references[1].name.span(),
+            "at most one #[reference] field",
+        ));
+    }
+    let reference = references.first().map(|f| f.name.clone());
     // Derivatives of integrated fields (the position's derivative is the velocity).
     let mut derivs = Vec::new();
     for f in &fields {
@@ -208,6 +226,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             Role::Param => quote!(Param),
             Role::Derivative => quote!(Derivative),
             Role::Advection => quote!(Advection),
+            Role::Reference => quote!(Reference),
         };
         let kind = match f.kind {
             Kind::Real => quote!(Scalar),
@@ -347,6 +366,13 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         None => quote! { ::core::option::Option::None },
     };
     let type_name = name.to_string();
+    let (reference_fn, has_reference) = match &reference {
+        Some(r) => (
+            quote! { *p.#r.add(i) },
+            quote! { impl<T: ::sph::Real, const D: usize> ::sph::HasReference for #name<T, D> {} },
+        ),
+        None => (quote! { *p.#pos.add(i) }, quote! {}),
+    };
 
     Ok(quote! {
         #(#attrs)*
@@ -412,6 +438,8 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 #velocity_ptr
             }
             #[inline(always)]
+            unsafe fn reference(p: &Self::Ptrs, i: usize) -> ::sph::Vector<T, D> { #reference_fn }
+            #[inline(always)]
             fn acc_zero() -> Self::Acc {
                 #acc { #(#acc_zero)* __dim: ::core::marker::PhantomData }
             }
@@ -440,5 +468,6 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             fn lsrk_stage(&mut self, a: T, b: T, dt: T) { #(#lsrk)* }
             fn max_speed(&self) -> T { #max_speed }
         }
+        #has_reference
     })
 }

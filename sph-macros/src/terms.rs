@@ -2,7 +2,7 @@
 
 use crate::formula::{kind_of, rust_type, wgsl_type, Context, Kind, Names, Translator};
 use proc_macro2::TokenStream;
-use quote::{format_ident, quote};
+use quote::{format_ident, quote, quote_spanned};
 use syn::{spanned::Spanned, FnArg, ItemFn, Pat, Type};
 
 fn camel(name: &str) -> String {
@@ -108,7 +108,8 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     }
     let (an, at) = arg(args[0])?;
     let (bn, bt) = arg(args[1])?;
-    let (kn, _) = arg(args[2])?;
+    let (kn, kt) = arg(args[2])?;
+    let initial = pair_kind(kt)?;
     // Several `a` types (`&mut (FluidA, FluidB)`) share the formula: one impl per pair of types.
     let a_types = system_types(at, true, "the particle `a`")?;
     let b_types = system_types(bt, false, "the neighbour `b`")?;
@@ -152,6 +153,7 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
                 const WRITES: &'static [&'static str] = #writes;
                 const USES_W: bool = #uses_w;
                 const USES_DW: bool = #uses_dw;
+                const INITIAL: bool = #initial;
                 const WGSL: &'static str = #wgsl;
                 fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) { #deps }
                 #[inline(always)]
@@ -169,12 +171,49 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
             }
         }
     });
+    // Both sides of an initial-configuration term need reference positions: checked here,
+    // at the user's `k` type, rather than where a scene names the term.
+    let reference_check = if initial {
+        let span = kt.span();
+        let checks = a_types.iter().chain(&b_types).map(|t| {
+            quote_spanned!(span=> __needs_reference::<#t>();)
+        });
+        quote_spanned! {span=>
+            const _: () = {
+                fn __needs_reference<S: ::sph::HasReference>() {}
+                #[allow(dead_code)]
+                fn __check<T: ::sph::Real, const D: usize>() { #(#checks)* }
+            };
+        }
+    } else {
+        quote!()
+    };
     Ok(quote! {
         #(#docs)*
         #[derive(Clone, Copy, Debug, Default)]
         #vis struct #sname;
         #(#impls)*
+        #reference_check
     })
+}
+
+/// `&Pair` (current configuration) or `&InitialPair` (reference configuration).
+fn pair_kind(ty: &Type) -> syn::Result<bool> {
+    let name = match ty {
+        Type::Reference(r) if r.mutability.is_none() => match &*r.elem {
+            Type::Path(p) => p.path.segments.last().map(|s| s.ident.to_string()),
+            _ => None,
+        },
+        _ => None,
+    };
+    match name.as_deref() {
+        Some("Pair") => Ok(false),
+        Some("InitialPair") => Ok(true),
+        _ => Err(syn::Error::new(
+            ty.span(),
+            "the pair geometry is `k: &Pair` (current positions) or `k: &InitialPair` (reference positions)",
+        )),
+    }
 }
 
 pub fn update(f: ItemFn) -> syn::Result<TokenStream> {

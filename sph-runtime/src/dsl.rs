@@ -64,7 +64,7 @@ binary_trait!(
     DslDiv,
     div,
     "a formula cannot divide `{Self}` by `{Rhs}`",
-    "`/` divides by a real only"
+    "`/` divides a real or a vector by a real; for a matrix write `(1.0 / x) * m`"
 );
 
 macro_rules! same_kind {
@@ -122,8 +122,9 @@ impl<T: Real> DslDiv<T> for T {
         self / r
     }
 }
-impl<T: Real, const R: usize, const C: usize> DslDiv<T> for SMatrix<T, R, C> {
-    type Out = SMatrix<T, R, C>;
+/// A vector over a real (not a matrix: WGSL has no matrix division).
+impl<T: Real, const R: usize> DslDiv<T> for SMatrix<T, R, 1> {
+    type Out = SMatrix<T, R, 1>;
     #[inline(always)]
     fn div(self, r: T) -> Self {
         self / r

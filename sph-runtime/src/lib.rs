@@ -22,7 +22,7 @@ pub use kernel::Kernel;
 pub use scene::{Handle, Scene};
 pub use sph_macros::{function, pair, system, update};
 pub use system::{
-    FieldData, FieldDataMut, FieldInfo, FieldKind, Pair, PairTerm, ParticleSystem, Role,
+    FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Pair, PairTerm, ParticleSystem, Role,
     UpdateTerm, WgslFunction,
 };
 

@@ -295,3 +295,34 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
         }
     }
 }
+
+/// Neighbours found once and kept, for terms in the initial configuration (total
+/// Lagrangian methods, whose neighbours never change): `list[start[i]..start[i + 1]]` are
+/// the neighbours of particle i, in the cell grid's (deterministic) order.
+#[derive(Clone, Debug, Default)]
+pub struct NeighborList {
+    pub start: Vec<u32>,
+    pub list: Vec<u32>,
+}
+
+impl NeighborList {
+    /// The neighbours in `b` within `radius` of each point of `a`.
+    pub fn build<T: Real, const D: usize>(a: &[Vector<T, D>], b: &[Vector<T, D>], radius: T) -> Self {
+        let mut grid = CellGrid::new(radius);
+        grid.update(b);
+        let mut out = NeighborList {
+            start: Vec::with_capacity(a.len() + 1),
+            list: Vec::new(),
+        };
+        out.start.push(0);
+        for x in a {
+            grid.for_each_neighbor(x, |j, _, _| out.list.push(j as u32));
+            out.start.push(out.list.len() as u32);
+        }
+        out
+    }
+
+    pub fn neighbors(&self, i: usize) -> &[u32] {
+        &self.list[self.start[i] as usize..self.start[i + 1] as usize]
+    }
+}

@@ -4,7 +4,7 @@
 
 use crate::error::{input, Error, Result};
 use crate::kernel::KernelAt;
-use crate::neighbors::{CellGrid, NeighborSearch};
+use crate::neighbors::{CellGrid, NeighborList, NeighborSearch};
 use crate::periodic::Periodic;
 use crate::system::{
     FieldData, FieldDataMut, FieldInfo, Pair, PairTerm, ParticleSystem, Role, UpdateTerm,
@@ -13,6 +13,7 @@ use crate::{Kernel, Real, Vector};
 use rayon::prelude::*;
 use std::any::Any;
 use std::marker::PhantomData;
+use std::sync::OnceLock;
 
 /// Object-safe view of a particle system, implemented for every `ParticleSystem`.
 pub trait DynSystem<T: Real, const D: usize>: Send + Sync {
@@ -105,12 +106,30 @@ pub struct Slot<T: Real, const D: usize> {
     /// Fields cleared before every right-hand side: derivatives and pair accumulators.
     cleared: u64,
     grid_built: bool,
+    /// Some pass in the current configuration searches this system's neighbours.
+    searched: bool,
 }
 
 impl<T: Real, const D: usize> Slot<T, D> {
     /// Fields cleared before every right-hand side, as a bit mask over `fields()`.
     pub fn cleared(&self) -> u64 {
         self.cleared
+    }
+    /// Whether a pass in the current configuration looks for neighbours in this system.
+    pub fn searched(&self) -> bool {
+        self.searched
+    }
+    /// The `#[reference]` positions, if the system has them and they are given.
+    pub fn reference_positions(&self) -> Option<&[Vector<T, D>]> {
+        let i = self
+            .system
+            .fields()
+            .iter()
+            .position(|f| f.role == Role::Reference)?;
+        match self.system.field_data(i) {
+            FieldData::Vector(x) if x.len() == self.system.len() => Some(x),
+            _ => None,
+        }
     }
     pub fn moves(&self) -> bool {
         self.system
@@ -126,6 +145,10 @@ pub trait PairTerms<T: Real, const D: usize, A: ParticleSystem<T, D>, B: Particl
 {
     const USES_W: bool;
     const USES_DW: bool;
+    /// Some term works in the initial configuration; `ALL_INITIAL`: every term does (a
+    /// fused pass has one geometry).
+    const INITIAL: bool;
+    const ALL_INITIAL: bool;
     fn names() -> Vec<&'static str>;
     fn reads_a() -> Vec<&'static str>;
     fn reads_b() -> Vec<&'static str>;
@@ -157,6 +180,8 @@ macro_rules! tuples {
         {
             const USES_W: bool = false $(|| $t::USES_W)+;
             const USES_DW: bool = false $(|| $t::USES_DW)+;
+            const INITIAL: bool = false $(|| $t::INITIAL)+;
+            const ALL_INITIAL: bool = true $(&& $t::INITIAL)+;
             fn names() -> Vec<&'static str> { vec![$($t::NAME),+] }
             fn reads_a() -> Vec<&'static str> { [$($t::READS_A),+].concat() }
             fn reads_b() -> Vec<&'static str> { [$($t::READS_B),+].concat() }
@@ -203,6 +228,11 @@ pub trait Pass<T: Real, const D: usize, K: Kernel>: Send + Sync {
     fn wgsl_module(&self, periodic: Option<&Periodic>) -> String;
     /// (system, fields) pairs this pass reads and writes.
     fn usage(&self) -> PassUsage;
+    /// The fixed neighbour list of a pass in the initial configuration (built on first use
+    /// from the reference positions).
+    fn neighbor_list(&self, _slots: &[Slot<T, D>], _radius: T) -> Option<&NeighborList> {
+        None
+    }
     fn as_any(&self) -> &dyn Any;
 }
 
@@ -213,6 +243,8 @@ pub struct PassUsage {
     pub reads_b: Vec<&'static str>,
     pub writes: Vec<&'static str>,
     pub is_pair: bool,
+    /// A pair pass in the initial configuration (reference positions, fixed neighbours).
+    pub initial: bool,
 }
 
 /// The types a pair pass is monomorphised over: particle system, neighbour system, terms.
@@ -222,6 +254,8 @@ pub struct PairPass<A, B, P> {
     pub a: usize,
     pub b: usize,
     mask: u64,
+    /// The neighbours of the initial configuration, for passes that use it.
+    list: OnceLock<NeighborList>,
     _p: PairTypes<A, B, P>,
 }
 
@@ -263,6 +297,11 @@ where
         };
         let n = slots[self.a].system.len();
         let grid = &slots[self.b].grid;
+        let list = if P::INITIAL {
+            <Self as Pass<T, D, K>>::neighbor_list(self, slots, kernel.radius)
+        } else {
+            None
+        };
         let mask = self.mask;
         let h = kernel.h;
         let tiny = kernel.h * T::of(1e-9);
@@ -270,9 +309,8 @@ where
             .into_par_iter()
             .with_min_len(128)
             .for_each(|i| unsafe {
-                let xi = A::position(&pa, i);
                 let mut acc = A::acc_zero();
-                grid.for_each_neighbor(&xi, |j, r_ab, r2| {
+                let mut pair = |j: usize, r_ab: Vector<T, D>, r2: T| {
                     let r = r2.sqrt();
                     let w = if P::USES_W { kernel.w(r) } else { T::zero() };
                     let (dw, grad_w) = if P::USES_DW {
@@ -295,7 +333,17 @@ where
                         h,
                     };
                     P::eval(&pa, i, &pb, j, &k, &mut acc);
-                });
+                };
+                match list {
+                    Some(list) => {
+                        let xi = A::reference(&pa, i);
+                        for &j in list.neighbors(i) {
+                            let r_ab = xi - B::reference(&pb, j as usize);
+                            pair(j as usize, r_ab, r_ab.norm_squared());
+                        }
+                    }
+                    None => grid.for_each_neighbor(&A::position(&pa, i), pair),
+                }
                 A::acc_add(&pa, i, &acc, mask);
             });
     }
@@ -318,6 +366,7 @@ where
             A::FIELDS,
             B::FIELDS,
             self.a == self.b,
+            P::INITIAL,
             &P::names(),
             &terms,
             &functions,
@@ -333,7 +382,26 @@ where
             reads_b: P::reads_b(),
             writes: P::writes(),
             is_pair: true,
+            initial: P::INITIAL,
         }
+    }
+    fn neighbor_list(&self, slots: &[Slot<T, D>], radius: T) -> Option<&NeighborList> {
+        if !P::INITIAL {
+            return None;
+        }
+        Some(self.list.get_or_init(|| {
+            let (a, b) = (&slots[self.a], &slots[self.b]);
+            let missing = |s: &Slot<T, D>| {
+                panic!(
+                    "system `{}` has no reference positions for the initial-configuration terms {:?}",
+                    s.name,
+                    P::names()
+                )
+            };
+            let xa = a.reference_positions().unwrap_or_else(|| missing(a));
+            let xb = b.reference_positions().unwrap_or_else(|| missing(b));
+            NeighborList::build(xa, xb, radius)
+        }))
     }
     fn as_any(&self) -> &dyn Any {
         self
@@ -374,6 +442,7 @@ where
             reads_b: vec![],
             writes: U::writes(),
             is_pair: false,
+            initial: false,
         }
     }
     fn as_any(&self) -> &dyn Any {
@@ -399,6 +468,9 @@ impl PhaseTimes {
 pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub slots: Vec<Slot<T, D>>,
     pub passes: Vec<Box<dyn Pass<T, D, K>>>,
+    /// Passes run once, before the first evaluation (quantities of the initial
+    /// configuration, such as TLSPH's kernel correction).
+    pub setup_passes: Vec<Box<dyn Pass<T, D, K>>>,
     pub kernel: KernelAt<K, T>,
     pub rhs_evaluations: u64,
     /// Where the CPU's time went (the GPU measures its own, see `gpu::DeviceScene::profile`).
@@ -419,6 +491,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         Ok(Scene {
             slots: Vec::new(),
             passes: Vec::new(),
+            setup_passes: Vec::new(),
             kernel: KernelAt::new(h, D),
             rhs_evaluations: 0,
             times: PhaseTimes::default(),
@@ -474,6 +547,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             used: 0,
             cleared: 0,
             grid_built: false,
+            searched: false,
         });
         self.prepared = false;
         Handle {
@@ -483,19 +557,14 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     }
 
     /// Appends a fused pair pass: particles of `a` sum the terms `P` over neighbours in `b`.
-    pub fn pairs<A, B, P>(&mut self, a: Handle<A>, b: Handle<B>, _terms: P)
+    pub fn pairs<A, B, P>(&mut self, a: Handle<A>, b: Handle<B>, terms: P)
     where
         A: ParticleSystem<T, D>,
         B: ParticleSystem<T, D>,
         P: PairTerms<T, D, A, B>,
     {
-        let mask = mask_of(A::FIELDS, &P::writes());
-        self.passes.push(Box::new(PairPass::<A, B, P> {
-            a: a.index,
-            b: b.index,
-            mask,
-            _p: PhantomData,
-        }));
+        let pass = Self::pair_pass(a, b, terms);
+        self.passes.push(pass);
         self.prepared = false;
     }
 
@@ -510,6 +579,52 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             _p: PhantomData,
         }));
         self.prepared = false;
+    }
+
+    /// A pair pass run once before the first evaluation (and again after `get_mut`).
+    pub fn setup_pairs<A, B, P>(&mut self, a: Handle<A>, b: Handle<B>, terms: P)
+    where
+        A: ParticleSystem<T, D>,
+        B: ParticleSystem<T, D>,
+        P: PairTerms<T, D, A, B>,
+    {
+        let pass = Self::pair_pass(a, b, terms);
+        self.setup_passes.push(pass);
+        self.prepared = false;
+    }
+
+    /// An update run once before the first evaluation, after the setup pair passes
+    /// before it.
+    pub fn setup_update<A, U>(&mut self, a: Handle<A>, _terms: U)
+    where
+        A: ParticleSystem<T, D>,
+        U: UpdateTerms<T, D, A>,
+    {
+        self.setup_passes.push(Box::new(UpdatePass::<A, U> {
+            a: a.index,
+            _p: PhantomData,
+        }));
+        self.prepared = false;
+    }
+
+    fn pair_pass<A, B, P>(a: Handle<A>, b: Handle<B>, _terms: P) -> Box<dyn Pass<T, D, K>>
+    where
+        A: ParticleSystem<T, D>,
+        B: ParticleSystem<T, D>,
+        P: PairTerms<T, D, A, B>,
+    {
+        assert!(
+            P::INITIAL == P::ALL_INITIAL,
+            "the terms {:?} mix the initial and the current configuration; name them in two passes",
+            P::names()
+        );
+        Box::new(PairPass::<A, B, P> {
+            a: a.index,
+            b: b.index,
+            mask: mask_of(A::FIELDS, &P::writes()),
+            list: OnceLock::new(),
+            _p: PhantomData,
+        })
     }
 
     /// The handle of system `index` if it is of type `S`.
@@ -577,10 +692,14 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             .collect()
     }
 
+    /// The passes, setup passes first (marked `once:`).
     pub fn describe(&self) -> Vec<String> {
-        self.passes
+        let setup = self
+            .setup_passes
             .iter()
-            .map(|p| p.describe(&self.slots))
+            .map(|p| format!("once: {}", p.describe(&self.slots)));
+        setup
+            .chain(self.passes.iter().map(|p| p.describe(&self.slots)))
             .collect()
     }
 
@@ -593,21 +712,37 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         for s in &mut self.slots {
             s.used = 0;
             s.cleared = 0;
+            s.searched = false;
         }
-        for p in &self.passes {
+        let setup = self.setup_passes.len();
+        for (index, p) in self.setup_passes.iter().chain(&self.passes).enumerate() {
             let u = p.usage();
             let name_a = self.slots[u.a].name.clone();
             let fa = self.slots[u.a].system.fields();
             for f in u.writes.iter() {
                 let i = fa.iter().position(|x| x.name == *f).unwrap();
-                if u.is_pair || fa[i].role == Role::Derivative {
+                if index >= setup && (u.is_pair || fa[i].role == Role::Derivative) {
                     self.slots[u.a].cleared |= 1 << i;
                 }
             }
+            let reference = |fields: &[FieldInfo]| {
+                fields
+                    .iter()
+                    .position(|f| f.role == Role::Reference)
+                    .map_or(0, |i| 1u64 << i)
+            };
             self.slots[u.a].used |= mask_of(fa, &u.reads_a) | mask_of(fa, &u.writes);
+            if u.initial {
+                self.slots[u.a].used |= reference(fa);
+            }
             if let Some(b) = u.b {
                 let fb = self.slots[b].system.fields();
                 self.slots[b].used |= mask_of(fb, &u.reads_b);
+                if u.initial {
+                    self.slots[b].used |= reference(fb);
+                } else {
+                    self.slots[b].searched = true;
+                }
                 if u.is_pair {
                     let read_back: Vec<&str> = u
                         .writes
@@ -644,7 +779,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                         f.name, s.name
                     ));
                 }
-                if matches!(f.role, Role::State | Role::Constant) && s.used & (1 << i) != 0 {
+                if (f.role == Role::State || f.is_given()) && s.used & (1 << i) != 0 {
                     return input(format!(
                         "field `{}` of system `{}` is used by the scene's terms but was not given: \
                          set it (one value per particle) before running",
@@ -654,6 +789,8 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 s.system.allocate(i);
             }
         }
+        self.check_finite(0.0, 0)?;
+        self.run_setup();
         self.check_finite(0.0, 0)?;
         if let Some(p) = &self.periodic {
             for s in &self.slots {
@@ -673,11 +810,34 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         Ok(())
     }
 
+    /// Runs the setup passes, from zero in the fields their pair passes accumulate.
+    fn run_setup(&mut self) {
+        for p in &self.setup_passes {
+            let u = p.usage();
+            if u.is_pair {
+                let fields = self.slots[u.a].system.fields();
+                for w in &u.writes {
+                    let i = fields.iter().position(|f| f.name == *w).unwrap();
+                    self.slots[u.a].system.zero_field(i);
+                }
+            }
+        }
+        for s in &mut self.slots {
+            if s.searched {
+                s.grid.update(s.system.positions());
+                s.grid_built = true;
+            }
+        }
+        for p in &self.setup_passes {
+            p.run(&mut self.slots, &self.kernel);
+        }
+    }
+
     /// One right-hand-side evaluation: neighbour search, then the passes in order.
     pub fn rhs(&mut self) -> Result<()> {
         self.prepare()?;
         let start = std::time::Instant::now();
-        for s in &mut self.slots {
+        for s in self.slots.iter_mut().filter(|s| s.searched) {
             if s.moves() || !s.grid_built {
                 let pos = s.system.positions();
                 s.grid.update(pos);

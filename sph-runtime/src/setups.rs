@@ -90,3 +90,78 @@ impl<T: Real> RectangularTank<T> {
         })
     }
 }
+
+fn check_spacing(spacing: f64) -> Result<()> {
+    if !(spacing > 0.0 && spacing.is_finite()) {
+        return input(format!(
+            "the particle spacing must be positive, got {spacing}"
+        ));
+    }
+    Ok(())
+}
+
+/// Lattice points `origin + spacing * (i, j, ...)` for `counts` points per axis: a solid's
+/// particles, with the outer ones on its surface (as TrixiParticles' `tlsph = true`).
+pub fn lattice<T: Real, const D: usize>(
+    spacing: f64,
+    origin: [f64; D],
+    counts: [usize; D],
+) -> Result<Vec<Vector<T, D>>> {
+    check_spacing(spacing)?;
+    let total: usize = counts.iter().product();
+    if total > 200_000_000 {
+        return input(format!(
+            "{total} particles is more than this machine can hold; choose a larger spacing"
+        ));
+    }
+    let mut out = Vec::with_capacity(total);
+    for flat in 0..total {
+        let mut rest = flat;
+        let mut x = Vector::<T, D>::zeros();
+        for k in 0..D {
+            x[k] = T::of(origin[k] + (rest % counts[k]) as f64 * spacing);
+            rest /= counts[k];
+        }
+        out.push(x);
+    }
+    Ok(out)
+}
+
+/// A disc (2D) or ball (3D) on the lattice of `spacing` through `center`: the lattice
+/// points within `radius`, or only those within `shell` of the surface for a hollow one.
+pub fn sphere<T: Real, const D: usize>(
+    spacing: f64,
+    center: [f64; D],
+    radius: f64,
+    shell: Option<f64>,
+) -> Result<Vec<Vector<T, D>>> {
+    check_spacing(spacing)?;
+    if !(radius > 0.0 && radius.is_finite()) {
+        return input(format!("the sphere radius must be positive, got {radius}"));
+    }
+    if let Some(s) = shell {
+        if !(s > 0.0 && s.is_finite()) {
+            return input(format!(
+                "the shell thickness of a hollow sphere must be positive, got {s}"
+            ));
+        }
+    }
+    let n = (radius / spacing).floor() as i64;
+    let side = (2 * n + 1) as usize;
+    let inner = shell.map_or(-1.0, |s| radius - s);
+    let tol = 1e-9 * spacing;
+    let mut out = Vec::new();
+    for offset in lattice::<f64, D>(1.0, [-(n as f64); D], [side; D])? {
+        let d = offset * spacing;
+        let r = d.norm();
+        if r <= radius + tol && r > inner + tol {
+            out.push(Vector::<T, D>::from_fn(|k, _| T::of(center[k] + d[k])));
+        }
+    }
+    if out.is_empty() {
+        return input(format!(
+            "a sphere of radius {radius} holds no particle at spacing {spacing}: choose a smaller spacing"
+        ));
+    }
+    Ok(out)
+}

@@ -127,6 +127,14 @@ fn acc_struct(fields: &[FieldInfo]) -> String {
     }
 }
 
+fn reference_name(fields: &[FieldInfo]) -> &'static str {
+    fields
+        .iter()
+        .find(|f| f.role == Role::Reference)
+        .map(|f| f.name)
+        .expect("an initial-configuration pass has reference positions")
+}
+
 fn position_name(fields: &[FieldInfo]) -> &'static str {
     fields
         .iter()
@@ -178,6 +186,7 @@ pub fn pair_module<K: Kernel>(
     a: &[FieldInfo],
     b: &[FieldInfo],
     same_system: bool,
+    initial: bool,
     names: &[&str],
     terms: &[&str],
     functions: &[&str],
@@ -227,6 +236,23 @@ pub fn pair_module<K: Kernel>(
         .iter()
         .map(|w| format!("    A_set_{w}(i, A_{w}(i) + acc.{w});\n"))
         .collect();
+    if initial {
+        // The initial configuration: reference positions, neighbours from a fixed list
+        // (bindings 5 and 6 hold its offsets and indices instead of the grid).
+        let (xa, xb) = (reference_name(a), reference_name(b));
+        let _ = write!(
+            s,
+            "@compute @workgroup_size(64)\nfn main({ENTRY_ARGS}) {{\n\
+             \x20   let i = {PARTICLE_INDEX};\n    if (i >= A_meta[0]) {{ return; }}\n    var acc = AccA();\n    let xi = A_{xa}(i);\n\
+             \x20   let end = B_cell_start[i + 1u];\n\
+             \x20   for (var q = B_cell_start[i]; q < end; q++) {{\n\
+             \x20       let j = B_sorted[q];\n        let r_ab = xi - B_{xb}(j);\n        let r2 = dot(r_ab, r_ab);\n{}\
+             {calls_outer}    }}\n{stores}}}\n",
+            pair_geometry::<K>("        "),
+            calls_outer = calls.replace("            pair_", "        pair_"),
+        );
+        return s;
+    }
     let (xa, xb) = (position_name(a), position_name(b));
     // Across periodic faces: neighbour cells wrap, distances take the nearest image.
     let (cell, r_ab) = if periodic.is_some() {
@@ -249,13 +275,22 @@ pub fn pair_module<K: Kernel>(
          \x20           // particle from its own cell only, so none is visited twice.\n\
          \x20           if (any(grid_cell(xj, kernel.inv_cell) != cell)) {{ continue; }}\n\
          \x20           let r_ab = {r_ab};\n            let r2 = dot(r_ab, r_ab);\n\
-         \x20           if (r2 >= kernel.radius * kernel.radius) {{ continue; }}\n            var k: Pair;\n            k.r_ab = r_ab;\n            k.r = sqrt(r2);\n            k.h = kernel.h;\n\
-         \x20           k.w = kernel.norm_w * {}(k.r / kernel.h);\n            k.dw = kernel.norm_dw * {}(k.r / kernel.h);\n\
-         \x20           k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);\n{calls}        }}\n    }}\n{stores}}}\n",
-        K::SHAPE_FN,
-        K::DERIVATIVE_FN
+         \x20           if (r2 >= kernel.radius * kernel.radius) {{ continue; }}\n{}\
+         {calls}        }}\n    }}\n{stores}}}\n",
+        pair_geometry::<K>("            "),
     );
     s
+}
+
+/// The WGSL that fills `k` from `r_ab` and `r2`, at indentation `pad`.
+fn pair_geometry<K: Kernel>(pad: &str) -> String {
+    format!(
+        "{pad}var k: Pair;\n{pad}k.r_ab = r_ab;\n{pad}k.r = sqrt(r2);\n{pad}k.h = kernel.h;\n\
+         {pad}k.w = kernel.norm_w * {}(k.r / kernel.h);\n{pad}k.dw = kernel.norm_dw * {}(k.r / kernel.h);\n\
+         {pad}k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);\n",
+        K::SHAPE_FN,
+        K::DERIVATIVE_FN
+    )
 }
 
 /// The compute module of an update pass.

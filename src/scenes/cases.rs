@@ -71,11 +71,11 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
 
 /// Runs a scene to `opts.t_end` with a probe, the progress bar and the VTK output the
 /// options ask for: what every case's run shares.
-pub fn run_scene<T: Real, K: Kernel>(
-    scene: &mut Scene<T, 2, K>,
+pub fn run_scene<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
     opts: &RunOptions,
     step: StepSize,
-    probe: &mut dyn Callback<T, 2, K>,
+    probe: &mut dyn Callback<T, D, K>,
 ) -> Result<RunStats> {
     let mut progress = Progress::new(opts.quiet);
     let mut saver = opts
@@ -83,7 +83,7 @@ pub fn run_scene<T: Real, K: Kernel>(
         .as_ref()
         .filter(|(_, dt)| *dt > 0.0)
         .map(|(dir, dt)| SaveSolution::new(dir, *dt));
-    let mut callbacks: Vec<&mut dyn Callback<T, 2, K>> = vec![probe, &mut progress];
+    let mut callbacks: Vec<&mut dyn Callback<T, D, K>> = vec![probe, &mut progress];
     if let Some(s) = saver.as_mut() {
         callbacks.push(s);
     }

@@ -2,6 +2,8 @@
 
 pub mod cases;
 pub mod cavity;
+pub mod beam;
 pub mod fluid;
+pub mod structure;
 pub mod tank;
 pub mod taylor_green;

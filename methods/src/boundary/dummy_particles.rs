@@ -9,6 +9,7 @@
 //! particle (zero for fixed walls, the lid's velocity for a driven lid).
 
 use crate::edac::EdacFluid;
+use crate::tlsph::TlsphSolid;
 use crate::wcsph::WcsphFluid;
 use sph::{pair, system, update};
 
@@ -53,7 +54,7 @@ pub struct WallBoundary {
 
 /// The fluid sums of the extrapolation (a = wall particle, b = fluid neighbour).
 #[pair]
-pub fn adami_pressure_sums(a: &mut WallBoundary, b: &(WcsphFluid, EdacFluid), k: &Pair) {
+pub fn adami_pressure_sums(a: &mut (WallBoundary, TlsphSolid), b: &(WcsphFluid, EdacFluid), k: &Pair) {
     a.sum_w += k.w;
     a.sum_pw += b.p * k.w;
     a.sum_rho_r_w += b.rho * k.w * k.r_ab;
@@ -62,7 +63,7 @@ pub fn adami_pressure_sums(a: &mut WallBoundary, b: &(WcsphFluid, EdacFluid), k:
 /// p_w = (sum_f p_f W_wf + g . sum_f rho_f r_wf W_wf) / sum_f W_wf; rho_w from the
 /// inverse Tait equation. Wall particles without fluid neighbours rest at p = p_bg.
 #[update]
-pub fn adami_pressure_extrapolation(a: &mut WallBoundary) {
+pub fn adami_pressure_extrapolation(a: &mut (WallBoundary, TlsphSolid)) {
     if a.sum_w > 0.0 {
         a.p = (a.sum_pw + dot(a.g, a.sum_rho_r_w)) / a.sum_w;
     } else {

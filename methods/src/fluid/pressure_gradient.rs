@@ -1,5 +1,6 @@
 use crate::boundary::WallBoundary;
 use crate::edac::EdacFluid;
+use crate::tlsph::TlsphSolid;
 use crate::wcsph::WcsphFluid;
 use sph::pair;
 
@@ -7,7 +8,7 @@ use sph::pair;
 #[pair]
 pub fn pressure_gradient(
     a: &mut (WcsphFluid, EdacFluid),
-    b: &(WcsphFluid, EdacFluid, WallBoundary),
+    b: &(WcsphFluid, EdacFluid, WallBoundary, TlsphSolid),
     k: &Pair,
 ) {
     a.d_v -= b.m * (a.p / (a.rho * a.rho) + b.p / (b.rho * b.rho)) * k.grad_w;

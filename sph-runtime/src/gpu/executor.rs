@@ -124,7 +124,7 @@ impl DeviceScene {
         let max_binding = gpu.limits.max_storage_buffer_binding_size as usize;
         let usages: Vec<_> = scene.passes.iter().map(|p| p.usage()).collect();
         let needs_grid: Vec<bool> = (0..scene.slots.len())
-            .map(|s| usages.iter().any(|u| u.is_pair && u.b == Some(s)))
+            .map(|s| scene.slots[s].searched())
             .collect();
         let h = scene.kernel.h.f64();
         let radius = scene.kernel.radius.f64();
@@ -255,7 +255,19 @@ impl DeviceScene {
             let a = &systems[u.a];
             let kernels = if u.is_pair {
                 let b = u.b.unwrap();
-                let grid = systems[b].grid.as_ref().unwrap();
+                // The cell grid of `b`, or the fixed neighbour list of an initial-configuration
+                // pass (offsets and indices, in the grid's two bindings).
+                let list = p.neighbor_list(&scene.slots, scene.kernel.radius).map(|l| {
+                    (
+                        storage(dev, "neighbour list start", &words(&l.start)),
+                        storage(dev, "neighbour list", &words(&nonempty(&l.list))),
+                    )
+                });
+                let (table, start, indices) = match (&list, systems[b].grid.as_ref()) {
+                    (Some((start, list)), _) => (1, start, list),
+                    (None, Some(g)) => (g.table, &g.cell_start, &g.sorted),
+                    (None, None) => unreachable!("a searched system has a grid"),
+                };
                 let mut k = floats(&[
                     h as f32,
                     radius as f32,
@@ -263,7 +275,7 @@ impl DeviceScene {
                     norm_dw.f64() as f32,
                     1.0 / radius as f32,
                 ]);
-                k.extend(words(&[grid.table - 1, 0, 0]));
+                k.extend(words(&[table - 1, 0, 0]));
                 let kernel = uniform(dev, "kernel", &k);
                 let same = b == u.a;
                 Kernels::new(
@@ -280,8 +292,8 @@ impl DeviceScene {
                         ),
                         (Binding::Read, if same { &step_dummy } else { &metas[b] }),
                         (Binding::Uniform, &kernel),
-                        (Binding::Read, &grid.cell_start),
-                        (Binding::Read, &grid.sorted),
+                        (Binding::Read, start),
+                        (Binding::Read, indices),
                     ],
                 )?
             } else {
@@ -642,4 +654,13 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
         stats.min_dt = 0.0;
     }
     Ok(stats)
+}
+
+/// A list with at least one element (a storage binding cannot be empty).
+fn nonempty(v: &[u32]) -> Vec<u32> {
+    if v.is_empty() {
+        vec![0]
+    } else {
+        v.to_vec()
+    }
 }

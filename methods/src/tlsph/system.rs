@@ -1,0 +1,70 @@
+use sph::system;
+
+/// An elastic solid discretised in its initial configuration. The fields below the
+/// elastic ones are the moving-wall view of the solid that a fluid sees; they are
+/// allocated only in scenes that couple it to a fluid.
+#[system]
+pub struct TlsphSolid {
+    #[position]
+    pub x: Vector,
+    #[velocity]
+    pub v: Vector,
+    /// The initial positions X, where every kernel is evaluated.
+    #[reference]
+    pub x0: Vector,
+    /// Volume in the initial configuration.
+    #[constant]
+    pub vol: Real,
+    /// 1 for a free particle, 0 for a clamped one (with `ClampedParticles`).
+    #[constant]
+    pub free: Real,
+    /// Kernel correction L = (sum_b V_b grad0 W_ab (X_b - X_a)^T)^-1, computed once.
+    #[aux]
+    pub corr: Matrix,
+    /// Deformation gradient F = sum_b V_b (x_b - x_a) (L_a grad0 W_ab)^T.
+    #[aux]
+    pub f: Matrix,
+    /// The corrected first Piola-Kirchhoff stress over the density, P L / rho_s.
+    #[aux]
+    pub stress: Matrix,
+    /// The mass a fluid sees: the fluid's reference density times `vol`.
+    #[constant]
+    pub m: Real,
+    /// Density and pressure of the moving wall (Adami's extrapolation).
+    #[aux]
+    pub rho: Real,
+    #[aux]
+    pub p: Real,
+    #[aux]
+    pub sum_w: Real,
+    #[aux]
+    pub sum_pw: Real,
+    #[aux]
+    pub sum_rho_r_w: Vector,
+    /// Density of the solid.
+    #[param]
+    pub rho_s: Real,
+    /// Lame parameters lambda = E nu / ((1 + nu)(1 - 2 nu)), mu = E / (2 (1 + nu)).
+    #[param]
+    pub lambda: Real,
+    #[param]
+    pub mu: Real,
+    /// Young's modulus, which scales the hourglass penalty.
+    #[param]
+    pub young: Real,
+    /// Hourglass penalty coefficient (Ganzenmueller 2015), 0.01 to 0.1.
+    #[param]
+    pub alpha_hg: Real,
+    /// Body force per unit mass.
+    #[param]
+    pub g: Vector,
+    /// The fluid's equation of state, for the wall density (as `WallBoundary`'s).
+    #[param]
+    pub rho0: Real,
+    #[param]
+    pub c0: Real,
+    #[param]
+    pub gamma: Real,
+    #[param]
+    pub p_bg: Real,
+}

@@ -1,0 +1,115 @@
+//! Elastic structures (TLSPH): the material, and the terms a solid runs with.
+
+use crate::methods::fluid::Gravity;
+use crate::methods::tlsph::*;
+use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
+
+/// A St. Venant-Kirchhoff material.
+#[derive(Clone, Copy, Debug)]
+pub struct ElasticMaterial {
+    pub density: f64,
+    pub young: f64,
+    pub poisson: f64,
+}
+
+impl ElasticMaterial {
+    pub fn check(&self) -> Result<()> {
+        if !(self.density > 0.0 && self.young > 0.0) || !self.density.is_finite() {
+            return input(format!(
+                "a material needs a positive density and Young's modulus, got {} kg/m^3 and {} Pa",
+                self.density, self.young
+            ));
+        }
+        if !(self.poisson > -1.0 && self.poisson < 0.5) {
+            return input(format!(
+                "Poisson's ratio must lie in (-1, 0.5), got {}",
+                self.poisson
+            ));
+        }
+        Ok(())
+    }
+    /// Lame's lambda and mu.
+    pub fn lame(&self) -> (f64, f64) {
+        let (e, nu) = (self.young, self.poisson);
+        (
+            e * nu / ((1.0 + nu) * (1.0 - 2.0 * nu)),
+            e / (2.0 * (1.0 + nu)),
+        )
+    }
+    /// The P-wave speed sqrt(E (1 - nu) / (rho (1 + nu)(1 - 2 nu))), for the step size.
+    pub fn sound_speed(&self) -> f64 {
+        let (e, nu) = (self.young, self.poisson);
+        (e * (1.0 - nu) / (self.density * (1.0 + nu) * (1.0 - 2.0 * nu))).sqrt()
+    }
+}
+
+/// What a solid is made of and how it is held.
+pub struct SolidSpec<T: Real, const D: usize> {
+    pub positions: Vec<Vector<T, D>>,
+    /// Clamped particles (fixed in place); none for a free body.
+    pub clamped: Vec<bool>,
+    pub spacing: f64,
+    pub material: ElasticMaterial,
+    pub gravity: [f64; D],
+    /// Hourglass penalty coefficient (0: no term).
+    pub hourglass: f64,
+}
+
+/// Adds a TLSPH solid and its passes: the kernel correction once, then per evaluation the
+/// deformation gradient, the stress, the momentum balance (with the hourglass penalty
+/// where named), gravity and the clamp. The fluid coupling is added by the scene that
+/// holds a fluid.
+pub fn add_solid<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    name: &str,
+    spec: SolidSpec<T, D>,
+) -> Result<Handle<TlsphSolid<T, D>>> {
+    spec.material.check()?;
+    if !(spec.hourglass >= 0.0 && spec.hourglass.is_finite()) {
+        return input(format!(
+            "the hourglass coefficient must be zero or positive, got {}",
+            spec.hourglass
+        ));
+    }
+    let n = spec.positions.len();
+    let mut solid = TlsphSolid::new(spec.positions.clone());
+    solid.x0 = spec.positions;
+    solid.vol = vec![T::of(spec.spacing.powi(D as i32)); n];
+    let (lambda, mu) = spec.material.lame();
+    solid.rho_s = T::of(spec.material.density);
+    solid.lambda = T::of(lambda);
+    solid.mu = T::of(mu);
+    solid.young = T::of(spec.material.young);
+    solid.alpha_hg = T::of(spec.hourglass);
+    solid.g = Vector::from_fn(|k, _| T::of(spec.gravity[k]));
+    let clamped = spec.clamped.iter().any(|&c| c);
+    if clamped {
+        if spec.clamped.len() != n {
+            return input(format!(
+                "{} clamp flags for {n} particles of `{name}`",
+                spec.clamped.len()
+            ));
+        }
+        solid.free = spec
+            .clamped
+            .iter()
+            .map(|&c| if c { T::zero() } else { T::one() })
+            .collect();
+    }
+    let h = scene.add(name, solid);
+    scene.setup_pairs(h, h, (KernelCorrectionSums,));
+    scene.setup_update(h, (KernelCorrection,));
+    scene.pairs(h, h, (DeformationGradient,));
+    scene.update(h, (StVenantKirchhoffStress,));
+    if spec.hourglass > 0.0 {
+        scene.pairs(h, h, (StructureMomentum, HourglassPenalty));
+    } else {
+        scene.pairs(h, h, (StructureMomentum,));
+    }
+    if clamped {
+        scene.update(h, (Gravity, ClampedParticles));
+    } else {
+        scene.update(h, (Gravity,));
+    }
+    Ok(h)
+}
