@@ -62,9 +62,16 @@ pub struct RunArgs {
     /// Smoothing length over particle spacing [default: the case's own].
     #[arg(long)]
     pub smoothing_length: Option<f64>,
-    /// Time integrator: ck2n54 (Carpenter-Kennedy low-storage RK4), verlet, symplectic-euler.
-    #[arg(long, default_value = "ck2n54")]
-    pub integrator: String,
+    /// Time integrator: ck2n54 (Carpenter-Kennedy low-storage RK4), verlet,
+    /// symplectic-euler, dp54 (adaptive Dormand-Prince 5(4), CPU only) [default: the case's own].
+    #[arg(long)]
+    pub integrator: Option<String>,
+    /// Absolute tolerance of the adaptive integrator's local error.
+    #[arg(long, default_value_t = 1e-6)]
+    pub abstol: f64,
+    /// Relative tolerance of the adaptive integrator's local error.
+    #[arg(long, default_value_t = 1e-4)]
+    pub reltol: f64,
     /// CFL number [default: 0.9 for ck2n54, 0.25 otherwise].
     #[arg(long)]
     pub cfl: Option<f64>,
@@ -142,12 +149,36 @@ impl RunArgs {
         self.backend.into()
     }
 
+    /// The integrator the flags name, `default` where they name none.
+    pub fn integrator_or(&self, default: &str) -> Result<Integrator> {
+        match Integrator::parse(self.integrator.as_deref().unwrap_or(default))? {
+            Integrator::DormandPrince54(_) => {
+                for (name, v) in [("abstol", self.abstol), ("reltol", self.reltol)] {
+                    if !(v > 0.0 && v.is_finite()) {
+                        return input(format!("--{name} must be positive, got {v}"));
+                    }
+                }
+                Ok(Integrator::DormandPrince54(crate::adaptive::Tolerances {
+                    abs: self.abstol,
+                    rel: self.reltol,
+                }))
+            }
+            other => Ok(other),
+        }
+    }
+
+    /// The integrator the flags name (Carpenter-Kennedy 2N54 by default).
     pub fn integrator(&self) -> Result<Integrator> {
-        Integrator::parse(&self.integrator)
+        self.integrator_or("ck2n54")
     }
 
     pub fn cfl(&self) -> Result<f64> {
-        let cfl = self.cfl.unwrap_or(self.integrator()?.default_cfl());
+        self.cfl_for(self.integrator()?)
+    }
+
+    /// The CFL number, or the integrator's default.
+    pub fn cfl_for(&self, integrator: Integrator) -> Result<f64> {
+        let cfl = self.cfl.unwrap_or(integrator.default_cfl());
         if !(cfl > 0.0 && cfl.is_finite()) {
             return input(format!("--cfl must be positive, got {cfl}"));
         }

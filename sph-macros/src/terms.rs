@@ -175,9 +175,10 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     // at the user's `k` type, rather than where a scene names the term.
     let reference_check = if initial {
         let span = kt.span();
-        let checks = a_types.iter().chain(&b_types).map(|t| {
-            quote_spanned!(span=> __needs_reference::<#t>();)
-        });
+        let checks = a_types
+            .iter()
+            .chain(&b_types)
+            .map(|t| quote_spanned!(span=> __needs_reference::<#t>();));
         quote_spanned! {span=>
             const _: () = {
                 fn __needs_reference<S: ::sph::HasReference>() {}

@@ -1,13 +1,14 @@
 //! Time integrators and the step-size control. The position's derivative is the velocity;
 //! every other integrated field's derivative is what the terms accumulated.
 
+use crate::adaptive::{Adaptive, Tolerances};
 use crate::callbacks::{Callback, RunState};
 use crate::error::{input, Result};
 use crate::scene::Scene;
 use crate::{Kernel, Real};
 use std::time::Instant;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Integrator {
     /// Kick all integrated fields with the derivatives at t_n, then drift with the new velocity.
     SymplecticEuler,
@@ -15,6 +16,9 @@ pub enum Integrator {
     VerletKdk,
     /// Carpenter & Kennedy (1994), five-stage fourth-order low-storage Runge-Kutta.
     CarpenterKennedy2N54,
+    /// Dormand-Prince 5(4) with error control (`adaptive`): the step size follows the
+    /// tolerances, within the CFL-free bounds of `StepSize::limit`. CPU only.
+    DormandPrince54(Tolerances),
 }
 
 /// Carpenter & Kennedy (1994) 2N storage coefficients.
@@ -39,8 +43,9 @@ impl Integrator {
             "symplectic-euler" => Ok(Integrator::SymplecticEuler),
             "verlet" | "kdk" => Ok(Integrator::VerletKdk),
             "ck2n54" | "carpenter-kennedy" => Ok(Integrator::CarpenterKennedy2N54),
+            "dp54" | "adaptive" => Ok(Integrator::DormandPrince54(Tolerances::default())),
             _ => input(format!(
-                "unknown integrator `{s}`: use symplectic-euler, verlet or ck2n54"
+                "unknown integrator `{s}`: use symplectic-euler, verlet, ck2n54 or dp54 (adaptive)"
             )),
         }
     }
@@ -49,12 +54,14 @@ impl Integrator {
             Integrator::SymplecticEuler => "symplectic-euler",
             Integrator::VerletKdk => "verlet",
             Integrator::CarpenterKennedy2N54 => "ck2n54",
+            Integrator::DormandPrince54(_) => "dp54",
         }
     }
     /// Right-hand-side evaluations per step (after the first).
     pub fn stages(&self) -> u64 {
         match self {
             Integrator::CarpenterKennedy2N54 => 5,
+            Integrator::DormandPrince54(_) => 6,
             _ => 1,
         }
     }
@@ -62,6 +69,8 @@ impl Integrator {
     pub fn default_cfl(&self) -> f64 {
         match self {
             Integrator::CarpenterKennedy2N54 => 0.9,
+            // only the first step's guess: the controller takes over
+            Integrator::DormandPrince54(_) => 0.5,
             _ => 0.25,
         }
     }
@@ -113,6 +122,9 @@ impl Integrator {
                     scene.wrap_positions();
                 }
                 *fresh = false;
+            }
+            Integrator::DormandPrince54(_) => {
+                unreachable!("the adaptive integrator chooses its own steps (`run`)")
             }
         }
         let rhs = scene.times.neighbor_search + scene.times.interactions - before;
@@ -261,15 +273,31 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
         c.start(scene, &state)?;
     }
     let mut fresh = false;
+    let mut adaptive = match integrator {
+        Integrator::DormandPrince54(tol) => Some(Adaptive::<T>::new(tol, step.dt(scene))),
+        _ => None,
+    };
     while state.t < t_end * (1.0 - 1e-12) {
         let t_stop = next_stop(callbacks, state.t, t_end);
-        let dt_start = Instant::now();
-        let (dt, landed) = land(step.dt(scene), t_stop - state.t);
-        scene.times.integration += dt_start.elapsed().as_secs_f64();
-        if dt.is_nan() || dt <= 0.0 {
-            return input(format!("the step size became {dt} at t = {}", state.t));
-        }
-        integrator.step(scene, dt, &mut fresh)?;
+        let remaining = t_stop - state.t;
+        let (dt, landed) = if let Some(a) = adaptive.as_mut() {
+            let start = Instant::now();
+            let before = scene.times.neighbor_search + scene.times.interactions;
+            let max = remaining.min(step.limit(scene.kernel.h.f64()));
+            let dt = a.step(scene, max, state.t)?;
+            let rhs = scene.times.neighbor_search + scene.times.interactions - before;
+            scene.times.integration += start.elapsed().as_secs_f64() - rhs;
+            (dt, dt >= remaining)
+        } else {
+            let dt_start = Instant::now();
+            let (dt, landed) = land(step.dt(scene), remaining);
+            scene.times.integration += dt_start.elapsed().as_secs_f64();
+            if dt.is_nan() || dt <= 0.0 {
+                return input(format!("the step size became {dt} at t = {}", state.t));
+            }
+            integrator.step(scene, dt, &mut fresh)?;
+            (dt, landed)
+        };
         state.t = if landed { t_stop } else { state.t + dt };
         state.step += 1;
         state.dt = dt;

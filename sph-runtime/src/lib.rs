@@ -2,6 +2,7 @@
 //! and the composition of the generated WGSL. Methods (in `sph-methods`) are written in the
 //! DSL only; everything that loops, allocates or talks to the machine lives here.
 
+pub mod adaptive;
 pub mod callbacks;
 pub mod dsl;
 pub mod error;
@@ -22,8 +23,8 @@ pub use kernel::Kernel;
 pub use scene::{Handle, Scene};
 pub use sph_macros::{function, pair, system, update};
 pub use system::{
-    FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Pair, PairTerm, ParticleSystem, Role,
-    UpdateTerm, WgslFunction,
+    FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Pair, PairTerm,
+    ParticleSystem, Role, UpdateTerm, WgslFunction,
 };
 
 /// A vector of the scene's dimension.

@@ -307,7 +307,11 @@ pub struct NeighborList {
 
 impl NeighborList {
     /// The neighbours in `b` within `radius` of each point of `a`.
-    pub fn build<T: Real, const D: usize>(a: &[Vector<T, D>], b: &[Vector<T, D>], radius: T) -> Self {
+    pub fn build<T: Real, const D: usize>(
+        a: &[Vector<T, D>],
+        b: &[Vector<T, D>],
+        radius: T,
+    ) -> Self {
         let mut grid = CellGrid::new(radius);
         grid.update(b);
         let mut out = NeighborList {

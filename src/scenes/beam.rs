@@ -75,15 +75,14 @@ impl BeamSetup {
         let centre = [0.0, 0.5 * self.thickness];
         let tol = 1e-9 * dp;
         let in_beam = |x: f64, y: f64| {
-            x >= -tol
-                && x <= self.clamp_radius + tol
-                && y >= -tol
-                && y <= self.thickness + tol
+            x >= -tol && x <= self.clamp_radius + tol && y >= -tol && y <= self.thickness + tol
         };
+        // (chosen in f64, so that every precision holds the same particles)
         positions.extend(
-            sphere::<T, 2>(dp, centre, self.clamp_radius + 0.5 * dp, None)?
+            sphere::<f64, 2>(dp, centre, self.clamp_radius + 0.5 * dp, None)?
                 .into_iter()
-                .filter(|p| !in_beam(p[0].f64(), p[1].f64())),
+                .filter(|p| !in_beam(p[0], p[1]))
+                .map(|p| p.map(T::of)),
         );
         let clamped = (0..positions.len()).map(|i| i >= beam).collect();
         let tip = (across / 2 + 1) * along - 1;
@@ -120,7 +119,10 @@ pub struct BeamScene<T: Real, K: Kernel> {
 
 impl<T: Real, K: Kernel> BeamScene<T, K> {
     pub fn solid(&self) -> &TlsphSolid<T, 2> {
-        let h = self.scene.handle(self.solid).expect("the beam is a TLSPH solid");
+        let h = self
+            .scene
+            .handle(self.solid)
+            .expect("the beam is a TLSPH solid");
         self.scene.get(h)
     }
     /// The largest distance any particle moved from its initial position.
@@ -159,7 +161,9 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for TipProbe {
         }
         let slot = &scene.slots[self.solid];
         let x = slot.system.positions()[self.tip];
-        let x0 = slot.reference_positions().expect("a solid has reference positions")[self.tip];
+        let x0 = slot
+            .reference_positions()
+            .expect("a solid has reference positions")[self.tip];
         let u = x - x0;
         self.samples.push((state.t, u[0].f64(), u[1].f64()));
         Ok(())
@@ -177,7 +181,10 @@ pub struct BeamResult<T: Real, K: Kernel> {
 pub const TIP_INTERVAL: f64 = 0.005;
 
 /// Builds and runs the beam to `opts.t_end`.
-pub fn run_beam<T: Real, K: Kernel>(setup: &BeamSetup, opts: &RunOptions) -> Result<BeamResult<T, K>> {
+pub fn run_beam<T: Real, K: Kernel>(
+    setup: &BeamSetup,
+    opts: &RunOptions,
+) -> Result<BeamResult<T, K>> {
     let mut beam = setup.build::<T, K>()?;
     let step = StepSize {
         cfl: opts.cfl,
@@ -222,18 +229,46 @@ pub struct Oscillation {
 }
 
 impl Oscillation {
-    /// From a sampled signal (t, y): the extrema are refined by a parabola through the
-    /// sample and its neighbours; the amplitude is half the mean swing between successive
-    /// extrema, the period twice their mean spacing. `None` with fewer than two extrema.
+    /// From a sampled signal (t, y): an extremum counts once the signal has turned back
+    /// from it by a tenth of its whole range (so noise is no extremum), and is refined by
+    /// a parabola through its sample and their neighbours; the amplitude is half the mean
+    /// swing between successive extrema, the period twice their mean spacing. `None` with
+    /// fewer than two extrema.
     pub fn of(series: &[(f64, f64)]) -> Option<Oscillation> {
-        let mut extrema = Vec::new();
-        for w in series.windows(3) {
-            let (a, b, c) = (w[0], w[1], w[2]);
-            let is_max = b.1 > a.1 && b.1 >= c.1;
-            let is_min = b.1 < a.1 && b.1 <= c.1;
-            if !(is_max || is_min) {
-                continue;
+        let (lo, hi) = series
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
+                (l.min(p.1), h.max(p.1))
+            });
+        let turn = 0.1 * (hi - lo);
+        // Indices of confirmed extrema: the running extreme since the last one, kept
+        // until the signal has come back by `turn`.
+        let mut found = Vec::new();
+        let mut candidate = 0;
+        let mut rising: Option<bool> = None;
+        for (i, p) in series.iter().enumerate() {
+            let c = series[candidate].1;
+            match rising {
+                None => {
+                    if (p.1 - series[0].1).abs() > turn {
+                        rising = Some(p.1 > series[0].1);
+                        candidate = i;
+                    }
+                }
+                Some(true) if p.1 >= c => candidate = i,
+                Some(false) if p.1 <= c => candidate = i,
+                Some(up) => {
+                    if (p.1 - c).abs() > turn {
+                        found.push(candidate);
+                        rising = Some(!up);
+                        candidate = i;
+                    }
+                }
             }
+        }
+        let mut extrema = Vec::new();
+        for &i in found.iter().filter(|&&i| i > 0 && i + 1 < series.len()) {
+            let (a, b, c) = (series[i - 1], series[i], series[i + 1]);
             // The parabola's vertex (uniform sampling).
             let dt = 0.5 * (c.0 - a.0);
             let curv = a.1 - 2.0 * b.1 + c.1;

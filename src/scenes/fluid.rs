@@ -147,15 +147,15 @@ macro_rules! fused_pairs {
 
 /// The wall's passes: Adami's pressure extrapolation from the fluid (and the no-slip
 /// velocity), before the fluid's terms read the walls.
-fn add_wall<T: Real, K: Kernel, F>(
-    scene: &mut Scene<T, 2, K>,
-    w: Handle<WallBoundary<T, 2>>,
+fn add_wall<T: Real, const D: usize, K: Kernel, F>(
+    scene: &mut Scene<T, D, K>,
+    w: Handle<WallBoundary<T, D>>,
     f: Handle<F>,
     no_slip: bool,
 ) where
-    F: crate::ParticleSystem<T, 2>,
-    (AdamiPressureSums,): crate::scene::PairTerms<T, 2, WallBoundary<T, 2>, F>,
-    (AdamiPressureSums, AdamiVelocitySums): crate::scene::PairTerms<T, 2, WallBoundary<T, 2>, F>,
+    F: crate::ParticleSystem<T, D>,
+    (AdamiPressureSums,): crate::scene::PairTerms<T, D, WallBoundary<T, D>, F>,
+    (AdamiPressureSums, AdamiVelocitySums): crate::scene::PairTerms<T, D, WallBoundary<T, D>, F>,
 {
     if no_slip {
         scene.pairs(w, f, (AdamiPressureSums, AdamiVelocitySums));
@@ -167,10 +167,10 @@ fn add_wall<T: Real, K: Kernel, F>(
 }
 
 /// The passes of a WCSPH fluid (and its walls, if any).
-pub fn add_wcsph<T: Real, K: Kernel>(
-    scene: &mut Scene<T, 2, K>,
-    f: Handle<WcsphFluid<T, 2>>,
-    w: Option<Handle<WallBoundary<T, 2>>>,
+pub fn add_wcsph<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<WcsphFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
     t: &FluidTerms,
 ) {
     let summation = t.density == DensityModel::Summation;
@@ -229,16 +229,16 @@ fn viscosity_flags(t: &FluidTerms) -> (bool, bool) {
 }
 
 /// The background-pressure pass and the transport velocity, for either fluid.
-fn add_transport_velocity<T: Real, K: Kernel, F>(
-    scene: &mut Scene<T, 2, K>,
+fn add_transport_velocity<T: Real, const D: usize, K: Kernel, F>(
+    scene: &mut Scene<T, D, K>,
     f: Handle<F>,
-    w: Option<Handle<WallBoundary<T, 2>>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
     t: &FluidTerms,
 ) where
-    F: crate::ParticleSystem<T, 2>,
+    F: crate::ParticleSystem<T, D>,
     (BackgroundPressure,):
-        crate::scene::PairTerms<T, 2, F, F> + crate::scene::PairTerms<T, 2, F, WallBoundary<T, 2>>,
-    (TransportVelocity,): crate::scene::UpdateTerms<T, 2, F>,
+        crate::scene::PairTerms<T, D, F, F> + crate::scene::PairTerms<T, D, F, WallBoundary<T, D>>,
+    (TransportVelocity,): crate::scene::UpdateTerms<T, D, F>,
 {
     if !t.transport_velocity {
         return;
@@ -251,10 +251,10 @@ fn add_transport_velocity<T: Real, K: Kernel, F>(
 }
 
 /// The passes of an EDAC fluid (and its walls, if any).
-pub fn add_edac<T: Real, K: Kernel>(
-    scene: &mut Scene<T, 2, K>,
-    f: Handle<EdacFluid<T, 2>>,
-    w: Option<Handle<WallBoundary<T, 2>>>,
+pub fn add_edac<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<EdacFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
     t: &FluidTerms,
 ) {
     scene.pairs(f, f, (SummationDensity,));
@@ -324,13 +324,13 @@ pub fn check_viscous_flow(particles_per_side: usize, reynolds: f64, smoothing: f
 /// Adds the fluid (EDAC or, by `terms.scheme`, WCSPH with the linear equation of state
 /// p = c0^2 (rho - rho0) and summation density) at positions `x` with velocities `v` and
 /// pressures `p`, and its passes (against `wall` if any). Returns its system index.
-pub fn add_viscous_fluid<T: Real, K: Kernel>(
-    scene: &mut Scene<T, 2, K>,
+pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
     fluid: &ViscousFluid,
-    x: Vec<Vector<T, 2>>,
-    v: Vec<Vector<T, 2>>,
+    x: Vec<Vector<T, D>>,
+    v: Vec<Vector<T, D>>,
     p: &[f64],
-    wall: Option<Handle<WallBoundary<T, 2>>>,
+    wall: Option<Handle<WallBoundary<T, D>>>,
     terms: &FluidTerms,
 ) -> usize {
     let (dp, h, c0) = (fluid.spacing, fluid.h, fluid.c0);
@@ -341,10 +341,10 @@ pub fn add_viscous_fluid<T: Real, K: Kernel>(
     let tv_time = 0.25 * h / (c0 + fluid.u_max);
     match terms.scheme {
         Scheme::Edac => {
-            let mut f = EdacFluid::<T, 2>::new(x);
+            let mut f = EdacFluid::<T, D>::new(x);
             f.v = v;
             f.p = p.iter().map(|p| T::of(*p)).collect();
-            f.m = vec![T::of(dp * dp); p.len()];
+            f.m = vec![T::of(dp.powi(D as i32)); p.len()];
             f.rho0 = T::one();
             f.c0 = T::of(c0);
             f.nu_edac = T::of(fluid.edac_alpha * h * c0 / 8.0);
@@ -357,10 +357,14 @@ pub fn add_viscous_fluid<T: Real, K: Kernel>(
         }
         Scheme::Wcsph => {
             // The initial pressure through the masses, since the density is the kernel sum.
-            let mut f = WcsphFluid::<T, 2>::new(x);
+            let mut f = WcsphFluid::<T, D>::new(x);
             f.v = v;
             f.rho = p.iter().map(|p| T::of(1.0 + p / (c0 * c0))).collect();
-            f.m = f.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
+            f.m = f
+                .rho
+                .iter()
+                .map(|r| *r * T::of(dp.powi(D as i32)))
+                .collect();
             f.rho0 = T::one();
             f.c0 = T::of(c0);
             f.gamma = T::one();

@@ -1,8 +1,9 @@
 //! Scenes shared by the examples and the tests.
 
+pub mod beam;
 pub mod cases;
 pub mod cavity;
-pub mod beam;
+pub mod falling_sphere;
 pub mod fluid;
 pub mod structure;
 pub mod tank;

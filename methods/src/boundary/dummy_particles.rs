@@ -54,7 +54,11 @@ pub struct WallBoundary {
 
 /// The fluid sums of the extrapolation (a = wall particle, b = fluid neighbour).
 #[pair]
-pub fn adami_pressure_sums(a: &mut (WallBoundary, TlsphSolid), b: &(WcsphFluid, EdacFluid), k: &Pair) {
+pub fn adami_pressure_sums(
+    a: &mut (WallBoundary, TlsphSolid),
+    b: &(WcsphFluid, EdacFluid),
+    k: &Pair,
+) {
     a.sum_w += k.w;
     a.sum_pw += b.p * k.w;
     a.sum_rho_r_w += b.rho * k.w * k.r_ab;

@@ -8,7 +8,11 @@ use sph::pair;
 /// eta = rho nu_edac, eta_ab = 2 eta_a eta_b / (eta_a + eta_b). Against walls, v_b is the
 /// wall's velocity and p_b its extrapolated pressure.
 #[pair]
-pub fn edac_pressure_evolution(a: &mut EdacFluid, b: &(EdacFluid, WallBoundary, TlsphSolid), k: &Pair) {
+pub fn edac_pressure_evolution(
+    a: &mut EdacFluid,
+    b: &(EdacFluid, WallBoundary, TlsphSolid),
+    k: &Pair,
+) {
     let va = a.m / a.rho;
     let vb = b.m / b.rho;
     a.d_p += a.rho * a.c0 * a.c0 * vb * dot(k.v_ab, k.grad_w);

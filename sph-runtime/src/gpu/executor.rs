@@ -119,6 +119,11 @@ impl DeviceScene {
         scene: &mut Scene<T, D, K>,
         integrator: Integrator,
     ) -> Result<Self> {
+        if let Integrator::DormandPrince54(_) = integrator {
+            return input(
+                "the adaptive integrator (dp54) runs on the CPU only: use --integrator ck2n54 on the GPU, or --backend cpu",
+            );
+        }
         scene.prepare()?;
         let dev = &gpu.device;
         let max_binding = gpu.limits.max_storage_buffer_binding_size as usize;
@@ -390,6 +395,7 @@ impl DeviceScene {
                     self.encode_integrate(rec, &[&format!("lsrk_{stage}")]);
                 }
             }
+            Integrator::DormandPrince54(_) => unreachable!("refused by DeviceScene::new"),
         }
         rec.phase(Phase::Integration);
         let mut pass = rec.encoder.begin_compute_pass(&Default::default());

@@ -1,0 +1,429 @@
+//! An elastic sphere (a disc in 2D) dropped into a tank of water: TLSPH coupled both
+//! ways to WCSPH. The fluid sees the sphere's particles as a moving wall (Adami's pressure
+//! extrapolation, the sphere's velocity in the continuity equation), and the fluid's
+//! pressure pushes back on the sphere.
+
+use super::cases::{run_scene, RunOptions};
+use super::fluid::{
+    add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
+};
+use super::structure::{add_solid, ElasticMaterial, SolidSpec};
+use crate::callbacks::{Callback, RunState};
+use crate::integrators::{RunStats, StepSize};
+use crate::methods::boundary::{AdamiPressureExtrapolation, AdamiPressureSums, WallBoundary};
+use crate::methods::fluid::PressureGradient;
+use crate::methods::tlsph::{FluidPressureOnStructure, TlsphSolid};
+use crate::methods::wcsph::{Continuity, WcsphFluid};
+use crate::neighbors::{CellGrid, NeighborSearch};
+use crate::setups::{lattice, sphere};
+use crate::{input, Kernel, Real, Result, Scene, Vector};
+
+#[derive(Clone, Debug)]
+pub struct FallingSphereSetup {
+    /// Particle spacing of the water and of the sphere.
+    pub spacing: f64,
+    /// Inner width of the (square in 3D) tank, its wall height and the water depth.
+    pub tank_width: f64,
+    pub tank_height: f64,
+    pub water_depth: f64,
+    pub radius: f64,
+    /// Height of the sphere's centre at the start (above the water).
+    pub drop_height: f64,
+    /// Shell thickness of a hollow sphere; `None`: filled.
+    pub hollow: Option<f64>,
+    pub material: ElasticMaterial,
+    pub rho0: f64,
+    pub gravity: f64,
+    /// Artificial sound speed over sqrt(g depth).
+    pub sound_speed_factor: f64,
+    pub smoothing_factor: f64,
+    pub alpha: f64,
+    pub delta: f64,
+    pub wall_layers: usize,
+}
+
+impl FallingSphereSetup {
+    /// The 2D default: a disc of radius 0.1 m, lighter than water (900 kg/m^3), dropped
+    /// from 0.25 m above the surface of 0.5 m of water.
+    pub fn new(spacing: f64) -> Self {
+        FallingSphereSetup {
+            spacing,
+            tank_width: 1.0,
+            tank_height: 1.0,
+            water_depth: 0.5,
+            radius: 0.1,
+            drop_height: 0.75,
+            hollow: None,
+            material: ElasticMaterial {
+                density: 900.0,
+                young: 1e6,
+                poisson: 0.3,
+            },
+            rho0: 1000.0,
+            gravity: 9.81,
+            sound_speed_factor: 20.0,
+            smoothing_factor: std::f64::consts::SQRT_2,
+            alpha: 0.02,
+            delta: 0.1,
+            wall_layers: 3,
+        }
+    }
+
+    pub fn sound_speed(&self) -> f64 {
+        self.sound_speed_factor * (self.gravity * self.water_depth).sqrt()
+    }
+
+    pub fn build<T: Real, const D: usize, K: Kernel>(&self) -> Result<FallingSphere<T, D, K>> {
+        if D < 2 {
+            return input("the falling sphere is a 2D or 3D case");
+        }
+        for (name, v) in [
+            ("spacing", self.spacing),
+            ("tank width", self.tank_width),
+            ("tank height", self.tank_height),
+            ("water depth", self.water_depth),
+            ("radius", self.radius),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return input(format!("the {name} must be positive, got {v}"));
+            }
+        }
+        let dp = self.spacing;
+        let up = D - 1;
+        if self.drop_height - self.radius < self.water_depth + dp
+            || self.drop_height + self.radius > self.tank_height
+            || 2.0 * self.radius > self.tank_width - 2.0 * dp
+        {
+            return input(format!(
+                "the sphere (radius {} at height {}) must start above the water ({} m) and inside the tank ({} x {} m)",
+                self.radius, self.drop_height, self.water_depth, self.tank_width, self.tank_height
+            ));
+        }
+        let cells = |len: f64| (len / dp).round() as usize;
+        let (nw, nd, nh) = (
+            cells(self.tank_width),
+            cells(self.water_depth),
+            cells(self.tank_height),
+        );
+        let l = self.wall_layers;
+        // The water: cell centres of the block; the walls: cell centres of `l` layers
+        // around the tank's sides and floor.
+        let mut counts = [nw; D];
+        counts[up] = nd;
+        let fluid_x: Vec<Vector<T, D>> = lattice::<T, D>(dp, [0.5 * dp; D], counts)?;
+        let mut wall_counts = [nw + 2 * l; D];
+        wall_counts[up] = nh + l;
+        let origin = [(0.5 - l as f64) * dp; D];
+        let inner =
+            |x: &Vector<f64, D>| (0..D).all(|k| x[k] > 0.0 && (k == up || x[k] < self.tank_width));
+        let wall_x: Vec<Vector<T, D>> = lattice::<f64, D>(dp, origin, wall_counts)?
+            .into_iter()
+            .filter(|x| !inner(x))
+            .map(|x| x.map(T::of))
+            .collect();
+        let mut centre = [0.5 * self.tank_width; D];
+        centre[up] = self.drop_height;
+        let solid_x = sphere::<T, D>(dp, centre, self.radius, self.hollow)?;
+
+        let c0 = self.sound_speed();
+        let mut g = Vector::<T, D>::zeros();
+        g[up] = T::of(-self.gravity);
+        let volume = dp.powi(D as i32);
+        let gamma = 7.0;
+        let b = self.rho0 * c0 * c0 / gamma;
+        let mut fluid = WcsphFluid::<T, D>::new(fluid_x);
+        fluid.rho = fluid
+            .x
+            .iter()
+            .map(|x| {
+                let p = self.rho0 * self.gravity * (self.water_depth - x[up].f64());
+                T::of(self.rho0 * (p / b + 1.0).powf(1.0 / gamma))
+            })
+            .collect();
+        fluid.m = fluid.rho.iter().map(|r| *r * T::of(volume)).collect();
+        fluid.rho0 = T::of(self.rho0);
+        fluid.c0 = T::of(c0);
+        fluid.gamma = T::of(gamma);
+        fluid.alpha = T::of(self.alpha);
+        fluid.delta = T::of(self.delta);
+        fluid.g = g;
+        let mut wall = WallBoundary::<T, D>::new(wall_x);
+        wall.m = vec![T::of(self.rho0 * volume); wall.x.len()];
+        (wall.rho0, wall.c0, wall.gamma) = (fluid.rho0, fluid.c0, fluid.gamma);
+        wall.g = g;
+
+        let mut scene = Scene::<T, D, K>::new(self.smoothing_factor * dp)?;
+        let f = scene.add("fluid", fluid);
+        let w = scene.add("wall", wall);
+        let terms = FluidTerms {
+            scheme: Scheme::Wcsph,
+            density: DensityModel::Continuity,
+            diffusion: if self.delta > 0.0 {
+                DensityDiffusion::MolteniColagrossi
+            } else {
+                DensityDiffusion::None
+            },
+            artificial_viscosity: self.alpha > 0.0,
+            viscosity: PhysicalViscosity::None,
+            transport_velocity: false,
+            average_pressure: false,
+            no_slip: false,
+            gravity: true,
+        };
+        add_wcsph(&mut scene, f, Some(w), &terms);
+        let n_solid = solid_x.len();
+        let s = add_solid(
+            &mut scene,
+            "sphere",
+            SolidSpec {
+                positions: solid_x,
+                clamped: vec![],
+                spacing: dp,
+                material: self.material,
+                gravity: std::array::from_fn(|k| if k == up { -self.gravity } else { 0.0 }),
+                hourglass: 0.0,
+            },
+        )?;
+        {
+            let solid: &mut TlsphSolid<T, D> = scene.get_mut(s);
+            solid.m = vec![T::of(self.rho0 * volume); n_solid];
+            (solid.rho0, solid.c0, solid.gamma) = (T::of(self.rho0), T::of(c0), T::of(gamma));
+        }
+        // The coupling: the sphere's wall pressure from the water, then the water against
+        // the sphere and the sphere against the water.
+        scene.pairs(s, f, (AdamiPressureSums,));
+        scene.update(s, (AdamiPressureExtrapolation,));
+        scene.pairs(f, s, (Continuity, PressureGradient));
+        scene.pairs(s, f, (FluidPressureOnStructure,));
+        Ok(FallingSphere {
+            scene,
+            fluid: f.index,
+            solid: s.index,
+            setup: self.clone(),
+        })
+    }
+}
+
+pub struct FallingSphere<T: Real, const D: usize, K: Kernel> {
+    pub scene: Scene<T, D, K>,
+    pub fluid: usize,
+    pub solid: usize,
+    pub setup: FallingSphereSetup,
+}
+
+/// The centre of a set of points.
+fn centroid<T: Real, const D: usize>(x: &[Vector<T, D>]) -> Vector<f64, D> {
+    let sum = x
+        .iter()
+        .fold(Vector::<f64, D>::zeros(), |s, p| s + p.map(|v| v.f64()));
+    sum / x.len().max(1) as f64
+}
+
+impl<T: Real, const D: usize, K: Kernel> FallingSphere<T, D, K> {
+    pub fn sphere_positions(&self) -> &[Vector<T, D>] {
+        self.scene.slots[self.solid].system.positions()
+    }
+    pub fn centre(&self) -> Vector<f64, D> {
+        centroid(self.sphere_positions())
+    }
+    /// The largest distance from a sphere particle to its nearest sphere neighbour, in
+    /// spacings: above 2 a piece has come off.
+    pub fn largest_gap(&self) -> f64 {
+        let x = self.sphere_positions();
+        let mut grid = CellGrid::new(T::of(3.0 * self.setup.spacing));
+        grid.update(x);
+        let mut worst: f64 = 0.0;
+        for (i, xi) in x.iter().enumerate() {
+            let mut nearest = f64::INFINITY;
+            grid.for_each_neighbor(xi, |j, _, r2| {
+                if j != i {
+                    nearest = nearest.min(r2.f64().sqrt());
+                }
+            });
+            worst = worst.max(nearest);
+        }
+        worst / self.setup.spacing
+    }
+    /// Fluid particles within `radius - spacing` of the sphere's centre (inside it).
+    pub fn fluid_inside(&self) -> usize {
+        let c = self.centre();
+        let r = self.setup.radius - self.setup.spacing;
+        self.scene.slots[self.fluid]
+            .system
+            .positions()
+            .iter()
+            .filter(|x| (x.map(|v| v.f64()) - c).norm() < r)
+            .count()
+    }
+}
+
+/// The sphere's centre every `every` seconds.
+struct CentreProbe {
+    solid: usize,
+    every: f64,
+    next: f64,
+    samples: Vec<(f64, Vec<f64>)>,
+}
+
+impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for CentreProbe {
+    fn next_time(&self) -> Option<f64> {
+        Some(self.next)
+    }
+    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.next = 0.0;
+        self.step(scene, state)
+    }
+    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        if state.t < self.next - 1e-9 * self.every {
+            return Ok(());
+        }
+        while self.next <= state.t + 1e-9 * self.every {
+            self.next += self.every;
+        }
+        let c = centroid(scene.slots[self.solid].system.positions());
+        self.samples.push((state.t, c.iter().copied().collect()));
+        Ok(())
+    }
+}
+
+pub struct FallingSphereResult<T: Real, const D: usize, K: Kernel> {
+    pub case: FallingSphere<T, D, K>,
+    pub stats: RunStats,
+    /// (t, centre) of the sphere, 100 samples per second.
+    pub centre: Vec<(f64, Vec<f64>)>,
+}
+
+pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
+    setup: &FallingSphereSetup,
+    opts: &RunOptions,
+) -> Result<FallingSphereResult<T, D, K>> {
+    let mut case = setup.build::<T, D, K>()?;
+    let step = StepSize {
+        cfl: opts.cfl,
+        sound_speed: setup.sound_speed().max(setup.material.sound_speed()),
+        gravity: setup.gravity,
+        viscosity: 0.0,
+        max: f64::INFINITY,
+    };
+    let mut probe = CentreProbe {
+        solid: case.solid,
+        every: 0.01,
+        next: 0.0,
+        samples: Vec::new(),
+    };
+    let stats = run_scene(&mut case.scene, opts, step, &mut probe)?;
+    Ok(FallingSphereResult {
+        case,
+        stats,
+        centre: probe.samples,
+    })
+}
+
+/// The flags of the falling-sphere examples.
+#[derive(Clone, Debug, clap::Args)]
+pub struct FallingSphereArgs {
+    /// Particle spacing of water and sphere, in metres [default: 0.02 in 2D, 0.03 in 3D].
+    #[arg(long)]
+    pub spacing: Option<f64>,
+    /// A hollow sphere with a shell this thick (metres) instead of a filled one.
+    #[arg(long)]
+    pub hollow: Option<f64>,
+    /// Density of the sphere (kg/m^3; water is 1000).
+    #[arg(long, default_value_t = 900.0)]
+    pub density: f64,
+    /// Young's modulus of the sphere (Pa).
+    #[arg(long, default_value_t = 1e6)]
+    pub young: f64,
+    /// Poisson's ratio of the sphere.
+    #[arg(long, default_value_t = 0.3)]
+    pub poisson: f64,
+    #[command(flatten)]
+    pub run: crate::cli::RunArgs,
+}
+
+/// What `falling_sphere_2d` and `falling_sphere_3d` do: run, then write `centre.csv` (the
+/// sphere's centre in time), the VTK series of the three systems and `summary.json`.
+pub fn run_example<T: Real, const D: usize, K: Kernel>(
+    args: &FallingSphereArgs,
+    setup: FallingSphereSetup,
+    name: &str,
+) -> Result<()> {
+    use serde_json::json;
+    let a = &args.run;
+    let mut setup = setup;
+    setup.spacing = args.spacing.unwrap_or(setup.spacing);
+    setup.hollow = args.hollow;
+    setup.material = ElasticMaterial {
+        density: args.density,
+        young: args.young,
+        poisson: args.poisson,
+    };
+    setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
+    let out = a
+        .out
+        .clone()
+        .unwrap_or_else(|| format!("out/{name}").into());
+    let t_end = a.t_end.unwrap_or(1.0);
+    let integrator = a.integrator()?;
+    let opts = RunOptions {
+        t_end,
+        integrator,
+        cfl: a.cfl_for(integrator)?,
+        vtk: Some((out.clone(), a.output_interval.unwrap_or(0.02))),
+        quiet: a.quiet,
+        backend: a.backend(),
+    };
+    let threads = a.threads()?;
+    let r = a
+        .pool()?
+        .install(|| run_falling_sphere::<T, D, K>(&setup, &opts))?;
+    let header = if D == 2 { "time,x,y" } else { "time,x,y,z" };
+    let rows: Vec<Vec<f64>> = r
+        .centre
+        .iter()
+        .map(|(t, c)| std::iter::once(*t).chain(c.iter().copied()).collect())
+        .collect();
+    crate::summary::write_csv(&out.join("centre.csv"), header, &rows)?;
+    let lowest = r
+        .centre
+        .iter()
+        .map(|(_, c)| c[D - 1])
+        .fold(f64::INFINITY, f64::min);
+    let mut s = crate::summary::summary(
+        &r.case.scene,
+        &r.stats,
+        threads,
+        integrator.name(),
+        opts.backend,
+    );
+    s.insert("spacing".into(), json!(setup.spacing));
+    s.insert(
+        "sphere_particles".into(),
+        json!(r.case.sphere_positions().len()),
+    );
+    s.insert("lowest_centre_height".into(), json!(lowest));
+    s.insert("water_depth".into(), json!(setup.water_depth));
+    s.insert(
+        "largest_gap_over_spacing".into(),
+        json!(r.case.largest_gap()),
+    );
+    s.insert(
+        "fluid_particles_inside_sphere".into(),
+        json!(r.case.fluid_inside()),
+    );
+    crate::summary::write(&out.join("summary.json"), &s)?;
+    eprintln!(
+        "sphere centre lowest at {lowest:.3} m (water surface {:.3} m); largest gap {:.2} dp, {} fluid particles inside",
+        setup.water_depth,
+        r.case.largest_gap(),
+        r.case.fluid_inside()
+    );
+    eprintln!(
+        "{} particles, {} steps, {:.1} s wall; output in {}",
+        r.case.scene.particles(),
+        r.stats.time_steps,
+        r.stats.wall_seconds,
+        out.display()
+    );
+    Ok(())
+}
