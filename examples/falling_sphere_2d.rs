@@ -3,7 +3,6 @@
 //! `wall.pvd`, `sphere.pvd`), `centre.csv` and `summary.json`.
 
 use clap::Parser;
-use sph::cli::KernelChoice;
 use sph::scenes::falling_sphere::{run_example, FallingSphereArgs, FallingSphereSetup};
 use sph::{Kernel, Real};
 
@@ -24,9 +23,5 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(
-        cli.args.run,
-        KernelChoice::WendlandC2,
-        run(&cli)
-    ));
+    sph::cli::exit_on_error(sph::dispatch!(cli.args.run, WendlandC2, run(&cli)));
 }

@@ -3,7 +3,6 @@
 //! `centre.csv` and `summary.json`.
 
 use clap::Parser;
-use sph::cli::KernelChoice;
 use sph::scenes::falling_sphere::{run_example, FallingSphereArgs, FallingSphereSetup};
 use sph::{Kernel, Real};
 
@@ -27,9 +26,5 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(
-        cli.args.run,
-        KernelChoice::WendlandC2,
-        run(&cli)
-    ));
+    sph::cli::exit_on_error(sph::dispatch!(cli.args.run, WendlandC2, run(&cli)));
 }

@@ -59,9 +59,5 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(
-        cli.tank.run,
-        sph::cli::KernelChoice::WendlandC2,
-        run(&cli)
-    ));
+    sph::cli::exit_on_error(sph::dispatch!(cli.tank.run, WendlandC2, run(&cli)));
 }

@@ -7,7 +7,7 @@
 
 use clap::Parser;
 use serde_json::json;
-use sph::cli::{FlowArgs, KernelChoice, RunArgs};
+use sph::cli::{FlowArgs, RunArgs};
 use sph::scenes::cases::RunOptions;
 use sph::scenes::cavity::{run_cavity, CavitySetup, GHIA_RE100_U};
 use sph::{Kernel, Real};
@@ -120,9 +120,5 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(
-        cli.run,
-        KernelChoice::QuinticSpline,
-        run(&cli)
-    ));
+    sph::cli::exit_on_error(sph::dispatch!(cli.run, QuinticSpline, run(&cli)));
 }

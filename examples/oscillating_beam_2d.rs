@@ -8,7 +8,7 @@
 
 use clap::Parser;
 use serde_json::json;
-use sph::cli::{KernelChoice, RunArgs};
+use sph::cli::RunArgs;
 use sph::plot::{Plot, Series};
 use sph::scenes::beam::{compare_with_reference, run_beam, turek_hron_reference, BeamSetup};
 use sph::scenes::cases::RunOptions;
@@ -134,12 +134,12 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     }
     let t_end = cli.run.t_end.unwrap_or(10.0);
     let mut plot = Plot::new(
-        "Turek & Hron CSM3: tip displacement uy",
+        "Turek and Hron CSM3: tip displacement uy",
         "time (s)",
         "uy (m)",
     );
     plot.series.push(Series {
-        label: "Turek & Hron (FEM)".into(),
+        label: "Turek and Hron (FEM)".into(),
         rgb: [0, 0, 0],
         points: turek_hron_reference()
             .into_iter()
@@ -174,5 +174,5 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(cli.run, KernelChoice::WendlandC2, run(&cli)));
+    sph::cli::exit_on_error(sph::dispatch!(cli.run, WendlandC2, run(&cli)));
 }

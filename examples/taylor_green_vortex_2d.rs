@@ -6,7 +6,7 @@
 
 use clap::Parser;
 use serde_json::json;
-use sph::cli::{FlowArgs, KernelChoice, RunArgs};
+use sph::cli::{FlowArgs, RunArgs};
 use sph::scenes::cases::RunOptions;
 use sph::scenes::taylor_green::{run_taylor_green, TaylorGreenSetup};
 use sph::{Kernel, Real};
@@ -101,9 +101,5 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    sph::cli::exit_on_error(sph::dispatch!(
-        cli.run,
-        KernelChoice::QuinticSpline,
-        run(&cli)
-    ));
+    sph::cli::exit_on_error(sph::dispatch!(cli.run, QuinticSpline, run(&cli)));
 }

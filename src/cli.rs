@@ -270,13 +270,30 @@ pub fn on_off(name: &str, v: &str) -> Result<bool> {
 pub use crate::rayon_pool;
 
 /// Calls `$run::<T, K>($($arg),*)` with the precision and kernel the flags (`RunArgs`)
-/// chose, the kernel `$default` where they name none.
+/// chose, the kernel `$default` (a type of `methods::kernels`, named as its `KernelChoice`)
+/// where they name none. A build with debug assertions (the dev profile `cargo test`
+/// compiles the examples in) instantiates the default kernel only, in both precisions:
+/// eight copies of every scene per example made the test build the slowest part of CI.
+/// `cargo run --release` builds them all.
 #[macro_export]
 macro_rules! dispatch {
-    ($args:expr, $default:expr, $run:ident ( $($arg:expr),* )) => {{
+    ($args:expr, $default:ident, $run:ident ( $($arg:expr),* )) => {{
+        #[allow(unused_imports)]
         use $crate::cli::{KernelChoice as Kc, Precision as P};
+        #[allow(unused_imports)]
         use $crate::methods::kernels::*;
-        match ($args.precision(), $args.kernel.unwrap_or($default)) {
+        #[cfg(debug_assertions)]
+        let result = match ($args.precision(), $args.kernel.unwrap_or(Kc::$default)) {
+            (P::F64, Kc::$default) => $run::<f64, $default>($($arg),*),
+            (P::F32, Kc::$default) => $run::<f32, $default>($($arg),*),
+            (_, other) => Err($crate::Error::Input(format!(
+                "this is a debug build, which holds the default kernel ({:?}) only; \
+                 build with --release to run --kernel {:?}",
+                Kc::$default, other
+            ))),
+        };
+        #[cfg(not(debug_assertions))]
+        let result = match ($args.precision(), $args.kernel.unwrap_or(Kc::$default)) {
             (P::F64, Kc::WendlandC2) => $run::<f64, WendlandC2>($($arg),*),
             (P::F64, Kc::WendlandC4) => $run::<f64, WendlandC4>($($arg),*),
             (P::F64, Kc::CubicSpline) => $run::<f64, CubicSpline>($($arg),*),
@@ -285,7 +302,8 @@ macro_rules! dispatch {
             (P::F32, Kc::WendlandC4) => $run::<f32, WendlandC4>($($arg),*),
             (P::F32, Kc::CubicSpline) => $run::<f32, CubicSpline>($($arg),*),
             (P::F32, Kc::QuinticSpline) => $run::<f32, QuinticSpline>($($arg),*),
-        }
+        };
+        result
     }};
 }
 

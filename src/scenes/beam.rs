@@ -3,7 +3,7 @@
 
 use super::cases::{interpolate, run_scene, RunOptions};
 use super::structure::{add_solid, ElasticMaterial, SolidSpec};
-use crate::callbacks::{Callback, RunState};
+use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::tlsph::TlsphSolid;
 use crate::setups::{lattice, sphere};
@@ -135,41 +135,6 @@ impl<T: Real, K: Kernel> BeamScene<T, K> {
     }
 }
 
-/// Samples of the tip displacement: every `every` seconds (steps land on them).
-struct TipProbe {
-    solid: usize,
-    tip: usize,
-    every: f64,
-    next: f64,
-    samples: Vec<(f64, f64, f64)>,
-}
-
-impl<T: Real, K: Kernel> Callback<T, 2, K> for TipProbe {
-    fn next_time(&self) -> Option<f64> {
-        Some(self.next)
-    }
-    fn start(&mut self, scene: &Scene<T, 2, K>, state: &RunState) -> Result<()> {
-        self.next = 0.0;
-        self.step(scene, state)
-    }
-    fn step(&mut self, scene: &Scene<T, 2, K>, state: &RunState) -> Result<()> {
-        if state.t < self.next - 1e-9 * self.every {
-            return Ok(());
-        }
-        while self.next <= state.t + 1e-9 * self.every {
-            self.next += self.every;
-        }
-        let slot = &scene.slots[self.solid];
-        let x = slot.system.positions()[self.tip];
-        let x0 = slot
-            .reference_positions()
-            .expect("a solid has reference positions")[self.tip];
-        let u = x - x0;
-        self.samples.push((state.t, u[0].f64(), u[1].f64()));
-        Ok(())
-    }
-}
-
 pub struct BeamResult<T: Real, K: Kernel> {
     pub beam: BeamScene<T, K>,
     pub stats: RunStats,
@@ -193,18 +158,22 @@ pub fn run_beam<T: Real, K: Kernel>(
         viscosity: 0.0,
         max: f64::INFINITY,
     };
-    let mut probe = TipProbe {
-        solid: beam.solid,
-        tip: beam.tip,
-        every: TIP_INTERVAL,
-        next: 0.0,
-        samples: Vec::new(),
-    };
+    let (solid, tip) = (beam.solid, beam.tip);
+    let mut samples = Vec::new();
+    let mut probe = Every::new(TIP_INTERVAL, |scene: &Scene<T, 2, K>, state: &RunState| {
+        let slot = &scene.slots[solid];
+        let x0 = slot
+            .reference_positions()
+            .expect("a solid has reference positions");
+        let u = slot.system.positions()[tip] - x0[tip];
+        samples.push((state.t, u[0].f64(), u[1].f64()));
+        Ok(())
+    });
     let stats = run_scene(&mut beam.scene, opts, step, &mut probe)?;
     Ok(BeamResult {
         beam,
         stats,
-        tip: probe.samples,
+        tip: samples,
     })
 }
 

@@ -8,7 +8,7 @@ use super::fluid::{
     add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
 };
 use super::structure::{add_solid, ElasticMaterial, SolidSpec};
-use crate::callbacks::{Callback, RunState};
+use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::boundary::{AdamiPressureExtrapolation, AdamiPressureSums, WallBoundary};
 use crate::methods::fluid::PressureGradient;
@@ -257,35 +257,6 @@ impl<T: Real, const D: usize, K: Kernel> FallingSphere<T, D, K> {
     }
 }
 
-/// The sphere's centre every `every` seconds.
-struct CentreProbe {
-    solid: usize,
-    every: f64,
-    next: f64,
-    samples: Vec<(f64, Vec<f64>)>,
-}
-
-impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for CentreProbe {
-    fn next_time(&self) -> Option<f64> {
-        Some(self.next)
-    }
-    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.next = 0.0;
-        self.step(scene, state)
-    }
-    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if state.t < self.next - 1e-9 * self.every {
-            return Ok(());
-        }
-        while self.next <= state.t + 1e-9 * self.every {
-            self.next += self.every;
-        }
-        let c = centroid(scene.slots[self.solid].system.positions());
-        self.samples.push((state.t, c.iter().copied().collect()));
-        Ok(())
-    }
-}
-
 pub struct FallingSphereResult<T: Real, const D: usize, K: Kernel> {
     pub case: FallingSphere<T, D, K>,
     pub stats: RunStats,
@@ -305,17 +276,18 @@ pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
         viscosity: 0.0,
         max: f64::INFINITY,
     };
-    let mut probe = CentreProbe {
-        solid: case.solid,
-        every: 0.01,
-        next: 0.0,
-        samples: Vec::new(),
-    };
+    let solid = case.solid;
+    let mut centre = Vec::new();
+    let mut probe = Every::new(0.01, |scene: &Scene<T, D, K>, state: &RunState| {
+        let c = centroid(scene.slots[solid].system.positions());
+        centre.push((state.t, c.iter().copied().collect()));
+        Ok(())
+    });
     let stats = run_scene(&mut case.scene, opts, step, &mut probe)?;
     Ok(FallingSphereResult {
         case,
         stats,
-        centre: probe.samples,
+        centre,
     })
 }
 

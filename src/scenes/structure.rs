@@ -14,7 +14,8 @@ pub struct ElasticMaterial {
 
 impl ElasticMaterial {
     pub fn check(&self) -> Result<()> {
-        if !(self.density > 0.0 && self.young > 0.0) || !self.density.is_finite() {
+        let positive = |v: f64| v > 0.0 && v.is_finite();
+        if !(positive(self.density) && positive(self.young)) {
             return input(format!(
                 "a material needs a positive density and Young's modulus, got {} kg/m^3 and {} Pa",
                 self.density, self.young
