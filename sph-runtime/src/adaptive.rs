@@ -7,7 +7,7 @@
 
 use crate::error::{input, Result};
 use crate::scene::Scene;
-use crate::system::FieldData;
+use crate::system::{FieldData, FieldDataMut};
 use crate::wgsl::integrated_fields;
 use crate::{Kernel, Real};
 use rayon::prelude::*;
@@ -95,7 +95,6 @@ pub struct Adaptive<T> {
     previous_error: f64,
     /// The first stage is the last stage of the step before (or not yet evaluated).
     fsal: bool,
-    pub rejected: u64,
 }
 
 fn flat<T: Real, const D: usize>(data: FieldData<'_, T, D>) -> &[T] {
@@ -113,6 +112,20 @@ fn flat<T: Real, const D: usize>(data: FieldData<'_, T, D>) -> &[T] {
     }
 }
 
+fn flat_mut<T: Real, const D: usize>(data: FieldDataMut<'_, T, D>) -> &mut [T] {
+    // (as `flat`)
+    match data {
+        FieldDataMut::Scalar(v) => v,
+        FieldDataMut::Vector(v) => unsafe {
+            std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut T, v.len() * D)
+        },
+        FieldDataMut::Matrix(v) => unsafe {
+            std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut T, v.len() * D * D)
+        },
+        FieldDataMut::Missing => &mut [],
+    }
+}
+
 impl<T: Real> Adaptive<T> {
     pub fn new(tolerances: Tolerances, first_step: f64) -> Self {
         Adaptive {
@@ -121,7 +134,6 @@ impl<T: Real> Adaptive<T> {
             proposal: first_step,
             previous_error: 1e-4,
             fsal: false,
-            rejected: 0,
         }
     }
 
@@ -146,19 +158,10 @@ impl<T: Real> Adaptive<T> {
         }
     }
 
-    fn values<'a, const D: usize, K: Kernel>(
-        scene: &'a Scene<T, D, K>,
-        r: &Register<T>,
-    ) -> &'a [T] {
-        flat(scene.slots[r.slot].system.field_data(r.field))
-    }
-
     /// Writes y0 + dt sum_j a_j k_j into the fields.
     fn set_stage<const D: usize, K: Kernel>(&self, scene: &mut Scene<T, D, K>, a: &[f64], dt: f64) {
         for r in &self.registers {
-            let y = flat(scene.slots[r.slot].system.field_data(r.field));
-            // Safety: the scene is borrowed mutably here; `y` is its own field's storage.
-            let y = unsafe { std::slice::from_raw_parts_mut(y.as_ptr() as *mut T, y.len()) };
+            let y = flat_mut(scene.slots[r.slot].system.field_data_mut(r.field));
             let coef: Vec<(T, &[T])> = a
                 .iter()
                 .zip(&r.k)
@@ -194,7 +197,7 @@ impl<T: Real> Adaptive<T> {
         let mut sum = 0.0;
         let mut count = 0usize;
         for r in &self.registers {
-            let y1 = Self::values(scene, r);
+            let y1 = flat(scene.slots[r.slot].system.field_data(r.field));
             count += y1.len();
             sum += (0..y1.len())
                 .into_par_iter()
@@ -256,7 +259,6 @@ impl<T: Real> Adaptive<T> {
             if !err.is_finite() {
                 scene.check_finite(t + dt, 0)?;
             }
-            self.rejected += 1;
             rejections += 1;
             if rejections > MAX_REJECTIONS {
                 return input(format!(

@@ -13,7 +13,6 @@ use crate::{Kernel, Real, Vector};
 use rayon::prelude::*;
 use std::any::Any;
 use std::marker::PhantomData;
-use std::sync::OnceLock;
 
 /// Object-safe view of a particle system, implemented for every `ParticleSystem`.
 pub trait DynSystem<T: Real, const D: usize>: Send + Sync {
@@ -108,6 +107,9 @@ pub struct Slot<T: Real, const D: usize> {
     grid_built: bool,
     /// Some pass in the current configuration searches this system's neighbours.
     searched: bool,
+    /// (b, the neighbours in system b of the initial configuration), one per system that
+    /// initial-configuration passes of this one visit, shared by all of them.
+    initial_neighbors: Vec<(usize, NeighborList)>,
 }
 
 impl<T: Real, const D: usize> Slot<T, D> {
@@ -118,6 +120,14 @@ impl<T: Real, const D: usize> Slot<T, D> {
     /// Whether a pass in the current configuration looks for neighbours in this system.
     pub fn searched(&self) -> bool {
         self.searched
+    }
+    /// The fixed neighbours in system `b` of the initial configuration (built by
+    /// `Scene::prepare` for every initial-configuration pass).
+    pub fn initial_neighbors(&self, b: usize) -> Option<&NeighborList> {
+        self.initial_neighbors
+            .iter()
+            .find(|(s, _)| *s == b)
+            .map(|(_, l)| l)
     }
     /// The `#[reference]` positions, if the system has them and they are given.
     pub fn reference_positions(&self) -> Option<&[Vector<T, D>]> {
@@ -228,11 +238,6 @@ pub trait Pass<T: Real, const D: usize, K: Kernel>: Send + Sync {
     fn wgsl_module(&self, periodic: Option<&Periodic>) -> String;
     /// (system, fields) pairs this pass reads and writes.
     fn usage(&self) -> PassUsage;
-    /// The fixed neighbour list of a pass in the initial configuration (built on first use
-    /// from the reference positions).
-    fn neighbor_list(&self, _slots: &[Slot<T, D>], _radius: T) -> Option<&NeighborList> {
-        None
-    }
     fn as_any(&self) -> &dyn Any;
 }
 
@@ -254,8 +259,6 @@ pub struct PairPass<A, B, P> {
     pub a: usize,
     pub b: usize,
     mask: u64,
-    /// The neighbours of the initial configuration, for passes that use it.
-    list: OnceLock<NeighborList>,
     _p: PairTypes<A, B, P>,
 }
 
@@ -297,11 +300,11 @@ where
         };
         let n = slots[self.a].system.len();
         let grid = &slots[self.b].grid;
-        let list = if P::INITIAL {
-            <Self as Pass<T, D, K>>::neighbor_list(self, slots, kernel.radius)
-        } else {
-            None
-        };
+        let list = P::INITIAL.then(|| {
+            slots[self.a]
+                .initial_neighbors(self.b)
+                .expect("Scene::prepare builds the neighbours of every initial pass")
+        });
         let mask = self.mask;
         let h = kernel.h;
         let tiny = kernel.h * T::of(1e-9);
@@ -384,24 +387,6 @@ where
             is_pair: true,
             initial: P::INITIAL,
         }
-    }
-    fn neighbor_list(&self, slots: &[Slot<T, D>], radius: T) -> Option<&NeighborList> {
-        if !P::INITIAL {
-            return None;
-        }
-        Some(self.list.get_or_init(|| {
-            let (a, b) = (&slots[self.a], &slots[self.b]);
-            let missing = |s: &Slot<T, D>| {
-                panic!(
-                    "system `{}` has no reference positions for the initial-configuration terms {:?}",
-                    s.name,
-                    P::names()
-                )
-            };
-            let xa = a.reference_positions().unwrap_or_else(|| missing(a));
-            let xb = b.reference_positions().unwrap_or_else(|| missing(b));
-            NeighborList::build(xa, xb, radius)
-        }))
     }
     fn as_any(&self) -> &dyn Any {
         self
@@ -548,6 +533,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             cleared: 0,
             grid_built: false,
             searched: false,
+            initial_neighbors: Vec::new(),
         });
         self.prepared = false;
         Handle {
@@ -622,7 +608,6 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             a: a.index,
             b: b.index,
             mask: mask_of(A::FIELDS, &P::writes()),
-            list: OnceLock::new(),
             _p: PhantomData,
         })
     }
@@ -790,6 +775,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             }
         }
         self.check_finite(0.0, 0)?;
+        self.find_initial_neighbors();
         self.run_setup();
         self.check_finite(0.0, 0)?;
         if let Some(p) = &self.periodic {
@@ -808,6 +794,33 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         }
         self.prepared = true;
         Ok(())
+    }
+
+    /// The fixed neighbours of every (a, b) that an initial-configuration pass visits, once
+    /// per pair of systems (their reference positions are given: `prepare` checked them).
+    fn find_initial_neighbors(&mut self) {
+        for s in &mut self.slots {
+            s.initial_neighbors.clear();
+        }
+        for p in self.setup_passes.iter().chain(&self.passes) {
+            let u = p.usage();
+            let Some(b) = u.b.filter(|_| u.initial) else {
+                continue;
+            };
+            if self.slots[u.a].initial_neighbors(b).is_some() {
+                continue;
+            }
+            fn reference<T: Real, const D: usize>(s: &Slot<T, D>) -> &[Vector<T, D>] {
+                s.reference_positions()
+                    .expect("a system of an initial pass has given reference positions")
+            }
+            let list = NeighborList::build(
+                reference(&self.slots[u.a]),
+                reference(&self.slots[b]),
+                self.kernel.radius,
+            );
+            self.slots[u.a].initial_neighbors.push((b, list));
+        }
     }
 
     /// Runs the setup passes, from zero in the fields their pair passes accumulate.

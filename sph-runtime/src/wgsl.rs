@@ -203,7 +203,9 @@ pub fn pair_module<K: Kernel>(
          @group(0) @binding(5) var<storage, read> B_cell_start: array<u32>;\n\
          @group(0) @binding(6) var<storage, read> B_sorted: array<u32>;\n",
     );
-    s.push_str(&grid_functions(dim, periodic));
+    if !initial {
+        s.push_str(&grid_functions(dim, periodic));
+    }
     s.push_str(&accessors("A", "A", a, dim, true));
     if same_system {
         s.push_str(&accessors("B", "A", b, dim, false));
@@ -225,10 +227,12 @@ pub fn pair_module<K: Kernel>(
     for t in terms {
         s.push_str(t);
     }
-    let calls: String = names
-        .iter()
-        .map(|n| format!("            pair_{n}(i, j, k, &acc);\n"))
-        .collect();
+    let calls = |pad: &str| -> String {
+        names
+            .iter()
+            .map(|n| format!("{pad}pair_{n}(i, j, k, &acc);\n"))
+            .collect()
+    };
     let mut written: Vec<&str> = writes.to_vec();
     written.sort();
     written.dedup();
@@ -247,9 +251,9 @@ pub fn pair_module<K: Kernel>(
              \x20   let end = B_cell_start[i + 1u];\n\
              \x20   for (var q = B_cell_start[i]; q < end; q++) {{\n\
              \x20       let j = B_sorted[q];\n        let r_ab = xi - B_{xb}(j);\n        let r2 = dot(r_ab, r_ab);\n{}\
-             {calls_outer}    }}\n{stores}}}\n",
+             {}    }}\n{stores}}}\n",
             pair_geometry::<K>("        "),
-            calls_outer = calls.replace("            pair_", "        pair_"),
+            calls("        "),
         );
         return s;
     }
@@ -276,8 +280,9 @@ pub fn pair_module<K: Kernel>(
          \x20           if (any(grid_cell(xj, kernel.inv_cell) != cell)) {{ continue; }}\n\
          \x20           let r_ab = {r_ab};\n            let r2 = dot(r_ab, r_ab);\n\
          \x20           if (r2 >= kernel.radius * kernel.radius) {{ continue; }}\n{}\
-         {calls}        }}\n    }}\n{stores}}}\n",
+         {}        }}\n    }}\n{stores}}}\n",
         pair_geometry::<K>("            "),
+        calls("            "),
     );
     s
 }

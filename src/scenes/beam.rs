@@ -1,7 +1,7 @@
 //! The Turek & Hron CSM3 benchmark: an elastic beam clamped in a rigid cylinder, bending
 //! and oscillating under its own weight (TLSPH, as TrixiParticles' `oscillating_beam_2d`).
 
-use super::cases::{interpolate, run_scene, RunOptions};
+use super::cases::{interpolate, reference_rows, run_scene, RunOptions};
 use super::structure::{add_solid, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
@@ -179,13 +179,10 @@ pub fn run_beam<T: Real, K: Kernel>(
 
 /// Turek & Hron's CSM3 tip displacement, (t, ux, uy) in s and m.
 pub fn turek_hron_reference() -> Vec<(f64, f64, f64)> {
-    include_str!("../../validation-data/oscillating_beam_turek_hron_csm3.csv")
-        .lines()
-        .skip(1)
-        .filter_map(|l| {
-            let mut it = l.split(',').map(|v| v.trim().parse::<f64>());
-            Some((it.next()?.ok()?, it.next()?.ok()?, it.next()?.ok()?))
-        })
+    let text = include_str!("../../validation-data/oscillating_beam_turek_hron_csm3.csv");
+    reference_rows(text, 3)
+        .into_iter()
+        .map(|r| (r[0], r[1], r[2]))
         .collect()
 }
 

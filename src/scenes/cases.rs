@@ -127,15 +127,28 @@ pub fn run_tank<T: Real, K: Kernel>(
     })
 }
 
-/// The experiment's surge front, (T, Z), T = t sqrt(2 g / a), Z = x / a.
-pub fn martin_moyce_reference() -> Vec<(f64, f64)> {
-    include_str!("../../validation-data/martin_moyce_1952_surge_front.csv")
-        .lines()
+/// The rows of a reference CSV with a header line, each with at least `columns` numbers
+/// (rows that are not are skipped).
+pub fn reference_rows(text: &str, columns: usize) -> Vec<Vec<f64>> {
+    text.lines()
         .skip(1)
         .filter_map(|l| {
-            let mut it = l.split(',').map(|v| v.trim().parse::<f64>());
-            Some((it.next()?.ok()?, it.next()?.ok()?))
+            let row: Vec<f64> = l
+                .split(',')
+                .map(|v| v.trim().parse::<f64>())
+                .collect::<std::result::Result<_, _>>()
+                .ok()?;
+            (row.len() >= columns).then_some(row)
         })
+        .collect()
+}
+
+/// The experiment's surge front, (T, Z), T = t sqrt(2 g / a), Z = x / a.
+pub fn martin_moyce_reference() -> Vec<(f64, f64)> {
+    let text = include_str!("../../validation-data/martin_moyce_1952_surge_front.csv");
+    reference_rows(text, 2)
+        .into_iter()
+        .map(|r| (r[0], r[1]))
         .collect()
 }
 

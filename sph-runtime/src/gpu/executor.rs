@@ -254,6 +254,8 @@ impl DeviceScene {
         }
         let (norm_w, norm_dw) = scene.kernel.norms();
         let mut passes = Vec::new();
+        // The fixed neighbours of initial-configuration passes, uploaded once per (a, b).
+        let mut lists: Vec<((usize, usize), wgpu::Buffer, wgpu::Buffer)> = Vec::new();
         for (p, u) in scene.passes.iter().zip(&usages) {
             let label = p.describe(&scene.slots);
             let source = p.wgsl_module(scene.periodic.as_ref());
@@ -262,14 +264,19 @@ impl DeviceScene {
                 let b = u.b.unwrap();
                 // The cell grid of `b`, or the fixed neighbour list of an initial-configuration
                 // pass (offsets and indices, in the grid's two bindings).
-                let list = p.neighbor_list(&scene.slots, scene.kernel.radius).map(|l| {
-                    (
+                if u.initial && !lists.iter().any(|l| l.0 == (u.a, b)) {
+                    let l = scene.slots[u.a]
+                        .initial_neighbors(b)
+                        .expect("Scene::prepare builds the neighbours of every initial pass");
+                    lists.push((
+                        (u.a, b),
                         storage(dev, "neighbour list start", &words(&l.start)),
                         storage(dev, "neighbour list", &words(&nonempty(&l.list))),
-                    )
-                });
-                let (table, start, indices) = match (&list, systems[b].grid.as_ref()) {
-                    (Some((start, list)), _) => (1, start, list),
+                    ));
+                }
+                let list = lists.iter().find(|l| u.initial && l.0 == (u.a, b));
+                let (table, start, indices) = match (list, systems[b].grid.as_ref()) {
+                    (Some((_, start, list)), _) => (1, start, list),
                     (None, Some(g)) => (g.table, &g.cell_start, &g.sorted),
                     (None, None) => unreachable!("a searched system has a grid"),
                 };
