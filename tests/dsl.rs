@@ -9,14 +9,14 @@ use sph::scenes::tank::{DensityDiffusion, DensityModel, TankSetup};
 use sph::{Kernel, Scene, Vector};
 
 mod common;
-use common::Rng;
+use sph::setups::Random;
 
 /// Total momentum change of a random patch under pressure gradient and viscosity,
 /// relative to the sum of the magnitudes of the forces.
 fn momentum_imbalance<const D: usize>() -> f64 {
     let dp = 0.1;
     let side: usize = if D == 2 { 14 } else { 6 };
-    let mut rng = Rng(12345 + D as u64);
+    let mut rng = Random::new(12345 + D as u64);
     let mut x = Vec::new();
     let count = side.pow(D as u32);
     for idx in 0..count {
@@ -24,16 +24,16 @@ fn momentum_imbalance<const D: usize>() -> f64 {
         x.push(Vector::<f64, D>::from_fn(|_, _| {
             let i = c % side;
             c /= side;
-            (i as f64 + 0.4 * (rng.next() - 0.5)) * dp
+            (i as f64 + 0.4 * (rng.uniform() - 0.5)) * dp
         }));
     }
     let n = x.len();
     let mut f = WcsphFluid::<f64, D>::new(x);
     f.v = (0..n)
-        .map(|_| Vector::from_fn(|_, _| rng.next() - 0.5))
+        .map(|_| Vector::from_fn(|_, _| rng.uniform() - 0.5))
         .collect();
-    f.rho = (0..n).map(|_| 990.0 + 20.0 * rng.next()).collect();
-    f.m = (0..n).map(|_| 10.0 * (0.8 + 0.4 * rng.next())).collect();
+    f.rho = (0..n).map(|_| 990.0 + 20.0 * rng.uniform()).collect();
+    f.m = (0..n).map(|_| 10.0 * (0.8 + 0.4 * rng.uniform())).collect();
     f.rho0 = 1000.0;
     f.c0 = 20.0;
     f.gamma = 7.0;

@@ -33,11 +33,11 @@ fn kernel_sums(a: &mut Lattice, b: &Lattice, k: &Pair) {
 fn kernel_sums_match<T: Real, K: Kernel>(backend: Backend) {
     let dp = 0.1;
     let h = 1.3 * dp;
-    let mut rng = common::Rng(99);
+    let mut rng = sph::setups::Random::new(99);
     let x: Vec<Vector<f64, 2>> = (0..15 * 15)
         .map(|i| {
             let (a, b) = ((i % 15) as f64, (i / 15) as f64);
-            Vector::<f64, 2>::new(a + 0.3 * rng.next(), b + 0.3 * rng.next()) * dp
+            Vector::<f64, 2>::new(a + 0.3 * rng.uniform(), b + 0.3 * rng.uniform()) * dp
         })
         .collect();
     let mut l = Lattice::<T, 2>::new(x.iter().map(|p| p.map(T::of)).collect());

@@ -7,7 +7,7 @@ use sph::neighbors::{AllPairs, CellGrid, NeighborSearch};
 use sph::{Kernel, Real, Scene, Vector};
 
 mod common;
-use common::Rng;
+use sph::setups::Random;
 
 /// Each particle counts its neighbours and sums their ids and squared ids: equal counts and
 /// sums mean equal neighbour sets (up to coincidences the random layout makes unlikely).
@@ -59,11 +59,11 @@ fn points<const D: usize>(
     seed: u64,
     periodic: &[usize],
 ) -> Vec<Vector<f64, D>> {
-    let mut rng = Rng(seed);
+    let mut rng = Random::new(seed);
     let side = side::<D>(n, radius);
     let mut out: Vec<Vector<f64, D>> = Vec::new();
     while out.len() < n {
-        let p = Vector::<f64, D>::from_fn(|_, _| side * rng.next() - 0.3 * side);
+        let p = Vector::<f64, D>::from_fn(|_, _| side * rng.uniform() - 0.3 * side);
         if out
             .iter()
             .all(|q| (distance(&p, q, side, periodic) / radius - 1.0).abs() > 1e-4)
@@ -158,9 +158,9 @@ fn sets<N: NeighborSearch<f64, D>, const D: usize>(
 
 fn compare<const D: usize>(seed: u64) {
     let radius = 0.1;
-    let mut rng = Rng(seed);
+    let mut rng = Random::new(seed);
     let mut points: Vec<Vector<f64, D>> = (0..3000)
-        .map(|_| Vector::from_fn(|_, _| rng.next()))
+        .map(|_| Vector::from_fn(|_, _| rng.uniform()))
         .collect();
     // Points exactly on cell borders (multiples of the radius) and at the same place.
     for i in 0..200 {
@@ -171,7 +171,7 @@ fn compare<const D: usize>(seed: u64) {
     // Queries outside the points' box, near and far.
     for i in 0..200 {
         queries.push(Vector::from_fn(|k, _| {
-            -0.15 + 1.3 * rng.next() + if i % 7 == 0 && k == 0 { 5.0 } else { 0.0 }
+            -0.15 + 1.3 * rng.uniform() + if i % 7 == 0 && k == 0 { 5.0 } else { 0.0 }
         }));
     }
     queries.push(Vector::from_fn(|_, _| 1.0 + 0.99 * radius));

@@ -6,6 +6,7 @@
 extern crate sph_runtime as sph;
 
 pub mod boundary;
+pub mod dem;
 pub mod edac;
 pub mod fluid;
 pub mod kernels;

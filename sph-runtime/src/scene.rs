@@ -750,8 +750,17 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             let fields = s.system.fields();
             let n = s.system.len();
             for (i, f) in fields.iter().enumerate() {
-                let integrated = matches!(f.role, Role::Position | Role::Velocity | Role::State);
-                if !f.per_particle() || !(integrated || s.used & (1 << i) != 0) {
+                // Position and velocity always move; a state field (and its derivative)
+                // only where a term reads or writes one of them, so a grain's spin costs
+                // nothing in a scene without friction.
+                let moves = matches!(f.role, Role::Position | Role::Velocity);
+                let derivative = format!("d_{}", f.name);
+                let state_used = f.role == Role::State
+                    && fields
+                        .iter()
+                        .position(|g| g.name == derivative)
+                        .is_some_and(|d| s.used & (1 << d) != 0);
+                if !f.per_particle() || !(moves || state_used || s.used & (1 << i) != 0) {
                     continue;
                 }
                 if s.system.is_allocated(i) {

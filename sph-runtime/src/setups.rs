@@ -165,3 +165,20 @@ pub fn sphere<T: Real, const D: usize>(
     }
     Ok(out)
 }
+
+/// A small deterministic generator (xorshift64*), for reproducible random set-ups (grain
+/// sizes, jitter) and tests, without a dependency.
+pub struct Random(u64);
+
+impl Random {
+    pub fn new(seed: u64) -> Self {
+        Random(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+    /// Uniform in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}

@@ -5,6 +5,8 @@ pub mod cases;
 pub mod cavity;
 pub mod falling_sphere;
 pub mod fluid;
+pub mod granular;
+pub mod granular_cases;
 pub mod structure;
 pub mod tank;
 pub mod taylor_green;

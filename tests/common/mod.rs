@@ -1,20 +1,5 @@
 //! Helpers shared by the integration tests.
 
-/// A small deterministic generator (xorshift), so the tests need no extra dependency.
-#[allow(dead_code)]
-pub struct Rng(pub u64);
-
-#[allow(dead_code)]
-impl Rng {
-    /// A uniform number in [0, 1).
-    pub fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// Whether the GPU tests can run. Outside CI a machine without an adapter skips them and
 /// says so; in CI (`CI` set) a missing adapter fails the test, so the GPU suite cannot
 /// pass by skipping.

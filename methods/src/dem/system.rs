@@ -1,0 +1,69 @@
+use sph::system;
+
+/// Grains: rigid discs (2D) or spheres (3D) of their own radius and mass. The contact
+/// parameters belong to the grains, and a grain-wall contact takes the grain's.
+#[system]
+pub struct DemParticles {
+    #[position]
+    pub x: Vector,
+    #[velocity]
+    pub v: Vector,
+    /// The angular velocity as the skew-symmetric matrix W with W d = omega x d, so that
+    /// one field and one formula serve discs and spheres. Only friction turns a grain, and
+    /// only a scene that names it allocates it.
+    #[state]
+    pub spin: Matrix,
+    #[constant]
+    pub radius: Real,
+    #[constant]
+    pub m: Real,
+    /// Moment of inertia: m R^2 / 2 for a disc, 2 m R^2 / 5 for a sphere.
+    #[constant]
+    pub inertia: Real,
+    /// Normal stiffness of the linear model (N/m).
+    #[param]
+    pub stiffness: Real,
+    /// Effective modulus of the Hertz model between two grains of one material,
+    /// E* = E / (2 (1 - nu^2)); against a rigid wall it is twice this.
+    #[param]
+    pub e_star: Real,
+    /// Damping ratio set from the coefficient of restitution e:
+    /// zeta = -ln e / sqrt(pi^2 + ln^2 e) (0 for an elastic contact).
+    #[param]
+    pub zeta: Real,
+    /// Coulomb friction coefficient.
+    #[param]
+    pub mu: Real,
+    /// Rolling resistance coefficient mu_r (the torque's bound over R* F_n).
+    #[param]
+    pub mu_r: Real,
+    /// Rate (1/s) of the tangential force below the Coulomb bound, m* eta_t |v_t|.
+    #[param]
+    pub eta_t: Real,
+    /// Body force per unit mass.
+    #[param]
+    pub g: Vector,
+    /// Background damping rate (1/s) of `VelocityDamping` and `SpinDamping`.
+    #[param]
+    pub damping: Real,
+}
+
+/// A flat wall as square tiles (segments in 2D): the neighbour search finds the tile under
+/// a grain, and the contact is with the tile's plane, so the wall is smooth, not bumpy.
+#[system]
+pub struct DemWall {
+    /// The centre of a tile.
+    #[position]
+    pub x: Vector,
+    /// Unit normal, towards the grains.
+    #[constant]
+    pub normal: Vector,
+    /// Unit tangents along the tile's sides (the second is zero in 2D).
+    #[constant]
+    pub t1: Vector,
+    #[constant]
+    pub t2: Vector,
+    /// Half a tile's side.
+    #[param]
+    pub half: Real,
+}

@@ -1,0 +1,427 @@
+//! Discrete elements: restitution of the linear law, the Hertz contact time, friction that
+//! turns a sliding sphere into a rolling one, energy conservation of elastic collisions, a
+//! settled pile, and grains beside a fluid in one scene.
+
+mod common;
+
+use sph::callbacks::{Callback, Every, RunState};
+use sph::integrators::{run_on, Backend, Integrator};
+use sph::methods::dem::DemParticles;
+use sph::methods::kernels::WendlandC2;
+use sph::scenes::granular::*;
+use sph::{Real, Scene, Vector};
+
+type K = WendlandC2;
+
+fn material(law: ContactLaw, restitution: f64, friction: f64) -> GrainMaterial {
+    GrainMaterial {
+        density: 2500.0,
+        law,
+        restitution,
+        friction,
+        rolling: 0.0,
+        damping: 0.0,
+    }
+}
+
+/// One grain of radius `r` at height `r + gap` above a floor (a wall tile under it),
+/// moving at `v`, under gravity `g`.
+struct OneGrain<T: Real, const D: usize> {
+    scene: Scene<T, D, K>,
+    grain: sph::Handle<DemParticles<T, D>>,
+    contact_time: f64,
+}
+
+fn one_grain<T: Real, const D: usize>(
+    m: GrainMaterial,
+    r: f64,
+    gap: f64,
+    v: [f64; D],
+    g: f64,
+) -> OneGrain<T, D> {
+    let mut scene = Scene::<T, D, K>::new(smoothing_length_for::<K>(r)).unwrap();
+    let mut x = Vector::<T, D>::zeros();
+    x[D - 1] = T::of(r + gap);
+    let mut gravity = [0.0; D];
+    gravity[D - 1] = -g;
+    let grain = add_grains(&mut scene, "grain", vec![x], &[r], &m, gravity).unwrap();
+    scene.get_mut(grain).v = vec![Vector::from_fn(|k, _| T::of(v[k]))];
+    // The floor at height 0; the grain above a tile's centre (x = 0), not on an edge.
+    let (mut lo, hi) = ([-21.0 * r; D], [21.0 * r; D]);
+    lo[D - 1] = 0.0;
+    let walls = add_walls(&mut scene, "floor", lo, hi, &[(D - 1, false)], 2.0 * r, r).unwrap();
+    add_dem_terms(&mut scene, grain, Some(walls), &DemTerms::of(&m, g != 0.0));
+    // Against the wall: m* = m (the helper's pair estimate takes m / 2, which is shorter).
+    let (mass, _) = grain_mass(m.density, r, D);
+    let speed = v
+        .iter()
+        .map(|c| c * c)
+        .sum::<f64>()
+        .sqrt()
+        .max((2.0 * g * gap).sqrt());
+    let contact_time = m.contact_time(2.0 * mass, 2.0 * r, speed);
+    set_friction_rate(&mut scene, grain, contact_time);
+    OneGrain {
+        scene,
+        grain,
+        contact_time,
+    }
+}
+
+/// Every step's (t, height, vertical velocity) of the first grain (CPU: every step).
+struct Track<const D: usize> {
+    grain: usize,
+    rows: Vec<(f64, f64, f64)>,
+}
+impl<T: Real, const D: usize> Callback<T, D, K> for Track<D> {
+    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> sph::Result<()> {
+        let g: &DemParticles<T, D> = scene.slots[self.grain]
+            .system
+            .as_any()
+            .downcast_ref()
+            .unwrap();
+        self.rows
+            .push((state.t, g.x[0][D - 1].f64(), g.v[0][D - 1].f64()));
+        Ok(())
+    }
+}
+
+/// The linear law's coefficient of restitution for zeta = 0.1, e = 0.729.
+fn linear_restitution() -> (f64, GrainMaterial) {
+    let e = (-std::f64::consts::PI * 0.1 / (1.0f64 - 0.01).sqrt()).exp();
+    (e, material(ContactLaw::Linear { stiffness: 4e7 }, e, 0.0))
+}
+
+/// A disc dropped from 2 cm onto the floor under gravity: the rebound's apex over the drop
+/// height is e^2, so e is measured as sqrt(apex / drop), both above the touching position.
+/// Within 2 %: at 50 steps per contact the integrator makes e about 1 % high (the test
+/// without gravity below), and gravity acting during the 0.2 ms contact lowers it by
+/// about 0.7 %.
+#[test]
+fn dropped_disc_rebounds_with_the_restitution() {
+    let (e, m) = linear_restitution();
+    let (r, gap) = (0.005, 0.02);
+    let mut c = one_grain::<f64, 2>(m, r, gap, [0.0, 0.0], 9.81);
+    assert!(
+        (c.contact_time - 2.2e-4).abs() < 0.3e-4,
+        "{}",
+        c.contact_time
+    );
+    let step = step_size(c.contact_time, 50.0);
+    let mut track = Track::<2> {
+        grain: c.grain.index,
+        rows: vec![],
+    };
+    // The fall (0.064 s), then the rise to the apex (0.047 s) and a margin.
+    let t_end = 0.064 + 0.05;
+    run_on(
+        Backend::Cpu,
+        &mut c.scene,
+        Integrator::VerletKdk,
+        step,
+        t_end,
+        &mut [&mut track],
+    )
+    .unwrap();
+    let landed = track.rows.iter().position(|row| row.1 < r).unwrap();
+    let apex = track.rows[landed..]
+        .iter()
+        .map(|row| row.1 - r)
+        .fold(0.0, f64::max);
+    let measured = (apex / gap).sqrt();
+    let err = (measured - e).abs() / e;
+    eprintln!(
+        "dropped: restitution {measured:.4} for e = {e:.4}: error {:.2} %",
+        100.0 * err
+    );
+    assert!(err < 0.02, "restitution {measured} against {e}");
+}
+
+/// The same law on both backends, without gravity: a disc meets the floor at 0.5 m/s and
+/// leaves at e times that speed, within 2 %.
+fn restitution_of_the_linear_law<T: Real>(backend: Backend) {
+    let (e, m) = linear_restitution();
+    let (r, v) = (0.005, 0.5);
+    let mut c = one_grain::<T, 2>(m, r, 0.05 * r, [0.0, -v], 0.0);
+    let step = step_size(c.contact_time, 50.0);
+    let t_end = 0.05 * r / v + 3.0 * c.contact_time;
+    run_on(
+        backend,
+        &mut c.scene,
+        Integrator::VerletKdk,
+        step,
+        t_end,
+        &mut [],
+    )
+    .unwrap();
+    let g = c.scene.get(c.grain);
+    assert!(g.x[0][1].f64() > r, "still touching at the end");
+    let measured = g.v[0][1].f64() / v;
+    let err = (measured - e).abs() / e;
+    eprintln!(
+        "{}: restitution {measured:.4} for e = {e:.4}: error {:.2} %",
+        backend.name(),
+        100.0 * err
+    );
+    assert!(err < 0.02, "restitution {measured} against {e}");
+}
+on_both_backends!(restitution_of_the_linear_law);
+
+/// A sphere meeting the floor at 0.5 m/s without gravity or damping (Hertz, E = 1e7 Pa,
+/// nu = 0.3): the time it overlaps the floor against the Hertz time
+/// 2.868 (m^2 / (R E*^2 v))^(1/5), E* = E / (1 - nu^2) for a rigid floor. Within 5 %; at
+/// 100 steps per contact the step alone resolves it to 1 %.
+#[test]
+fn hertz_contact_time() {
+    let (young, nu) = (1e7, 0.3);
+    let m = material(ContactLaw::Hertz { young, poisson: nu }, 1.0, 0.0);
+    let (r, v) = (0.005, 0.5);
+    let mut c = one_grain::<f64, 3>(m, r, 0.1 * r, [0.0, 0.0, -v], 0.0);
+    let (mass, _) = grain_mass(m.density, r, 3);
+    let e_star = young / (1.0 - nu * nu);
+    let analytic = 2.868 * (mass * mass / (r * e_star * e_star * v)).powf(0.2);
+    let step = step_size(analytic, 100.0);
+    let mut track = Track::<3> {
+        grain: c.grain.index,
+        rows: vec![],
+    };
+    let t_end = 0.1 * r / v + 2.0 * analytic;
+    run_on(
+        Backend::Cpu,
+        &mut c.scene,
+        Integrator::VerletKdk,
+        step,
+        t_end,
+        &mut [&mut track],
+    )
+    .unwrap();
+    let touching: Vec<f64> = track
+        .rows
+        .iter()
+        .filter(|row| row.1 < r)
+        .map(|row| row.0)
+        .collect();
+    let duration = touching.last().unwrap() - touching.first().unwrap() + step.max;
+    let err = (duration - analytic).abs() / analytic;
+    let rebound = track.rows.last().unwrap().2;
+    eprintln!(
+        "Hertz contact {duration:.4e} s against {analytic:.4e} s: error {:.2} %; rebound {rebound:.4} m/s",
+        100.0 * err
+    );
+    assert!(err < 0.05, "contact time {duration} against {analytic}");
+    // Elastic: the sphere leaves at the speed it came (Verlet, no damping).
+    assert!((rebound - v).abs() < 1e-3 * v, "rebound {rebound}");
+}
+
+/// A sphere sliding on the floor at v0 without spin: friction slows it and spins it up
+/// until it rolls, at 5/7 v0 for a sphere (I = 2/5 m R^2), whatever mu is. This checks
+/// the contact point's velocity, the torque and the spin together.
+fn sliding_sphere_starts_rolling<T: Real>(backend: Backend) {
+    let m = GrainMaterial {
+        damping: 0.0,
+        ..material(ContactLaw::Linear { stiffness: 1e4 }, 0.5, 0.3)
+    };
+    let (r, v0) = (0.005, 0.2);
+    // Resting on the floor at its static overlap m g / k.
+    let (mass, _) = grain_mass(m.density, r, 3);
+    let mut c = one_grain::<T, 3>(m, r, -mass * 9.81 / 1e4, [v0, 0.0, 0.0], 9.81);
+    let step = step_size(c.contact_time, 30.0);
+    // Sliding stops after v0 (2/7) / (mu g) = 0.019 s.
+    run_on(
+        backend,
+        &mut c.scene,
+        Integrator::VerletKdk,
+        step,
+        0.1,
+        &mut [],
+    )
+    .unwrap();
+    let g = c.scene.get(c.grain);
+    let (vx, omega) = (g.v[0][0].f64(), g.spin[0][(0, 2)].f64());
+    eprintln!(
+        "rolling at {vx:.5} m/s (5/7 v0 = {:.5}), omega R = {:.5}",
+        v0 * 5.0 / 7.0,
+        omega * r
+    );
+    assert!((vx - v0 * 5.0 / 7.0).abs() < 0.01 * v0, "vx = {vx}");
+    // Rolling without slip: v = omega x (0, 0, R) has x-component omega_y R = W[(0, 2)] R.
+    assert!(
+        (vx - omega * r).abs() < 0.01 * v0,
+        "slip {}",
+        vx - omega * r
+    );
+}
+on_both_backends!(sliding_sphere_starts_rolling);
+
+/// 25 discs with random velocities in a closed box, elastic (e = 1), without friction or
+/// gravity: the kinetic energy plus the springs' energy k delta^2 / 2 stays what it was.
+/// Verlet at 50 steps per contact keeps it to about (pi / 50)^2 / 8 of a contact's energy;
+/// the bound is 1e-3 of the total over 1 s and hundreds of collisions.
+#[test]
+fn elastic_collisions_conserve_energy() {
+    let m = material(ContactLaw::Linear { stiffness: 1e5 }, 1.0, 0.0);
+    let r = 0.01;
+    let mut rng = sph::setups::Random::new(7);
+    let mut x = vec![];
+    let mut v = vec![];
+    for i in 0..5 {
+        for j in 0..5 {
+            x.push(Vector::<f64, 2>::new(
+                0.02 + 0.04 * i as f64,
+                0.02 + 0.04 * j as f64,
+            ));
+            let a = 2.0 * std::f64::consts::PI * rng.uniform();
+            v.push(Vector::<f64, 2>::new(0.5 * a.cos(), 0.5 * a.sin()));
+        }
+    }
+    let mut scene = Scene::<f64, 2, K>::new(smoothing_length_for::<K>(r)).unwrap();
+    let grains = add_grains(&mut scene, "grains", x, &[r; 25], &m, [0.0, 0.0]).unwrap();
+    scene.get_mut(grains).v = v;
+    let faces = [(0, false), (0, true), (1, false), (1, true)];
+    let walls = add_walls(&mut scene, "box", [0.0; 2], [0.2; 2], &faces, 2.0 * r, r).unwrap();
+    add_dem_terms(&mut scene, grains, Some(walls), &DemTerms::of(&m, false));
+    let (mass, _) = grain_mass(m.density, r, 2);
+    let step = step_size(m.contact_time(mass, r, 0.5), 50.0);
+    let mut energy = vec![];
+    let mut probe = Every::new(0.01, |s: &Scene<f64, 2, K>, _: &RunState| {
+        let (g, w) = (s.get(grains), s.get(walls));
+        energy.push(kinetic_energy(g) + elastic_energy(g, Some(w)));
+        Ok(())
+    });
+    run_on(
+        Backend::Cpu,
+        &mut scene,
+        Integrator::VerletKdk,
+        step,
+        1.0,
+        &mut [&mut probe],
+    )
+    .unwrap();
+    let e0 = energy[0];
+    let worst = energy
+        .iter()
+        .map(|e| (e - e0).abs() / e0)
+        .fold(0.0, f64::max);
+    eprintln!(
+        "energy drift at worst {worst:.2e} of {e0:.4e} J over {} samples",
+        energy.len()
+    );
+    assert!(worst < 1e-3, "energy changed by {worst:e}");
+}
+
+/// 48 rocks of radii 6 to 10 mm dropped into a small box settle into a pile: after 1.5 s
+/// the largest overlap is below 1 % of a radius, the kinetic energy below 1e-6 of the
+/// potential energy the fall released, and nothing turned non-finite (the watchdog would
+/// have stopped the run).
+#[test]
+fn settled_pile() {
+    use sph::scenes::cases::RunOptions;
+    use sph::scenes::granular_cases::{run_granular, RockTankSetup};
+    let setup = RockTankSetup {
+        tank: [0.2, 0.3],
+        columns: 8,
+        rows: 6,
+        drop_height: 0.1,
+        ..RockTankSetup::default()
+    };
+    let case = setup.build::<f64, K>().unwrap();
+    let opts = RunOptions {
+        t_end: 1.5,
+        integrator: Integrator::VerletKdk,
+        cfl: 0.25,
+        vtk: None,
+        quiet: true,
+        backend: Backend::Cpu,
+    };
+    let r = run_granular(case, &opts, 30.0, 0.01).unwrap();
+    let released = r.energy[0].2 - r.energy.last().unwrap().2;
+    let ke = r.case.kinetic_energy();
+    let overlap = r.case.largest_overlap_fraction();
+    eprintln!(
+        "pile: overlap {:.3} % of a radius, kinetic energy {ke:.3e} J of {released:.3e} J released",
+        100.0 * overlap
+    );
+    assert!(overlap < 0.01, "overlap {overlap}");
+    assert!(ke < 1e-6 * released, "kinetic energy {ke} of {released}");
+}
+
+/// A scene holding a dam break (WCSPH, 10 particles per height) and, beside its tank,
+/// 20 grains falling on a floor, with no pair term between them: each moves exactly as
+/// in a scene of its own (bit for bit, at the same fixed step), and no pass joins them.
+#[test]
+fn grains_beside_a_fluid_do_not_interact() {
+    use sph::scenes::tank::TankSetup;
+    let setup = TankSetup::dam_break(10);
+    let m = material(ContactLaw::Linear { stiffness: 1e6 }, 0.5, 0.3);
+    let r = 0.02;
+    let add_dem = |scene: &mut Scene<f64, 2, K>| {
+        let x: Vec<Vector<f64, 2>> = (0..20)
+            .map(|i| {
+                Vector::<f64, 2>::new(
+                    4.05 + 0.045 * (i % 10) as f64,
+                    0.05 + 0.05 * (i / 10) as f64,
+                )
+            })
+            .collect();
+        let g = add_grains(scene, "grains", x, &[r; 20], &m, [0.0, -9.81]).unwrap();
+        let w = add_walls(scene, "floor", [4.0, 0.0], [4.5, 1.0], &[(1, false)], r, r).unwrap();
+        add_dem_terms(scene, g, Some(w), &DemTerms::of(&m, true));
+        set_friction_rate(scene, g, 4e-3);
+        g.index
+    };
+    let step = sph::integrators::StepSize {
+        cfl: 0.25,
+        sound_speed: setup.sound_speed,
+        gravity: setup.gravity,
+        viscosity: setup.viscosity(),
+        // Below the fluid's own step, so that every run takes the same steps.
+        max: 5e-5,
+    };
+    let run = |scene: &mut Scene<f64, 2, K>| {
+        run_on(
+            Backend::Cpu,
+            scene,
+            Integrator::VerletKdk,
+            step,
+            0.05,
+            &mut [],
+        )
+        .unwrap();
+    };
+    let positions =
+        |scene: &Scene<f64, 2, K>, slot: usize| scene.slots[slot].system.positions().to_vec();
+
+    let mut both = setup.build::<f64, K>().unwrap();
+    let fluid = both.fluid;
+    let grains = add_dem(&mut both.scene);
+    assert!(
+        both.scene
+            .describe()
+            .iter()
+            .all(|p| !(p.contains("fluid") && p.contains("grains"))),
+        "{:?}",
+        both.scene.describe()
+    );
+    run(&mut both.scene);
+
+    let mut fluid_only = setup.build::<f64, K>().unwrap();
+    run(&mut fluid_only.scene);
+    assert_eq!(
+        positions(&both.scene, fluid),
+        positions(&fluid_only.scene, fluid)
+    );
+
+    let mut grains_only = Scene::<f64, 2, K>::new(setup.smoothing_length()).unwrap();
+    let alone = add_dem(&mut grains_only);
+    run(&mut grains_only);
+    let (a, b) = (
+        positions(&both.scene, grains),
+        positions(&grains_only, alone),
+    );
+    assert_eq!(a, b);
+    // And the grains did fall and land (this is not a scene that stood still).
+    assert!(
+        a.iter().all(|x| x[1] < 0.05 + 0.05 - 0.005 && x[1] > 0.0),
+        "{a:?}"
+    );
+}
