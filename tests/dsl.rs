@@ -164,3 +164,75 @@ fn generated_wgsl_validates_in_3d_and_names_only_the_scene_terms() {
         .iter()
         .any(|(_, s)| s.contains("fn pair_density_diffusion_antuono(")));
 }
+
+/// Granular scenes: every pass's WGSL validates (2D and 3D, both contact laws, with and
+/// without friction and rolling), a frictionless scene names no friction term in its WGSL
+/// and stores no spin, and a scene with friction stores one.
+#[test]
+fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
+    use sph::scenes::granular::{ContactLaw, GrainMaterial};
+    use sph::scenes::granular_cases::{ColumnSetup, RockTankSetup};
+    let mut count = 0;
+    for law in [
+        ContactLaw::Linear { stiffness: 1e6 },
+        ContactLaw::Hertz {
+            young: 1e7,
+            poisson: 0.3,
+        },
+    ] {
+        for (friction, rolling) in [(0.0, 0.0), (0.5, 0.0), (0.5, 0.2)] {
+            let material = GrainMaterial {
+                density: 2500.0,
+                law,
+                restitution: 0.5,
+                friction,
+                rolling,
+                damping: 1.0,
+            };
+            // (Hertz is a law of spheres: 3D only.)
+            let linear = matches!(law, ContactLaw::Linear { .. });
+            let tank_material = GrainMaterial {
+                law: ContactLaw::Linear { stiffness: 1e6 },
+                ..material
+            };
+            let mut tank = RockTankSetup {
+                material: tank_material,
+                ..RockTankSetup::default()
+            }
+            .build::<f32, WendlandC2>()
+            .unwrap();
+            let hertz_2d = RockTankSetup {
+                material,
+                ..RockTankSetup::default()
+            }
+            .build::<f32, WendlandC2>();
+            assert_eq!(hertz_2d.is_ok(), linear);
+            let column = ColumnSetup {
+                material,
+                ..ColumnSetup::default()
+            }
+            .build::<f32, WendlandC2>()
+            .unwrap();
+            for scene_modules in [tank.scene.wgsl_modules(), column.scene.wgsl_modules()] {
+                let mut all = String::new();
+                for (name, src) in &scene_modules {
+                    validate(name, src);
+                    count += 1;
+                    all.push_str(src);
+                }
+                assert_eq!(
+                    all.contains("friction("),
+                    friction > 0.0,
+                    "friction in the WGSL is not what the scene names"
+                );
+                assert_eq!(all.contains("rolling_resistance("), rolling > 0.0);
+                assert!(all.contains("velocity_damping("));
+            }
+            tank.scene.prepare().unwrap();
+            let g = tank.scene.get(tank.grains);
+            assert_eq!(g.spin.len(), if friction > 0.0 { g.x.len() } else { 0 });
+            assert_eq!(g.d_spin.len(), g.spin.len());
+        }
+    }
+    assert!(count >= 20, "{count} modules validated");
+}

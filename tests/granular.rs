@@ -425,3 +425,40 @@ fn grains_beside_a_fluid_do_not_interact() {
         "{a:?}"
     );
 }
+
+/// What accuracy costs: the linear law's restitution error against the steps per contact
+/// (impact at 0.5 m/s, no gravity, CPU), with the wall time of each run. Above 20 steps
+/// the error is first order in the step (the dashpot's force switches on inside a step,
+/// where the contact begins): about 0.5 % at 100 steps, halving from 100 to 200.
+#[test]
+fn restitution_error_against_steps_per_contact() {
+    let (e, m) = linear_restitution();
+    let (r, v) = (0.005, 0.5);
+    let mut errors = vec![];
+    eprintln!("steps per contact | restitution | error % | wall s");
+    for n in [10.0, 20.0, 50.0, 100.0, 200.0] {
+        let mut c = one_grain::<f64, 2>(m, r, 0.05 * r, [0.0, -v], 0.0);
+        let step = step_size(c.contact_time, n);
+        let t_end = 0.05 * r / v + 3.0 * c.contact_time;
+        let start = std::time::Instant::now();
+        run_on(
+            Backend::Cpu,
+            &mut c.scene,
+            Integrator::VerletKdk,
+            step,
+            t_end,
+            &mut [],
+        )
+        .unwrap();
+        let measured = c.scene.get(c.grain).v[0][1] / v;
+        let err = (measured - e).abs() / e;
+        eprintln!(
+            "{n:>17} | {measured:>11.5} | {:>7.3} | {:.4}",
+            100.0 * err,
+            start.elapsed().as_secs_f64()
+        );
+        errors.push(err);
+    }
+    assert!(errors[3] < 0.006, "{errors:?}");
+    assert!(errors[4] < 0.6 * errors[3], "{errors:?}");
+}

@@ -22,6 +22,10 @@ fn slug(s: &str) -> String {
 
 fn check<K: Kernel>(name: &str, setup: &TankSetup) {
     let tank = setup.build::<f32, K>().unwrap();
+    check_modules(name, &tank.scene.wgsl_modules());
+}
+
+fn check_modules(name: &str, modules: &[(String, String)]) {
     let dir: PathBuf = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("tests/snapshots")
         .join(name);
@@ -31,7 +35,7 @@ fn check<K: Kernel>(name: &str, setup: &TankSetup) {
         std::fs::create_dir_all(&dir).unwrap();
     }
     let mut expected = Vec::new();
-    for (i, (pass, source)) in tank.scene.wgsl_modules().iter().enumerate() {
+    for (i, (pass, source)) in modules.iter().enumerate() {
         let file = dir.join(format!("{i:02}_{}.wgsl", slug(pass)));
         let text = format!("// {pass}\n{source}");
         expected.push(file.file_name().unwrap().to_owned());
@@ -104,4 +108,19 @@ fn wendland_c4_and_quintic_kernels() {
     };
     check::<WendlandC4>("wendland_c4", &s);
     check::<QuinticSpline>("quintic_spline", &s);
+}
+
+#[test]
+fn granular_linear_2d_and_hertz_3d() {
+    use sph::scenes::granular::ContactLaw;
+    use sph::scenes::granular_cases::{ColumnSetup, RockTankSetup};
+    let tank = RockTankSetup::default().build::<f32, WendlandC2>().unwrap();
+    check_modules("granular_tank", &tank.scene.wgsl_modules());
+    let mut column = ColumnSetup::default();
+    column.material.law = ContactLaw::Hertz {
+        young: 1e7,
+        poisson: 0.3,
+    };
+    let column = column.build::<f32, WendlandC2>().unwrap();
+    check_modules("granular_column_hertz", &column.scene.wgsl_modules());
 }

@@ -156,6 +156,12 @@ pub fn add_grains<T: Real, const D: usize, K: Kernel>(
     gravity: [f64; D],
 ) -> Result<Handle<DemParticles<T, D>>> {
     material.check()?;
+    if D != 3 && matches!(material.law, ContactLaw::Hertz { .. }) {
+        return input(
+            "the Hertz law is the contact of two spheres; in 2D the grains are discs of unit \
+             thickness, whose contact it is not: use the linear law (--contact linear)",
+        );
+    }
     if positions.len() != radii.len() {
         return input(format!(
             "{} radii for {} grains of `{name}`",

@@ -307,7 +307,9 @@ pub fn angle_of_repose<T: Real>(g: &DemParticles<T, 3>) -> f64 {
         return f64::NAN;
     }
     let m = points.len() as f64;
-    let (sx, sy) = points.iter().fold((0.0, 0.0), |s, p| (s.0 + p.0, s.1 + p.1));
+    let (sx, sy) = points
+        .iter()
+        .fold((0.0, 0.0), |s, p| (s.0 + p.0, s.1 + p.1));
     let (mx, my) = (sx / m, sy / m);
     let sxy: f64 = points.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum();
     let sxx: f64 = points.iter().map(|p| (p.0 - mx).powi(2)).sum();

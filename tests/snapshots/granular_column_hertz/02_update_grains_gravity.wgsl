@@ -1,0 +1,58 @@
+// update grains: gravity
+alias Real = f32;
+alias VecN = vec3<f32>;
+alias MatN = mat3x3<f32>;
+fn norm2(v: VecN) -> Real { return dot(v, v); }
+fn powi(x: Real, n: i32) -> Real {
+    var r = 1.0;
+    for (var e = 0; e < abs(n); e++) { r = r * x; }
+    if (n < 0) { return 1.0 / r; }
+    return r;
+}
+fn zero_vector() -> VecN { return VecN(); }
+fn zero_matrix() -> MatN { return MatN(); }
+fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0); }
+fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y, a * b.z); }
+fn trace(m: MatN) -> Real { return m[0][0] + m[1][1] + m[2][2]; }
+fn inverse_or_identity(m: MatN) -> MatN {
+    let d = determinant(m);
+    if (abs(d) < 1e-12) { return identity(); }
+    let adj = transpose(MatN(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])));
+    return adj * (1.0 / d);
+}
+struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
+@group(0) @binding(0) var<storage, read_write> A_data: array<f32>;
+@group(0) @binding(1) var<storage, read> A_meta: array<u32>;
+fn A_x(i: u32) -> VecN { let o = A_meta[1u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_x(i: u32, v: VecN) { let o = A_meta[1u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_v(i: u32) -> VecN { let o = A_meta[2u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_v(i: u32, v: VecN) { let o = A_meta[2u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spin(i: u32) -> MatN { let o = A_meta[3u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_spin(i: u32, v: MatN) { let o = A_meta[3u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_radius(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_radius(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
+fn A_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_m(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
+fn A_inertia(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_inertia(i: u32, v: Real) { let o = A_meta[6u] + 1u * i; A_data[o + 0u] = v; }
+fn A_stiffness(i: u32) -> Real { let o = A_meta[7u]; return Real(A_data[o + 0u]); }
+fn A_e_star(i: u32) -> Real { let o = A_meta[8u]; return Real(A_data[o + 0u]); }
+fn A_zeta(i: u32) -> Real { let o = A_meta[9u]; return Real(A_data[o + 0u]); }
+fn A_mu(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
+fn A_mu_r(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
+fn A_eta_t(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_damping(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[15u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[15u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[16u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn update_gravity(i: u32) {
+    A_set_d_v(i, A_d_v(i) + (A_g(i)));
+}
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = gid.x + gid.y * nwg.x * 64u;
+    if (i >= A_meta[0]) { return; }
+    update_gravity(i);
+}
