@@ -1,0 +1,51 @@
+//! The variant, in the sph DSL: the only code here that the CPU and the GPU both run.
+use sph::{pair, system, update};
+
+/// The fluid, and (the same type, never moved) its walls: DualSPHysics' dynamic boundary.
+/// XSPH: particles move with u = v + eps sum_b 2 m_b / (rho_a + rho_b) (v_b - v_a) W_ab.
+#[rustfmt::skip]
+#[system]
+pub struct Fluid {
+    #[position] pub x: Vector,
+    #[velocity] pub v: Vector,
+    #[advection] pub u: Vector,
+    #[state] pub rho: Real,
+    #[aux] pub p: Real,
+    #[constant] pub m: Real,
+    #[param] pub rho0: Real,
+    #[param] pub c0: Real,
+    #[param] pub nu: Real,
+    #[param] pub eps: Real,
+    #[param] pub g: Vector,
+}
+
+/// A linear (stiffened-gas) equation of state instead of Tait's.
+#[update]
+pub fn linear_eos(a: &mut Fluid) {
+    a.p = a.c0 * a.c0 * (a.rho - a.rho0);
+}
+
+#[pair]
+pub fn continuity(a: &mut Fluid, b: &Fluid, k: &Pair) {
+    a.d_rho += b.m * dot(k.v_ab, k.grad_w);
+}
+
+/// Pressure gradient and Morris et al.'s (1997) laminar viscosity.
+#[pair]
+pub fn momentum(a: &mut Fluid, b: &Fluid, k: &Pair) {
+    let pressure = a.p / (a.rho * a.rho) + b.p / (b.rho * b.rho);
+    let visc = (a.rho + b.rho) * a.nu * dot(k.r_ab, k.grad_w)
+        / (a.rho * b.rho * (k.r * k.r + 0.01 * k.h * k.h));
+    a.d_v += b.m * (visc * k.v_ab - pressure * k.grad_w);
+}
+
+#[pair]
+pub fn xsph(a: &mut Fluid, b: &Fluid, k: &Pair) {
+    a.u -= a.eps * 2.0 * b.m / (a.rho + b.rho) * k.w * k.v_ab;
+}
+
+#[update]
+pub fn advect_and_fall(a: &mut Fluid) {
+    a.u += a.v;
+    a.d_v += a.g;
+}
