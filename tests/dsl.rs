@@ -236,3 +236,65 @@ fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
     }
     assert!(count >= 20, "{count} modules validated");
 }
+
+/// The WGSL composed for a scene defines exactly the terms the scene names, no more and
+/// no fewer, and its storage holds only the fields those terms use: without Antuono's
+/// density diffusion no density gradient or correction matrix, without the transport
+/// velocity no advection velocity or background acceleration, without summation density
+/// no kernel sum.
+#[test]
+fn scene_wgsl_and_storage_hold_exactly_the_named_terms() {
+    let plain = TankSetup {
+        alpha: 0.0,
+        diffusion: DensityDiffusion::None,
+        ..TankSetup::dam_break(8)
+    };
+    let tvf_and_summation = ["a_tv", "v_adv", "rho_sum"];
+    let antuono = ["grad_rho_raw", "correction", "grad_rho"];
+    let cases: [(&str, TankSetup, Vec<&str>, Vec<&str>); 3] = [
+        (
+            "pressure only",
+            plain.clone(),
+            [&antuono[..], &tvf_and_summation[..]].concat(),
+            vec![],
+        ),
+        (
+            "Molteni-Colagrossi",
+            TankSetup::dam_break(8),
+            [&antuono[..], &tvf_and_summation[..]].concat(),
+            vec![],
+        ),
+        (
+            "Antuono",
+            TankSetup::hydrostatic(8),
+            tvf_and_summation.to_vec(),
+            antuono.to_vec(),
+        ),
+    ];
+    for (name, setup, absent, present) in cases {
+        let mut tank = setup.build::<f32, WendlandC2>().unwrap();
+        let named: std::collections::BTreeSet<String> =
+            tank.scene.terms().iter().map(|t| t.to_string()).collect();
+        let mut defined = std::collections::BTreeSet::new();
+        for (_, src) in tank.scene.wgsl_modules() {
+            for line in src.lines() {
+                for prefix in ["fn pair_", "fn update_"] {
+                    if let Some(rest) = line.strip_prefix(prefix) {
+                        defined.insert(rest.split('(').next().unwrap().to_string());
+                    }
+                }
+            }
+        }
+        assert_eq!(defined, named, "{name}: WGSL terms against the scene's");
+        tank.scene.prepare().unwrap();
+        let n = tank.positions().len();
+        for field in absent {
+            let len = tank.scene.field(tank.fluid, field).unwrap().len();
+            assert_eq!(len, 0, "{name}: `{field}` is stored but no term uses it");
+        }
+        for field in present {
+            let len = tank.scene.field(tank.fluid, field).unwrap().len();
+            assert_eq!(len, n, "{name}: `{field}` is used but not stored");
+        }
+    }
+}

@@ -7,6 +7,9 @@
 //!   accumulates into `a` (gather; `b` is read only).
 //! - `#[sph::update]` on `fn f(a: &mut A)`: a per-particle update.
 //! - `#[sph::function]` on `fn f(x: Real, ...) -> Real`: a function formulas may call.
+//!
+//! Each takes one optional argument, `debug` (`#[sph::pair(debug)]`): the compiler then
+//! prints the Rust and the WGSL generated for that declaration.
 
 mod formula;
 mod system;
@@ -18,18 +21,63 @@ fn finish(r: syn::Result<proc_macro2::TokenStream>) -> TokenStream {
     r.unwrap_or_else(|e| e.to_compile_error()).into()
 }
 
-fn no_args(attr: TokenStream, what: &str) -> syn::Result<()> {
-    if attr.is_empty() {
-        Ok(())
-    } else {
-        Err(syn::Error::new(
-            proc_macro2::TokenStream::from(attr)
-                .into_iter()
-                .next()
-                .unwrap()
-                .span(),
-            format!("#[sph::{what}] takes no arguments"),
-        ))
+/// The one argument a DSL attribute takes: `debug`, which prints the generated Rust and
+/// WGSL of the declaration while it compiles (as CubeCL's `#[cube(debug)]`).
+fn debug_arg(attr: TokenStream, what: &str) -> syn::Result<bool> {
+    let attr = proc_macro2::TokenStream::from(attr);
+    let Some(first) = attr.clone().into_iter().next() else {
+        return Ok(false);
+    };
+    if attr.to_string() == "debug" {
+        return Ok(true);
+    }
+    Err(syn::Error::new(
+        first.span(),
+        format!(
+            "#[sph::{what}] takes no arguments but `debug`, which prints the generated Rust and WGSL"
+        ),
+    ))
+}
+
+/// Expands with `expand`, and prints what it made where `debug` asks for it.
+fn run(
+    attr: TokenStream,
+    what: &str,
+    expand: impl FnOnce() -> syn::Result<proc_macro2::TokenStream>,
+) -> TokenStream {
+    let result = debug_arg(attr, what).and_then(|debug| {
+        let out = expand()?;
+        if debug {
+            show(what, &out);
+        }
+        Ok(out)
+    });
+    finish(result)
+}
+
+fn show(what: &str, out: &proc_macro2::TokenStream) {
+    eprintln!("==== #[sph::{what}(debug)]: the generated Rust ====\n{out}\n");
+    let mut wgsl = Vec::new();
+    wgsl_strings(out.clone(), &mut wgsl);
+    for w in wgsl {
+        eprintln!("==== #[sph::{what}(debug)]: the generated WGSL ====\n{w}");
+    }
+}
+
+/// The WGSL sources among a token stream's string literals.
+fn wgsl_strings(tokens: proc_macro2::TokenStream, out: &mut Vec<String>) {
+    for t in tokens {
+        match t {
+            proc_macro2::TokenTree::Group(g) => wgsl_strings(g.stream(), out),
+            proc_macro2::TokenTree::Literal(l) => {
+                if let Ok(s) = syn::parse_str::<syn::LitStr>(&l.to_string()) {
+                    if s.value().starts_with("fn ") {
+                        out.push(s.value());
+                    }
+                }
+            }
+            _ => {}
+        }
     }
 }
 
@@ -39,23 +87,23 @@ fn no_args(attr: TokenStream, what: &str) -> syn::Result<()> {
 /// right-hand side), `#[constant]` (per particle) and `#[param]` (one per system).
 #[proc_macro_attribute]
 pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
-    finish(no_args(attr, "system").and_then(|_| system::expand(syn::parse(item)?)))
+    run(attr, "system", || system::expand(syn::parse(item)?))
 }
 
 /// Declares a pairwise interaction between particle `a` and neighbour `b`.
 #[proc_macro_attribute]
 pub fn pair(attr: TokenStream, item: TokenStream) -> TokenStream {
-    finish(no_args(attr, "pair").and_then(|_| terms::pair(syn::parse(item)?)))
+    run(attr, "pair", || terms::pair(syn::parse(item)?))
 }
 
 /// Declares a per-particle update (equation of state, body forces, boundary values).
 #[proc_macro_attribute]
 pub fn update(attr: TokenStream, item: TokenStream) -> TokenStream {
-    finish(no_args(attr, "update").and_then(|_| terms::update(syn::parse(item)?)))
+    run(attr, "update", || terms::update(syn::parse(item)?))
 }
 
 /// Declares a function of reals, vectors and matrices that formulas may call.
 #[proc_macro_attribute]
 pub fn function(attr: TokenStream, item: TokenStream) -> TokenStream {
-    finish(no_args(attr, "function").and_then(|_| terms::function(syn::parse(item)?)))
+    run(attr, "function", || terms::function(syn::parse(item)?))
 }
