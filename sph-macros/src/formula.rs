@@ -89,6 +89,34 @@ const LIBRARY: &[(&str, usize, &str, &str)] = &[
     ("zero_matrix", 0, "zero_matrix", "zero_matrix"),
 ];
 
+/// Names a formula might reach for (Rust's float methods, C's maths) that the library
+/// does not have: a call to one is an error that says so, not a missing user function.
+const NOT_IN_LIBRARY: &[&str] = &[
+    "cbrt",
+    "tan",
+    "atan",
+    "atan2",
+    "asin",
+    "acos",
+    "sinh",
+    "cosh",
+    "log",
+    "log10",
+    "log2",
+    "exp2",
+    "floor",
+    "ceil",
+    "round",
+    "trunc",
+    "fract",
+    "pow",
+    "hypot",
+    "signum",
+    "cross",
+    "length",
+    "normalize",
+];
+
 pub fn library_names() -> String {
     LIBRARY.iter().map(|l| l.0).collect::<Vec<_>>().join(", ")
 }
@@ -344,7 +372,8 @@ impl Translator {
                         let place = quote_spanned!(field.span()=> __a.#setter(__i));
                         if op.is_none() {
                             wgsl.push_str(&format!("{}A_set_{fname}(i, {w});\n", self.pad()));
-                            Ok(quote! { *#place = #r; })
+                            let store = quote_spanned!(field.span()=> ::sph::dsl::store);
+                            Ok(quote! { #store(#place, #r); })
                         } else {
                             let bin = &op_text[..1];
                             self.usage.reads_a.insert(fname.clone());
@@ -632,6 +661,15 @@ impl Translator {
                 quote_spanned!(span=> ::sph::dsl::#f(#(#rs),*))
             };
             return Ok((call, format!("{}({})", lib.3, ws.join(", "))));
+        }
+        if NOT_IN_LIBRARY.contains(&name.as_str()) {
+            return err(
+                ident,
+                format!(
+                    "`{name}` is not in the maths library, which has {}: write it with those (a cube root is `powf(x, 1.0 / 3.0)`), or declare your own with #[sph::function]",
+                    library_names()
+                ),
+            );
         }
         // A user DSL function: it must be declared with #[sph::function]; the trait bound
         // makes the compiler say so at this call otherwise.

@@ -18,6 +18,13 @@ enum Role {
     Reference,
 }
 
+impl Role {
+    /// Given once and never written by a formula.
+    fn is_given(self) -> bool {
+        matches!(self, Role::Constant | Role::Reference)
+    }
+}
+
 struct Field {
     name: Ident,
     kind: Kind,
@@ -256,12 +263,23 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     let ptr_methods = per_particle.iter().map(|f| {
         let (n, t) = (&f.name, ty(f.kind));
         let m = format_ident!("{}_mut", n);
+        // A field given once is written through `GivenOnce`, which formulas cannot store
+        // into: the compiler says so at the user's field.
+        let setter = if f.role.is_given() {
+            quote! {
+                pub unsafe fn #m(&self, i: usize) -> &mut ::sph::dsl::GivenOnce<#t> {
+                    &mut *(self.#n.add(i) as *mut ::sph::dsl::GivenOnce<#t>)
+                }
+            }
+        } else {
+            quote! { pub unsafe fn #m(&self, i: usize) -> &mut #t { &mut *self.#n.add(i) } }
+        };
         quote! {
             #[inline(always)]
             pub unsafe fn #n(&self, i: usize) -> #t { *self.#n.add(i) }
             #[inline(always)]
             #[allow(clippy::mut_from_ref)]
-            pub unsafe fn #m(&self, i: usize) -> &mut #t { &mut *self.#n.add(i) }
+            #setter
         }
     });
     let ptr_param_methods = params.iter().map(|f| {

@@ -84,6 +84,24 @@ macro_rules! same_kind {
 same_kind!(DslAdd, add, +);
 same_kind!(DslSub, sub, -);
 
+/// A second operand type no formula produces. With one impl per left-hand kind, the
+/// compiler would infer the right-hand side from it and report a type mismatch; with two,
+/// it reports the trait's own message at the user's operator ("a formula cannot add ...").
+pub enum NotAKind {}
+macro_rules! second_impl {
+    ($($tr:ident $f:ident),*) => {$(
+        impl<T: Real> $tr<NotAKind> for T {
+            type Out = T;
+            fn $f(self, r: NotAKind) -> T { match r {} }
+        }
+        impl<T: Real, const R: usize, const C: usize> $tr<NotAKind> for SMatrix<T, R, C> {
+            type Out = Self;
+            fn $f(self, r: NotAKind) -> Self { match r {} }
+        }
+    )*};
+}
+second_impl!(DslAdd add, DslSub sub, DslDiv div);
+
 impl<T: Real> DslMul<T> for T {
     type Out = T;
     #[inline(always)]
@@ -152,16 +170,84 @@ pub fn neg<X: DslNeg>(x: X) -> X {
     x.neg()
 }
 
+/// What an update writes through when it writes a field given once (#[constant],
+/// #[reference]). It takes every operation a writable field takes but is not `Writable`,
+/// so the one error the compiler gives is the message below, at the user's field.
+#[derive(Clone, Copy)]
+#[repr(transparent)]
+pub struct GivenOnce<T>(pub T);
+
+#[diagnostic::on_unimplemented(
+    message = "this field is given once (#[constant] or #[reference]): a formula cannot write it",
+    label = "written here",
+    note = "compute the value into an #[aux] field, or declare the field #[state] if it evolves in time"
+)]
+pub trait Writable {}
+impl<T: Real> Writable for T {}
+impl<T: Real, const R: usize, const C: usize> Writable for SMatrix<T, R, C> {}
+
+/// `field = value`: the value must be of the field's kind.
+#[diagnostic::on_unimplemented(
+    message = "a formula cannot store `{R}` in a field of kind `{Self}`",
+    label = "the value is not of this field's kind (real, vector or matrix)"
+)]
+pub trait Assign<R> {
+    fn assign(&mut self, r: R);
+}
+impl<T: Real> Assign<T> for T {
+    #[inline(always)]
+    fn assign(&mut self, r: T) {
+        *self = r;
+    }
+}
+impl<T: Real, const R: usize, const C: usize> Assign<SMatrix<T, R, C>> for SMatrix<T, R, C> {
+    #[inline(always)]
+    fn assign(&mut self, r: Self) {
+        *self = r;
+    }
+}
+impl<T: Real> Assign<NotAKind> for T {
+    fn assign(&mut self, r: NotAKind) {
+        match r {}
+    }
+}
+impl<T: Real, const R: usize, const C: usize> Assign<NotAKind> for SMatrix<T, R, C> {
+    fn assign(&mut self, r: NotAKind) {
+        match r {}
+    }
+}
+impl<X: Copy> Assign<X> for GivenOnce<X> {
+    fn assign(&mut self, r: X) {
+        self.0 = r;
+    }
+}
+macro_rules! given_once_op {
+    ($($tr:ident $f:ident),*) => {$(
+        impl<X: $tr<R, Out = X>, R> $tr<R> for GivenOnce<X> {
+            type Out = GivenOnce<X>;
+            fn $f(self, r: R) -> Self {
+                GivenOnce(self.0.$f(r))
+            }
+        }
+    )*};
+}
+given_once_op!(DslAdd add, DslSub sub, DslMul mul);
+
+/// `field = value` in an update.
 #[inline(always)]
-pub fn add_assign<L: DslAdd<R, Out = L> + Copy, R>(l: &mut L, r: R) {
+pub fn store<L: Writable + Assign<R>, R>(l: &mut L, r: R) {
+    l.assign(r);
+}
+#[inline(always)]
+pub fn add_assign<L: Writable + DslAdd<R, Out = L> + Copy, R>(l: &mut L, r: R) {
     *l = l.add(r);
 }
 #[inline(always)]
-pub fn sub_assign<L: DslSub<R, Out = L> + Copy, R>(l: &mut L, r: R) {
+pub fn sub_assign<L: Writable + DslSub<R, Out = L> + Copy, R>(l: &mut L, r: R) {
     *l = l.sub(r);
 }
 #[inline(always)]
-pub fn mul_assign<L: DslMul<R, Out = L> + Copy, R>(l: &mut L, r: R) {
+pub fn mul_assign<L: Writable + DslMul<R, Out = L> + Copy, R>(l: &mut L, r: R) {
     *l = l.mul(r);
 }
 

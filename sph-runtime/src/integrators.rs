@@ -210,7 +210,13 @@ pub fn run_on<T: Real, const D: usize, K: Kernel>(
             "the GPU computes in f32, but the scene is {}: use --precision f32 (the default on the GPU) or --backend cpu",
             T::NAME
         )),
+        #[cfg(feature = "gpu")]
         Backend::Gpu => crate::gpu::run(scene, integrator, step, t_end, callbacks),
+        #[cfg(not(feature = "gpu"))]
+        Backend::Gpu => {
+            let _ = (integrator, step, t_end, callbacks);
+            input("this build of sph-runtime has no GPU backend: enable its `gpu` feature")
+        }
     }
 }
 

@@ -6,6 +6,7 @@ pub mod adaptive;
 pub mod callbacks;
 pub mod dsl;
 pub mod error;
+#[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod integrators;
 pub mod kernel;
