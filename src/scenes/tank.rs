@@ -32,6 +32,9 @@ pub struct TankSetup {
     pub scheme: Scheme,
     /// EDAC's pressure damping: nu_edac = edac_alpha h c0 / 8.
     pub edac_alpha: f64,
+    /// The terms to name instead of those the coefficients imply: to name a term whose
+    /// coefficient is zero (the effects_cost benchmark), or the transport velocity.
+    pub terms: Option<FluidTerms>,
 }
 
 impl TankSetup {
@@ -57,6 +60,7 @@ impl TankSetup {
             diffusion: DensityDiffusion::MolteniColagrossi,
             scheme: Scheme::Wcsph,
             edac_alpha: 0.5,
+            terms: None,
         }
     }
 
@@ -138,7 +142,7 @@ impl TankSetup {
         let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
         let height = self.fluid_size[1];
         let hydrostatic = |x: &Vector<T, 2>| self.rho0 * self.gravity * (height - x[1].f64());
-        let terms = FluidTerms {
+        let terms = self.terms.unwrap_or(FluidTerms {
             scheme: self.scheme,
             density: self.density,
             diffusion: if self.delta > 0.0 {
@@ -152,7 +156,7 @@ impl TankSetup {
             average_pressure: false,
             no_slip: false,
             gravity: self.gravity > 0.0,
-        };
+        });
 
         let mut wall = WallBoundary::<T, 2>::new(tank.wall);
         wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
