@@ -284,9 +284,17 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     });
     let ptr_param_methods = params.iter().map(|f| {
         let (n, t) = (&f.name, ty(f.kind));
+        let m = format_ident!("{}_mut", n);
+        // There so that a formula writing a parameter gets `Writable`'s message rather
+        // than a missing method; such a formula does not compile, so this never runs.
         quote! {
             #[inline(always)]
             pub fn #n(&self, _i: usize) -> #t { self.#n }
+            #[doc(hidden)]
+            #[allow(clippy::mut_from_ref)]
+            pub unsafe fn #m(&self, _i: usize) -> &mut ::sph::dsl::SystemParameter<#t> {
+                unreachable!("a formula cannot write a parameter")
+            }
         }
     });
     let acc_fields = accumulated.iter().map(|f| {

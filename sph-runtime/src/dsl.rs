@@ -171,16 +171,20 @@ pub fn neg<X: DslNeg>(x: X) -> X {
 }
 
 /// What an update writes through when it writes a field given once (#[constant],
-/// #[reference]). It takes every operation a writable field takes but is not `Writable`,
-/// so the one error the compiler gives is the message below, at the user's field.
+/// #[reference]), and a system's #[param]. Both take every operation a writable field
+/// takes but are not `Writable`, so the one error the compiler gives is `Writable`'s
+/// message, at the user's field.
 #[derive(Clone, Copy)]
 #[repr(transparent)]
 pub struct GivenOnce<T>(pub T);
+#[derive(Clone, Copy)]
+#[repr(transparent)]
+pub struct SystemParameter<T>(pub T);
 
 #[diagnostic::on_unimplemented(
-    message = "this field is given once (#[constant] or #[reference]): a formula cannot write it",
+    message = "a formula cannot write this field: it is a `{Self}`",
     label = "written here",
-    note = "compute the value into an #[aux] field, or declare the field #[state] if it evolves in time"
+    note = "#[constant] and #[reference] fields are given once, and a #[param] is set by the scene for the whole system; compute the value into an #[aux] field, or declare the field #[state] if it evolves in time"
 )]
 pub trait Writable {}
 impl<T: Real> Writable for T {}
@@ -216,22 +220,25 @@ impl<T: Real, const R: usize, const C: usize> Assign<NotAKind> for SMatrix<T, R,
         match r {}
     }
 }
-impl<X: Copy> Assign<X> for GivenOnce<X> {
-    fn assign(&mut self, r: X) {
-        self.0 = r;
-    }
-}
-macro_rules! given_once_op {
-    ($($tr:ident $f:ident),*) => {$(
-        impl<X: $tr<R, Out = X>, R> $tr<R> for GivenOnce<X> {
-            type Out = GivenOnce<X>;
+macro_rules! read_only {
+    ($($w:ident),*) => {$(
+        impl<X: Copy> Assign<X> for $w<X> {
+            fn assign(&mut self, r: X) {
+                self.0 = r;
+            }
+        }
+        read_only!(@ops $w, DslAdd add, DslSub sub, DslMul mul);
+    )*};
+    (@ops $w:ident, $($tr:ident $f:ident),*) => {$(
+        impl<X: $tr<R, Out = X>, R> $tr<R> for $w<X> {
+            type Out = $w<X>;
             fn $f(self, r: R) -> Self {
-                GivenOnce(self.0.$f(r))
+                $w(self.0.$f(r))
             }
         }
     )*};
 }
-given_once_op!(DslAdd add, DslSub sub, DslMul mul);
+read_only!(GivenOnce, SystemParameter);
 
 /// `field = value` in an update.
 #[inline(always)]
