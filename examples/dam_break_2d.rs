@@ -43,11 +43,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     } else {
         5.7 / (setup.gravity / 0.6).sqrt()
     });
-    let out = a
-        .run
-        .out
-        .clone()
-        .unwrap_or_else(|| "out/dam_break_2d".into());
+    let out = a.run.out_or("dam_break_2d");
     let interval = a
         .run
         .output_interval

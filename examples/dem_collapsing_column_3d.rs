@@ -33,7 +33,7 @@ fn run<T: Real>(cli: &Cli) -> sph::Result<()> {
     };
     setup.material = cli.dem.material(setup.material)?;
     let case = setup.build::<T, WendlandC2>()?;
-    let out = cli.dem.out("dem_collapsing_column_3d");
+    let out = cli.dem.run.out_or("dem_collapsing_column_3d");
     run_example(&cli.dem, case, "dem_collapsing_column_3d", 1.0, |c| {
         let rows: Vec<Vec<f64>> = heap_surface(c.grains())
             .into_iter()

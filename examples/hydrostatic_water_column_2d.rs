@@ -20,11 +20,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     let a = &cli.tank;
     let setup = a.apply(TankSetup::hydrostatic(a.particles_per_height))?;
     let t_end = a.run.t_end.unwrap_or(1.0);
-    let out = a
-        .run
-        .out
-        .clone()
-        .unwrap_or_else(|| "out/hydrostatic_water_column_2d".into());
+    let out = a.run.out_or("hydrostatic_water_column_2d");
     let opts = RunOptions {
         t_end,
         integrator: a.run.integrator()?,

@@ -32,10 +32,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     setup.average_pressure = flow.average_pressure;
     setup.edac_alpha = cli.flow.edac_alpha;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
-    let out = a
-        .out
-        .clone()
-        .unwrap_or_else(|| "out/lid_driven_cavity_2d".into());
+    let out = a.out_or("lid_driven_cavity_2d");
     // Time to a steady state: about 10 s at Re = 100, longer as Re grows.
     let t_end = a.t_end.unwrap_or((setup.reynolds / 10.0).max(10.0));
     let opts = RunOptions {

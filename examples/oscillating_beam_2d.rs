@@ -118,11 +118,7 @@ fn run_one<T: Real, K: Kernel>(
 }
 
 fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
-    let out = cli
-        .run
-        .out
-        .clone()
-        .unwrap_or_else(|| "out/oscillating_beam_2d".into());
+    let out = cli.run.out_or("oscillating_beam_2d");
     if cli.plot.is_empty() {
         run_one::<T, K>(cli, cli.particles_across, &out)?;
         return Ok(());

@@ -31,10 +31,7 @@ fn run<T: Real, K: Kernel>(cli: &Cli) -> sph::Result<()> {
     setup.average_pressure = flow.average_pressure;
     setup.edac_alpha = cli.flow.edac_alpha;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
-    let out = a
-        .out
-        .clone()
-        .unwrap_or_else(|| "out/taylor_green_vortex_2d".into());
+    let out = a.out_or("taylor_green_vortex_2d");
     let t_end = a.t_end.unwrap_or(2.0);
     let opts = RunOptions {
         t_end,

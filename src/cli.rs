@@ -145,6 +145,13 @@ impl RunArgs {
         })
     }
 
+    /// The output folder: `--out`, or `out/<example>`.
+    pub fn out_or(&self, example: &str) -> PathBuf {
+        self.out
+            .clone()
+            .unwrap_or_else(|| format!("out/{example}").into())
+    }
+
     pub fn backend(&self) -> crate::integrators::Backend {
         self.backend.into()
     }

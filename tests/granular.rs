@@ -51,7 +51,6 @@ fn one_grain<T: Real, const D: usize>(
     lo[D - 1] = 0.0;
     let walls = add_walls(&mut scene, "floor", lo, hi, &[(D - 1, false)], 2.0 * r, r).unwrap();
     add_dem_terms(&mut scene, grain, Some(walls), &DemTerms::of(&m, g != 0.0));
-    // Against the wall: m* = m (the helper's pair estimate takes m / 2, which is shorter).
     let (mass, _) = grain_mass(m.density, r, D);
     let speed = v
         .iter()
@@ -59,7 +58,7 @@ fn one_grain<T: Real, const D: usize>(
         .sum::<f64>()
         .sqrt()
         .max((2.0 * g * gap).sqrt());
-    let contact_time = m.contact_time(2.0 * mass, 2.0 * r, speed);
+    let contact_time = m.wall_contact_time(mass, r, speed);
     set_friction_rate(&mut scene, grain, contact_time);
     OneGrain {
         scene,

@@ -754,11 +754,8 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 // only where a term reads or writes one of them, so a grain's spin costs
                 // nothing in a scene without friction.
                 let moves = matches!(f.role, Role::Position | Role::Velocity);
-                let derivative = format!("d_{}", f.name);
                 let state_used = f.role == Role::State
-                    && fields
-                        .iter()
-                        .position(|g| g.name == derivative)
+                    && crate::system::derivative_index(fields, i)
                         .is_some_and(|d| s.used & (1 << d) != 0);
                 if !f.per_particle() || !(moves || state_used || s.used & (1 << i) != 0) {
                     continue;

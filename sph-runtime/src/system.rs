@@ -52,6 +52,12 @@ impl FieldInfo {
     }
 }
 
+/// The index of the derivative `d_<name>` the system macro adds for an integrated field.
+pub fn derivative_index(fields: &[FieldInfo], field: usize) -> Option<usize> {
+    let name = format!("d_{}", fields[field].name);
+    fields.iter().position(|g| g.name == name)
+}
+
 /// A field's data, as output and checks see it.
 pub enum FieldData<'a, T: Real, const D: usize> {
     Scalar(&'a [T]),

@@ -346,8 +346,7 @@ pub fn integrated_fields(fields: &[FieldInfo], allocated: &[bool]) -> Vec<(usize
     }
     for (i, f) in fields.iter().enumerate() {
         if matches!(f.role, Role::Velocity | Role::State) {
-            let d = format!("d_{}", f.name);
-            if let Some(j) = fields.iter().position(|g| g.name == d) {
+            if let Some(j) = crate::system::derivative_index(fields, i) {
                 if allocated[j] {
                     out.push((i, j));
                 }

@@ -331,10 +331,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         poisson: args.poisson,
     };
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
-    let out = a
-        .out
-        .clone()
-        .unwrap_or_else(|| format!("out/{name}").into());
+    let out = a.out_or(name);
     let t_end = a.t_end.unwrap_or(1.0);
     let integrator = a.integrator()?;
     let opts = RunOptions {

@@ -115,15 +115,26 @@ impl GrainMaterial {
     /// m* = m / 2, R* = r / 2, meeting at `impact_speed` (Hertz contacts shorten as the
     /// speed grows; linear ones do not depend on it).
     pub fn contact_time(&self, mass: f64, radius: f64, impact_speed: f64) -> f64 {
-        let m = 0.5 * mass;
+        let e = self.effective_modulus();
+        self.contact_time_of(0.5 * mass, 0.5 * radius, e, impact_speed)
+    }
+
+    /// The same for a grain against a rigid wall: m* = m, R* = r, and twice the E*.
+    pub fn wall_contact_time(&self, mass: f64, radius: f64, impact_speed: f64) -> f64 {
+        let e = 2.0 * self.effective_modulus();
+        self.contact_time_of(mass, radius, e, impact_speed)
+    }
+
+    /// Linear: pi / (omega0 sqrt(1 - zeta^2)), omega0 = sqrt(k / m*); Hertz:
+    /// 2.868 (m*^2 / (R* E*^2 v))^(1/5).
+    fn contact_time_of(&self, m: f64, r: f64, e: f64, impact_speed: f64) -> f64 {
         match self.law {
             ContactLaw::Linear { stiffness } => {
                 let z = self.damping_ratio();
                 PI / ((stiffness / m).sqrt() * (1.0 - z * z).sqrt())
             }
             ContactLaw::Hertz { .. } => {
-                let e = self.effective_modulus();
-                2.868 * (m * m / (0.5 * radius * e * e * impact_speed.max(1e-3))).powf(0.2)
+                2.868 * (m * m / (r * e * e * impact_speed.max(1e-3))).powf(0.2)
             }
         }
     }

@@ -406,14 +406,6 @@ impl DemArgs {
         Ok(m)
     }
 
-    /// The output folder: `--out`, or `out/<example>`.
-    pub fn out(&self, name: &str) -> std::path::PathBuf {
-        self.run
-            .out
-            .clone()
-            .unwrap_or_else(|| format!("out/{name}").into())
-    }
-
     /// The flags of `RunArgs` that mean nothing without a smoothing kernel are refused.
     pub fn check(&self) -> Result<()> {
         if self.run.kernel.is_some() || self.run.smoothing_length.is_some() {
@@ -437,7 +429,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
 ) -> Result<()> {
     use serde_json::json;
     let a = &args.run;
-    let out = args.out(name);
+    let out = args.run.out_or(name);
     let t_end = a.t_end.unwrap_or(t_end);
     let integrator = a.integrator_or("verlet")?;
     let opts = RunOptions {
