@@ -1,12 +1,25 @@
 //! Flags shared by the examples, and the dispatch from flags to a monomorphised run
 //! (precision x kernel).
 
+use crate::examples::Settings;
 use crate::integrators::Integrator;
 use crate::scenes::fluid::PhysicalViscosity;
 use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
 use crate::{input, Result};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
+
+/// The name `--help` gives a value of a flag (`wendland-c2`, `f64`).
+pub fn value_name<E: ValueEnum>(e: &E) -> String {
+    e.to_possible_value()
+        .map(|v| v.get_name().to_string())
+        .unwrap_or_default()
+}
+
+/// A number as the settings record it: the shortest text that reads back as the same f64.
+pub fn number(v: f64) -> String {
+    format!("{v}")
+}
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Precision {
@@ -78,9 +91,12 @@ pub struct RunArgs {
     /// Seconds of simulated time between VTK outputs (0: none) [default: the case's own].
     #[arg(long)]
     pub output_interval: Option<f64>,
-    /// No progress bar.
+    /// No progress bar (and no expectation from the shipped accuracy-cost study).
     #[arg(long)]
     pub quiet: bool,
+    /// Stop with an error once the run has taken this many seconds of wall time.
+    #[arg(long)]
+    pub wall_limit: Option<f64>,
 }
 
 /// The flags of the tank examples (hydrostatic column, dam break).
@@ -109,6 +125,29 @@ pub struct TankArgs {
 }
 
 impl TankArgs {
+    /// The tank's settings after `apply`: resolution and fluid model (the density model
+    /// and diffusion only for WCSPH, which alone uses them).
+    pub fn add_settings(&self, setup: &TankSetup, s: &mut Settings) {
+        s.insert(
+            "particles_per_height".into(),
+            self.particles_per_height.to_string(),
+        );
+        s.insert("scheme".into(), setup.scheme.name().into());
+        if setup.scheme == Scheme::Wcsph {
+            s.insert("density".into(), setup.density.name().into());
+            let diffusion = if setup.delta > 0.0 {
+                setup.diffusion
+            } else {
+                DensityDiffusion::None
+            };
+            s.insert("diffusion".into(), diffusion.name().into());
+            if diffusion != DensityDiffusion::None {
+                s.insert("delta".into(), number(setup.delta));
+            }
+        }
+        s.insert("alpha".into(), number(setup.alpha));
+    }
+
     /// Applies the flags to a case's setup.
     pub fn apply(&self, mut s: TankSetup) -> Result<TankSetup> {
         if self.particles_per_height < 2 {
@@ -117,7 +156,7 @@ impl TankArgs {
                 self.particles_per_height
             ));
         }
-        s.smoothing_factor = self.run.smoothing_length.unwrap_or(1.0);
+        s.smoothing_factor = self.run.smoothing_length.unwrap_or(s.smoothing_factor);
         s.alpha = self.alpha;
         s.delta = self.delta;
         s.scheme = Scheme::parse(&self.scheme)?;
@@ -138,6 +177,34 @@ impl TankArgs {
 }
 
 impl RunArgs {
+    /// The settings every example shares, resolved: the kernel and h / dp (`None` for a
+    /// scene without a kernel), the integrator (with its tolerances when adaptive), the CFL
+    /// number (`None` where the step does not follow one), precision, backend, end time.
+    pub fn settings(
+        &self,
+        kernel: Option<(&str, f64)>,
+        integrator: Integrator,
+        cfl: Option<f64>,
+        t_end: f64,
+    ) -> Settings {
+        let mut s = Settings::new();
+        if let Some((k, h)) = kernel {
+            s.insert("kernel".into(), k.into());
+            s.insert("h_over_dp".into(), number(h));
+        }
+        s.insert("integrator".into(), integrator.name().into());
+        if let Integrator::DormandPrince54(tol) = integrator {
+            s.insert("abstol".into(), number(tol.abs));
+            s.insert("reltol".into(), number(tol.rel));
+        } else if let Some(cfl) = cfl {
+            s.insert("cfl".into(), number(cfl));
+        }
+        s.insert("precision".into(), value_name(&self.precision()));
+        s.insert("backend".into(), value_name(&self.backend));
+        s.insert("t_end".into(), number(t_end));
+        s
+    }
+
     pub fn precision(&self) -> Precision {
         self.precision.unwrap_or(match self.backend {
             Backend::Cpu => Precision::F64,
@@ -216,7 +283,8 @@ impl RunArgs {
     }
 }
 
-/// The flow-model flags of the viscous examples (Taylor-Green vortex, cavity).
+/// The flags of the viscous examples (Taylor-Green vortex, cavity): resolution, Reynolds
+/// number and the flow model.
 #[derive(Clone, Debug, Args)]
 pub struct FlowArgs {
     /// Particles along each side of the unit square.
@@ -225,6 +293,13 @@ pub struct FlowArgs {
     /// Reynolds number U L / nu.
     #[arg(long, default_value_t = 100.0)]
     pub reynolds: f64,
+    #[command(flatten)]
+    pub model: FlowModelArgs,
+}
+
+/// The flow-model flags of every viscous example.
+#[derive(Clone, Debug, Args)]
+pub struct FlowModelArgs {
     /// Scheme: edac or wcsph.
     #[arg(long, default_value = "edac")]
     pub scheme: String,
@@ -242,15 +317,16 @@ pub struct FlowArgs {
     pub edac_alpha: f64,
 }
 
-/// The choices `FlowArgs` parse to.
+/// The choices `FlowModelArgs` parse to.
 pub struct Flow {
     pub scheme: Scheme,
     pub viscosity: PhysicalViscosity,
     pub transport_velocity: bool,
     pub average_pressure: bool,
+    pub edac_alpha: f64,
 }
 
-impl FlowArgs {
+impl FlowModelArgs {
     pub fn parse(&self) -> Result<Flow> {
         let viscosity = PhysicalViscosity::parse(&self.viscosity)?;
         if viscosity == PhysicalViscosity::None {
@@ -261,8 +337,33 @@ impl FlowArgs {
             viscosity,
             transport_velocity: on_off("transport-velocity", &self.transport_velocity)?,
             average_pressure: on_off("average-pressure", &self.average_pressure)?,
+            edac_alpha: self.edac_alpha,
         })
     }
+}
+
+impl Flow {
+    /// Adds the flow model's settings (the average pressure and the EDAC damping only
+    /// where the scheme is EDAC, which alone uses them).
+    pub fn add_settings(&self, s: &mut Settings) {
+        s.insert("scheme".into(), self.scheme.name().into());
+        s.insert("viscosity".into(), self.viscosity.name().into());
+        s.insert(
+            "transport_velocity".into(),
+            on_off_name(self.transport_velocity),
+        );
+        if self.scheme == Scheme::Edac {
+            s.insert(
+                "average_pressure".into(),
+                on_off_name(self.average_pressure),
+            );
+            s.insert("edac_alpha".into(), number(self.edac_alpha));
+        }
+    }
+}
+
+fn on_off_name(v: bool) -> String {
+    if v { "on" } else { "off" }.into()
 }
 
 /// A flag that is `on` or `off`.
@@ -279,25 +380,35 @@ pub use crate::rayon_pool;
 /// Calls `$run::<T, K>($($arg),*)` with the precision and kernel the flags (`RunArgs`)
 /// chose, the kernel `$default` (a type of `methods::kernels`, named as its `KernelChoice`)
 /// where they name none. A build with debug assertions (the dev profile `cargo test`
-/// compiles the examples in) instantiates the default kernel only, in both precisions:
-/// eight copies of every scene per example made the test build the slowest part of CI.
-/// `cargo run --release` builds them all.
+/// compiles the library in) instantiates the default kernel only, in both precisions,
+/// plus one kernel named after it with `+` (`QuinticSpline + WendlandC2`): eight copies
+/// of every scene made the test build the slowest part of CI. `cargo run --release`
+/// builds them all.
 #[macro_export]
 macro_rules! dispatch {
-    ($args:expr, $default:ident, $run:ident ( $($arg:expr),* )) => {{
+    ($args:expr, $default:ident, $run:ident ( $($arg:expr),* )) => {
+        $crate::dispatch!($args, $default + $default, $run($($arg),*))
+    };
+    ($args:expr, $default:ident + $extra:ident, $run:ident ( $($arg:expr),* )) => {{
         #[allow(unused_imports)]
         use $crate::cli::{KernelChoice as Kc, Precision as P};
         #[allow(unused_imports)]
         use $crate::methods::kernels::*;
         #[cfg(debug_assertions)]
-        let result = match ($args.precision(), $args.kernel.unwrap_or(Kc::$default)) {
-            (P::F64, Kc::$default) => $run::<f64, $default>($($arg),*),
-            (P::F32, Kc::$default) => $run::<f32, $default>($($arg),*),
-            (_, other) => Err($crate::Error::Input(format!(
-                "this is a debug build, which holds the default kernel ({:?}) only; \
-                 build with --release to run --kernel {:?}",
-                Kc::$default, other
-            ))),
+        #[allow(unreachable_patterns)]
+        let result = {
+            let kernel = $args.kernel.unwrap_or(Kc::$default);
+            match $args.precision() {
+                P::F64 if kernel == Kc::$default => $run::<f64, $default>($($arg),*),
+                P::F32 if kernel == Kc::$default => $run::<f32, $default>($($arg),*),
+                P::F64 if kernel == Kc::$extra => $run::<f64, $extra>($($arg),*),
+                P::F32 if kernel == Kc::$extra => $run::<f32, $extra>($($arg),*),
+                _ => Err($crate::Error::Input(format!(
+                    "this is a debug build, which holds the default kernel ({:?}) only; \
+                     build with --release to run --kernel {:?}",
+                    Kc::$default, kernel
+                ))),
+            }
         };
         #[cfg(not(debug_assertions))]
         let result = match ($args.precision(), $args.kernel.unwrap_or(Kc::$default)) {

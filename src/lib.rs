@@ -10,8 +10,10 @@ pub use sph_methods as methods;
 pub use sph_runtime::*;
 
 pub mod cli;
+pub mod examples;
 pub mod plot;
 #[doc(hidden)]
 pub use rayon as rayon_pool;
 pub mod scenes;
+pub mod study;
 pub mod summary;

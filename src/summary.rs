@@ -1,17 +1,18 @@
 //! `summary.json`: the same keys for every example, so other tools read them alike.
 
+use crate::examples::Settings;
 use crate::integrators::RunStats;
 use crate::{Kernel, Real, Result, Scene};
 use serde_json::{json, Map, Value};
 use std::path::Path;
 
-/// The common keys of a run's summary; add case-specific ones to `extra` and named errors
-/// against references (relative) to `errors`.
+/// The common keys of a run's summary, with its resolved `settings`; add case-specific
+/// keys, and named errors against references (relative) to `errors`.
 pub fn summary<T: Real, const D: usize, K: Kernel>(
     scene: &Scene<T, D, K>,
     stats: &RunStats,
     threads: usize,
-    integrator: &str,
+    settings: &Settings,
     backend: crate::integrators::Backend,
 ) -> Map<String, Value> {
     let particles = scene.particles();
@@ -41,13 +42,18 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
     if backend == crate::integrators::Backend::Gpu {
         if let Ok(gpu) = crate::gpu::gpu() {
             m.insert("device".into(), json!(gpu.describe()));
+            m.insert("device_software".into(), json!(gpu.is_software()));
         }
+    } else {
+        m.insert("device".into(), json!(cpu_model()));
+        m.insert("device_software".into(), json!(false));
     }
     m.insert("terms".into(), json!(scene.terms()));
     m.insert("passes".into(), json!(scene.describe()));
     m.insert("kernel".into(), json!(K::NAME));
     m.insert("smoothing_length".into(), json!(scene.kernel.h.f64()));
-    m.insert("integrator".into(), json!(integrator));
+    m.insert("integrator".into(), json!(settings.get("integrator")));
+    m.insert("settings".into(), json!(settings));
     m.insert("simulated_time".into(), json!(stats.t));
     m.insert("min_dt".into(), json!(stats.min_dt));
     m.insert("max_dt".into(), json!(stats.max_dt));
@@ -57,6 +63,19 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
     );
     m.insert("errors".into(), json!({}));
     m
+}
+
+/// The CPU's model name (Linux), or "cpu".
+pub fn cpu_model() -> String {
+    std::fs::read_to_string("/proc/cpuinfo")
+        .ok()
+        .and_then(|t| {
+            t.lines()
+                .find(|l| l.starts_with("model name"))
+                .and_then(|l| l.split(':').nth(1))
+                .map(|m| m.trim().to_string())
+        })
+        .unwrap_or_else(|| "cpu".into())
 }
 
 pub fn write(path: &Path, summary: &Map<String, Value>) -> Result<()> {

@@ -80,6 +80,7 @@ fn surge_front_curves_agree_within_one_percent() {
             vtk: None,
             quiet: true,
             backend,
+            wall_limit: None,
         };
         run_tank::<f32, WendlandC2>(&setup, &o).unwrap().front
     };

@@ -33,6 +33,7 @@ fn taylor_green_vortex_decays_at_the_viscous_rate<T: Real>(backend: Backend) {
         vtk: None,
         quiet: true,
         backend,
+        wall_limit: None,
     };
     let r = run_taylor_green::<T, QuinticSpline>(&setup, &opts, 50).unwrap();
     let rate = r.fitted_decay_rate();
@@ -73,6 +74,7 @@ fn periodic_particles_stay_in_the_box() {
         vtk: None,
         quiet: true,
         backend: Backend::Cpu,
+        wall_limit: None,
     };
     let r = run_taylor_green::<f64, QuinticSpline>(&setup, &opts, 10).unwrap();
     let x = r.tgv.positions();
@@ -99,6 +101,7 @@ fn edac_dam_break_follows_martin_moyce<T: Real>(backend: Backend) {
         vtk: None,
         quiet: true,
         backend,
+        wall_limit: None,
     };
     let r = run_tank::<T, WendlandC2>(&setup, &opts).unwrap();
     let errs = surge_front_errors(&r.front, setup.gravity);
@@ -128,6 +131,7 @@ fn lid_driven_cavity_matches_ghia_on_the_centre_line() {
         vtk: None,
         quiet: true,
         backend: Backend::Cpu,
+        wall_limit: None,
     };
     let r = run_cavity::<f64, QuinticSpline>(&setup, &opts).unwrap();
     let (max, mean) = r.cavity.ghia_errors().unwrap();

@@ -331,6 +331,7 @@ fn settled_pile() {
         vtk: None,
         quiet: true,
         backend: Backend::Cpu,
+        wall_limit: None,
     };
     let r = run_granular(case, &opts, 30.0, 0.01).unwrap();
     let released = r.energy[0].2 - r.energy.last().unwrap().2;

@@ -16,6 +16,23 @@ pub struct RunOptions {
     pub vtk: Option<(PathBuf, f64)>,
     pub quiet: bool,
     pub backend: Backend,
+    /// Stop with an error after this many seconds of wall time.
+    pub wall_limit: Option<f64>,
+}
+
+/// Stops a run that has taken longer than its wall-time limit.
+struct WallLimit(f64);
+
+impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for WallLimit {
+    fn step(&mut self, _: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        if state.wall_seconds > self.0 {
+            return crate::input(format!(
+                "stopped at t = {:.6} s (step {}, step size {:.3e} s): the run took more than its wall-time limit of {} s",
+                state.t, state.step, state.dt, self.0
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// Samples of the surge front per run: steps land on these times (on the GPU the
@@ -83,9 +100,13 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
         .as_ref()
         .filter(|(_, dt)| *dt > 0.0)
         .map(|(dir, dt)| SaveSolution::new(dir, *dt));
+    let mut limit = opts.wall_limit.map(WallLimit);
     let mut callbacks: Vec<&mut dyn Callback<T, D, K>> = vec![probe, &mut progress];
     if let Some(s) = saver.as_mut() {
         callbacks.push(s);
+    }
+    if let Some(l) = limit.as_mut() {
+        callbacks.push(l);
     }
     run_on(
         opts.backend,
@@ -203,4 +224,12 @@ pub fn pressure_l2_error(profile: &[(f64, f64, f64)]) -> f64 {
 /// The time scale of the Martin & Moyce comparison.
 pub fn martin_moyce_time(t_nondimensional: f64, gravity: f64) -> f64 {
     t_nondimensional / (2.0 * gravity / MARTIN_MOYCE_A).sqrt()
+}
+
+/// The mean absolute pressure error over the column in units of rho0 g H (the measure
+/// PySPH's hydrostatic tank reports).
+pub fn pressure_mean_error_over_rho_g_h(profile: &[(f64, f64, f64)], setup: &TankSetup) -> f64 {
+    let scale = setup.rho0 * setup.gravity * setup.fluid_size[1];
+    let sum: f64 = profile.iter().map(|(_, p, e)| (p - e).abs()).sum();
+    sum / (profile.len().max(1) as f64 * scale)
 }

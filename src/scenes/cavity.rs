@@ -133,6 +133,7 @@ impl CavitySetup {
             u_max: LID_VELOCITY,
             nu: self.nu(),
             edac_alpha: self.edac_alpha,
+            body_force: [0.0; 3],
         };
         let w = scene.add("wall", wall);
         let v0 = vec![Vector::zeros(); count];

@@ -334,13 +334,21 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     let out = a.out_or(name);
     let t_end = a.t_end.unwrap_or(1.0);
     let integrator = a.integrator()?;
+    let cfl = a.cfl_for(integrator)?;
+    let settings = a.settings(
+        Some((K::NAME, setup.smoothing_factor)),
+        integrator,
+        Some(cfl),
+        t_end,
+    );
     let opts = RunOptions {
         t_end,
         integrator,
-        cfl: a.cfl_for(integrator)?,
+        cfl,
         vtk: Some((out.clone(), a.output_interval.unwrap_or(0.02))),
         quiet: a.quiet,
         backend: a.backend(),
+        wall_limit: a.wall_limit,
     };
     let threads = a.threads()?;
     let r = a
@@ -358,13 +366,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         .iter()
         .map(|(_, c)| c[D - 1])
         .fold(f64::INFINITY, f64::min);
-    let mut s = crate::summary::summary(
-        &r.case.scene,
-        &r.stats,
-        threads,
-        integrator.name(),
-        opts.backend,
-    );
+    let mut s = crate::summary::summary(&r.case.scene, &r.stats, threads, &settings, opts.backend);
     s.insert("spacing".into(), json!(setup.spacing));
     s.insert(
         "sphere_particles".into(),

@@ -38,6 +38,15 @@ pub enum DensityModel {
     Summation,
 }
 
+impl DensityModel {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Continuity => "continuity",
+            Self::Summation => "summation",
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DensityDiffusion {
     None,
@@ -46,6 +55,13 @@ pub enum DensityDiffusion {
 }
 
 impl DensityDiffusion {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::None => "none",
+            Self::MolteniColagrossi => "molteni-colagrossi",
+            Self::Antuono => "antuono",
+        }
+    }
     pub fn parse(s: &str) -> Result<Self> {
         match s {
             "none" => Ok(Self::None),
@@ -301,6 +317,8 @@ pub struct ViscousFluid {
     pub u_max: f64,
     pub nu: f64,
     pub edac_alpha: f64,
+    /// The body force per unit mass (its first D components), for the `Gravity` term.
+    pub body_force: [f64; 3],
 }
 
 /// Checks the flags every viscous flow shares.
@@ -351,6 +369,7 @@ pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
             f.nu = T::of(fluid.nu);
             f.p_tv = T::of(p_tv);
             f.tv_time = T::of(tv_time);
+            f.g = Vector::from_fn(|k, _| T::of(fluid.body_force[k]));
             let f = scene.add("fluid", f);
             add_edac(scene, f, wall, terms);
             f.index
@@ -371,6 +390,7 @@ pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
             f.nu = T::of(fluid.nu);
             f.p_tv = T::of(p_tv);
             f.tv_time = T::of(tv_time);
+            f.g = Vector::from_fn(|k, _| T::of(fluid.body_force[k]));
             let f = scene.add("fluid", f);
             add_wcsph(scene, f, wall, terms);
             f.index

@@ -387,6 +387,25 @@ pub struct DemArgs {
 }
 
 impl DemArgs {
+    /// The contact model's settings (what the flags chose; the material's own stiffness
+    /// where `--stiffness` is not given is the case's, and not repeated here).
+    pub fn add_settings(&self, s: &mut crate::examples::Settings) {
+        use crate::cli::number;
+        s.insert("contact".into(), self.contact.clone());
+        if let Some(k) = self.stiffness {
+            s.insert("stiffness".into(), number(k));
+        }
+        if self.contact == "hertz" {
+            s.insert("young".into(), number(self.young));
+            s.insert("poisson".into(), number(self.poisson));
+        }
+        s.insert("restitution".into(), number(self.restitution));
+        s.insert("friction".into(), number(self.friction));
+        s.insert("rolling".into(), number(self.rolling));
+        s.insert("damping".into(), number(self.damping));
+        s.insert("steps_per_contact".into(), number(self.steps_per_contact));
+    }
+
     /// The case's material with the flags applied.
     pub fn material(&self, case: GrainMaterial) -> Result<GrainMaterial> {
         let stiffness = match (self.stiffness, case.law) {
@@ -432,6 +451,8 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     let out = args.run.out_or(name);
     let t_end = a.t_end.unwrap_or(t_end);
     let integrator = a.integrator_or("verlet")?;
+    let mut settings = a.settings(None, integrator, None, t_end);
+    args.add_settings(&mut settings);
     let opts = RunOptions {
         t_end,
         integrator,
@@ -439,6 +460,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         vtk: Some((out.clone(), a.output_interval.unwrap_or(t_end / 50.0))),
         quiet: a.quiet,
         backend: a.backend(),
+        wall_limit: a.wall_limit,
     };
     let threads = a.threads()?;
     let r = a
@@ -447,13 +469,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     let rows: Vec<Vec<f64>> = r.energy.iter().map(|e| vec![e.0, e.1, e.2]).collect();
     crate::summary::write_csv(&out.join("energy.csv"), "time,kinetic,potential", &rows)?;
     let case = &r.case;
-    let mut s = crate::summary::summary(
-        &case.scene,
-        &r.stats,
-        threads,
-        integrator.name(),
-        opts.backend,
-    );
+    let mut s = crate::summary::summary(&case.scene, &r.stats, threads, &settings, opts.backend);
     let m = &case.material;
     s.insert("grains".into(), json!(case.grains().x.len()));
     s.insert("contact_law".into(), json!(m.law.name()));
@@ -488,4 +504,116 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     );
     eprintln!("output in {}", out.display());
     Ok(())
+}
+
+/// One grain meeting a flat floor head-on, without gravity: a disc (2D) for the linear law,
+/// a sphere (3D) for Hertz's (which is refused in 2D). The coefficient of restitution and
+/// the contact's duration have closed forms to compare with.
+#[derive(Clone, Debug)]
+pub struct ImpactSetup {
+    pub radius: f64,
+    pub speed: f64,
+    pub material: GrainMaterial,
+}
+
+impl Default for ImpactSetup {
+    fn default() -> Self {
+        ImpactSetup {
+            radius: 0.005,
+            speed: 0.5,
+            material: GrainMaterial {
+                density: 2500.0,
+                law: ContactLaw::Linear { stiffness: 4e7 },
+                restitution: 0.5,
+                friction: 0.0,
+                rolling: 0.0,
+                damping: 0.0,
+            },
+        }
+    }
+}
+
+/// What the impact measured.
+pub struct ImpactResult<T: Real, const D: usize, K: Kernel> {
+    pub scene: Scene<T, D, K>,
+    pub stats: RunStats,
+    /// The rebound speed over the impact speed.
+    pub restitution: f64,
+    /// The time the grain overlapped the floor (crossings interpolated between steps).
+    pub contact_time: f64,
+    /// The closed-form contact time (linear law: exact; Hertz: exact when elastic).
+    pub analytic_contact_time: f64,
+    /// (t, height of the centre) at every step.
+    pub track: Vec<(f64, f64)>,
+}
+
+impl ImpactSetup {
+    /// Runs the impact at `steps_per_contact` steps per analytic contact time, from a gap of
+    /// 5 % of a radius to three contact times after the touch.
+    pub fn run<T: Real, const D: usize, K: Kernel>(
+        &self,
+        opts: &RunOptions,
+        steps_per_contact: f64,
+    ) -> Result<ImpactResult<T, D, K>> {
+        if !(steps_per_contact >= 5.0 && steps_per_contact.is_finite()) {
+            return input(format!(
+                "--steps-per-contact must be at least 5, got {steps_per_contact}"
+            ));
+        }
+        let (r, v) = (self.radius, self.speed);
+        let mut scene = Scene::<T, D, K>::new(smoothing_length_for::<K>(r))?;
+        let gap = 0.05 * r;
+        let mut x = Vector::<T, D>::zeros();
+        x[D - 1] = T::of(r + gap);
+        let m = self.material;
+        let grain = add_grains(&mut scene, "grain", vec![x], &[r], &m, [0.0; D])?;
+        scene.get_mut(grain).v = vec![Vector::from_fn(|k, _| {
+            T::of(if k == D - 1 { -v } else { 0.0 })
+        })];
+        // The floor at height 0; the grain above a tile's centre (x = 0), not on an edge.
+        let (mut lo, hi) = ([-21.0 * r; D], [21.0 * r; D]);
+        lo[D - 1] = 0.0;
+        let walls = add_walls(&mut scene, "floor", lo, hi, &[(D - 1, false)], 2.0 * r, r)?;
+        add_dem_terms(&mut scene, grain, Some(walls), &DemTerms::of(&m, false));
+        let (mass, _) = grain_mass(m.density, r, D);
+        let analytic = m.wall_contact_time(mass, r, v);
+        set_friction_rate(&mut scene, grain, analytic);
+        let step = step_size(analytic, steps_per_contact);
+        let dt = analytic / steps_per_contact;
+        let opts = RunOptions {
+            t_end: opts.t_end.min(gap / v + 3.0 * analytic),
+            ..opts.clone()
+        };
+        let mut track = Vec::new();
+        // A sample at every step (the GPU stops for each).
+        let mut probe = Every::new(dt, |scene: &Scene<T, D, K>, state: &RunState| {
+            track.push((state.t, scene.get(grain).x[0][D - 1].f64()));
+            Ok(())
+        });
+        let stats = run_scene(&mut scene, &opts, step, &mut probe)?;
+        let g = scene.get(grain);
+        if g.x[0][D - 1].f64() <= r {
+            return input(format!(
+                "the grain still touches the floor at t = {} s: run longer than {} s",
+                stats.t,
+                gap / v + 3.0 * analytic
+            ));
+        }
+        let restitution = g.v[0][D - 1].f64() / v;
+        let crossing = |a: (f64, f64), b: (f64, f64)| a.0 + (r - a.1) * (b.0 - a.0) / (b.1 - a.1);
+        let touch = track.windows(2).find(|w| w[0].1 >= r && w[1].1 < r);
+        let leave = track.windows(2).find(|w| w[0].1 < r && w[1].1 >= r);
+        let contact_time = match (touch, leave) {
+            (Some(a), Some(b)) => crossing(b[0], b[1]) - crossing(a[0], a[1]),
+            _ => f64::NAN,
+        };
+        Ok(ImpactResult {
+            scene,
+            stats,
+            restitution,
+            contact_time,
+            analytic_contact_time: analytic,
+            track,
+        })
+    }
 }

@@ -3,6 +3,7 @@
 pub mod beam;
 pub mod cases;
 pub mod cavity;
+pub mod channel;
 pub mod falling_sphere;
 pub mod fluid;
 pub mod granular;

@@ -134,6 +134,7 @@ impl TaylorGreenSetup {
             u_max: U,
             nu: self.nu(),
             edac_alpha: self.edac_alpha,
+            body_force: [0.0; 3],
         };
         let fluid = add_viscous_fluid(&mut scene, &viscous, x, v0, &p0, None, &terms);
         scene.set_periodic([0.0, 0.0], [SIDE, SIDE], &[0, 1])?;

@@ -34,6 +34,11 @@ impl Gpu {
             self.info.name, self.info.device_type, self.info.backend
         )
     }
+
+    /// A software rasteriser (lavapipe, SwiftShader): its times say nothing of a GPU's.
+    pub fn is_software(&self) -> bool {
+        self.info.device_type == wgpu::DeviceType::Cpu
+    }
 }
 
 static GPU: OnceLock<std::result::Result<Gpu, String>> = OnceLock::new();

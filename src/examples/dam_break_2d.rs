@@ -1,0 +1,140 @@
+//! 2D dam break: a water column collapses in a tank with dummy-particle walls.
+//!
+//! By default TrixiParticles' example (H = 0.6 m, W = 2H, floor 5.366 H); with
+//! `--geometry martin-moyce` the experiment of Martin & Moyce (1952), whose surge front is
+//! compared with the measurements. Writes the VTK series (open `fluid.pvd` and `wall.pvd`
+//! in ParaView), `surge_front.csv` and `summary.json`.
+
+use super::{parse_flags, report_speed, Summary};
+use crate::cli::TankArgs;
+use crate::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors, RunOptions};
+use crate::scenes::tank::TankSetup;
+use crate::{Kernel, Real, Result};
+use clap::{Parser, ValueEnum};
+use serde_json::json;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Geometry {
+    /// TrixiParticles' dam break (H = 0.6 m).
+    Trixi,
+    /// Martin & Moyce (1952): a = 2.25 in, column a x 2a.
+    MartinMoyce,
+}
+
+#[derive(Parser, Debug, Clone)]
+#[command(
+    name = "dam_break_2d",
+    about = "2D dam break (WCSPH or EDAC, dummy-particle walls)",
+    long_about = None,
+    args_override_self = true
+)]
+pub struct Cli {
+    #[arg(long, value_enum, default_value_t = Geometry::Trixi)]
+    pub geometry: Geometry,
+    #[command(flatten)]
+    pub tank: TankArgs,
+}
+
+pub fn main() {
+    let cli = Cli::parse();
+    crate::cli::exit_on_error(run(&cli).map(drop));
+}
+
+pub fn run_flags(flags: &[String]) -> Result<Summary> {
+    run(&parse_flags::<Cli>("dam_break_2d", flags)?)
+}
+
+pub fn run(cli: &Cli) -> Result<Summary> {
+    crate::dispatch!(cli.tank.run, WendlandC2, run_with(cli))
+}
+
+fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
+    let a = &cli.tank;
+    let mm = cli.geometry == Geometry::MartinMoyce;
+    let base = if mm {
+        TankSetup::martin_moyce(a.particles_per_height)
+    } else {
+        TankSetup::dam_break(a.particles_per_height)
+    };
+    let setup = a.apply(base)?;
+    let t_end = a.run.t_end.unwrap_or(if mm {
+        martin_moyce_time(9.3, setup.gravity)
+    } else {
+        5.7 / (setup.gravity / 0.6).sqrt()
+    });
+    let out = a.run.out_or("dam_break_2d");
+    let interval = a
+        .run
+        .output_interval
+        .unwrap_or(if mm { 0.01 } else { 0.02 });
+    let integrator = a.run.integrator()?;
+    let cfl = a.run.cfl()?;
+    let mut settings = a.run.settings(
+        Some((K::NAME, setup.smoothing_factor)),
+        integrator,
+        Some(cfl),
+        t_end,
+    );
+    settings.insert("geometry".into(), crate::cli::value_name(&cli.geometry));
+    a.add_settings(&setup, &mut settings);
+    crate::study::expect("dam_break_2d", &settings, a.run.quiet);
+    let opts = RunOptions {
+        t_end,
+        integrator,
+        cfl,
+        vtk: Some((out.clone(), interval)),
+        quiet: a.run.quiet,
+        backend: a.run.backend(),
+        wall_limit: a.run.wall_limit,
+    };
+    let threads = a.run.threads()?;
+    let result = a.run.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
+
+    // surge_front.csv, thinned to at most about 2000 rows.
+    let every = (result.front.len() / 2000).max(1);
+    let rows: Vec<Vec<f64>> = result
+        .front
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| i % every == 0 || *i + 1 == result.front.len())
+        .map(|(_, (t, x))| vec![*t, *x])
+        .collect();
+    crate::summary::write_csv(&out.join("surge_front.csv"), "time,x_front", &rows)?;
+
+    let mut s = crate::summary::summary(
+        &result.tank.scene,
+        &result.stats,
+        threads,
+        &settings,
+        opts.backend,
+    );
+    s.insert(
+        "fluid_particles".into(),
+        json!(result.tank.positions().len()),
+    );
+    s.insert("particle_spacing".into(), json!(setup.spacing));
+    s.insert("escaped_particles".into(), json!(result.max_escaped));
+    if mm {
+        let errs = surge_front_errors(&result.front, setup.gravity);
+        let max = errs.iter().map(|e| e.3).fold(0.0, f64::max);
+        let mean = errs.iter().map(|e| e.3).sum::<f64>() / errs.len().max(1) as f64;
+        s.insert(
+            "errors".into(),
+            json!({ "surge_front_max": max, "surge_front_mean": mean }),
+        );
+        s.insert("surge_front_points".into(), json!(errs.len()));
+        s.insert(
+            "surge_front_comparison".into(),
+            json!(errs.iter().map(|e| json!({"T": e.0, "Z_experiment": e.1, "Z_simulated": e.2, "relative_error": e.3})).collect::<Vec<_>>()),
+        );
+        eprintln!(
+            "surge front vs Martin & Moyce: max relative error {:.1} %, mean {:.1} % over {} points",
+            max * 100.0,
+            mean * 100.0,
+            errs.len()
+        );
+    }
+    crate::summary::write(&out.join("summary.json"), &s)?;
+    report_speed(&s, &out);
+    Ok(s)
+}

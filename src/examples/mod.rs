@@ -1,0 +1,72 @@
+//! The validation examples' code. Each `examples/NAME.rs` calls `sph::examples::NAME::main`,
+//! and the accuracy-cost study (`sph::study`) runs the same `run` with its own flags, so an
+//! example and the study compute every error by one code path and never disagree.
+
+pub mod channel_flow_2d;
+pub mod dam_break_2d;
+pub mod dem_impact;
+pub mod hydrostatic_water_column_2d;
+pub mod lid_driven_cavity_2d;
+pub mod oscillating_beam_2d;
+pub mod taylor_green_vortex_2d;
+
+use crate::Result;
+use std::collections::BTreeMap;
+
+/// What `summary.json` holds: the common keys of `summary::summary`, the case's own, its
+/// `settings` and its `errors`.
+pub type Summary = serde_json::Map<String, serde_json::Value>;
+
+/// A run's resolved settings (defaults filled in), as the strings `--help` names them:
+/// what the study records per run and what an example matches against the shipped study.
+pub type Settings = BTreeMap<String, String>;
+
+/// The examples the study can run: name, and the function that parses the flags and runs.
+pub const STUDY_EXAMPLES: &[(&str, fn(&[String]) -> Result<Summary>)] = &[
+    (
+        "hydrostatic_water_column_2d",
+        hydrostatic_water_column_2d::run_flags,
+    ),
+    ("dam_break_2d", dam_break_2d::run_flags),
+    ("taylor_green_vortex_2d", taylor_green_vortex_2d::run_flags),
+    ("lid_driven_cavity_2d", lid_driven_cavity_2d::run_flags),
+    ("channel_flow_2d", channel_flow_2d::run_flags),
+    ("oscillating_beam_2d", oscillating_beam_2d::run_flags),
+    ("dem_impact", dem_impact::run_flags),
+];
+
+/// Runs an example by name with these flags (as its command line would give them).
+pub fn run_example(name: &str, flags: &[String]) -> Result<Summary> {
+    match STUDY_EXAMPLES.iter().find(|(n, _)| *n == name) {
+        Some((_, run)) => run(flags),
+        None => crate::input(format!(
+            "no example `{name}` can be run by the study: use one of {}",
+            STUDY_EXAMPLES
+                .iter()
+                .map(|e| e.0)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+    }
+}
+
+/// Parses an example's flags as clap would from its command line; a bad flag is an input
+/// error with clap's message.
+pub fn parse_flags<C: clap::Parser>(name: &str, flags: &[String]) -> Result<C> {
+    C::try_parse_from(std::iter::once(name.to_string()).chain(flags.iter().cloned()))
+        .map_err(|e| crate::Error::Input(format!("{name} {}: {e}", flags.join(" "))))
+}
+
+/// What every example prints at its end: the run's size and speed.
+pub fn report_speed(s: &Summary, out: &std::path::Path) {
+    let get = |k: &str| s.get(k).and_then(|v| v.as_f64()).unwrap_or(0.0);
+    eprintln!(
+        "{} particles, {} steps, {:.1} s wall, {:.2} M particle-steps/s ({:.2} M particle-RHS/s); output in {}",
+        get("particles"),
+        get("time_steps"),
+        get("wall_seconds"),
+        get("particle_steps_per_second") / 1e6,
+        get("particle_rhs_per_second") / 1e6,
+        out.display()
+    );
+}
