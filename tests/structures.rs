@@ -59,8 +59,8 @@ fn beam_options(t_end: f64, backend: Backend) -> RunOptions {
         vtk: None,
         quiet: true,
         backend,
-    },
-    wall_limit: None,
+        wall_limit: None,
+    }
 }
 
 /// Turek & Hron CSM3 at 5 particles across, 2 s (about two periods): the period of the

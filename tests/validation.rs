@@ -21,8 +21,8 @@ fn opts(t_end: f64) -> RunOptions {
         vtk: None,
         quiet: true,
         backend: Backend::Cpu,
-    },
-    wall_limit: None,
+        wall_limit: None,
+    }
 }
 
 on_both_backends!(
