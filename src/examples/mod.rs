@@ -21,8 +21,11 @@ pub type Summary = serde_json::Map<String, serde_json::Value>;
 /// what the study records per run and what an example matches against the shipped study.
 pub type Settings = BTreeMap<String, String>;
 
-/// The examples the study can run: name, and the function that parses the flags and runs.
-pub const STUDY_EXAMPLES: &[(&str, fn(&[String]) -> Result<Summary>)] = &[
+/// An example's entry for the study: it parses the flags as its command line and runs.
+pub type RunFlags = fn(&[String]) -> Result<Summary>;
+
+/// The examples the study can run, by name.
+pub const STUDY_EXAMPLES: &[(&str, RunFlags)] = &[
     (
         "hydrostatic_water_column_2d",
         hydrostatic_water_column_2d::run_flags,
