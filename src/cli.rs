@@ -3,6 +3,7 @@
 
 use crate::examples::Settings;
 use crate::integrators::Integrator;
+use crate::scenes::cases::RunOptions;
 use crate::scenes::fluid::PhysicalViscosity;
 use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
 use crate::{input, Result};
@@ -203,6 +204,31 @@ impl RunArgs {
         s.insert("backend".into(), value_name(&self.backend));
         s.insert("t_end".into(), number(t_end));
         s
+    }
+
+    /// The run options the flags give: VTK into `out` (when given) every
+    /// `--output-interval` seconds, `default_interval` where the flag is absent.
+    pub fn options(
+        &self,
+        t_end: f64,
+        integrator: Integrator,
+        cfl: f64,
+        out: Option<(&std::path::Path, f64)>,
+    ) -> RunOptions {
+        RunOptions {
+            t_end,
+            integrator,
+            cfl,
+            vtk: out.map(|(dir, default_interval)| {
+                (
+                    dir.to_path_buf(),
+                    self.output_interval.unwrap_or(default_interval),
+                )
+            }),
+            quiet: self.quiet,
+            backend: self.backend(),
+            wall_limit: self.wall_limit,
+        }
     }
 
     pub fn precision(&self) -> Precision {

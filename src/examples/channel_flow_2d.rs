@@ -6,7 +6,6 @@
 
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::{FlowModelArgs, RunArgs};
-use crate::scenes::cases::RunOptions;
 use crate::scenes::channel::{run_channel, ChannelSetup};
 use crate::{Kernel, Real, Result};
 use clap::Parser;
@@ -73,15 +72,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
     flow.add_settings(&mut settings);
     crate::study::expect("channel_flow_2d", &settings, a.quiet);
-    let opts = RunOptions {
-        t_end,
-        integrator,
-        cfl,
-        vtk: Some((out.clone(), a.output_interval.unwrap_or(t_end / 50.0))),
-        quiet: a.quiet,
-        backend: a.backend(),
-        wall_limit: a.wall_limit,
-    };
+    let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;
     let r = a.pool()?.install(|| run_channel::<T, K>(&setup, &opts))?;
     let t = r.stats.t;

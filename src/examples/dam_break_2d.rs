@@ -7,7 +7,7 @@
 
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::TankArgs;
-use crate::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors, RunOptions};
+use crate::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors};
 use crate::scenes::tank::TankSetup;
 use crate::{Kernel, Real, Result};
 use clap::{Parser, ValueEnum};
@@ -63,10 +63,6 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         5.7 / (setup.gravity / 0.6).sqrt()
     });
     let out = a.run.out_or("dam_break_2d");
-    let interval = a
-        .run
-        .output_interval
-        .unwrap_or(if mm { 0.01 } else { 0.02 });
     let integrator = a.run.integrator()?;
     let cfl = a.run.cfl()?;
     let mut settings = a.run.settings(
@@ -78,15 +74,12 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     settings.insert("geometry".into(), crate::cli::value_name(&cli.geometry));
     a.add_settings(&setup, &mut settings);
     crate::study::expect("dam_break_2d", &settings, a.run.quiet);
-    let opts = RunOptions {
+    let opts = a.run.options(
         t_end,
         integrator,
         cfl,
-        vtk: Some((out.clone(), interval)),
-        quiet: a.run.quiet,
-        backend: a.run.backend(),
-        wall_limit: a.run.wall_limit,
-    };
+        Some((&out, if mm { 0.01 } else { 0.02 })),
+    );
     let threads = a.run.threads()?;
     let result = a.run.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
 

@@ -7,7 +7,6 @@
 
 use super::{parse_flags, Summary};
 use crate::methods::kernels::WendlandC2;
-use crate::scenes::cases::RunOptions;
 use crate::scenes::granular::ContactLaw;
 use crate::scenes::granular_cases::{DemArgs, ImpactSetup};
 use crate::{Real, Result};
@@ -68,15 +67,7 @@ fn run_with<T: Real, const D: usize>(cli: &Cli) -> Result<Summary> {
     args.add_settings(&mut settings);
     settings.insert("speed".into(), crate::cli::number(cli.speed));
     crate::study::expect("dem_impact", &settings, a.quiet);
-    let opts = RunOptions {
-        t_end,
-        integrator,
-        cfl: a.cfl_for(integrator)?,
-        vtk: None,
-        quiet: a.quiet,
-        backend: a.backend(),
-        wall_limit: a.wall_limit,
-    };
+    let opts = a.options(t_end, integrator, a.cfl_for(integrator)?, None);
     let threads = a.threads()?;
     let r = a
         .pool()?

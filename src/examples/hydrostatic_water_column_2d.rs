@@ -7,7 +7,7 @@
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::TankArgs;
 use crate::scenes::cases::{
-    pressure_l2_error, pressure_mean_error_over_rho_g_h, pressure_profile, run_tank, RunOptions,
+    pressure_l2_error, pressure_mean_error_over_rho_g_h, pressure_profile, run_tank,
 };
 use crate::scenes::tank::TankSetup;
 use crate::{Kernel, Real, Result};
@@ -58,15 +58,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     );
     a.add_settings(&setup, &mut settings);
     crate::study::expect("hydrostatic_water_column_2d", &settings, a.run.quiet);
-    let opts = RunOptions {
-        t_end,
-        integrator,
-        cfl,
-        vtk: Some((out.clone(), a.run.output_interval.unwrap_or(0.05))),
-        quiet: a.run.quiet,
-        backend: a.run.backend(),
-        wall_limit: a.run.wall_limit,
-    };
+    let opts = a.run.options(t_end, integrator, cfl, Some((&out, 0.05)));
     let threads = a.run.threads()?;
     let result = a.run.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
     let profile = pressure_profile(&result.tank);

@@ -10,7 +10,6 @@ use super::{parse_flags, Summary};
 use crate::cli::RunArgs;
 use crate::plot::{Plot, Series, Style, COLOURS};
 use crate::scenes::beam::{compare_with_reference, run_beam, turek_hron_reference, BeamSetup};
-use crate::scenes::cases::RunOptions;
 use crate::{input, Kernel, Real, Result};
 use clap::Parser;
 use serde_json::json;
@@ -76,18 +75,7 @@ fn run_one<T: Real, K: Kernel>(
     settings.insert("particles_across".into(), across.to_string());
     settings.insert("hourglass".into(), crate::cli::number(setup.hourglass));
     crate::study::expect("oscillating_beam_2d", &settings, a.quiet);
-    let opts = RunOptions {
-        t_end,
-        integrator,
-        cfl,
-        vtk: Some((
-            out.to_path_buf(),
-            a.output_interval.unwrap_or(t_end / 100.0),
-        )),
-        quiet: a.quiet,
-        backend: a.backend(),
-        wall_limit: a.wall_limit,
-    };
+    let opts = a.options(t_end, integrator, cfl, Some((out, t_end / 100.0)));
     let threads = a.threads()?;
     let r = a.pool()?.install(|| run_beam::<T, K>(&setup, &opts))?;
     let rows: Vec<Vec<f64>> = r.tip.iter().map(|t| vec![t.0, t.1, t.2]).collect();

@@ -6,7 +6,6 @@
 
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::{FlowArgs, RunArgs};
-use crate::scenes::cases::RunOptions;
 use crate::scenes::taylor_green::{run_taylor_green, TaylorGreenSetup};
 use crate::{Kernel, Real, Result};
 use clap::Parser;
@@ -68,15 +67,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
     flow.add_settings(&mut settings);
     crate::study::expect("taylor_green_vortex_2d", &settings, a.quiet);
-    let opts = RunOptions {
-        t_end,
-        integrator,
-        cfl,
-        vtk: Some((out.clone(), a.output_interval.unwrap_or(t_end / 50.0))),
-        quiet: a.quiet,
-        backend: a.backend(),
-        wall_limit: a.wall_limit,
-    };
+    let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;
     let result = a
         .pool()?

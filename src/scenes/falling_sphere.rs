@@ -341,15 +341,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         Some(cfl),
         t_end,
     );
-    let opts = RunOptions {
-        t_end,
-        integrator,
-        cfl,
-        vtk: Some((out.clone(), a.output_interval.unwrap_or(0.02))),
-        quiet: a.quiet,
-        backend: a.backend(),
-        wall_limit: a.wall_limit,
-    };
+    let opts = a.options(t_end, integrator, cfl, Some((&out, 0.02)));
     let threads = a.threads()?;
     let r = a
         .pool()?

@@ -453,15 +453,12 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     let integrator = a.integrator_or("verlet")?;
     let mut settings = a.settings(None, integrator, None, t_end);
     args.add_settings(&mut settings);
-    let opts = RunOptions {
+    let opts = a.options(
         t_end,
         integrator,
-        cfl: a.cfl_for(integrator)?,
-        vtk: Some((out.clone(), a.output_interval.unwrap_or(t_end / 50.0))),
-        quiet: a.quiet,
-        backend: a.backend(),
-        wall_limit: a.wall_limit,
-    };
+        a.cfl_for(integrator)?,
+        Some((&out, t_end / 50.0)),
+    );
     let threads = a.threads()?;
     let r = a
         .pool()?
