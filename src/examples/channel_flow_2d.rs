@@ -4,7 +4,7 @@
 //! `mean_velocity.csv` (time, mean u, exact), the VTK series and `summary.json` with the
 //! relative L2 velocity error and the flow rate's error against the exact solution.
 
-use super::{parse_flags, report_speed, Summary};
+use super::{report_speed, Summary};
 use crate::cli::{FlowModelArgs, RunArgs};
 use crate::scenes::channel::{run_channel, ChannelSetup};
 use crate::{Kernel, Real, Result};
@@ -31,14 +31,7 @@ pub struct Cli {
     pub run: RunArgs,
 }
 
-pub fn main() {
-    let cli = Cli::parse();
-    crate::cli::exit_on_error(run(&cli).map(drop));
-}
-
-pub fn run_flags(flags: &[String]) -> Result<Summary> {
-    run(&parse_flags::<Cli>("channel_flow_2d", flags)?)
-}
+entry_points!("channel_flow_2d");
 
 pub fn run(cli: &Cli) -> Result<Summary> {
     crate::dispatch!(cli.run, QuinticSpline, run_with(cli))

@@ -5,7 +5,7 @@
 //! compared with the measurements. Writes the VTK series (open `fluid.pvd` and `wall.pvd`
 //! in ParaView), `surge_front.csv` and `summary.json`.
 
-use super::{parse_flags, report_speed, Summary};
+use super::{report_speed, Summary};
 use crate::cli::TankArgs;
 use crate::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors};
 use crate::scenes::tank::TankSetup;
@@ -35,14 +35,7 @@ pub struct Cli {
     pub tank: TankArgs,
 }
 
-pub fn main() {
-    let cli = Cli::parse();
-    crate::cli::exit_on_error(run(&cli).map(drop));
-}
-
-pub fn run_flags(flags: &[String]) -> Result<Summary> {
-    run(&parse_flags::<Cli>("dam_break_2d", flags)?)
-}
+entry_points!("dam_break_2d");
 
 pub fn run(cli: &Cli) -> Result<Summary> {
     crate::dispatch!(cli.tank.run, WendlandC2, run_with(cli))

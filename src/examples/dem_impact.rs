@@ -5,7 +5,7 @@
 //! exact when elastic: run Hertz with `--restitution 1` to compare it). Writes
 //! `track.csv` (time, height) and `summary.json`.
 
-use super::{parse_flags, Summary};
+use super::Summary;
 use crate::methods::kernels::WendlandC2;
 use crate::scenes::granular::ContactLaw;
 use crate::scenes::granular_cases::{DemArgs, ImpactSetup};
@@ -28,14 +28,7 @@ pub struct Cli {
     pub dem: DemArgs,
 }
 
-pub fn main() {
-    let cli = Cli::parse();
-    crate::cli::exit_on_error(run(&cli).map(drop));
-}
-
-pub fn run_flags(flags: &[String]) -> Result<Summary> {
-    run(&parse_flags::<Cli>("dem_impact", flags)?)
-}
+entry_points!("dem_impact");
 
 pub fn run(cli: &Cli) -> Result<Summary> {
     use crate::cli::Precision;

@@ -4,7 +4,7 @@
 //! and, for comparison with PySPH's figure, the mean error in units of rho0 g H. The
 //! kernel is the quintic spline by default (the accuracy-cost study's choice).
 
-use super::{parse_flags, report_speed, Summary};
+use super::{report_speed, Summary};
 use crate::cli::TankArgs;
 use crate::scenes::cases::{
     pressure_l2_error, pressure_mean_error_over_rho_g_h, pressure_profile, run_tank,
@@ -26,14 +26,7 @@ pub struct Cli {
     pub tank: TankArgs,
 }
 
-pub fn main() {
-    let cli = Cli::parse();
-    crate::cli::exit_on_error(run(&cli).map(drop));
-}
-
-pub fn run_flags(flags: &[String]) -> Result<Summary> {
-    run(&parse_flags::<Cli>("hydrostatic_water_column_2d", flags)?)
-}
+entry_points!("hydrostatic_water_column_2d");
 
 /// The quintic spline (support 3 dp at h = dp) by default: the accuracy-cost study found
 /// it the cheapest way to 1 % at every resolution (0.43 % at 10 particles per height in

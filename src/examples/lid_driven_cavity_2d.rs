@@ -5,7 +5,7 @@
 //! (x, v along the horizontal one), `kinetic_energy.csv`, the VTK series (`fluid.pvd`,
 //! `wall.pvd`) and `summary.json` with the difference from Ghia, Ghia & Shin (1982).
 
-use super::{parse_flags, report_speed, Summary};
+use super::{report_speed, Summary};
 use crate::cli::{FlowArgs, RunArgs};
 use crate::scenes::cavity::{run_cavity, CavitySetup, GHIA_RE100_U};
 use crate::{Kernel, Real, Result};
@@ -26,14 +26,7 @@ pub struct Cli {
     pub run: RunArgs,
 }
 
-pub fn main() {
-    let cli = Cli::parse();
-    crate::cli::exit_on_error(run(&cli).map(drop));
-}
-
-pub fn run_flags(flags: &[String]) -> Result<Summary> {
-    run(&parse_flags::<Cli>("lid_driven_cavity_2d", flags)?)
-}
+entry_points!("lid_driven_cavity_2d");
 
 pub fn run(cli: &Cli) -> Result<Summary> {
     crate::dispatch!(cli.run, QuinticSpline, run_with(cli))

@@ -2,6 +2,23 @@
 //! and the accuracy-cost study (`sph::study`) runs the same `run` with its own flags, so an
 //! example and the study compute every error by one code path and never disagree.
 
+/// The two entry points of every example module: `main` (its command line, what
+/// `examples/NAME.rs` calls) and `run_flags` (the study's), both through the module's
+/// `run(&Cli)`.
+macro_rules! entry_points {
+    ($name:literal) => {
+        pub fn main() {
+            let cli = <Cli as clap::Parser>::parse();
+            crate::cli::exit_on_error(run(&cli).map(drop));
+        }
+
+        /// Runs the example with these flags, as its command line would give them.
+        pub fn run_flags(flags: &[String]) -> crate::Result<super::Summary> {
+            run(&super::parse_flags::<Cli>($name, flags)?)
+        }
+    };
+}
+
 pub mod channel_flow_2d;
 pub mod dam_break_2d;
 pub mod dem_impact;

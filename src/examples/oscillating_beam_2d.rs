@@ -6,7 +6,7 @@
 //! (each in `out/across_N/`) and draws their tip curves against the reference in
 //! `out/tip_uy.svg`.
 
-use super::{parse_flags, Summary};
+use super::Summary;
 use crate::cli::RunArgs;
 use crate::plot::{Plot, Series, Style, COLOURS};
 use crate::scenes::beam::{compare_with_reference, run_beam, turek_hron_reference, BeamSetup};
@@ -37,14 +37,7 @@ pub struct Cli {
     pub run: RunArgs,
 }
 
-pub fn main() {
-    let cli = Cli::parse();
-    crate::cli::exit_on_error(run(&cli).map(drop));
-}
-
-pub fn run_flags(flags: &[String]) -> Result<Summary> {
-    run(&parse_flags::<Cli>("oscillating_beam_2d", flags)?)
-}
+entry_points!("oscillating_beam_2d");
 
 /// Runs one resolution, or with `--plot` several (the summary is then the last one's).
 pub fn run(cli: &Cli) -> Result<Summary> {

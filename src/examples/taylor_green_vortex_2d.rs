@@ -4,7 +4,7 @@
 //! (`fluid.pvd`) and `summary.json` with the L1 velocity error against the exact solution
 //! at the end and the fitted decay rate of the peak velocity.
 
-use super::{parse_flags, report_speed, Summary};
+use super::{report_speed, Summary};
 use crate::cli::{FlowArgs, RunArgs};
 use crate::scenes::taylor_green::{run_taylor_green, TaylorGreenSetup};
 use crate::{Kernel, Real, Result};
@@ -25,14 +25,7 @@ pub struct Cli {
     pub run: RunArgs,
 }
 
-pub fn main() {
-    let cli = Cli::parse();
-    crate::cli::exit_on_error(run(&cli).map(drop));
-}
-
-pub fn run_flags(flags: &[String]) -> Result<Summary> {
-    run(&parse_flags::<Cli>("taylor_green_vortex_2d", flags)?)
-}
+entry_points!("taylor_green_vortex_2d");
 
 /// The debug build (tests) holds Wendland C2 too: the study's quick test crosses two kernels.
 pub fn run(cli: &Cli) -> Result<Summary> {
