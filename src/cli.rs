@@ -4,7 +4,7 @@
 use crate::examples::Settings;
 use crate::integrators::Integrator;
 use crate::scenes::cases::RunOptions;
-use crate::scenes::fluid::PhysicalViscosity;
+use crate::scenes::fluid::{FlowModel, PhysicalViscosity};
 use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
 use crate::{input, Result};
 use clap::{Args, ValueEnum};
@@ -343,22 +343,13 @@ pub struct FlowModelArgs {
     pub edac_alpha: f64,
 }
 
-/// The choices `FlowModelArgs` parse to.
-pub struct Flow {
-    pub scheme: Scheme,
-    pub viscosity: PhysicalViscosity,
-    pub transport_velocity: bool,
-    pub average_pressure: bool,
-    pub edac_alpha: f64,
-}
-
 impl FlowModelArgs {
-    pub fn parse(&self) -> Result<Flow> {
+    pub fn parse(&self) -> Result<FlowModel> {
         let viscosity = PhysicalViscosity::parse(&self.viscosity)?;
         if viscosity == PhysicalViscosity::None {
             return input("a viscous flow needs a viscosity: adami or morris");
         }
-        Ok(Flow {
+        Ok(FlowModel {
             scheme: Scheme::parse(&self.scheme)?,
             viscosity,
             transport_velocity: on_off("transport-velocity", &self.transport_velocity)?,
@@ -368,7 +359,7 @@ impl FlowModelArgs {
     }
 }
 
-impl Flow {
+impl FlowModel {
     /// Adds the flow model's settings (the average pressure and the EDAC damping only
     /// where the scheme is EDAC, which alone uses them).
     pub fn add_settings(&self, s: &mut Settings) {

@@ -51,7 +51,7 @@ fn the_quick_study_writes_its_rows_resumes_and_answers() {
     assert_eq!(rows.len(), 8);
     let header = std::fs::read_to_string(&csv).unwrap();
     let header = header.lines().next().unwrap();
-    for column in results::LEADING.iter().copied().chain([
+    for column in results::leading_columns().into_iter().chain([
         "error_velocity_l1",
         "error_decay_rate",
         "error_restitution",

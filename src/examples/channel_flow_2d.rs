@@ -42,11 +42,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     let flow = cli.model.parse()?;
     let mut setup = ChannelSetup::new(cli.particles_across);
     setup.reynolds = cli.reynolds;
-    setup.scheme = flow.scheme;
-    setup.viscosity = flow.viscosity;
-    setup.transport_velocity = flow.transport_velocity;
-    setup.average_pressure = flow.average_pressure;
-    setup.edac_alpha = flow.edac_alpha;
+    setup.model = flow;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let out = a.out_or("channel_flow_2d");
     let t_end = a.t_end.unwrap_or(setup.default_end_time());

@@ -37,11 +37,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     let mut setup = CavitySetup::new(cli.flow.particles_per_side);
     let flow = cli.flow.model.parse()?;
     setup.reynolds = cli.flow.reynolds;
-    setup.scheme = flow.scheme;
-    setup.viscosity = flow.viscosity;
-    setup.transport_velocity = flow.transport_velocity;
-    setup.average_pressure = flow.average_pressure;
-    setup.edac_alpha = flow.edac_alpha;
+    setup.model = flow;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let out = a.out_or("lid_driven_cavity_2d");
     // Time to a steady state: about 10 s at Re = 100, longer as Re grows.
@@ -104,10 +100,16 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
             setup.reynolds
         ),
     }
-    s.insert("scheme".into(), json!(setup.scheme.name()));
-    s.insert("viscosity".into(), json!(setup.viscosity.name()));
-    s.insert("transport_velocity".into(), json!(setup.transport_velocity));
-    s.insert("average_pressure".into(), json!(setup.average_pressure));
+    s.insert("scheme".into(), json!(setup.model.scheme.name()));
+    s.insert("viscosity".into(), json!(setup.model.viscosity.name()));
+    s.insert(
+        "transport_velocity".into(),
+        json!(setup.model.transport_velocity),
+    );
+    s.insert(
+        "average_pressure".into(),
+        json!(setup.model.average_pressure),
+    );
     s.insert("reynolds".into(), json!(setup.reynolds));
     s.insert("particles_per_side".into(), json!(setup.particles_per_side));
     s.insert("particle_spacing".into(), json!(setup.spacing()));

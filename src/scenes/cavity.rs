@@ -3,10 +3,8 @@
 //! the vertical centre line. EDAC with the transport velocity by default, WCSPH on request.
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{
-    add_viscous_fluid, check_viscous_flow, DensityDiffusion, DensityModel, FluidTerms, ViscousFluid,
-};
-pub use super::fluid::{PhysicalViscosity, Scheme};
+use super::fluid::{add_viscous_fluid, check_viscous_flow, ViscousFluid};
+pub use super::fluid::{FlowModel, PhysicalViscosity, Scheme};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::boundary::WallBoundary;
@@ -39,11 +37,7 @@ pub struct CavitySetup {
     pub particles_per_side: usize,
     pub reynolds: f64,
     pub smoothing_factor: f64,
-    pub scheme: Scheme,
-    pub viscosity: PhysicalViscosity,
-    pub transport_velocity: bool,
-    pub average_pressure: bool,
-    pub edac_alpha: f64,
+    pub model: FlowModel,
 }
 
 impl CavitySetup {
@@ -52,11 +46,7 @@ impl CavitySetup {
             particles_per_side,
             reynolds: 100.0,
             smoothing_factor: 1.0,
-            scheme: Scheme::Edac,
-            viscosity: PhysicalViscosity::Adami,
-            transport_velocity: true,
-            average_pressure: true,
-            edac_alpha: 0.5,
+            model: FlowModel::default(),
         }
     }
     pub fn spacing(&self) -> f64 {
@@ -114,17 +104,7 @@ impl CavitySetup {
         wall.rho0 = T::of(RHO0);
         wall.c0 = T::of(c0);
         wall.gamma = T::one();
-        let terms = FluidTerms {
-            scheme: self.scheme,
-            density: DensityModel::Summation,
-            diffusion: DensityDiffusion::None,
-            artificial_viscosity: false,
-            viscosity: self.viscosity,
-            transport_velocity: self.transport_velocity,
-            average_pressure: self.average_pressure,
-            no_slip: true,
-            gravity: false,
-        };
+        let terms = self.model.terms(true, false);
         let count = tank.fluid.len();
         let viscous = ViscousFluid {
             spacing: dp,
@@ -132,7 +112,7 @@ impl CavitySetup {
             c0,
             u_max: LID_VELOCITY,
             nu: self.nu(),
-            edac_alpha: self.edac_alpha,
+            edac_alpha: self.model.edac_alpha,
             body_force: [0.0; 3],
         };
         let w = scene.add("wall", wall);

@@ -5,10 +5,8 @@
 //! has decayed to 0.7 % of the peak by nu t / W^2 = 0.5 (the default end).
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{
-    add_viscous_fluid, check_viscous_flow, DensityDiffusion, DensityModel, FluidTerms,
-    PhysicalViscosity, Scheme, ViscousFluid,
-};
+pub use super::fluid::FlowModel;
+use super::fluid::{add_viscous_fluid, check_viscous_flow, ViscousFluid};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::boundary::WallBoundary;
@@ -27,11 +25,7 @@ pub struct ChannelSetup {
     /// U_MAX W / nu.
     pub reynolds: f64,
     pub smoothing_factor: f64,
-    pub scheme: Scheme,
-    pub viscosity: PhysicalViscosity,
-    pub transport_velocity: bool,
-    pub average_pressure: bool,
-    pub edac_alpha: f64,
+    pub model: FlowModel,
 }
 
 impl ChannelSetup {
@@ -41,11 +35,7 @@ impl ChannelSetup {
             particles_across,
             reynolds: 10.0,
             smoothing_factor: 1.0,
-            scheme: Scheme::Edac,
-            viscosity: PhysicalViscosity::Adami,
-            transport_velocity: true,
-            average_pressure: true,
-            edac_alpha: 0.5,
+            model: FlowModel::default(),
         }
     }
     pub fn spacing(&self) -> f64 {
@@ -132,24 +122,14 @@ impl ChannelSetup {
         // The walls extrapolate the pressure with the body force, as with gravity.
         wall.g = Vector::<T, 2>::new(T::of(g), T::zero());
         let w = scene.add("wall", wall);
-        let terms = FluidTerms {
-            scheme: self.scheme,
-            density: DensityModel::Summation,
-            diffusion: DensityDiffusion::None,
-            artificial_viscosity: false,
-            viscosity: self.viscosity,
-            transport_velocity: self.transport_velocity,
-            average_pressure: self.average_pressure,
-            no_slip: true,
-            gravity: true,
-        };
+        let terms = self.model.terms(true, true);
         let viscous = ViscousFluid {
             spacing: dp,
             h,
             c0,
             u_max: U_MAX,
             nu: self.nu(),
-            edac_alpha: self.edac_alpha,
+            edac_alpha: self.model.edac_alpha,
             body_force: [g, 0.0, 0.0],
         };
         let count = fluid_x.len();
@@ -210,12 +190,24 @@ impl<T: Real, K: Kernel> ChannelScene<T, K> {
     /// The mean velocity over the particles against the exact one at time t (the flow
     /// rate's error, signed: positive when the flow is too fast).
     pub fn flow_rate_error(&self, t: f64) -> f64 {
-        let p = self.profile();
-        let (sum, exact) = p.iter().fold((0.0, 0.0), |(a, b), (y, u)| {
-            (a + u, b + self.setup.velocity(*y, t))
-        });
-        (sum - exact) / exact
+        let (mean, exact) = mean_velocity(&self.scene, self.fluid, &self.setup, t);
+        (mean - exact) / exact
     }
+}
+
+/// The fluid's mean u at time t, and the exact one at the particles' heights.
+fn mean_velocity<T: Real, K: Kernel>(
+    scene: &Scene<T, 2, K>,
+    fluid: usize,
+    setup: &ChannelSetup,
+    t: f64,
+) -> (f64, f64) {
+    let x = scene.slots[fluid].system.positions();
+    let v = scene.field(fluid, "v").expect("a fluid has a velocity");
+    let n = x.len().max(1) as f64;
+    let mean = (0..x.len()).map(|i| v.get(i, 0).f64()).sum::<f64>() / n;
+    let exact = x.iter().map(|p| setup.velocity(p[1].f64(), t)).sum::<f64>() / n;
+    (mean, exact)
 }
 
 pub struct ChannelResult<T: Real, K: Kernel> {
@@ -236,11 +228,7 @@ pub fn run_channel<T: Real, K: Kernel>(
     let mut probe = Every::new(
         opts.t_end / 100.0,
         |scene: &Scene<T, 2, K>, st: &RunState| {
-            let x = scene.slots[fluid].system.positions();
-            let v = scene.field(fluid, "v").expect("a fluid has a velocity");
-            let n = x.len().max(1) as f64;
-            let mean: f64 = (0..x.len()).map(|i| v.get(i, 0).f64()).sum::<f64>() / n;
-            let exact: f64 = x.iter().map(|p| s.velocity(p[1].f64(), st.t)).sum::<f64>() / n;
+            let (mean, exact) = mean_velocity(scene, fluid, &s, st.t);
             history.push((st.t, mean, exact));
             Ok(())
         },

@@ -306,6 +306,50 @@ pub fn add_edac<T: Real, const D: usize, K: Kernel>(
     }
 }
 
+/// The flow model of the viscous flows (Taylor-Green vortex, cavity, channel): scheme,
+/// physical viscosity, transport velocity, and EDAC's average pressure and damping.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlowModel {
+    pub scheme: Scheme,
+    pub viscosity: PhysicalViscosity,
+    pub transport_velocity: bool,
+    /// EDAC only: subtract the neighbours' average pressure in the pressure gradient.
+    pub average_pressure: bool,
+    /// EDAC's pressure damping: nu_edac = edac_alpha h c0 / 8.
+    pub edac_alpha: f64,
+}
+
+impl Default for FlowModel {
+    /// Ramachandran & Puri's: EDAC with the transport velocity and Adami's viscosity.
+    fn default() -> Self {
+        FlowModel {
+            scheme: Scheme::Edac,
+            viscosity: PhysicalViscosity::Adami,
+            transport_velocity: true,
+            average_pressure: true,
+            edac_alpha: 0.5,
+        }
+    }
+}
+
+impl FlowModel {
+    /// The terms of a viscous flow with this model: summation density, no density
+    /// diffusion or artificial viscosity.
+    pub fn terms(&self, no_slip: bool, gravity: bool) -> FluidTerms {
+        FluidTerms {
+            scheme: self.scheme,
+            density: DensityModel::Summation,
+            diffusion: DensityDiffusion::None,
+            artificial_viscosity: false,
+            viscosity: self.viscosity,
+            transport_velocity: self.transport_velocity,
+            average_pressure: self.average_pressure,
+            no_slip,
+            gravity,
+        }
+    }
+}
+
 /// The fluid of the viscous flows at unit density (Taylor-Green vortex, cavity): its
 /// lattice spacing, smoothing length, sound speed, largest expected speed, viscosity and
 /// EDAC damping.

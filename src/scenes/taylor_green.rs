@@ -4,10 +4,8 @@
 //! p = -rho U^2 e^{2bt} (cos(4 pi x) + cos(4 pi y)) / 4, b = -8 pi^2 / Re.
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{
-    add_viscous_fluid, check_viscous_flow, DensityDiffusion, DensityModel, FluidTerms, ViscousFluid,
-};
-pub use super::fluid::{PhysicalViscosity, Scheme};
+use super::fluid::{add_viscous_fluid, check_viscous_flow, ViscousFluid};
+pub use super::fluid::{FlowModel, PhysicalViscosity, Scheme};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::neighbors::{CellGrid, NeighborSearch};
@@ -20,12 +18,7 @@ pub struct TaylorGreenSetup {
     pub reynolds: f64,
     /// h / spacing.
     pub smoothing_factor: f64,
-    pub scheme: Scheme,
-    pub viscosity: PhysicalViscosity,
-    pub transport_velocity: bool,
-    pub average_pressure: bool,
-    /// EDAC's pressure damping: nu_edac = edac_alpha h c0 / 8.
-    pub edac_alpha: f64,
+    pub model: FlowModel,
 }
 
 /// Box side, peak velocity, density.
@@ -40,11 +33,7 @@ impl TaylorGreenSetup {
             particles_per_side,
             reynolds: 100.0,
             smoothing_factor: 1.0,
-            scheme: Scheme::Edac,
-            viscosity: PhysicalViscosity::Adami,
-            transport_velocity: true,
-            average_pressure: true,
-            edac_alpha: 0.5,
+            model: FlowModel::default(),
         }
     }
     pub fn spacing(&self) -> f64 {
@@ -115,17 +104,7 @@ impl TaylorGreenSetup {
             .iter()
             .map(|p| self.pressure(p[0].f64(), p[1].f64(), 0.0))
             .collect();
-        let terms = FluidTerms {
-            scheme: self.scheme,
-            density: DensityModel::Summation,
-            diffusion: DensityDiffusion::None,
-            artificial_viscosity: false,
-            viscosity: self.viscosity,
-            transport_velocity: self.transport_velocity,
-            average_pressure: self.average_pressure,
-            no_slip: false,
-            gravity: false,
-        };
+        let terms = self.model.terms(false, false);
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
         let viscous = ViscousFluid {
             spacing: dp,
@@ -133,7 +112,7 @@ impl TaylorGreenSetup {
             c0: self.sound_speed(),
             u_max: U,
             nu: self.nu(),
-            edac_alpha: self.edac_alpha,
+            edac_alpha: self.model.edac_alpha,
             body_force: [0.0; 3],
         };
         let fluid = add_viscous_fluid(&mut scene, &viscous, x, v0, &p0, None, &terms);

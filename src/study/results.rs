@@ -12,16 +12,8 @@ use std::path::Path;
 /// One run's row: column -> text (empty where a column does not apply).
 pub type Row = BTreeMap<String, String>;
 
-/// The columns that come first, in this order; settings and errors (`error_<name>`)
-/// follow, sorted.
-pub const LEADING: &[&str] = &[
-    "case",
-    "example",
-    "axis",
-    "variation",
-    "level",
-    "status",
-    "error",
+/// The summary keys a row copies as they are: what the run cost and where it ran.
+const FROM_SUMMARY: &[&str] = &[
     "wall_seconds",
     "particles",
     "time_steps",
@@ -29,17 +21,37 @@ pub const LEADING: &[&str] = &[
     "particle_steps_per_second",
     "particle_rhs_per_second",
     "bytes_per_particle",
-    "spacing",
     "threads",
     "backend",
     "device",
     "device_software",
-    "other_load",
-    "finished_at",
-    "key",
-    "command",
-    "settings",
 ];
+
+/// The columns that come first, in this order: the run and its headline error,
+/// `FROM_SUMMARY`, then the rest of the run's own; settings and errors (`error_<name>`)
+/// follow, sorted.
+pub fn leading_columns() -> Vec<&'static str> {
+    [
+        "case",
+        "example",
+        "axis",
+        "variation",
+        "level",
+        "status",
+        "error",
+    ]
+    .into_iter()
+    .chain(FROM_SUMMARY.iter().copied())
+    .chain([
+        "spacing",
+        "other_load",
+        "finished_at",
+        "key",
+        "command",
+        "settings",
+    ])
+    .collect()
+}
 
 /// The summary's settings as one text (`k=v` in key order): what a run and an example's
 /// own settings are matched by.
@@ -74,19 +86,7 @@ pub fn row_of(
 ) -> Row {
     let mut r = spec_row(spec);
     r.insert("status".into(), "ok".into());
-    for k in [
-        "wall_seconds",
-        "particles",
-        "time_steps",
-        "rhs_evaluations",
-        "particle_steps_per_second",
-        "particle_rhs_per_second",
-        "bytes_per_particle",
-        "threads",
-        "backend",
-        "device",
-        "device_software",
-    ] {
+    for &k in FROM_SUMMARY {
         r.insert(k.into(), summary.get(k).map(text).unwrap_or_default());
     }
     r.insert(
@@ -186,12 +186,13 @@ fn parse<R: std::io::Read>(
 /// Writes every row under one header (the leading columns, then the rest sorted),
 /// through a temporary file and a rename.
 pub fn write(path: &Path, rows: &[Row]) -> Result<()> {
+    let leading = leading_columns();
     let rest: BTreeSet<&String> = rows
         .iter()
         .flat_map(|r| r.keys())
-        .filter(|k| !LEADING.contains(&k.as_str()))
+        .filter(|k| !leading.contains(&k.as_str()))
         .collect();
-    let header: Vec<String> = LEADING
+    let header: Vec<String> = leading
         .iter()
         .map(|s| s.to_string())
         .chain(rest.into_iter().cloned())
