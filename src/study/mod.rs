@@ -449,11 +449,7 @@ fn shipped() -> &'static [Row] {
 
 /// What the shipped study measured for exactly these settings, if it ran them.
 pub fn shipped_measurement(example: &str, settings: &Settings) -> Option<&'static Row> {
-    let text = settings
-        .iter()
-        .map(|(k, v)| format!("{k}={v}"))
-        .collect::<Vec<_>>()
-        .join(" ");
+    let text = results::settings_text(settings.iter().map(|(k, v)| (k.as_str(), v.as_str())));
     shipped().iter().find(|r| {
         r.get("example").map(String::as_str) == Some(example)
             && r.get("settings") == Some(&text)

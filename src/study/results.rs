@@ -53,19 +53,14 @@ pub fn leading_columns() -> Vec<&'static str> {
     .collect()
 }
 
-/// The summary's settings as one text (`k=v` in key order): what a run and an example's
-/// own settings are matched by.
-pub fn settings_text(summary: &Summary) -> String {
-    summary
-        .get("settings")
-        .and_then(Value::as_object)
-        .map(|m| {
-            m.iter()
-                .map(|(k, v)| format!("{k}={}", v.as_str().unwrap_or_default()))
-                .collect::<Vec<_>>()
-                .join(" ")
-        })
-        .unwrap_or_default()
+/// Settings as one text (`k=v` in the order given, key order for a `Settings` map):
+/// what a run and an example's own settings are matched by.
+pub fn settings_text<'a>(pairs: impl IntoIterator<Item = (&'a str, &'a str)>) -> String {
+    pairs
+        .into_iter()
+        .map(|(k, v)| format!("{k}={v}"))
+        .collect::<Vec<_>>()
+        .join(" ")
 }
 
 fn text(v: &Value) -> String {
@@ -93,12 +88,18 @@ pub fn row_of(
         "spacing".into(),
         summary.get(spacing_key).map(text).unwrap_or_default(),
     );
-    if let Some(s) = summary.get("settings").and_then(Value::as_object) {
-        for (k, v) in s {
-            r.insert(k.clone(), text(v));
-        }
+    let settings: Vec<(&str, String)> = summary
+        .get("settings")
+        .and_then(Value::as_object)
+        .map(|m| m.iter().map(|(k, v)| (k.as_str(), text(v))).collect())
+        .unwrap_or_default();
+    r.insert(
+        "settings".into(),
+        settings_text(settings.iter().map(|(k, v)| (*k, v.as_str()))),
+    );
+    for (k, v) in settings {
+        r.insert(k.into(), v);
     }
-    r.insert("settings".into(), settings_text(summary));
     if let Some(e) = summary.get("errors").and_then(Value::as_object) {
         for (k, v) in e {
             r.insert(format!("error_{k}"), text(v));
