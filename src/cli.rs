@@ -98,6 +98,22 @@ pub struct RunArgs {
     /// Stop with an error once the run has taken this many seconds of wall time.
     #[arg(long)]
     pub wall_limit: Option<f64>,
+    /// The crawl guard: stop with an error once the step size falls below this fraction
+    /// of the first step (0: never).
+    #[arg(long, default_value_t = sph_runtime::scene::DEFAULT_STEP_FLOOR, value_parser = step_floor)]
+    pub step_floor: f64,
+}
+
+/// `--step-floor`: a fraction of the first step, from 0 (no guard) up to, not including, 1.
+fn step_floor(s: &str) -> std::result::Result<f64, String> {
+    let v: f64 = s.parse().map_err(|e| format!("{e}"))?;
+    if (0.0..1.0).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!(
+            "the floor is a fraction of the first step, from 0 (no guard) to below 1; got {v}"
+        ))
+    }
 }
 
 /// The flags of the tank examples (hydrostatic column, dam break).
@@ -228,6 +244,7 @@ impl RunArgs {
             quiet: self.quiet,
             backend: self.backend(),
             wall_limit: self.wall_limit,
+            step_floor: self.step_floor,
         }
     }
 

@@ -61,8 +61,37 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
         "bytes_per_particle".into(),
         json!(scene.bytes() as f64 / particles.max(1) as f64),
     );
+    if let Some(e) = &stats.energy {
+        m.insert("energy".into(), energy_summary(e));
+    }
     m.insert("errors".into(), json!({}));
     m
+}
+
+/// The energy budget in brief: each form at the start and the end, the energy exchanged
+/// between forms, and the total's drift, largest rise and largest deviation relative to it
+/// (`energy.csv` has the series).
+pub fn energy_summary(e: &crate::energy::EnergyLog) -> Value {
+    let at = |row: Option<&Vec<f64>>| {
+        let mut m = Map::new();
+        if let Some(r) = row {
+            for (k, name) in e.names.iter().enumerate() {
+                m.insert((*name).into(), json!(r[k + 1]));
+            }
+            m.insert("total".into(), json!(r.last()));
+        }
+        Value::Object(m)
+    };
+    json!({
+        "initial": at(e.rows.first()),
+        "final": at(e.rows.last()),
+        "exchanged": e.exchanged(),
+        "drift_relative": e.drift(),
+        "max_rise_relative": e.max_rise(),
+        "max_deviation_relative": e.max_deviation(),
+        "samples": e.rows.len(),
+        "not_counted": "the work of viscosity, density diffusion and damping, and the DEM contacts' elastic energy",
+    })
 }
 
 /// The CPU's model name (Linux), or "cpu".

@@ -81,6 +81,7 @@ fn surge_front_curves_agree_within_one_percent() {
             quiet: true,
             backend,
             wall_limit: None,
+            step_floor: sph::scene::DEFAULT_STEP_FLOOR,
         };
         run_tank::<f32, WendlandC2>(&setup, &o).unwrap().front
     };

@@ -34,6 +34,7 @@ fn taylor_green_vortex_decays_at_the_viscous_rate<T: Real>(backend: Backend) {
         quiet: true,
         backend,
         wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     };
     let r = run_taylor_green::<T, QuinticSpline>(&setup, &opts, 50).unwrap();
     let rate = r.fitted_decay_rate();
@@ -75,6 +76,7 @@ fn periodic_particles_stay_in_the_box() {
         quiet: true,
         backend: Backend::Cpu,
         wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     };
     let r = run_taylor_green::<f64, QuinticSpline>(&setup, &opts, 10).unwrap();
     let x = r.tgv.positions();
@@ -102,6 +104,7 @@ fn edac_dam_break_follows_martin_moyce<T: Real>(backend: Backend) {
         quiet: true,
         backend,
         wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     };
     let r = run_tank::<T, WendlandC2>(&setup, &opts).unwrap();
     let errs = surge_front_errors(&r.front, setup.gravity);
@@ -132,6 +135,7 @@ fn lid_driven_cavity_matches_ghia_on_the_centre_line() {
         quiet: true,
         backend: Backend::Cpu,
         wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     };
     let r = run_cavity::<f64, QuinticSpline>(&setup, &opts).unwrap();
     let (max, mean) = r.cavity.ghia_errors().unwrap();

@@ -332,6 +332,7 @@ fn settled_pile() {
         quiet: true,
         backend: Backend::Cpu,
         wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     };
     let r = run_granular(case, &opts, 30.0, 0.01).unwrap();
     let released = r.energy[0].2 - r.energy.last().unwrap().2;

@@ -60,6 +60,7 @@ fn beam_options(t_end: f64, backend: Backend) -> RunOptions {
         quiet: true,
         backend,
         wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     }
 }
 

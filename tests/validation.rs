@@ -22,6 +22,7 @@ fn opts(t_end: f64) -> RunOptions {
         quiet: true,
         backend: Backend::Cpu,
         wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     }
 }
 

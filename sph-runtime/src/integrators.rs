@@ -165,8 +165,10 @@ impl StepSize {
 }
 
 /// What a run did.
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Debug, Default)]
 pub struct RunStats {
+    /// The energy budget, where the run recorded one (`energy::EnergyBudget`).
+    pub energy: Option<crate::energy::EnergyLog>,
     pub time_steps: u64,
     pub rhs_evaluations: u64,
     pub wall_seconds: f64,
@@ -256,6 +258,41 @@ pub(crate) fn check_end_time(t_end: f64) -> Result<()> {
     Ok(())
 }
 
+/// Whether a step of `dt` is below the crawl guard's floor (`Scene::step_floor` times the
+/// first step).
+pub fn crawling<T: Real, const D: usize, K: Kernel>(
+    scene: &Scene<T, D, K>,
+    first_dt: f64,
+    dt: f64,
+) -> bool {
+    scene.step_floor > 0.0 && dt < scene.step_floor * first_dt
+}
+
+/// The crawl guard: an error naming the fastest and the most accelerated particle when the
+/// step `dt` (as the step-size rule chose it, before landing) is below the floor.
+pub fn check_crawl<T: Real, const D: usize, K: Kernel>(
+    scene: &Scene<T, D, K>,
+    first_dt: f64,
+    dt: f64,
+    time: f64,
+    step: u64,
+) -> Result<()> {
+    if !crawling(scene, first_dt, dt) {
+        return Ok(());
+    }
+    let (fastest, accelerated) = scene.extremes();
+    Err(crate::Error::Crawl(Box::new(crate::error::Crawl {
+        dt,
+        floor: scene.step_floor * first_dt,
+        fraction: scene.step_floor,
+        first_dt,
+        time,
+        step,
+        fastest,
+        accelerated,
+    })))
+}
+
 /// Runs the scene from t = 0 to `t_end` on the CPU. The watchdog checks every field after
 /// every step and stops with the first non-finite value; callbacks see the state after
 /// each step, and steps land on the times callbacks ask for (`Callback::next_time`).
@@ -279,6 +316,7 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
         c.start(scene, &state)?;
     }
     let mut fresh = false;
+    let first_dt = step.dt(scene);
     let mut adaptive = match integrator {
         Integrator::DormandPrince54(tol) => Some(Adaptive::<T>::new(tol, step.dt(scene))),
         _ => None,
@@ -293,10 +331,15 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
             let dt = a.step(scene, max, state.t)?;
             let rhs = scene.times.neighbor_search + scene.times.interactions - before;
             scene.times.integration += start.elapsed().as_secs_f64() - rhs;
+            if dt < remaining {
+                check_crawl(scene, first_dt, dt, state.t, state.step)?;
+            }
             (dt, dt >= remaining)
         } else {
             let dt_start = Instant::now();
-            let (dt, landed) = land(step.dt(scene), remaining);
+            let ruled = step.dt(scene);
+            check_crawl(scene, first_dt, ruled, state.t, state.step)?;
+            let (dt, landed) = land(ruled, remaining);
             scene.times.integration += dt_start.elapsed().as_secs_f64();
             if dt.is_nan() || dt <= 0.0 {
                 return input(format!("the step size became {dt} at t = {}", state.t));

@@ -84,3 +84,47 @@ impl<K: Kernel, T: Real> KernelAt<K, T> {
         (self.norm_w, self.norm_dw)
     }
 }
+
+/// The smallest h / dp at which kernel `K` sums to one within 5 % over a square (cubic)
+/// lattice of spacing dp, at that h / dp and every larger one up to 2.5, and the number of
+/// lattice points (the particle itself included) its support then holds. Fewer neighbours
+/// than that and no placement of particles gives an SPH sum of useful accuracy.
+/// Wendland C2: 0.95 and 9 in 2D, 27 in 3D; cubic spline 0.75 and 9, 19; quintic 0.65 and
+/// 9, 33 (the kernel tests check these).
+pub fn lattice_requirement<K: Kernel>(dim: usize) -> (f64, usize) {
+    let lattice = |hq: f64| {
+        let n = (K::SUPPORT * hq).ceil() as i64;
+        let norm = K::sigma(dim) / hq.powi(dim as i32);
+        let (mut sum, mut count) = (0.0, 0);
+        let range = || -n..=n;
+        let mut visit = |r2: i64| {
+            let q = (r2 as f64).sqrt() / hq;
+            if q < K::SUPPORT {
+                sum += norm * K::shape(q);
+                count += 1;
+            }
+        };
+        for i in range() {
+            for j in range() {
+                if dim == 2 {
+                    visit(i * i + j * j);
+                } else {
+                    for k in range() {
+                        visit(i * i + j * j + k * k);
+                    }
+                }
+            }
+        }
+        (sum, count)
+    };
+    let mut best = (2.5, lattice(2.5).1);
+    for step in (0..=40).rev() {
+        let hq = 0.5 + 0.05 * step as f64;
+        let (sum, count) = lattice(hq);
+        if (sum - 1.0).abs() >= 0.05 {
+            break;
+        }
+        best = ((hq * 100.0).round() / 100.0, count);
+    }
+    best
+}

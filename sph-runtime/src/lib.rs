@@ -5,6 +5,7 @@
 pub mod adaptive;
 pub mod callbacks;
 pub mod dsl;
+pub mod energy;
 pub mod error;
 #[cfg(feature = "gpu")]
 pub mod gpu;

@@ -250,6 +250,9 @@ pub struct PassUsage {
     pub is_pair: bool,
     /// A pair pass in the initial configuration (reference positions, fixed neighbours).
     pub initial: bool,
+    /// A pair pass whose terms read the kernel (W or its gradient): an SPH sum, which
+    /// needs enough neighbours (`Scene::prepare` checks them).
+    pub uses_kernel: bool,
 }
 
 /// The types a pair pass is monomorphised over: particle system, neighbour system, terms.
@@ -386,6 +389,7 @@ where
             writes: P::writes(),
             is_pair: true,
             initial: P::INITIAL,
+            uses_kernel: P::USES_W || P::USES_DW,
         }
     }
     fn as_any(&self) -> &dyn Any {
@@ -428,6 +432,7 @@ where
             writes: U::writes(),
             is_pair: false,
             initial: false,
+            uses_kernel: false,
         }
     }
     fn as_any(&self) -> &dyn Any {
@@ -462,7 +467,41 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub times: PhaseTimes,
     /// The periodic axes, if any (`Scene::set_periodic`).
     pub periodic: Option<Periodic>,
+    /// The crawl guard: a run stops once its step size falls below this fraction of its
+    /// first step (0 turns the guard off). See `DEFAULT_STEP_FLOOR`.
+    pub step_floor: f64,
+    /// Where the first non-finite value of the current step was born (see `rhs`).
+    born: std::sync::Mutex<Option<Born>>,
+    /// Per pass: (system, fields written, fields read of a, (b, fields read of b)).
+    pass_fields: Vec<PassFields>,
+    /// The forms of stored energy the methods define (`Scene::add_energy`).
+    pub(crate) energy_forms: Vec<crate::energy::EnergyForm<T, D>>,
     prepared: bool,
+}
+
+/// The crawl guard's default floor, as a fraction of the first step. A weakly compressible
+/// fluid keeps |v| below c0 / 10 (Monaghan 1994), so its CFL step dt = cfl h / (c0 + |v|)
+/// stays within 10 % of the first one (a dam break's impact jets reach 0.15 c0); the fixed
+/// limits (gravity, viscosity) bound every step alike, and structures and grains step at a
+/// fixed rate. A step ten times smaller than the first means |v| near 9 c0: the run has
+/// left its model and would only crawl towards the end (the dam break at CFL 3 does, at
+/// 2 % of its first step).
+pub const DEFAULT_STEP_FLOOR: f64 = 0.1;
+
+struct PassFields {
+    a: usize,
+    writes: u64,
+    reads_a: u64,
+    b: Option<(usize, u64)>,
+}
+
+/// The first non-finite value of a step: system, field, particle and what wrote it.
+#[derive(Clone, Debug)]
+struct Born {
+    system: usize,
+    field: usize,
+    particle: usize,
+    origin: String,
 }
 
 impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
@@ -481,6 +520,10 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             rhs_evaluations: 0,
             times: PhaseTimes::default(),
             periodic: None,
+            step_floor: DEFAULT_STEP_FLOOR,
+            born: std::sync::Mutex::new(None),
+            pass_fields: Vec::new(),
+            energy_forms: Vec::new(),
             prepared: false,
         })
     }
@@ -780,10 +823,28 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 s.system.allocate(i);
             }
         }
+        self.pass_fields = self
+            .passes
+            .iter()
+            .map(|p| {
+                let u = p.usage();
+                let fa = self.slots[u.a].system.fields();
+                PassFields {
+                    a: u.a,
+                    writes: mask_of(fa, &u.writes),
+                    reads_a: mask_of(fa, &u.reads_a),
+                    b: u
+                        .b
+                        .map(|b| (b, mask_of(self.slots[b].system.fields(), &u.reads_b))),
+                }
+            })
+            .collect();
+        *self.born.lock().unwrap() = None;
         self.check_finite(0.0, 0)?;
         self.find_initial_neighbors();
         self.run_setup();
         self.check_finite(0.0, 0)?;
+        self.check_neighbor_counts()?;
         if let Some(p) = &self.periodic {
             for s in &self.slots {
                 for (i, x) in s.system.positions().iter().enumerate() {
@@ -799,6 +860,65 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             }
         }
         self.prepared = true;
+        Ok(())
+    }
+
+    /// Refuses a scene whose kernel support holds too few neighbours for an SPH sum: per
+    /// moving system with kernel passes, the best-surrounded particle must see at least the
+    /// count a square lattice gives at the kernel's smallest working h / dp
+    /// (`kernel::lattice_requirement`). The best one, because surface particles see fewer.
+    fn check_neighbor_counts(&self) -> Result<()> {
+        let (need_h, need) = crate::kernel::lattice_requirement::<K>(D);
+        for (a, slot) in self.slots.iter().enumerate() {
+            if !slot.moves() || slot.system.is_empty() {
+                continue;
+            }
+            let mut current: Vec<usize> = Vec::new();
+            let mut initial: Vec<usize> = Vec::new();
+            for p in self.passes.iter().chain(&self.setup_passes) {
+                let u = p.usage();
+                if let (true, true, Some(b)) = (u.a == a, u.uses_kernel, u.b) {
+                    let list = if u.initial { &mut initial } else { &mut current };
+                    if !list.contains(&b) {
+                        list.push(b);
+                    }
+                }
+            }
+            if current.is_empty() && initial.is_empty() {
+                continue;
+            }
+            let x = slot.system.positions();
+            let reference = slot.reference_positions();
+            let best = (0..slot.system.len())
+                .into_par_iter()
+                .map(|i| {
+                    let mut n = 0;
+                    for &b in &current {
+                        self.slots[b].grid.for_each_neighbor(&x[i], |_, _, _| n += 1);
+                    }
+                    if reference.is_some() {
+                        for &b in &initial {
+                            n += slot.initial_neighbors(b).map_or(0, |l| l.neighbors(i).len());
+                        }
+                    }
+                    n
+                })
+                .max()
+                .unwrap_or(0);
+            if best < need {
+                let kernel = K::NAME;
+                return input(format!(
+                    "system `{}`: the particle with the most neighbours has {best} within the kernel's support \
+                     (radius {:.4e} = {} h, h = {:.4e}), but an SPH sum with {kernel} in {D}D needs at least {need} \
+                     (a square lattice has them from h / dp = {need_h}): raise the smoothing length to at least \
+                     {need_h} times the particle spacing",
+                    slot.name,
+                    self.kernel.radius.f64(),
+                    K::SUPPORT,
+                    self.kernel.h.f64()
+                ));
+            }
+        }
         Ok(())
     }
 
@@ -872,8 +992,9 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             }
         }
         let searched = std::time::Instant::now();
-        for p in &self.passes {
+        for (i, p) in self.passes.iter().enumerate() {
             p.run(&mut self.slots, &self.kernel);
+            self.note_non_finite(i);
         }
         self.times.neighbor_search += (searched - start).as_secs_f64();
         self.times.interactions += searched.elapsed().as_secs_f64();
@@ -881,9 +1002,63 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         Ok(())
     }
 
-    /// The watchdog: the first non-finite value, by system, field (in declaration order)
-    /// and particle.
+    /// After pass `pass` of `rhs`: the first non-finite value it wrote, if it is the
+    /// step's first. A value read already non-finite was born where the integrator wrote
+    /// the state (every pass before was checked). Costs a scan of what the pass wrote.
+    fn note_non_finite(&self, pass: usize) {
+        let mut born = self.born.lock().unwrap();
+        if born.is_some() {
+            return;
+        }
+        let f = &self.pass_fields[pass];
+        let first_bad = |slot: usize, mask: u64| {
+            let s = &self.slots[slot].system;
+            (0..s.fields().len())
+                .filter(|&i| mask & (1 << i) != 0 && s.is_allocated(i))
+                .find_map(|i| s.field_data(i).first_non_finite().map(|(p, _)| (slot, i, p)))
+        };
+        let Some((system, field, particle)) = first_bad(f.a, f.writes) else {
+            return;
+        };
+        let read = first_bad(f.a, f.reads_a & !f.writes)
+            .or_else(|| f.b.and_then(|(b, mask)| first_bad(b, mask)));
+        *born = Some(match read {
+            Some((system, field, particle)) => Born {
+                system,
+                field,
+                particle,
+                origin: "the time integration (finite at the step's start)".into(),
+            },
+            None => Born {
+                system,
+                field,
+                particle,
+                origin: format!("the pass `{}`", self.passes[pass].describe(&self.slots)),
+            },
+        });
+    }
+
+    /// The watchdog: the first non-finite value. Where a pass of the last step wrote one,
+    /// the field, particle and pass it was born in; otherwise (the initial data, or a value
+    /// the integrator made) the first by system, field in declaration order and particle.
     pub fn check_finite(&self, time: f64, step: u64) -> Result<()> {
+        if let Some(b) = self.born.lock().unwrap().take() {
+            let s = &self.slots[b.system];
+            let data = s.system.field_data(b.field);
+            let value = (0..data.components())
+                .map(|c| data.get(b.particle, c).f64())
+                .find(|v| !v.is_finite())
+                .unwrap_or(f64::NAN);
+            return Err(Error::NonFinite {
+                system: s.name.clone(),
+                field: s.system.fields()[b.field].name.to_string(),
+                particle: b.particle,
+                value,
+                time,
+                step,
+                origin: Some(b.origin),
+            });
+        }
         for s in &self.slots {
             let fields = s.system.fields();
             let bad = (0..fields.len())
@@ -899,6 +1074,14 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                     value: value.f64(),
                     time,
                     step,
+                    origin: Some(
+                        if step == 0 {
+                            "the initial data (or a set-up pass)"
+                        } else {
+                            "the time integration"
+                        }
+                        .into(),
+                    ),
                 });
             }
         }
@@ -921,6 +1104,51 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                     .sum::<usize>()
             })
             .sum()
+    }
+
+    /// (system, particle, value) of the fastest particle and of the one with the largest
+    /// acceleration (the velocity's derivative as the last evaluation left it), over the
+    /// moving systems: what the crawl guard reports.
+    #[allow(clippy::type_complexity)]
+    pub fn extremes(
+        &self,
+    ) -> (
+        Option<(String, usize, f64)>,
+        Option<(String, usize, f64)>,
+    ) {
+        let mut best: [Option<(String, usize, f64)>; 2] = [None, None];
+        for s in &self.slots {
+            let fields = s.system.fields();
+            let Some(v) = fields.iter().position(|f| f.role == Role::Velocity) else {
+                continue;
+            };
+            let dv = crate::system::derivative_index(fields, v);
+            for (k, field) in [Some(v), dv].into_iter().enumerate() {
+                let Some(field) = field.filter(|&f| s.system.is_allocated(f)) else {
+                    continue;
+                };
+                let data = s.system.field_data(field);
+                let norm = |i: usize| {
+                    (0..data.components())
+                        .map(|c| data.get(i, c).f64().powi(2))
+                        .sum::<f64>()
+                        .sqrt()
+                };
+                let top = (0..data.len())
+                    .map(|i| (i, norm(i)))
+                    .fold(None, |m: Option<(usize, f64)>, (i, x)| match m {
+                        Some((_, y)) if !(x > y) => m,
+                        _ => Some((i, x)),
+                    });
+                if let Some((i, x)) = top {
+                    if best[k].as_ref().is_none_or(|b| x > b.2) {
+                        best[k] = Some((s.name.clone(), i, x));
+                    }
+                }
+            }
+        }
+        let [fastest, accelerated] = best;
+        (fastest, accelerated)
     }
 
     pub fn max_speed(&self) -> T {

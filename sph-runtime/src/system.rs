@@ -110,8 +110,9 @@ impl<T: Real, const D: usize> FieldData<'_, T, D> {
     }
     /// The first particle with a non-finite component, if any.
     pub fn first_non_finite(&self) -> Option<(usize, T)> {
+        use rayon::prelude::*;
         let c = self.components();
-        (0..self.len()).find_map(|i| {
+        (0..self.len()).into_par_iter().with_min_len(4096).find_map_first(|i| {
             (0..c)
                 .map(|k| self.get(i, k))
                 .find(|x| !x.is_finite())

@@ -3,6 +3,7 @@
 
 use super::tank::{escaped, front, TankScene, TankSetup, MARTIN_MOYCE_A};
 use crate::callbacks::{Callback, Progress, RunState, SaveSolution};
+use crate::energy::EnergyBudget;
 use crate::integrators::{run_on, Backend, Integrator, RunStats, StepSize};
 use crate::{Kernel, Real, Result, Scene};
 use std::path::PathBuf;
@@ -18,6 +19,8 @@ pub struct RunOptions {
     pub backend: Backend,
     /// Stop with an error after this many seconds of wall time.
     pub wall_limit: Option<f64>,
+    /// The crawl guard's floor, a fraction of the first step (`Scene::step_floor`).
+    pub step_floor: f64,
 }
 
 /// Stops a run that has taken longer than its wall-time limit.
@@ -94,6 +97,7 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
     step: StepSize,
     probe: &mut dyn Callback<T, D, K>,
 ) -> Result<RunStats> {
+    scene.step_floor = opts.step_floor;
     let mut progress = Progress::new(opts.quiet);
     let mut saver = opts
         .vtk
@@ -101,22 +105,31 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
         .filter(|(_, dt)| *dt > 0.0)
         .map(|(dir, dt)| SaveSolution::new(dir, *dt));
     let mut limit = opts.wall_limit.map(WallLimit);
-    let mut callbacks: Vec<&mut dyn Callback<T, D, K>> = vec![probe, &mut progress];
+    let mut energy = EnergyBudget::new(opts.t_end / ENERGY_SAMPLES);
+    let mut callbacks: Vec<&mut dyn Callback<T, D, K>> = vec![probe, &mut progress, &mut energy];
     if let Some(s) = saver.as_mut() {
         callbacks.push(s);
     }
     if let Some(l) = limit.as_mut() {
         callbacks.push(l);
     }
-    run_on(
+    let mut stats = run_on(
         opts.backend,
         scene,
         opts.integrator,
         step,
         opts.t_end,
         &mut callbacks,
-    )
+    )?;
+    if let Some((dir, _)) = &opts.vtk {
+        crate::summary::write_csv(&dir.join("energy.csv"), &energy.log.header(), &energy.log.rows)?;
+    }
+    stats.energy = Some(energy.log);
+    Ok(stats)
 }
+
+/// Samples of the energy budget per run (steps land on them, as on the front's).
+pub const ENERGY_SAMPLES: f64 = 200.0;
 
 /// Builds and runs a tank scene to `opts.t_end`.
 pub fn run_tank<T: Real, K: Kernel>(

@@ -102,6 +102,19 @@ pub fn add_solid<T: Real, const D: usize, K: Kernel>(
     scene.setup_update(h, (KernelCorrection,));
     scene.pairs(h, h, (DeformationGradient,));
     scene.update(h, (StVenantKirchhoffStress,));
+    scene.add_energy(h, "elastic", |s: &TlsphSolid<T, D>, i| {
+        let mut f = [0.0; 9];
+        for (c, v) in f.iter_mut().take(D * D).enumerate() {
+            *v = s.f[i][(c / D, c % D)].f64();
+        }
+        s.vol[i].f64()
+            * crate::methods::tlsph::st_venant_kirchhoff_energy(
+                &f[..D * D],
+                D,
+                s.lambda.f64(),
+                s.mu.f64(),
+            )
+    });
     if spec.hourglass > 0.0 {
         scene.pairs(h, h, (StructureMomentum, HourglassPenalty));
     } else {

@@ -4,10 +4,12 @@
 //! the kernel sum. The momentum equation, viscosities and transport velocity are the
 //! shared fluid terms (`crate::fluid`).
 
+mod energy;
 mod average_pressure;
 mod pressure_evolution;
 mod system;
 
+pub use energy::*;
 pub use average_pressure::*;
 pub use pressure_evolution::*;
 pub use system::*;

@@ -8,6 +8,7 @@
 //! particles with Adami's pressure extrapolation (`boundary::AdamiPressureSums`), and the
 //! fluid's pressure acts back on it (`FluidPressureOnStructure`).
 
+mod energy;
 mod clamped;
 mod deformation_gradient;
 mod fluid_coupling;
@@ -17,6 +18,7 @@ mod momentum;
 mod stress;
 mod system;
 
+pub use energy::*;
 pub use clamped::*;
 pub use deformation_gradient::*;
 pub use fluid_coupling::*;

@@ -3,11 +3,13 @@
 //! al. 2010). The pressure gradient, viscosities and gravity are shared with the other
 //! fluids (`crate::fluid`). A scene names the terms it wants; see `sph::scenes::tank`.
 
+mod energy;
 mod continuity;
 mod density_diffusion;
 mod equation_of_state;
 mod system;
 
+pub use energy::*;
 pub use continuity::*;
 pub use density_diffusion::*;
 pub use equation_of_state::*;

@@ -8,7 +8,9 @@ use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Bindin
 use super::Gpu;
 use crate::callbacks::{Callback, RunState};
 use crate::error::{input, Error, Result};
-use crate::integrators::{check_end_time, next_stop, Integrator, RunStats, StepSize, CK_A, CK_B};
+use crate::integrators::{
+    check_crawl, check_end_time, crawling, next_stop, Integrator, RunStats, StepSize, CK_A, CK_B,
+};
 pub use crate::scene::PhaseTimes;
 use crate::scene::Scene;
 use crate::system::{FieldInfo, Role};
@@ -595,6 +597,7 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
         c.start(scene, &state)?;
     }
     let mut dt_estimate = step.dt(scene);
+    let first_dt = dt_estimate;
     while state.t < t_end * (1.0 - 1e-12) {
         let t_stop = next_stop(callbacks, state.t, t_end);
         let remaining = t_stop - state.t;
@@ -631,10 +634,25 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
                 value,
                 time: state.t,
                 step: state.step,
+                // The device checks once per step, after the integrator.
+                origin: None,
             });
         }
         if let Some(dt) = report.failed_dt {
             return input(format!("the step size became {dt} at t = {}", state.t));
+        }
+        // The crawl guard, on the steps the rule chose (a landing step may be short).
+        let ruled = report.dts.len().saturating_sub(usize::from(report.landed));
+        if let Some(k) = report.dts[..ruled]
+            .iter()
+            .position(|&dt| crawling(scene, first_dt, dt))
+        {
+            // The state that comes back is the batch's last; the time and step are the
+            // crawling step's.
+            dev.download(scene)?;
+            let t = t0 + report.dts[..k].iter().sum::<f64>();
+            let n = state.step - report.dts.len() as u64 + k as u64;
+            check_crawl(scene, first_dt, report.dts[k], t, n)?;
         }
         if state.t <= t0 && !report.landed {
             return input(format!("the GPU made no progress at t = {}", state.t));
