@@ -52,18 +52,44 @@ pub trait Callback<T: Real, const D: usize, K: Kernel> {
     }
 }
 
+/// Simulated times at a fixed interval: when the next is, and whether a step reached it.
+#[derive(Clone, Copy, Debug)]
+pub struct Schedule {
+    pub every: f64,
+    pub next: f64,
+}
+
+impl Schedule {
+    pub fn new(every: f64) -> Self {
+        Schedule { every, next: 0.0 }
+    }
+    /// At the start of a run: the first time after t = 0.
+    pub fn start(&mut self) {
+        self.next = self.every;
+    }
+    /// Whether `t` reached the next time (then moved past `t`).
+    pub fn due(&mut self, t: f64) -> bool {
+        let tiny = 1e-9 * self.every.max(1e-300);
+        if t + tiny < self.next {
+            return false;
+        }
+        while self.next <= t + tiny {
+            self.next += self.every;
+        }
+        true
+    }
+}
+
 /// Calls a closure every `every` seconds of simulated time (and at the start and the end).
 pub struct Every<F> {
-    every: f64,
-    next: f64,
+    at: Schedule,
     f: F,
 }
 
 impl<F> Every<F> {
     pub fn new(every: f64, f: F) -> Self {
         Every {
-            every,
-            next: 0.0,
+            at: Schedule::new(every),
             f,
         }
     }
@@ -74,24 +100,21 @@ where
     F: FnMut(&Scene<T, D, K>, &RunState) -> Result<()>,
 {
     fn next_time(&self) -> Option<f64> {
-        Some(self.next)
+        Some(self.at.next)
     }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.next = self.every;
+        self.at.start();
         (self.f)(scene, state)
     }
     fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if state.t + 1e-12 * self.every.max(1e-300) >= self.next {
-            while self.next <= state.t + 1e-12 * self.every {
-                self.next += self.every;
-            }
+        if self.at.due(state.t) {
             return (self.f)(scene, state);
         }
         Ok(())
     }
     fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         // The last step already landed on an output time, or the end needs its own.
-        if self.next - self.every < state.t - 1e-12 * self.every {
+        if self.at.next - self.at.every < state.t - 1e-12 * self.at.every {
             return (self.f)(scene, state);
         }
         Ok(())
@@ -198,8 +221,7 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
 /// keeps one `.pvd` series per system that ParaView opens with its time steps.
 pub struct SaveSolution {
     pub dir: PathBuf,
-    every: f64,
-    next: f64,
+    at: Schedule,
     count: usize,
     series: Vec<Vec<(f64, String)>>,
 }
@@ -208,8 +230,7 @@ impl SaveSolution {
     pub fn new(dir: impl Into<PathBuf>, every: f64) -> Self {
         SaveSolution {
             dir: dir.into(),
-            every,
-            next: 0.0,
+            at: Schedule::new(every),
             count: 0,
             series: Vec::new(),
         }
@@ -236,19 +257,16 @@ impl SaveSolution {
 
 impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SaveSolution {
     fn next_time(&self) -> Option<f64> {
-        Some(self.next)
+        Some(self.at.next)
     }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         std::fs::create_dir_all(&self.dir)
             .map_err(|e| crate::Error::Io(self.dir.display().to_string(), e))?;
-        self.next = self.every;
+        self.at.start();
         self.save(scene, state.t)
     }
     fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if state.t + 1e-9 * self.every >= self.next {
-            while self.next <= state.t + 1e-9 * self.every {
-                self.next += self.every;
-            }
+        if self.at.due(state.t) {
             self.save(scene, state.t)?;
         }
         Ok(())
@@ -259,5 +277,34 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SaveSolution {
             self.save(scene, state.t)?;
         }
         Ok(())
+    }
+}
+
+/// Two callbacks as one (a case's probe and its sensors), each seeing every step it would.
+impl<T: Real, const D: usize, K: Kernel, A, B> Callback<T, D, K> for (A, B)
+where
+    A: Callback<T, D, K>,
+    B: Callback<T, D, K>,
+{
+    fn next_time(&self) -> Option<f64> {
+        match (self.0.next_time(), self.1.next_time()) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+    fn needs_state(&self) -> bool {
+        self.0.needs_state() || self.1.needs_state()
+    }
+    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.0.start(scene, state)?;
+        self.1.start(scene, state)
+    }
+    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.0.step(scene, state)?;
+        self.1.step(scene, state)
+    }
+    fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.0.finish(scene, state)?;
+        self.1.finish(scene, state)
     }
 }

@@ -2,7 +2,7 @@
 //! forms of stored energy a method defines per particle (a fluid's compression, a solid's
 //! strain), summed by the runtime and recorded by the `EnergyBudget` callback.
 
-use crate::callbacks::{Callback, RunState};
+use crate::callbacks::{Callback, RunState, Schedule};
 use crate::error::Result;
 use crate::scene::{DynSystem, Scene};
 use crate::system::{FieldData, Role};
@@ -173,16 +173,14 @@ impl EnergyLog {
 /// Records `Scene::energies` every `every` seconds of simulated time (and at the end).
 pub struct EnergyBudget {
     pub log: EnergyLog,
-    every: f64,
-    next: f64,
+    at: Schedule,
 }
 
 impl EnergyBudget {
     pub fn new(every: f64) -> Self {
         EnergyBudget {
             log: EnergyLog::default(),
-            every,
-            next: 0.0,
+            at: Schedule::new(every),
         }
     }
 
@@ -200,18 +198,15 @@ impl EnergyBudget {
 
 impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for EnergyBudget {
     fn next_time(&self) -> Option<f64> {
-        Some(self.next)
+        Some(self.at.next)
     }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.next = self.every;
+        self.at.start();
         self.sample(scene, state.t);
         Ok(())
     }
     fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if state.t + 1e-9 * self.every >= self.next {
-            while self.next <= state.t + 1e-9 * self.every {
-                self.next += self.every;
-            }
+        if self.at.due(state.t) {
             self.sample(scene, state.t);
         }
         Ok(())

@@ -29,7 +29,15 @@ impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             Error::Input(m) => write!(f, "{m}"),
-            Error::NonFinite { system, field, particle, value, time, step, origin } => {
+            Error::NonFinite {
+                system,
+                field,
+                particle,
+                value,
+                time,
+                step,
+                origin,
+            } => {
                 write!(
                     f,
                     "non-finite value {value} in field `{field}` of system `{system}`, particle {particle}, at t = {time:.6e} s (step {step})"
@@ -74,10 +82,16 @@ impl fmt::Display for Crawl {
             self.dt, self.time, self.step, self.floor, self.fraction, self.first_dt
         )?;
         if let Some((s, i, v)) = &self.fastest {
-            write!(f, "; the fastest particle is {i} of system `{s}` at {v:.4e} m/s")?;
+            write!(
+                f,
+                "; the fastest particle is {i} of system `{s}` at {v:.4e} m/s"
+            )?;
         }
         if let Some((s, i, a)) = &self.accelerated {
-            write!(f, "; the largest acceleration is {a:.4e} m/s^2, particle {i} of system `{s}`")?;
+            write!(
+                f,
+                "; the largest acceleration is {a:.4e} m/s^2, particle {i} of system `{s}`"
+            )?;
         }
         write!(
             f,

@@ -13,6 +13,7 @@ pub mod integrators;
 pub mod kernel;
 pub mod neighbors;
 pub mod periodic;
+pub mod probes;
 pub mod scene;
 pub mod setups;
 pub mod storage;

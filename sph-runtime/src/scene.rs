@@ -833,8 +833,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                     a: u.a,
                     writes: mask_of(fa, &u.writes),
                     reads_a: mask_of(fa, &u.reads_a),
-                    b: u
-                        .b
+                    b: u.b
                         .map(|b| (b, mask_of(self.slots[b].system.fields(), &u.reads_b))),
                 }
             })
@@ -878,7 +877,11 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             for p in self.passes.iter().chain(&self.setup_passes) {
                 let u = p.usage();
                 if let (true, true, Some(b)) = (u.a == a, u.uses_kernel, u.b) {
-                    let list = if u.initial { &mut initial } else { &mut current };
+                    let list = if u.initial {
+                        &mut initial
+                    } else {
+                        &mut current
+                    };
                     if !list.contains(&b) {
                         list.push(b);
                     }
@@ -894,11 +897,15 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 .map(|i| {
                     let mut n = 0;
                     for &b in &current {
-                        self.slots[b].grid.for_each_neighbor(&x[i], |_, _, _| n += 1);
+                        self.slots[b]
+                            .grid
+                            .for_each_neighbor(&x[i], |_, _, _| n += 1);
                     }
                     if reference.is_some() {
                         for &b in &initial {
-                            n += slot.initial_neighbors(b).map_or(0, |l| l.neighbors(i).len());
+                            n += slot
+                                .initial_neighbors(b)
+                                .map_or(0, |l| l.neighbors(i).len());
                         }
                     }
                     n
@@ -1015,7 +1022,11 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             let s = &self.slots[slot].system;
             (0..s.fields().len())
                 .filter(|&i| mask & (1 << i) != 0 && s.is_allocated(i))
-                .find_map(|i| s.field_data(i).first_non_finite().map(|(p, _)| (slot, i, p)))
+                .find_map(|i| {
+                    s.field_data(i)
+                        .first_non_finite()
+                        .map(|(p, _)| (slot, i, p))
+                })
         };
         let Some((system, field, particle)) = first_bad(f.a, f.writes) else {
             return;
@@ -1110,12 +1121,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// acceleration (the velocity's derivative as the last evaluation left it), over the
     /// moving systems: what the crawl guard reports.
     #[allow(clippy::type_complexity)]
-    pub fn extremes(
-        &self,
-    ) -> (
-        Option<(String, usize, f64)>,
-        Option<(String, usize, f64)>,
-    ) {
+    pub fn extremes(&self) -> (Option<(String, usize, f64)>, Option<(String, usize, f64)>) {
         let mut best: [Option<(String, usize, f64)>; 2] = [None, None];
         for s in &self.slots {
             let fields = s.system.fields();
@@ -1134,12 +1140,13 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                         .sum::<f64>()
                         .sqrt()
                 };
-                let top = (0..data.len())
-                    .map(|i| (i, norm(i)))
-                    .fold(None, |m: Option<(usize, f64)>, (i, x)| match m {
+                let top = (0..data.len()).map(|i| (i, norm(i))).fold(
+                    None,
+                    |m: Option<(usize, f64)>, (i, x)| match m {
                         Some((_, y)) if !(x > y) => m,
                         _ => Some((i, x)),
-                    });
+                    },
+                );
                 if let Some((i, x)) = top {
                     if best[k].as_ref().is_none_or(|b| x > b.2) {
                         best[k] = Some((s.name.clone(), i, x));

@@ -112,12 +112,15 @@ impl<T: Real, const D: usize> FieldData<'_, T, D> {
     pub fn first_non_finite(&self) -> Option<(usize, T)> {
         use rayon::prelude::*;
         let c = self.components();
-        (0..self.len()).into_par_iter().with_min_len(4096).find_map_first(|i| {
-            (0..c)
-                .map(|k| self.get(i, k))
-                .find(|x| !x.is_finite())
-                .map(|x| (i, x))
-        })
+        (0..self.len())
+            .into_par_iter()
+            .with_min_len(4096)
+            .find_map_first(|i| {
+                (0..c)
+                    .map(|k| self.get(i, k))
+                    .find(|x| !x.is_finite())
+                    .map(|x| (i, x))
+            })
     }
 }
 

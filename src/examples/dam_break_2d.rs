@@ -3,11 +3,14 @@
 //! By default TrixiParticles' example (H = 0.6 m, W = 2H, floor 5.366 H); with
 //! `--geometry martin-moyce` the experiment of Martin & Moyce (1952), whose surge front is
 //! compared with the measurements. Writes the VTK series (open `fluid.pvd` and `wall.pvd`
-//! in ParaView), `surge_front.csv` and `summary.json`.
+//! in ParaView), `surge_front.csv`, `pressure_sensors.csv` (the right wall's gauges),
+//! `energy.csv` and `summary.json`.
 
 use super::{report_speed, Summary};
 use crate::cli::TankArgs;
-use crate::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors};
+use crate::scenes::cases::{
+    martin_moyce_time, run_tank_with_sensors, sensor_signal, surge_front_errors,
+};
 use crate::scenes::tank::TankSetup;
 use crate::{Kernel, Real, Result};
 use clap::{Parser, ValueEnum};
@@ -74,7 +77,12 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         Some((&out, if mm { 0.01 } else { 0.02 })),
     );
     let threads = a.run.threads()?;
-    let result = a.run.pool()?.install(|| run_tank::<T, K>(&setup, &opts))?;
+    // The sensors sampled every 0.01 sqrt(H / g), as TrixiParticles' validation does.
+    let time_scale = (setup.fluid_size[1] / setup.gravity).sqrt();
+    let result = a
+        .run
+        .pool()?
+        .install(|| run_tank_with_sensors::<T, K>(&setup, &opts, Some(0.01 * time_scale)))?;
 
     // surge_front.csv, thinned to at most about 2000 rows.
     let every = (result.front.len() / 2000).max(1);
@@ -100,6 +108,33 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     );
     s.insert("particle_spacing".into(), json!(setup.spacing));
     s.insert("escaped_particles".into(), json!(result.max_escaped));
+    s.insert(
+        "max_density_deviation".into(),
+        json!(result.max_density_deviation),
+    );
+    if let Some(sensors) = &result.sensors {
+        crate::summary::write_csv(
+            &out.join("pressure_sensors.csv"),
+            &sensors.header(),
+            &sensors.rows,
+        )?;
+        let scale = setup.rho0 * setup.gravity * setup.fluid_size[1];
+        let signals: serde_json::Map<String, serde_json::Value> = sensors
+            .sensors
+            .iter()
+            .enumerate()
+            .map(|(k, sensor)| {
+                let series: Vec<(f64, f64)> =
+                    sensors.rows.iter().map(|r| (r[0], r[k + 1])).collect();
+                let signal = sensor_signal(&series, scale, time_scale);
+                (sensor.name.clone(), json!(signal))
+            })
+            .collect();
+        s.insert(
+            "pressure_sensors".into(),
+            json!({"units": "pressure / (rho0 g H), time / sqrt(H / g)", "signals": signals}),
+        );
+    }
     if mm {
         let errs = surge_front_errors(&result.front, setup.gravity);
         let max = errs.iter().map(|e| e.3).fold(0.0, f64::max);

@@ -5,6 +5,7 @@ use super::tank::{escaped, front, TankScene, TankSetup, MARTIN_MOYCE_A};
 use crate::callbacks::{Callback, Progress, RunState, SaveSolution};
 use crate::energy::EnergyBudget;
 use crate::integrators::{run_on, Backend, Integrator, RunStats, StepSize};
+use crate::probes::{PressureSensors, Sensor};
 use crate::{Kernel, Real, Result, Scene};
 use std::path::PathBuf;
 
@@ -49,11 +50,17 @@ pub struct CaseResult<T: Real, K: Kernel> {
     pub front: Vec<(f64, f64)>,
     /// Largest number of fluid particles outside the tank at any sample time.
     pub max_escaped: usize,
+    /// Largest |rho / rho0 - 1| of any fluid particle at any sample time.
+    pub max_density_deviation: f64,
+    /// The wall pressure sensors, where the run sampled them.
+    pub sensors: Option<PressureSensors<2>>,
 }
 
 struct Probe {
     front: Vec<(f64, f64)>,
     max_escaped: usize,
+    max_density_deviation: f64,
+    rho0: f64,
     fluid: usize,
     tank_size: [f64; 2],
     every: f64,
@@ -85,6 +92,13 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
         let x = scene.slots[self.fluid].system.positions();
         self.front.push((state.t, front(x)));
         self.max_escaped = self.max_escaped.max(escaped(x, self.tank_size));
+        if let Some(crate::FieldData::Scalar(rho)) = scene.field(self.fluid, "rho") {
+            let dev = rho
+                .iter()
+                .map(|r| (r.f64() / self.rho0 - 1.0).abs())
+                .fold(0.0, f64::max);
+            self.max_density_deviation = self.max_density_deviation.max(dev);
+        }
         Ok(())
     }
 }
@@ -122,7 +136,11 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
         &mut callbacks,
     )?;
     if let Some((dir, _)) = &opts.vtk {
-        crate::summary::write_csv(&dir.join("energy.csv"), &energy.log.header(), &energy.log.rows)?;
+        crate::summary::write_csv(
+            &dir.join("energy.csv"),
+            &energy.log.header(),
+            &energy.log.rows,
+        )?;
     }
     stats.energy = Some(energy.log);
     Ok(stats)
@@ -136,6 +154,66 @@ pub fn run_tank<T: Real, K: Kernel>(
     setup: &TankSetup,
     opts: &RunOptions,
 ) -> Result<CaseResult<T, K>> {
+    run_tank_with_sensors(setup, opts, None)
+}
+
+/// The wall pressure sensors of De Courcy et al. (2024), as TrixiParticles'
+/// `validation/dam_break_2d` places them (Lobovsky et al. 2014's gauges): on the right
+/// wall, 8.4 mm segments centred at y = 6, 30, 60 and 160 mm for H = 0.6 m, scaled by
+/// H / 0.6 m.
+pub fn wall_sensors(setup: &TankSetup) -> Vec<Sensor<2>> {
+    let scale = setup.fluid_size[1] / 0.6;
+    let x = setup.tank_size[0];
+    [6e-3, 30e-3, 60e-3, 160e-3]
+        .iter()
+        .enumerate()
+        .map(|(k, y)| Sensor {
+            name: format!("P{}", k + 1),
+            from: [x, (y - 4.2e-3) * scale],
+            to: [x, (y + 4.2e-3) * scale],
+        })
+        .collect()
+}
+
+/// What the battery checks of a sensor's signal `(t, p)`, in units of rho0 g H and of
+/// the time scale sqrt(H / g): the first arrival (where p first exceeds 0.3 rho0 g H, an
+/// impact's rise: the column's own hydrostatic pressure at a gauge before the front arrives
+/// is zero), the peak within 0.5 time units after it, and the largest isolated spike (a
+/// sample above both its neighbours by that much).
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct SensorSignal {
+    pub arrival: Option<f64>,
+    pub peak: f64,
+    pub largest_spike: f64,
+}
+
+pub fn sensor_signal(series: &[(f64, f64)], pressure_scale: f64, time_scale: f64) -> SensorSignal {
+    let p: Vec<f64> = series.iter().map(|s| s.1 / pressure_scale).collect();
+    let t: Vec<f64> = series.iter().map(|s| s.0 / time_scale).collect();
+    let first = p.iter().position(|&p| p > 0.3);
+    let arrival = first.map(|i| t[i]);
+    let peak = first.map_or(0.0, |i| {
+        (i..p.len())
+            .take_while(|&k| t[k] <= t[i] + 0.5)
+            .map(|k| p[k])
+            .fold(0.0, f64::max)
+    });
+    let largest_spike = (1..p.len().saturating_sub(1))
+        .map(|k| p[k] - p[k - 1].max(p[k + 1]))
+        .fold(0.0, f64::max);
+    SensorSignal {
+        arrival,
+        peak,
+        largest_spike,
+    }
+}
+
+/// As `run_tank`, sampling the `wall_sensors` every `sensors` seconds where given.
+pub fn run_tank_with_sensors<T: Real, K: Kernel>(
+    setup: &TankSetup,
+    opts: &RunOptions,
+    sensors: Option<f64>,
+) -> Result<CaseResult<T, K>> {
     let mut tank = setup.build::<T, K>()?;
     let step = StepSize {
         cfl: opts.cfl,
@@ -147,17 +225,30 @@ pub fn run_tank<T: Real, K: Kernel>(
     let mut probe = Probe {
         front: Vec::new(),
         max_escaped: 0,
+        max_density_deviation: 0.0,
+        rho0: setup.rho0,
         fluid: tank.fluid,
         tank_size: setup.tank_size,
         every: opts.t_end / FRONT_SAMPLES,
         next: 0.0,
     };
-    let stats = run_scene(&mut tank.scene, opts, step, &mut probe)?;
+    let (stats, sensors) = match sensors {
+        Some(every) => {
+            let sensors = PressureSensors::new(tank.fluid, wall_sensors(setup), every)?;
+            let mut both = (probe, sensors);
+            let stats = run_scene(&mut tank.scene, opts, step, &mut both)?;
+            probe = both.0;
+            (stats, Some(both.1))
+        }
+        None => (run_scene(&mut tank.scene, opts, step, &mut probe)?, None),
+    };
     Ok(CaseResult {
         tank,
         stats,
         front: probe.front,
         max_escaped: probe.max_escaped,
+        max_density_deviation: probe.max_density_deviation,
+        sensors,
     })
 }
 

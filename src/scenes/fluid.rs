@@ -290,11 +290,7 @@ pub fn add_edac<T: Real, const D: usize, K: Kernel>(
     scene.update(f, (UseSummationDensity,));
     scene.add_energy(f, "compressive", |s: &EdacFluid<T, D>, i| {
         s.m[i].f64() / s.rho[i].f64()
-            * crate::methods::edac::acoustic_energy_density(
-                s.p[i].f64(),
-                s.rho0.f64(),
-                s.c0.f64(),
-            )
+            * crate::methods::edac::acoustic_energy_density(s.p[i].f64(), s.rho0.f64(), s.c0.f64())
     });
     if let Some(w) = w {
         add_wall(scene, w, f, t.no_slip);

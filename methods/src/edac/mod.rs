@@ -4,12 +4,12 @@
 //! the kernel sum. The momentum equation, viscosities and transport velocity are the
 //! shared fluid terms (`crate::fluid`).
 
-mod energy;
 mod average_pressure;
+mod energy;
 mod pressure_evolution;
 mod system;
 
-pub use energy::*;
 pub use average_pressure::*;
+pub use energy::*;
 pub use pressure_evolution::*;
 pub use system::*;

@@ -8,9 +8,9 @@
 //! particles with Adami's pressure extrapolation (`boundary::AdamiPressureSums`), and the
 //! fluid's pressure acts back on it (`FluidPressureOnStructure`).
 
-mod energy;
 mod clamped;
 mod deformation_gradient;
+mod energy;
 mod fluid_coupling;
 mod hourglass;
 mod kernel_correction;
@@ -18,9 +18,9 @@ mod momentum;
 mod stress;
 mod system;
 
-pub use energy::*;
 pub use clamped::*;
 pub use deformation_gradient::*;
+pub use energy::*;
 pub use fluid_coupling::*;
 pub use hourglass::*;
 pub use kernel_correction::*;

@@ -3,14 +3,14 @@
 //! al. 2010). The pressure gradient, viscosities and gravity are shared with the other
 //! fluids (`crate::fluid`). A scene names the terms it wants; see `sph::scenes::tank`.
 
-mod energy;
 mod continuity;
 mod density_diffusion;
+mod energy;
 mod equation_of_state;
 mod system;
 
-pub use energy::*;
 pub use continuity::*;
 pub use density_diffusion::*;
+pub use energy::*;
 pub use equation_of_state::*;
 pub use system::*;
