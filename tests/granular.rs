@@ -315,6 +315,7 @@ fn elastic_collisions_conserve_energy() {
 #[test]
 fn settled_pile() {
     use sph::scenes::cases::RunOptions;
+    use sph::scenes::granular::potential_energy;
     use sph::scenes::granular_cases::{run_granular, RockTankSetup};
     let setup = RockTankSetup {
         tank: [0.2, 0.3],
@@ -334,8 +335,8 @@ fn settled_pile() {
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
     };
-    let r = run_granular(case, &opts, 30.0, 0.01).unwrap();
-    let released = r.energy[0].2 - r.energy.last().unwrap().2;
+    let r = run_granular(case, &opts, 30.0).unwrap();
+    let released = r.initial_potential - potential_energy(r.case.grains());
     let ke = r.case.kinetic_energy();
     let overlap = r.case.largest_overlap_fraction();
     eprintln!(

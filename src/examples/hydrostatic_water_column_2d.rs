@@ -72,6 +72,21 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     );
     s.insert("particle_spacing".into(), json!(setup.spacing));
     s.insert("escaped_particles".into(), json!(result.max_escaped));
+    let wave_speed = (setup.gravity * setup.fluid_size[1]).sqrt();
+    s.insert(
+        "max_speed_over_sqrt_gh".into(),
+        json!(result.max_speed / wave_speed),
+    );
+    // The error once the start's acoustic transient has passed (t = 1 s, or the end of a
+    // shorter run), and at the end: a column at rest keeps it.
+    let settled = result
+        .pressure_l2
+        .iter()
+        .find(|(t, _)| *t >= 1.0f64.min(t_end) - 1e-9)
+        .map(|p| p.1);
+    s.insert("pressure_l2_at_1s".into(), json!(settled));
+    let rows: Vec<Vec<f64>> = result.pressure_l2.iter().map(|(t, e)| vec![*t, *e]).collect();
+    crate::summary::write_csv(&out.join("pressure_l2.csv"), "time,pressure_l2", &rows)?;
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(
         "pressure: relative L2 error {:.2} % against rho0 g (H - y); mean error {:.2} % of rho0 g H",

@@ -7,7 +7,7 @@
 
 use super::{report_speed, Summary};
 use crate::cli::{FlowArgs, RunArgs};
-use crate::scenes::cavity::{run_cavity, CavitySetup, GHIA_RE100_U};
+use crate::scenes::cavity::{ghia_reference, run_cavity, CavitySetup};
 use crate::{Kernel, Real, Result};
 use clap::Parser;
 use serde_json::json;
@@ -80,19 +80,20 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
                 "errors".into(),
                 json!({ "centerline_u_max": max, "centerline_u_mean": mean }),
             );
-            let ys: Vec<f64> = GHIA_RE100_U.iter().map(|g| g.0).collect();
+            let reference = ghia_reference(setup.reynolds).unwrap_or(&[]);
+            let ys: Vec<f64> = reference.iter().map(|g| g.0).collect();
             let us = c.centerline_u(&ys);
             s.insert(
                 "centerline_u_comparison".into(),
-                json!(GHIA_RE100_U
+                json!(reference
                     .iter()
                     .zip(&us)
                     .map(|(g, u)| json!({"y": g.0, "u_ghia": g.1, "u_simulated": u}))
                     .collect::<Vec<_>>()),
             );
             eprintln!(
-                "centre-line u vs Ghia et al. (Re = 100): max difference {:.3} U, mean {:.3} U",
-                max, mean
+                "centre-line u vs Ghia et al. (Re = {}): max difference {:.3} U, mean {:.3} U",
+                setup.reynolds, max, mean
             );
         }
         None => eprintln!(

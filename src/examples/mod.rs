@@ -21,7 +21,9 @@ macro_rules! entry_points {
 
 pub mod channel_flow_2d;
 pub mod dam_break_2d;
+pub mod dem_collapsing_column_3d;
 pub mod dem_impact;
+pub mod dem_rectangular_tank_2d;
 pub mod hydrostatic_water_column_2d;
 pub mod lid_driven_cavity_2d;
 pub mod oscillating_beam_2d;
@@ -53,6 +55,8 @@ pub const STUDY_EXAMPLES: &[(&str, RunFlags)] = &[
     ("channel_flow_2d", channel_flow_2d::run_flags),
     ("oscillating_beam_2d", oscillating_beam_2d::run_flags),
     ("dem_impact", dem_impact::run_flags),
+    ("dem_rectangular_tank_2d", dem_rectangular_tank_2d::run_flags),
+    ("dem_collapsing_column_3d", dem_collapsing_column_3d::run_flags),
 ];
 
 /// Runs an example by name with these flags (as its command line would give them).

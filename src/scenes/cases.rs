@@ -39,6 +39,18 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for WallLimit {
     }
 }
 
+/// A run with nothing to probe (the energy budget and the options' outputs only).
+pub struct NoProbe;
+
+impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for NoProbe {
+    fn needs_state(&self) -> bool {
+        false
+    }
+    fn step(&mut self, _: &Scene<T, D, K>, _: &RunState) -> Result<()> {
+        Ok(())
+    }
+}
+
 /// Samples of the surge front per run: steps land on these times (on the GPU the
 /// particles come back for them), so they are few, and the curve is interpolated.
 pub const FRONT_SAMPLES: f64 = 200.0;
@@ -54,13 +66,20 @@ pub struct CaseResult<T: Real, K: Kernel> {
     pub max_density_deviation: f64,
     /// The wall pressure sensors, where the run sampled them.
     pub sensors: Option<PressureSensors<2>>,
+    /// Largest fluid speed at any sample time.
+    pub max_speed: f64,
+    /// (t, relative L2 error of the pressure against rho0 g (H - y)) at the sample times:
+    /// the column at rest's measure (meaningless once the fluid moves).
+    pub pressure_l2: Vec<(f64, f64)>,
 }
 
 struct Probe {
     front: Vec<(f64, f64)>,
     max_escaped: usize,
     max_density_deviation: f64,
-    rho0: f64,
+    max_speed: f64,
+    pressure_l2: Vec<(f64, f64)>,
+    setup: TankSetup,
     fluid: usize,
     tank_size: [f64; 2],
     every: f64,
@@ -92,12 +111,25 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
         let x = scene.slots[self.fluid].system.positions();
         self.front.push((state.t, front(x)));
         self.max_escaped = self.max_escaped.max(escaped(x, self.tank_size));
+        let rho0 = self.setup.rho0;
         if let Some(crate::FieldData::Scalar(rho)) = scene.field(self.fluid, "rho") {
             let dev = rho
                 .iter()
-                .map(|r| (r.f64() / self.rho0 - 1.0).abs())
+                .map(|r| (r.f64() / rho0 - 1.0).abs())
                 .fold(0.0, f64::max);
             self.max_density_deviation = self.max_density_deviation.max(dev);
+        }
+        self.max_speed = self
+            .max_speed
+            .max(scene.slots[self.fluid].system.max_speed().f64());
+        if let Some(crate::FieldData::Scalar(p)) = scene.field(self.fluid, "p") {
+            let (g, depth) = (self.setup.gravity, self.setup.fluid_size[1]);
+            let profile: Vec<(f64, f64, f64)> = x
+                .iter()
+                .zip(p)
+                .map(|(x, p)| (x[1].f64(), p.f64(), rho0 * g * (depth - x[1].f64())))
+                .collect();
+            self.pressure_l2.push((state.t, pressure_l2_error(&profile)));
         }
         Ok(())
     }
@@ -226,7 +258,9 @@ pub fn run_tank_with_sensors<T: Real, K: Kernel>(
         front: Vec::new(),
         max_escaped: 0,
         max_density_deviation: 0.0,
-        rho0: setup.rho0,
+        max_speed: 0.0,
+        pressure_l2: Vec::new(),
+        setup: setup.clone(),
         fluid: tank.fluid,
         tank_size: setup.tank_size,
         every: opts.t_end / FRONT_SAMPLES,
@@ -248,6 +282,8 @@ pub fn run_tank_with_sensors<T: Real, K: Kernel>(
         front: probe.front,
         max_escaped: probe.max_escaped,
         max_density_deviation: probe.max_density_deviation,
+        max_speed: probe.max_speed,
+        pressure_l2: probe.pressure_l2,
         sensors,
     })
 }

@@ -32,6 +32,38 @@ pub const GHIA_RE100_U: [(f64, f64); 13] = [
     (0.0, 0.0),
 ];
 
+/// Ghia, Ghia & Shin (1982, Table I), Re = 1000: u along the vertical centre line, (y, u).
+pub const GHIA_RE1000_U: [(f64, f64); 17] = [
+    (1.0, 1.0),
+    (0.9766, 0.65928),
+    (0.9688, 0.57492),
+    (0.9609, 0.51117),
+    (0.9531, 0.46604),
+    (0.8516, 0.33304),
+    (0.7344, 0.18719),
+    (0.6172, 0.05702),
+    (0.5, -0.06080),
+    (0.4531, -0.10648),
+    (0.2813, -0.27805),
+    (0.1719, -0.38289),
+    (0.1016, -0.29730),
+    (0.0703, -0.22220),
+    (0.0625, -0.20196),
+    (0.0547, -0.18109),
+    (0.0, 0.0),
+];
+
+/// Ghia et al.'s centre line at this Reynolds number, where stored (100 and 1000).
+pub fn ghia_reference(reynolds: f64) -> Option<&'static [(f64, f64)]> {
+    if (reynolds - 100.0).abs() < 1e-9 {
+        Some(&GHIA_RE100_U)
+    } else if (reynolds - 1000.0).abs() < 1e-9 {
+        Some(&GHIA_RE1000_U)
+    } else {
+        None
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct CavitySetup {
     pub particles_per_side: usize,
@@ -206,17 +238,15 @@ impl<T: Real, K: Kernel> CavityScene<T, K> {
             .collect()
     }
 
-    /// The largest and the mean absolute difference from Ghia et al. at Re = 100, over
-    /// the lid velocity (None for other Reynolds numbers: no reference is stored).
+    /// The largest and the mean absolute difference from Ghia et al. (Re = 100 or 1000),
+    /// over the lid velocity (None for other Reynolds numbers: no reference is stored).
     pub fn ghia_errors(&self) -> Option<(f64, f64)> {
-        if (self.setup.reynolds - 100.0).abs() > 1e-9 {
-            return None;
-        }
-        let ys: Vec<f64> = GHIA_RE100_U.iter().map(|g| g.0).collect();
+        let reference = ghia_reference(self.setup.reynolds)?;
+        let ys: Vec<f64> = reference.iter().map(|g| g.0).collect();
         let u = self.centerline_u(&ys);
         let d: Vec<f64> = u
             .iter()
-            .zip(GHIA_RE100_U.iter())
+            .zip(reference.iter())
             .map(|(u, g)| (u - g.1).abs() / LID_VELOCITY)
             .collect();
         let max = d.iter().copied().fold(0.0, f64::max);

@@ -1,7 +1,7 @@
 //! The granular cases: rocks falling into a rectangular tank (2D) and a collapsing column
 //! of grains (3D), and what their examples write.
 
-use super::cases::{run_scene, RunOptions};
+use super::cases::{run_scene, NoProbe, RunOptions};
 use super::granular::*;
 use crate::callbacks::{Every, RunState};
 use crate::integrators::RunStats;
@@ -320,15 +320,14 @@ pub fn angle_of_repose<T: Real>(g: &DemParticles<T, 3>) -> f64 {
 pub struct GranularResult<T: Real, const D: usize, K: Kernel> {
     pub case: Granular<T, D, K>,
     pub stats: RunStats,
-    /// (t, kinetic, potential) energy.
-    pub energy: Vec<(f64, f64, f64)>,
+    /// The grains' gravitational energy at the start (`stats.energy` has the series).
+    pub initial_potential: f64,
 }
 
 pub fn run_granular<T: Real, const D: usize, K: Kernel>(
     case: Granular<T, D, K>,
     opts: &RunOptions,
     steps_per_contact: f64,
-    every: f64,
 ) -> Result<GranularResult<T, D, K>> {
     if !(steps_per_contact >= 5.0 && steps_per_contact.is_finite()) {
         return input(format!(
@@ -337,18 +336,12 @@ pub fn run_granular<T: Real, const D: usize, K: Kernel>(
     }
     let mut case = case;
     let step = step_size(case.contact_time, steps_per_contact);
-    let grains = case.grains;
-    let mut energy = Vec::new();
-    let mut probe = Every::new(every, |scene: &Scene<T, D, K>, state: &RunState| {
-        let g = scene.get(grains);
-        energy.push((state.t, kinetic_energy(g), potential_energy(g)));
-        Ok(())
-    });
-    let stats = run_scene(&mut case.scene, opts, step, &mut probe)?;
+    let initial_potential = potential_energy(case.grains());
+    let stats = run_scene(&mut case.scene, opts, step, &mut NoProbe)?;
     Ok(GranularResult {
         case,
         stats,
-        energy,
+        initial_potential,
     })
 }
 
@@ -445,7 +438,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     name: &str,
     t_end: f64,
     extra: impl FnOnce(&Granular<T, D, K>) -> Vec<(&'static str, f64)>,
-) -> Result<()> {
+) -> Result<crate::examples::Summary> {
     use serde_json::json;
     let a = &args.run;
     let out = args.run.out_or(name);
@@ -462,9 +455,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     let threads = a.threads()?;
     let r = a
         .pool()?
-        .install(|| run_granular(case, &opts, args.steps_per_contact, t_end / 200.0))?;
-    let rows: Vec<Vec<f64>> = r.energy.iter().map(|e| vec![e.0, e.1, e.2]).collect();
-    crate::summary::write_csv(&out.join("energy.csv"), "time,kinetic,potential", &rows)?;
+        .install(|| run_granular(case, &opts, args.steps_per_contact))?;
     let case = &r.case;
     let mut s = crate::summary::summary(&case.scene, &r.stats, threads, &settings, opts.backend);
     let m = &case.material;
@@ -476,7 +467,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     s.insert("contact_time".into(), json!(case.contact_time));
     s.insert("steps_per_contact".into(), json!(args.steps_per_contact));
     let ke = case.kinetic_energy();
-    let pe0 = r.energy.first().map_or(0.0, |e| e.2);
+    let pe0 = r.initial_potential;
     let pe1 = potential_energy(case.grains());
     s.insert("final_kinetic_energy".into(), json!(ke));
     s.insert("potential_energy_released".into(), json!(pe0 - pe1));
@@ -486,6 +477,18 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     for (k, v) in &extras {
         s.insert((*k).into(), json!(v));
     }
+    // The kinetic energy's decay once the grains have landed: its largest value over the
+    // run's last fifth, relative to the energy released (a settled pile tends to zero).
+    let rows = r.stats.energy.as_ref().map_or(&[][..], |e| &e.rows[..]);
+    let last_fifth = rows
+        .iter()
+        .filter(|row| row[0] >= 0.8 * r.stats.t)
+        .map(|row| row[1])
+        .fold(0.0, f64::max);
+    s.insert(
+        "late_kinetic_energy_over_released".into(),
+        json!(last_fifth / (pe0 - pe1).max(1e-300)),
+    );
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(
         "{} grains, {} steps ({:.1} s wall): kinetic energy {ke:.3e} J of {:.3e} J released, largest overlap {:.2} % of a radius{}",
@@ -500,7 +503,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
             .collect::<String>()
     );
     eprintln!("output in {}", out.display());
-    Ok(())
+    Ok(s)
 }
 
 /// One grain meeting a flat floor head-on, without gravity: a disc (2D) for the linear law,
