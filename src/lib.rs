@@ -9,6 +9,7 @@
 pub use sph_methods as methods;
 pub use sph_runtime::*;
 
+pub mod battery;
 pub mod cli;
 pub mod examples;
 pub mod plot;

@@ -258,6 +258,18 @@ pub(crate) fn check_end_time(t_end: f64) -> Result<()> {
     Ok(())
 }
 
+/// One evaluation before the first step, outside the run's count, so that what callbacks
+/// see at t = 0 has its auxiliary fields (pressure, deformation gradient, stress) from the
+/// initial state, as every later output has. The stepping does not use it.
+pub fn initial_evaluation<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+) -> Result<()> {
+    let rhs0 = scene.rhs_evaluations;
+    scene.rhs()?;
+    scene.rhs_evaluations = rhs0;
+    Ok(())
+}
+
 /// Whether a step of `dt` is below the crawl guard's floor (`Scene::step_floor` times the
 /// first step).
 pub fn crawling<T: Real, const D: usize, K: Kernel>(
@@ -306,6 +318,7 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     check_end_time(t_end)?;
     scene.prepare()?;
     let start = Instant::now();
+    initial_evaluation(scene)?;
     let rhs0 = scene.rhs_evaluations;
     let mut state = RunState::new(t_end, scene.particles());
     let mut stats = RunStats {

@@ -102,6 +102,13 @@ pub fn add_solid<T: Real, const D: usize, K: Kernel>(
     scene.setup_update(h, (KernelCorrection,));
     scene.pairs(h, h, (DeformationGradient,));
     scene.update(h, (StVenantKirchhoffStress,));
+    // The solid's mass is rho_s V0 (it has no per-particle `m`).
+    scene.add_energy(h, "kinetic", |s: &TlsphSolid<T, D>, i| {
+        0.5 * s.rho_s.f64() * s.vol[i].f64() * s.v[i].norm_squared().f64()
+    });
+    scene.add_energy(h, "potential", |s: &TlsphSolid<T, D>, i| {
+        -s.rho_s.f64() * s.vol[i].f64() * s.g.dot(&s.x[i]).f64()
+    });
     scene.add_energy(h, "elastic", |s: &TlsphSolid<T, D>, i| {
         let mut f = [0.0; 9];
         for (c, v) in f.iter_mut().take(D * D).enumerate() {

@@ -584,6 +584,7 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
 ) -> Result<RunStats> {
     check_end_time(t_end)?;
     scene.prepare()?;
+    crate::integrators::initial_evaluation(scene)?;
     let gpu = super::gpu()?;
     let start = Instant::now();
     let mut dev = DeviceScene::new(gpu, scene, integrator)?;
