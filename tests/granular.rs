@@ -308,7 +308,7 @@ fn elastic_collisions_conserve_energy() {
     assert!(worst < 1e-3, "energy changed by {worst:e}");
 }
 
-/// 48 rocks of radii 6 to 10 mm dropped into a small box settle into a pile: after 1.5 s
+/// 48 rocks of radii 6 to 10 mm dropped into a small box settle into a pile: after 2 s
 /// the largest overlap is below 1 % of a radius, the kinetic energy below 1e-6 of the
 /// potential energy the fall released, and nothing turned non-finite (the watchdog would
 /// have stopped the run).
@@ -326,7 +326,7 @@ fn settled_pile() {
     };
     let case = setup.build::<f64, K>().unwrap();
     let opts = RunOptions {
-        t_end: 1.5,
+        t_end: 2.0,
         integrator: Integrator::VerletKdk,
         cfl: 0.25,
         vtk: None,

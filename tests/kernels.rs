@@ -156,3 +156,19 @@ fn wendland_c2() {
 fn wendland_c4() {
     check::<WendlandC4>();
 }
+
+/// The neighbour counts `Scene::prepare` requires (the kernel's lattice requirement), as
+/// the doc of `kernel::lattice_requirement` states them.
+#[test]
+fn lattice_requirements_are_as_documented() {
+    use sph::kernel::lattice_requirement;
+    use sph::methods::kernels::{CubicSpline, QuinticSpline, WendlandC2, WendlandC4};
+    assert_eq!(lattice_requirement::<WendlandC2>(2), (0.95, 9));
+    assert_eq!(lattice_requirement::<WendlandC2>(3), (0.95, 27));
+    assert_eq!(lattice_requirement::<WendlandC4>(2), (1.0, 9));
+    assert_eq!(lattice_requirement::<WendlandC4>(3), (1.05, 33));
+    assert_eq!(lattice_requirement::<CubicSpline>(2), (0.75, 9));
+    assert_eq!(lattice_requirement::<CubicSpline>(3), (0.8, 19));
+    assert_eq!(lattice_requirement::<QuinticSpline>(2), (0.65, 9));
+    assert_eq!(lattice_requirement::<QuinticSpline>(3), (0.7, 33));
+}

@@ -225,6 +225,15 @@ fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time<T
                 msg.contains("field `") && msg.contains("particle") && msg.contains("t = "),
                 "{msg}"
             );
+            // The CPU names where the value was born: the pressure, by the equation of
+            // state (after the step every field is non-finite, `x` first).
+            if backend == Backend::Cpu {
+                assert!(
+                    msg.contains("field `p`")
+                        && msg.contains("first written by the pass `update fluid: tait"),
+                    "{msg}"
+                );
+            }
         }
         Err(e) => panic!("unexpected error {e}"),
         Ok(_) => panic!("a NaN sound speed must stop the run"),
@@ -256,5 +265,64 @@ fn the_three_integrators_agree_on_the_surge_front() {
             (x - reference).abs() < 0.03 * reference,
             "{i:?}: front {x} vs {reference}"
         );
+    }
+}
+
+/// The crawl guard: the dam break at CFL 6 (20 particles per height, f64) blows up within
+/// a few steps, its step falling below a tenth of the first; the run stops and names the
+/// particle.
+#[test]
+fn the_crawl_guard_stops_a_run_whose_step_collapses() {
+    let setup = TankSetup::dam_break(20);
+    let o = RunOptions {
+        cfl: 6.0,
+        ..opts(1.6)
+    };
+    match run_tank::<f64, WendlandC2>(&setup, &o) {
+        Err(e @ Error::Crawl(_)) => {
+            let msg = e.to_string();
+            let Error::Crawl(c) = e else { unreachable!() };
+            assert!(
+                c.dt < 0.1 * c.first_dt && c.time > 0.0 && c.time < 1.6,
+                "{msg}"
+            );
+            assert_eq!(c.fastest.as_ref().map(|f| f.0.as_str()), Some("fluid"));
+            assert!(
+                msg.contains("crawling")
+                    && msg.contains("fastest particle")
+                    && msg.contains("--step-floor"),
+                "{msg}"
+            );
+        }
+        Err(e) => panic!("expected the crawl guard, got {e}"),
+        Ok(_) => panic!("the CFL-6 dam break ran to the end"),
+    }
+    // With the guard off the same run is not stopped by it.
+    let o = RunOptions {
+        cfl: 6.0,
+        step_floor: 0.0,
+        ..opts(0.05)
+    };
+    assert!(!matches!(
+        run_tank::<f64, WendlandC2>(&setup, &o),
+        Err(Error::Crawl(_))
+    ));
+}
+
+/// A support that holds no neighbour (h = 0.4 dp with Wendland C2) is refused at prepare,
+/// with the count found and the smallest h / dp that works.
+#[test]
+fn too_small_a_smoothing_length_is_refused() {
+    let setup = TankSetup {
+        smoothing_factor: 0.4,
+        ..TankSetup::dam_break(10)
+    };
+    match run_tank::<f64, WendlandC2>(&setup, &opts(0.01)) {
+        Err(Error::Input(m)) => assert!(
+            m.contains("has 1 within") && m.contains("needs at least 9") && m.contains("0.95"),
+            "{m}"
+        ),
+        Err(e) => panic!("expected an input error, got {e}"),
+        Ok(_) => panic!("h = 0.4 dp was accepted"),
     }
 }

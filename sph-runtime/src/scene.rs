@@ -863,7 +863,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     }
 
     /// Refuses a scene whose kernel support holds too few neighbours for an SPH sum: per
-    /// moving system with kernel passes, the best-surrounded particle must see at least the
+    /// moving system with a kernel pass over itself, the best-surrounded particle must see at least the
     /// count a square lattice gives at the kernel's smallest working h / dp
     /// (`kernel::lattice_requirement`). The best one, because surface particles see fewer.
     fn check_neighbor_counts(&self) -> Result<()> {
@@ -887,7 +887,9 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                     }
                 }
             }
-            if current.is_empty() && initial.is_empty() {
+            // Only a system that sums over its own kind (a fluid, a solid): a wall that
+            // sums over the fluid beside it sees half a neighbourhood at best.
+            if !current.contains(&a) && !initial.contains(&a) {
                 continue;
             }
             let x = slot.system.positions();
@@ -1143,7 +1145,8 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 let top = (0..data.len()).map(|i| (i, norm(i))).fold(
                     None,
                     |m: Option<(usize, f64)>, (i, x)| match m {
-                        Some((_, y)) if !(x > y) => m,
+                        // A NaN never wins (nor does a tie).
+                        Some((_, y)) if x.partial_cmp(&y) != Some(std::cmp::Ordering::Greater) => m,
                         _ => Some((i, x)),
                     },
                 );

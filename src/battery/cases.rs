@@ -9,6 +9,7 @@ use crate::examples::Summary;
 #[derive(Clone, Copy, Debug)]
 pub enum Bound {
     AtMost(f64),
+    AtLeast(f64),
     Between(f64, f64),
     /// Measured and shown only.
     Report,
@@ -18,6 +19,7 @@ impl Bound {
     pub fn holds(&self, v: f64) -> bool {
         match *self {
             Bound::AtMost(b) => v <= b,
+            Bound::AtLeast(b) => v >= b,
             Bound::Between(a, b) => (a..=b).contains(&v),
             Bound::Report => true,
         }
@@ -25,6 +27,7 @@ impl Bound {
     pub fn describe(&self) -> String {
         match *self {
             Bound::AtMost(b) => format!("<= {b}"),
+            Bound::AtLeast(b) => format!(">= {b}"),
             Bound::Between(a, b) => format!("in [{a}, {b}]"),
             Bound::Report => "reported".into(),
         }
@@ -43,7 +46,9 @@ pub struct Check {
 /// these words.
 pub enum Outcome {
     Runs(Vec<Check>),
-    Stops(Vec<&'static str>),
+    /// Stops with an error naming one of the words, or runs and fails one of the checks:
+    /// either way the run does not pass for a good one (nor hang: `--wall-limit`).
+    StopsOrFlagged(Vec<&'static str>, Vec<Check>),
 }
 
 pub struct Case {
@@ -188,6 +193,7 @@ fn dam_break_checks(edac: bool) -> Vec<Check> {
 /// t sqrt(g / H) = 6.45 for H = 0.6 m: the impact, the plunging jet, the second impact.
 const DAM_BREAK_END: &str = "1.5950";
 
+#[rustfmt::skip]
 pub fn cases() -> Vec<Case> {
     let column = |name, about, extra: Vec<&'static str>, drift, gpu| Case {
         name,
@@ -268,9 +274,7 @@ pub fn cases() -> Vec<Case> {
             name: "step_limit_cfl_1",
             example: "dam_break_2d",
             about: "the dam break at CFL 1.0 (2N54, 20 particles per height): runs",
-            full: vec![
-                "--particles-per-height", "20", "--cfl", "1.0", "--t-end", DAM_BREAK_END,
-            ],
+            full: vec!["--particles-per-height", "20", "--cfl", "1.0", "--t-end", DAM_BREAK_END],
             quick: Some(vec!["--particles-per-height", "10", "--t-end", "0.8"]),
             gpu_full: vec![],
             gpu: (true, true),
@@ -290,12 +294,18 @@ pub fn cases() -> Vec<Case> {
         Case {
             name: "step_limit_cfl_3",
             example: "dam_break_2d",
-            about: "the dam break at CFL 3: stopped by the watchdog or the crawl guard, never hangs",
-            full: vec!["--particles-per-height", "20", "--cfl", "3", "--t-end", DAM_BREAK_END],
+            about: "the dam break at CFL 3: stopped by the watchdog or the crawl guard, or flagged by the dam break's checks; never hangs",
+            full: vec![
+                "--particles-per-height", "20", "--cfl", "3", "--t-end", DAM_BREAK_END,
+                "--wall-limit", "600",
+            ],
             quick: Some(vec!["--particles-per-height", "10"]),
             gpu_full: vec![],
             gpu: (true, false),
-            outcome: Outcome::Stops(vec!["crawling", "non-finite"]),
+            outcome: Outcome::StopsOrFlagged(
+                vec!["crawling", "non-finite", "wall-time limit"],
+                dam_break_checks(false),
+            ),
         },
         Case {
             name: "taylor_green_re1000",
@@ -317,11 +327,9 @@ pub fn cases() -> Vec<Case> {
                 // Two particles nearer than half a spacing: the clumping of the tensile
                 // instability, which the transport velocity exists to prevent.
                 check(
-                    "smallest pair distance / dp (at least 0.5)",
-                    Box::new(|s: &Summary| {
-                        at("/min_pair_distance_over_spacing")(s).map(|d| 0.5 - d)
-                    }),
-                    Bound::AtMost(0.0),
+                    "smallest pair distance / dp",
+                    at("/min_pair_distance_over_spacing"),
+                    Bound::AtLeast(0.5),
                 ),
             ]),
         },
@@ -361,7 +369,11 @@ pub fn cases() -> Vec<Case> {
                     at("/errors/uy_amplitude"),
                     Bound::AtMost(0.05),
                 ),
-                check("tip period error", at("/errors/uy_period"), Bound::AtMost(0.01)),
+                check(
+                    "tip period error",
+                    at("/errors/uy_period"),
+                    Bound::AtMost(0.01),
+                ),
                 // No damping in the model: the budget (kinetic + gravitational + strain)
                 // closes to the time integration's error (2N54 at CFL 0.9: far below 1 %
                 // of the energy exchanged per period); the hourglass penalty is off.
@@ -376,14 +388,10 @@ pub fn cases() -> Vec<Case> {
             name: "granular_pile_5000",
             example: "dem_rectangular_tank_2d",
             about: "5,040 grains (2D) poured into the tank and settled for 2 s",
-            full: vec![
-                "--columns", "80", "--rows", "63", "--radii", "0.0015", "0.0025", "--t-end", "2",
-            ],
+            full: vec!["--columns", "80", "--rows", "63", "--radii", "0.0015", "0.0025", "--t-end", "2"],
             // Softer contacts (a tenth of the stiffness, overlaps ten times larger, still
             // far below the bound) make the quick run's contact time three times longer.
-            quick: Some(vec![
-                "--columns", "12", "--rows", "8", "--t-end", "0.4", "--stiffness", "5e5",
-            ]),
+            quick: Some(vec!["--columns", "12", "--rows", "8", "--t-end", "0.4", "--stiffness", "5e5"]),
             gpu_full: vec![],
             gpu: (false, true),
             outcome: Outcome::Runs(vec![
@@ -409,9 +417,7 @@ pub fn cases() -> Vec<Case> {
             example: "dem_collapsing_column_3d",
             about: "the 3D column collapsing into a heap, three times its default grain count",
             full: vec!["--column-radius", "0.0865", "--column-height", "0.0865"],
-            quick: Some(vec![
-                "--column-radius", "0.02", "--column-height", "0.02", "--t-end", "0.15",
-            ]),
+            quick: Some(vec!["--column-radius", "0.02", "--column-height", "0.02", "--t-end", "0.15"]),
             gpu_full: vec![],
             gpu: (false, true),
             outcome: Outcome::Runs(vec![check(

@@ -85,9 +85,17 @@ pub fn run(opts: &BatteryOptions) -> Result<Vec<Row>> {
         },
     };
     let cpu = opts.backends != Backends::Gpu;
-    let chosen: Vec<&Case> = all
-        .iter()
-        .filter(|c| opts.cases.is_empty() || opts.cases.iter().any(|n| n == c.name))
+    // In the order `--cases` names them, or as declared.
+    let chosen: Vec<&Case> = if opts.cases.is_empty() {
+        all.iter().collect()
+    } else {
+        opts.cases
+            .iter()
+            .filter_map(|n| all.iter().find(|c| c.name == n.as_str()))
+            .collect()
+    };
+    let chosen: Vec<&Case> = chosen
+        .into_iter()
         .filter(|c| !opts.quick || c.in_quick())
         .collect();
     let mut runs: Vec<(&Case, bool)> = Vec::new();
@@ -148,7 +156,13 @@ pub fn run(opts: &BatteryOptions) -> Result<Vec<Row>> {
 }
 
 /// The rows of one run: each check against its bound, or the error (expected or not).
-fn check(case: &Case, result: &Result<Summary>, backend: &str, precision: &str, wall: f64) -> Vec<Row> {
+fn check(
+    case: &Case,
+    result: &Result<Summary>,
+    backend: &str,
+    precision: &str,
+    wall: f64,
+) -> Vec<Row> {
     let row = |check: &str, bound: String, measured: String, status: Status| Row {
         case: case.name.into(),
         backend: backend.into(),
@@ -160,22 +174,40 @@ fn check(case: &Case, result: &Result<Summary>, backend: &str, precision: &str, 
         wall_seconds: wall,
     };
     match (&case.outcome, result) {
-        (Outcome::Stops(words), Err(e)) => {
+        (Outcome::StopsOrFlagged(words, _), Err(e)) => {
             let msg = e.to_string();
             let named = words.iter().any(|w| msg.contains(w));
             vec![row(
-                "stops with a clear error",
-                format!("an error naming {}", words.join(" or ")),
+                "stopped or flagged",
+                format!("an error naming {}, or a failed check", words.join(" or ")),
                 short(&msg),
                 if named { Status::Pass } else { Status::Fail },
             )]
         }
-        (Outcome::Stops(words), Ok(_)) => vec![row(
-            "stops with a clear error",
-            format!("an error naming {}", words.join(" or ")),
-            "ran to the end".into(),
-            Status::Fail,
-        )],
+        (Outcome::StopsOrFlagged(words, checks), Ok(s)) => {
+            let failed: Vec<String> = checks
+                .iter()
+                .filter_map(|c| {
+                    let v = (c.value)(s)?;
+                    (!c.bound.holds(v))
+                        .then(|| format!("{} = {v:.4} ({})", c.what, c.bound.describe()))
+                })
+                .collect();
+            vec![row(
+                "stopped or flagged",
+                format!("an error naming {}, or a failed check", words.join(" or ")),
+                if failed.is_empty() {
+                    "ran to the end and passed every check".into()
+                } else {
+                    format!("ran to the end, flagged: {}", failed.join("; "))
+                },
+                if failed.is_empty() {
+                    Status::Fail
+                } else {
+                    Status::Pass
+                },
+            )]
+        }
         (Outcome::Runs(_), Err(e)) => vec![row(
             "runs to the end",
             "no error".into(),
@@ -233,7 +265,10 @@ fn write_tables(out: &Path, rows: &[Row], quick: bool) -> Result<()> {
         rows.iter().filter(|r| r.status == Status::Pass).count(),
         rows.iter().filter(|r| r.status == Status::Fail).count(),
     );
-    md.push_str(&format!("{pass} PASS, {fail} FAIL, {} INFO.\n\n", rows.len() - pass - fail));
+    md.push_str(&format!(
+        "{pass} PASS, {fail} FAIL, {} INFO.\n\n",
+        rows.len() - pass - fail
+    ));
     md.push_str("| case | backend | precision | check | bound | measured | status | wall (s) |\n");
     md.push_str("|---|---|---|---|---|---|---|---|\n");
     for r in rows {
@@ -269,9 +304,15 @@ fn write_tables(out: &Path, rows: &[Row], quick: bool) -> Result<()> {
 /// curve per run that wrote `pressure_sensors.csv`.
 fn sensor_plots(out: &Path) -> Result<()> {
     let mut runs: Vec<(String, Vec<Vec<f64>>)> = Vec::new();
-    for case in cases::cases().iter().filter(|c| c.example == "dam_break_2d") {
+    for case in cases::cases()
+        .iter()
+        .filter(|c| c.example == "dam_break_2d")
+    {
         for backend in ["cpu", "gpu"] {
-            let path = out.join(case.name).join(backend).join("pressure_sensors.csv");
+            let path = out
+                .join(case.name)
+                .join(backend)
+                .join("pressure_sensors.csv");
             let Ok(text) = std::fs::read_to_string(&path) else {
                 continue;
             };
@@ -285,8 +326,8 @@ fn sensor_plots(out: &Path) -> Result<()> {
         return Ok(());
     }
     // TrixiParticles' dam break: H = 0.6 m, g = 9.81.
-    let (h, g, rho0) = (0.6, 9.81, 1000.0);
-    let time_scale = (h / g as f64).sqrt();
+    let (h, g, rho0): (f64, f64, f64) = (0.6, 9.81, 1000.0);
+    let time_scale = (h / g).sqrt();
     for (k, sensor) in ["P1", "P2"].iter().enumerate() {
         let mut plot = crate::plot::Plot::new(
             &format!("dam break: pressure at {sensor} on the right wall"),

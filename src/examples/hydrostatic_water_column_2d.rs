@@ -85,7 +85,11 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         .find(|(t, _)| *t >= 1.0f64.min(t_end) - 1e-9)
         .map(|p| p.1);
     s.insert("pressure_l2_at_1s".into(), json!(settled));
-    let rows: Vec<Vec<f64>> = result.pressure_l2.iter().map(|(t, e)| vec![*t, *e]).collect();
+    let rows: Vec<Vec<f64>> = result
+        .pressure_l2
+        .iter()
+        .map(|(t, e)| vec![*t, *e])
+        .collect();
     crate::summary::write_csv(&out.join("pressure_l2.csv"), "time,pressure_l2", &rows)?;
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(

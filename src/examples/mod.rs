@@ -55,8 +55,14 @@ pub const STUDY_EXAMPLES: &[(&str, RunFlags)] = &[
     ("channel_flow_2d", channel_flow_2d::run_flags),
     ("oscillating_beam_2d", oscillating_beam_2d::run_flags),
     ("dem_impact", dem_impact::run_flags),
-    ("dem_rectangular_tank_2d", dem_rectangular_tank_2d::run_flags),
-    ("dem_collapsing_column_3d", dem_collapsing_column_3d::run_flags),
+    (
+        "dem_rectangular_tank_2d",
+        dem_rectangular_tank_2d::run_flags,
+    ),
+    (
+        "dem_collapsing_column_3d",
+        dem_collapsing_column_3d::run_flags,
+    ),
 ];
 
 /// Runs an example by name with these flags (as its command line would give them).

@@ -129,7 +129,8 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
                 .zip(p)
                 .map(|(x, p)| (x[1].f64(), p.f64(), rho0 * g * (depth - x[1].f64())))
                 .collect();
-            self.pressure_l2.push((state.t, pressure_l2_error(&profile)));
+            self.pressure_l2
+                .push((state.t, pressure_l2_error(&profile)));
         }
         Ok(())
     }
