@@ -70,20 +70,9 @@ pub fn run(opts: &BatteryOptions) -> Result<Vec<Row>> {
             ));
         }
     }
-    let gpu = match opts.backends {
-        Backends::Cpu => false,
-        Backends::Gpu => {
-            crate::gpu::gpu()?;
-            true
-        }
-        Backends::Both => match crate::gpu::gpu() {
-            Ok(_) => true,
-            Err(e) => {
-                eprintln!("no GPU adapter ({e}): the battery runs on the CPU only");
-                false
-            }
-        },
-    };
+    let gpu = opts
+        .backends
+        .gpu("no GPU adapter: the battery runs on the CPU only")?;
     let cpu = opts.backends != Backends::Gpu;
     // In the order `--cases` names them, or as declared.
     let chosen: Vec<&Case> = if opts.cases.is_empty() {

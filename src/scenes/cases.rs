@@ -123,12 +123,7 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
             .max_speed
             .max(scene.slots[self.fluid].system.max_speed().f64());
         if let Some(crate::FieldData::Scalar(p)) = scene.field(self.fluid, "p") {
-            let (g, depth) = (self.setup.gravity, self.setup.fluid_size[1]);
-            let profile: Vec<(f64, f64, f64)> = x
-                .iter()
-                .zip(p)
-                .map(|(x, p)| (x[1].f64(), p.f64(), rho0 * g * (depth - x[1].f64())))
-                .collect();
+            let profile = hydrostatic_profile(&self.setup, x, p.iter().map(|p| p.f64()));
             self.pressure_l2
                 .push((state.t, pressure_l2_error(&profile)));
         }
@@ -344,10 +339,17 @@ pub fn surge_front_errors(front: &[(f64, f64)], gravity: f64) -> Vec<(f64, f64, 
 
 /// (y, p, p_exact) for every fluid particle, p_exact = rho0 g (H - y).
 pub fn pressure_profile<T: Real, K: Kernel>(tank: &TankScene<T, K>) -> Vec<(f64, f64, f64)> {
-    let s = &tank.setup;
-    tank.positions()
-        .iter()
-        .zip(tank.pressure())
+    hydrostatic_profile(&tank.setup, tank.positions(), tank.pressure())
+}
+
+/// (y, p, rho0 g (H - y)) for each of these positions and pressures.
+fn hydrostatic_profile<T: Real>(
+    s: &TankSetup,
+    x: &[crate::Vector<T, 2>],
+    p: impl IntoIterator<Item = f64>,
+) -> Vec<(f64, f64, f64)> {
+    x.iter()
+        .zip(p)
         .map(|(x, p)| {
             let y = x[1].f64();
             (y, p, s.rho0 * s.gravity * (s.fluid_size[1] - y))

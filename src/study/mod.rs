@@ -30,6 +30,25 @@ pub enum Backends {
     Both,
 }
 
+impl Backends {
+    /// Whether the GPU runs: never for `cpu`; for `gpu` an adapter is required (its absence
+    /// is the error); for `both` where an adapter exists, saying `left_out` and why where
+    /// none does.
+    pub fn gpu(&self, left_out: &str) -> Result<bool> {
+        match self {
+            Backends::Cpu => Ok(false),
+            Backends::Gpu => crate::gpu::gpu().map(|_| true),
+            Backends::Both => match crate::gpu::gpu() {
+                Ok(_) => Ok(true),
+                Err(e) => {
+                    eprintln!("{left_out}: {e}");
+                    Ok(false)
+                }
+            },
+        }
+    }
+}
+
 #[derive(Clone, Debug)]
 pub struct StudyOptions {
     pub out: PathBuf,
@@ -183,21 +202,7 @@ pub fn run(opts: &StudyOptions) -> Result<StudyOutcome> {
     let mut specs = opts.grid.runs(&opts.cases, opts.quick)?;
     let mut outcome = StudyOutcome::default();
     let gpu_runs = specs.iter().filter(|s| is_gpu(s)).count();
-    let keep_gpu = match opts.backends {
-        Backends::Cpu => false,
-        Backends::Gpu | Backends::Both if gpu_runs == 0 => false,
-        Backends::Gpu => {
-            crate::gpu::gpu()?;
-            true
-        }
-        Backends::Both => match crate::gpu::gpu() {
-            Ok(_) => true,
-            Err(e) => {
-                eprintln!("the GPU runs are left out: {e}");
-                false
-            }
-        },
-    };
+    let keep_gpu = gpu_runs > 0 && opts.backends.gpu("the GPU runs are left out")?;
     specs.retain(|s| {
         let keep = if is_gpu(s) {
             keep_gpu
