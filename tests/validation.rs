@@ -240,31 +240,38 @@ fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time<T
     }
 }
 
-/// Known failure, kept visible: with kick-drift-kick Verlet (CFL 0.25) fluid particles
-/// cross the wall at 16 particles per height and h = dp. Run with `--ignored`.
+/// Verlet and symplectic Euler kick a fluid's density and velocity from one evaluation:
+/// explicit Euler on sound waves, which grow at every CFL number (the Martin & Moyce dam
+/// break at 16 particles per height blew up at CFL 0.25 down to 0.1, whatever h and the
+/// diffusion). WCSPH with the continuity equation and EDAC are refused with the reason and
+/// what to use instead; summation density, a function of the positions, runs.
 #[test]
-#[ignore = "Verlet lets fluid particles through the dummy-particle walls at low resolution (open problem)"]
-fn the_three_integrators_agree_on_the_surge_front() {
+fn the_symplectic_integrators_are_refused_where_they_would_kick_the_density() {
     let setup = TankSetup::martin_moyce(16);
-    let t_end = martin_moyce_time(2.0, setup.gravity);
-    let front = |integrator: Integrator| {
-        let o = RunOptions {
-            integrator,
-            cfl: integrator.default_cfl(),
-            ..opts(t_end)
-        };
-        let r = run_tank::<f64, WendlandC2>(&setup, &o).unwrap();
-        assert_eq!(r.max_escaped, 0, "{integrator:?}: particles left the tank");
-        r.front.last().unwrap().1
-    };
-    let reference = front(Integrator::CarpenterKennedy2N54);
+    let mut edac = setup.clone();
+    edac.scheme = sph::scenes::tank::Scheme::Edac;
+    let mut summation = setup.clone();
+    summation.density = sph::scenes::tank::DensityModel::Summation;
     for i in [Integrator::VerletKdk, Integrator::SymplecticEuler] {
-        let x = front(i);
-        println!("{i:?}: front {x:.5} m vs {reference:.5} m (ck2n54)");
-        assert!(
-            (x - reference).abs() < 0.03 * reference,
-            "{i:?}: front {x} vs {reference}"
-        );
+        let o = RunOptions {
+            integrator: i,
+            cfl: i.default_cfl(),
+            ..opts(0.002)
+        };
+        for (case, what) in [(&setup, "density"), (&edac, "pressure")] {
+            match run_tank::<f64, WendlandC2>(case, &o).err() {
+                Some(Error::Input(m)) => assert!(
+                    m.contains("explicit Euler")
+                        && m.contains(what)
+                        && m.contains("`fluid`")
+                        && m.contains("ck2n54"),
+                    "{m}"
+                ),
+                other => panic!("{i:?} on the {what}: expected a refusal, got {other:?}"),
+            }
+        }
+        let r = run_tank::<f64, WendlandC2>(&summation, &o).unwrap();
+        assert!(r.stats.time_steps > 0 && r.max_escaped == 0, "{i:?}");
     }
 }
 

@@ -224,6 +224,30 @@ pub fn cases() -> Vec<Case> {
         gpu: (pph == "40", pph == "40" && !extra.contains(&"edac")),
         outcome: Outcome::Runs(dam_break_checks(extra.contains(&"edac"))),
     };
+    let plate_large = |name, about, extra: Vec<&'static str>| Case {
+        name,
+        example: "oscillating_plate_2d",
+        about,
+        full: [vec!["--velocity-factor", "0.1", "--particles-across", "7"], extra.clone()].concat(),
+        quick: Some(vec!["--particles-across", "5", "--periods", "2"]),
+        gpu_full: vec![],
+        gpu: (false, false),
+        outcome: Outcome::Runs(vec![
+            // Nothing to dissipate energy: it may not rise by more than the integration's
+            // error (the hourglass penalty's own energy is not counted, so its run is
+            // held to the same bound with that in it).
+            check("energy rise / energy exchanged", at("/energy/max_rise_relative"), Bound::AtMost(0.01)),
+            // The residual follows the amplitude, which is constant: over the first and
+            // the last period it differs by the sampling's few per cent (1.05 at
+            // V_f = 0.01, 0.98 with the penalty); hourglass modes make it grow.
+            check(
+                "non-affine residual, last period / first",
+                at("/non_affine_residual/growth"),
+                Bound::AtMost(1.1),
+            ),
+            check("period error against thin-plate theory", at("/errors/period"), Bound::Report),
+        ]),
+    };
     vec![
         column(
             "column_at_rest_wcsph",
@@ -308,6 +332,48 @@ pub fn cases() -> Vec<Case> {
             ),
         },
         Case {
+            name: "elliptic_drop",
+            example: "elliptic_drop_2d",
+            about: "Monaghan's elliptic drop (free surface, no gravity) to t = 0.0076 s, 40 particles per radius",
+            full: vec!["--particles-per-radius", "40"],
+            quick: Some(vec!["--particles-per-radius", "15"]),
+            gpu_full: vec![],
+            gpu: (true, true),
+            outcome: Outcome::Runs(vec![
+                // The bound: the semi-major axis against the incompressible
+                // solution at t = 0.0076 s within 2 % (Monaghan's own SPH was within
+                // about 1 %).
+                check(
+                    "semi-major axis error at t = 0.0076 s",
+                    at("/errors/major_axis"),
+                    Bound::AtMost(0.02),
+                ),
+                // The flow squeezes the lattice along x to minor / R of the spacing; two
+                // particles at less than half of that are clumped (the tensile
+                // instability at a stretching free surface), not strained.
+                check(
+                    "smallest pair distance / strained spacing",
+                    at("/min_pair_distance_over_strained_spacing"),
+                    Bound::AtLeast(0.5),
+                ),
+                // Inviscid and free: the incompressible solution keeps its kinetic energy;
+                // the artificial viscosity and the diffusion only take energy out.
+                check(
+                    "energy rise / energy exchanged",
+                    at("/energy/max_rise_relative"),
+                    Bound::AtMost(0.01),
+                ),
+                check(
+                    "energy lost / initial energy",
+                    Box::new(|s: &Summary| {
+                        let start = at("/energy/initial/total")(s)?;
+                        Some((start - at("/energy/final/total")(s)?) / start)
+                    }),
+                    Bound::Report,
+                ),
+            ]),
+        },
+        Case {
             name: "taylor_green_re1000",
             example: "taylor_green_vortex_2d",
             about: "the Taylor-Green vortex at Re = 1000, 50 x 50, to t = 5",
@@ -382,6 +448,74 @@ pub fn cases() -> Vec<Case> {
                     at("/energy/max_deviation_relative"),
                     Bound::AtMost(0.02),
                 ),
+            ]),
+        },
+        Case {
+            name: "plate_vf_0.01",
+            example: "oscillating_plate_2d",
+            about: "Gray et al.'s oscillating plate, V_f = 0.01 (small amplitude), 7 across, 10 periods (TLSPH)",
+            full: vec!["--velocity-factor", "0.01", "--particles-across", "7"],
+            quick: Some(vec!["--particles-across", "5", "--periods", "2"]),
+            gpu_full: vec![],
+            gpu: (true, true),
+            outcome: Outcome::Runs(vec![
+                // Thin-plate theory leaves out shear and rotary inertia (0.6 % on the period
+                // at H / L = 0.1, Timoshenko's correction) and the root's flexibility; SPH
+                // adds the smoothing of the clamp and of the surfaces, a particle layer
+                // thick (dp = H / 6 at 7 across). Measured here: 0.05 %, 2.9 % and 3.4 %
+                // at 5, 7 and 11 across. 5 % is that spread with room for the precision.
+                check("period error against thin-plate theory", at("/errors/period"), Bound::AtMost(0.05)),
+                check("amplitude error against thin-plate theory", at("/errors/amplitude"), Bound::Report),
+                // No damping: the budget (kinetic + strain) closes to the integration's
+                // error, far below 1 % with 2N54 at CFL 0.9.
+                check(
+                    "energy budget deviation / energy exchanged",
+                    at("/energy/max_deviation_relative"),
+                    Bound::AtMost(0.01),
+                ),
+            ]),
+        },
+        plate_large("plate_vf_0.1", "the plate at V_f = 0.1 (tip swings about its own length), no hourglass penalty", vec![]),
+        plate_large(
+            "plate_vf_0.1_hourglass",
+            "the plate at V_f = 0.1 with Ganzenmueller's hourglass penalty (0.05)",
+            vec!["--hourglass", "0.05"],
+        ),
+        Case {
+            name: "elastic_plate_water",
+            example: "elastic_plate_2d",
+            about: "water 0.5 m deep on O'Connor & Rogers' clamped elastic plate, 3 thick, damped to rest (TLSPH + WCSPH)",
+            full: vec!["--particles-thick", "3", "--water-height", "0.5", "--periods", "3"],
+            quick: Some(vec!["--water-height", "0.25", "--periods", "1.25"]),
+            gpu_full: vec![],
+            gpu: (false, false),
+            outcome: Outcome::Runs(vec![
+                // What the water adds to the plate's deflection, over what the analytic
+                // plate says it should (the plate's own under-resolution cancels): the
+                // hydrostatic load on a wall by Adami's extrapolation is within 1 to 2 %
+                // of rho0 g H (the column at rest's pressure error), hence 2 %.
+                check("load carried, error", at("/errors/load_carried"), Bound::AtMost(0.02)),
+                // At 3 particles through the thickness the plate bends 2 to 3 times too
+                // far, with or without water (see the plate alone): reported.
+                check("mid-span deflection error", at("/errors/deflection"), Bound::Report),
+                check("deflection swing over the last acoustic period / analytic", at("/errors/deflection_swing"), Bound::Report),
+                // Damped: the total may not rise beyond the integration's error.
+                check("energy rise / energy exchanged", at("/energy/max_rise_relative"), Bound::AtMost(0.01)),
+            ]),
+        },
+        Case {
+            name: "elastic_plate_alone_9",
+            example: "elastic_plate_2d",
+            about: "the same plate alone under its own weight, 9 thick, damped to rest (the structure's own resolution)",
+            full: vec!["--particles-thick", "9", "--water-height", "0", "--periods", "20"],
+            quick: None,
+            gpu_full: vec![],
+            gpu: (false, false),
+            outcome: Outcome::Runs(vec![
+                // Measured here: 194 %, 55 % and 20 % too far at 3, 5 and 9 thick, so the
+                // bending converges about as dp^2; no published figure for TLSPH at these
+                // resolutions to hold it to: reported.
+                check("mid-span deflection error", at("/errors/deflection"), Bound::Report),
             ]),
         },
         Case {

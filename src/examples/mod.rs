@@ -24,9 +24,12 @@ pub mod dam_break_2d;
 pub mod dem_collapsing_column_3d;
 pub mod dem_impact;
 pub mod dem_rectangular_tank_2d;
+pub mod elastic_plate_2d;
+pub mod elliptic_drop_2d;
 pub mod hydrostatic_water_column_2d;
 pub mod lid_driven_cavity_2d;
 pub mod oscillating_beam_2d;
+pub mod oscillating_plate_2d;
 pub mod taylor_green_vortex_2d;
 
 use crate::Result;
@@ -63,6 +66,9 @@ pub const STUDY_EXAMPLES: &[(&str, RunFlags)] = &[
         "dem_collapsing_column_3d",
         dem_collapsing_column_3d::run_flags,
     ),
+    ("elliptic_drop_2d", elliptic_drop_2d::run_flags),
+    ("elastic_plate_2d", elastic_plate_2d::run_flags),
+    ("oscillating_plate_2d", oscillating_plate_2d::run_flags),
 ];
 
 /// Runs an example by name with these flags (as its command line would give them).

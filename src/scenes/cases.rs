@@ -140,6 +140,7 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
     probe: &mut dyn Callback<T, D, K>,
 ) -> Result<RunStats> {
     scene.step_floor = opts.step_floor;
+    check_integrator(scene, opts.integrator)?;
     let mut progress = Progress::new(opts.quiet);
     let mut saver = opts
         .vtk
@@ -172,6 +173,56 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
     }
     stats.energy = Some(energy.log);
     Ok(stats)
+}
+
+/// The fluids whose density (WCSPH with the continuity equation) or pressure (EDAC) is
+/// advanced from a rate that depends on the velocity: (system type, rate field).
+const ACOUSTIC_RATES: &[(&str, &str)] = &[("WcsphFluid", "d_rho"), ("EdacFluid", "d_p")];
+
+/// Refuses Verlet and symplectic Euler for a scene with such a fluid. Both kick its
+/// density (or pressure) and its velocity from one evaluation, and on a sound wave, an
+/// oscillation between the two, that is explicit Euler: the wave grows by about
+/// 1 + (omega dt)^2 / 2 each step, at every CFL number. Measured: the Martin & Moyce dam
+/// break at 16 particles per height blew up (the crawl guard stopped it) at CFL 0.25, 0.2,
+/// 0.15 and 0.1, at h/dp from 1 to 2, with either density diffusion or none, while
+/// summation density (a function of the positions) ran. The granular and structure
+/// scenes, whose states are positions and velocities, keep them.
+pub fn check_integrator<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    integrator: Integrator,
+) -> Result<()> {
+    if !matches!(
+        integrator,
+        Integrator::VerletKdk | Integrator::SymplecticEuler
+    ) {
+        return Ok(());
+    }
+    scene.prepare()?;
+    for slot in &scene.slots {
+        let fields = slot.system.fields();
+        let kicked = ACOUSTIC_RATES.iter().any(|(ty, rate)| {
+            slot.system.type_name() == *ty
+                && fields
+                    .iter()
+                    .position(|f| f.name == *rate)
+                    .is_some_and(|i| slot.cleared() & (1 << i) != 0)
+        });
+        if kicked {
+            return crate::input(format!(
+                "--integrator {} cannot run system `{}`: it advances the fluid's {} and its velocity \
+                 from one evaluation, which on sound waves is explicit Euler and grows at every CFL \
+                 number. Use ck2n54 (the default) or dp54, or, for WCSPH, --density summation",
+                integrator.name(),
+                slot.name,
+                if slot.system.type_name() == "EdacFluid" {
+                    "pressure"
+                } else {
+                    "density"
+                }
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// Samples of the energy budget per run (steps land on them, as on the front's).

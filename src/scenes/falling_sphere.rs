@@ -7,13 +7,12 @@ use super::cases::{run_scene, RunOptions};
 use super::fluid::{
     add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
 };
-use super::structure::{add_solid, ElasticMaterial, SolidSpec};
+use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::boundary::{AdamiPressureExtrapolation, AdamiPressureSums, WallBoundary};
-use crate::methods::fluid::PressureGradient;
-use crate::methods::tlsph::{FluidPressureOnStructure, TlsphSolid};
-use crate::methods::wcsph::{Continuity, WcsphFluid};
+use crate::methods::boundary::WallBoundary;
+use crate::methods::tlsph::TlsphSolid;
+use crate::methods::wcsph::WcsphFluid;
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::setups::{lattice, sphere};
 use crate::{input, Kernel, Real, Result, Scene, Vector};
@@ -191,10 +190,7 @@ impl FallingSphereSetup {
         }
         // The coupling: the sphere's wall pressure from the water, then the water against
         // the sphere and the sphere against the water.
-        scene.pairs(s, f, (AdamiPressureSums,));
-        scene.update(s, (AdamiPressureExtrapolation,));
-        scene.pairs(f, s, (Continuity, PressureGradient));
-        scene.pairs(s, f, (FluidPressureOnStructure,));
+        couple_to_wcsph(&mut scene, s, f, true, false);
         Ok(FallingSphere {
             scene,
             fluid: f.index,

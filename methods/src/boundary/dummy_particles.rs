@@ -11,7 +11,7 @@
 use crate::edac::EdacFluid;
 use crate::tlsph::TlsphSolid;
 use crate::wcsph::WcsphFluid;
-use sph::{pair, system, update};
+use sph::{function, pair, system, update};
 
 #[system]
 pub struct WallBoundary {
@@ -73,11 +73,15 @@ pub fn adami_pressure_extrapolation(a: &mut (WallBoundary, TlsphSolid)) {
     } else {
         a.p = a.p_bg;
     }
-    let ratio = max(
-        1.0 + (a.p - a.p_bg) * a.gamma / (a.rho0 * a.c0 * a.c0),
-        0.001,
-    );
-    a.rho = a.rho0 * powf(ratio, 1.0 / a.gamma);
+    a.rho = inverse_tait_density(a.p, a.p_bg, a.rho0, a.c0, a.gamma);
+}
+
+/// The density of the fluid's Tait equation at pressure p (kept above 0.001 rho0, so a
+/// wall under strong suction keeps a positive density).
+#[function]
+pub fn inverse_tait_density(p: Real, p_bg: Real, rho0: Real, c0: Real, gamma: Real) -> Real {
+    let ratio = max(1.0 + (p - p_bg) * gamma / (rho0 * c0 * c0), 0.001);
+    rho0 * powf(ratio, 1.0 / gamma)
 }
 
 /// The kernel sum of the fluid velocity around a wall particle (with `AdamiPressureSums`,

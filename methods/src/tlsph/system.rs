@@ -41,6 +41,12 @@ pub struct TlsphSolid {
     pub sum_pw: Real,
     #[aux]
     pub sum_rho_r_w: Vector,
+    /// The acceleration of the last evaluation, for the moving-wall pressure extrapolation.
+    #[aux]
+    pub acc: Vector,
+    /// Velocity damping (1/s), where the scene names `StructureDamping`.
+    #[param]
+    pub damping: Real,
     /// Density of the solid.
     #[param]
     pub rho_s: Real,

@@ -47,14 +47,17 @@ fn A_c0(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
 fn A_gamma(i: u32) -> Real { let o = A_meta[13u]; return Real(A_data[o + 0u]); }
 fn A_p_bg(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
 fn A_g(i: u32) -> VecN { let o = A_meta[15u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn inverse_tait_density(l_p: Real, l_p_bg: Real, l_rho0: Real, l_c0: Real, l_gamma: Real) -> Real {
+    let l_ratio = max((1.0 + ((((l_p - l_p_bg)) * l_gamma) / (((l_rho0 * l_c0) * l_c0)))), 0.001);
+    return (l_rho0 * pow(l_ratio, (1.0 / l_gamma)));
+}
 fn update_adami_pressure_extrapolation(i: u32) {
     if ((A_sum_w(i) > 0.0)) {
         A_set_p(i, (((A_sum_pw(i) + dot(A_g(i), A_sum_rho_r_w(i)))) / A_sum_w(i)));
     } else {
         A_set_p(i, A_p_bg(i));
     }
-    let l_ratio = max((1.0 + ((((A_p(i) - A_p_bg(i))) * A_gamma(i)) / (((A_rho0(i) * A_c0(i)) * A_c0(i))))), 0.001);
-    A_set_rho(i, (A_rho0(i) * pow(l_ratio, (1.0 / A_gamma(i)))));
+    A_set_rho(i, inverse_tait_density(A_p(i), A_p_bg(i), A_rho0(i), A_c0(i), A_gamma(i)));
 }
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {

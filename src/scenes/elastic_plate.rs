@@ -1,0 +1,354 @@
+//! A water column resting on an elastic plate clamped at both ends (O'Connor & Rogers
+//! 2021; TrixiParticles' `validation/hydrostatic_water_column_2d`): TLSPH coupled both
+//! ways to WCSPH. At rest the plate's mid-span deflection is the clamped-clamped plate's
+//! under the water's weight and its own, q L^4 / (384 D).
+
+use super::cases::{run_scene, RunOptions};
+use super::fluid::{
+    add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
+};
+use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
+use crate::callbacks::{Every, RunState};
+use crate::integrators::{RunStats, StepSize};
+use crate::methods::boundary::WallBoundary;
+use crate::methods::tlsph::{StructureDamping, TlsphSolid};
+use crate::methods::wcsph::WcsphFluid;
+use crate::setups::lattice;
+use crate::{input, Kernel, Real, Result, Scene, Vector};
+
+/// beta L of a clamped-clamped beam's first mode: cos bL cosh bL = 1.
+const CLAMPED_FIRST_MODE_BL: f64 = 4.730;
+
+#[derive(Clone, Debug)]
+pub struct ElasticPlateSetup {
+    /// Particles across the plate's thickness (cell centres: the spacing is t / n).
+    pub particles_thick: usize,
+    /// The free span L between the clamps.
+    pub span: f64,
+    pub thickness: f64,
+    pub material: ElasticMaterial,
+    pub water_height: f64,
+    pub rho0: f64,
+    pub gravity: f64,
+    /// Artificial sound speed over sqrt(g H).
+    pub sound_speed_factor: f64,
+    pub smoothing_factor: f64,
+    pub alpha: f64,
+    pub delta: f64,
+    /// Columns of clamped plate particles beyond each end, and layers of the side walls.
+    pub wall_layers: usize,
+    /// The plate's velocity damping (1/s); `None`: critical for its first dry mode, 2 omega_1.
+    pub damping: Option<f64>,
+    /// Adami's moving-wall term in the plate's pressure extrapolation.
+    pub moving_wall: bool,
+}
+
+impl ElasticPlateSetup {
+    /// O'Connor & Rogers (2021): water 2 m high on a plate 1 m long and 0.05 m thick,
+    /// E = 67.5e9 Pa, nu = 0.3, rho = 2700 kg/m^3; the fluid as the dam break's.
+    pub fn new(particles_thick: usize) -> Self {
+        ElasticPlateSetup {
+            particles_thick,
+            span: 1.0,
+            thickness: 0.05,
+            material: ElasticMaterial {
+                density: 2700.0,
+                young: 67.5e9,
+                poisson: 0.3,
+            },
+            water_height: 2.0,
+            rho0: 1000.0,
+            gravity: 9.81,
+            sound_speed_factor: 20.0,
+            smoothing_factor: std::f64::consts::SQRT_2,
+            alpha: 0.02,
+            delta: 0.1,
+            wall_layers: 3,
+            damping: None,
+            moving_wall: true,
+        }
+    }
+
+    pub fn spacing(&self) -> f64 {
+        self.thickness / self.particles_thick as f64
+    }
+
+    pub fn sound_speed(&self) -> f64 {
+        self.sound_speed_factor * (self.gravity * self.water_height).sqrt()
+    }
+
+    /// The plane-strain flexural rigidity D = E t^3 / (12 (1 - nu^2)).
+    pub fn rigidity(&self) -> f64 {
+        let m = &self.material;
+        m.young * self.thickness.powi(3) / (12.0 * (1.0 - m.poisson * m.poisson))
+    }
+
+    /// The first dry mode's angular frequency, (4.730 / L)^2 sqrt(D / (rho_s t)).
+    pub fn first_mode(&self) -> f64 {
+        (CLAMPED_FIRST_MODE_BL / self.span).powi(2)
+            * (self.rigidity() / (self.material.density * self.thickness)).sqrt()
+    }
+
+    pub fn damping(&self) -> f64 {
+        self.damping.unwrap_or(2.0 * self.first_mode())
+    }
+
+    /// The analytic mid-span deflection (negative: down), q L^4 / (384 D) with q the
+    /// water's pressure rho0 g H plus the plate's weight rho_s g t.
+    pub fn exact_deflection(&self) -> f64 {
+        let q = self.rho0 * self.gravity * self.water_height
+            + self.material.density * self.gravity * self.thickness;
+        -q * self.span.powi(4) / (384.0 * self.rigidity())
+    }
+
+    /// The window the steady deflection is averaged over, and the run's unit of time: the
+    /// column's slowest acoustic period 4 H / c0 (closed below, free above); without
+    /// water, the plate's first period.
+    pub fn slowest_period(&self) -> f64 {
+        if self.water_height > 0.0 {
+            4.0 * self.water_height / self.sound_speed()
+        } else {
+            2.0 * std::f64::consts::PI / self.first_mode()
+        }
+    }
+
+    pub fn step_size(&self, cfl: f64) -> StepSize {
+        StepSize {
+            cfl,
+            sound_speed: self.material.sound_speed().max(self.sound_speed()),
+            // (the fluid's terms, which the plate alone does not have, are the rest)
+            gravity: self.gravity,
+            viscosity: self.alpha * self.smoothing_factor * self.spacing() * self.sound_speed()
+                / 8.0,
+            max: f64::INFINITY,
+        }
+    }
+
+    pub fn build<T: Real, K: Kernel>(&self) -> Result<ElasticPlateScene<T, K>> {
+        if self.particles_thick < 2 {
+            return input(format!(
+                "the plate needs at least 2 particles across its thickness, got {}",
+                self.particles_thick
+            ));
+        }
+        for (name, v) in [
+            ("span", self.span),
+            ("thickness", self.thickness),
+            ("reference density", self.rho0),
+            ("sound speed factor", self.sound_speed_factor),
+            ("smoothing length factor", self.smoothing_factor),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return input(format!("the {name} must be positive, got {v}"));
+            }
+        }
+        if !(self.water_height >= 0.0 && self.water_height.is_finite()) {
+            return input(format!(
+                "the water height must be zero (the plate alone) or positive, got {}",
+                self.water_height
+            ));
+        }
+        if let Some(d) = self.damping {
+            if !(d >= 0.0 && d.is_finite()) {
+                return input(format!(
+                    "the plate's damping must be zero or positive, got {d}"
+                ));
+            }
+        }
+        let dp = self.spacing();
+        let cells = |len: f64| (len / dp).round() as usize;
+        let (nx, nh, l) = (cells(self.span), cells(self.water_height), self.wall_layers);
+        // Cell centres throughout: the water above y = 0, the plate's cells below it
+        // running on under the side walls, where they are clamped.
+        let fluid_x = lattice::<T, 2>(dp, [0.5 * dp, 0.5 * dp], [nx, nh.max(1)])?;
+        let plate_x = lattice::<T, 2>(
+            dp,
+            [(0.5 - l as f64) * dp, 0.5 * dp - self.thickness],
+            [nx + 2 * l, self.particles_thick],
+        )?;
+        let clamped: Vec<bool> = plate_x
+            .iter()
+            .map(|p| p[0].f64() < 0.0 || p[0].f64() > self.span)
+            .collect();
+        let wall_rows = cells(1.25 * self.water_height);
+        let wall_x: Vec<Vector<T, 2>> = lattice::<f64, 2>(
+            dp,
+            [(0.5 - l as f64) * dp, 0.5 * dp],
+            [nx + 2 * l, wall_rows],
+        )?
+        .into_iter()
+        .filter(|x| x[0] < 0.0 || x[0] > self.span)
+        .map(|x| x.map(T::of))
+        .collect();
+
+        let c0 = self.sound_speed();
+        let gamma = 1.0;
+        let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
+        let b = self.rho0 * c0 * c0 / gamma;
+        let mut fluid = WcsphFluid::<T, 2>::new(fluid_x);
+        fluid.rho = fluid
+            .x
+            .iter()
+            .map(|x| {
+                let p = self.rho0 * self.gravity * (self.water_height - x[1].f64());
+                T::of(self.rho0 * (p / b + 1.0).powf(1.0 / gamma))
+            })
+            .collect();
+        fluid.m = fluid.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
+        fluid.rho0 = T::of(self.rho0);
+        fluid.c0 = T::of(c0);
+        fluid.gamma = T::of(gamma);
+        fluid.alpha = T::of(self.alpha);
+        fluid.delta = T::of(self.delta);
+        fluid.g = g;
+        let mut wall = WallBoundary::<T, 2>::new(wall_x);
+        wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
+        (wall.rho0, wall.c0, wall.gamma) = (fluid.rho0, fluid.c0, fluid.gamma);
+        wall.g = g;
+
+        let mut scene = Scene::<T, 2, K>::new(self.smoothing_factor * dp)?;
+        let wet = self.water_height > 0.0;
+        let f = wet.then(|| scene.add("fluid", fluid));
+        let w = wet.then(|| scene.add("wall", wall));
+        let terms = FluidTerms {
+            scheme: Scheme::Wcsph,
+            density: DensityModel::Continuity,
+            diffusion: if self.delta > 0.0 {
+                DensityDiffusion::MolteniColagrossi
+            } else {
+                DensityDiffusion::None
+            },
+            artificial_viscosity: self.alpha > 0.0,
+            viscosity: PhysicalViscosity::None,
+            transport_velocity: false,
+            average_pressure: false,
+            no_slip: false,
+            gravity: true,
+        };
+        if let Some(f) = f {
+            add_wcsph(&mut scene, f, w, &terms);
+        }
+        let n_plate = plate_x.len();
+        let mid = self.mid_span_particles(&plate_x);
+        let s = add_solid(
+            &mut scene,
+            "plate",
+            SolidSpec {
+                positions: plate_x,
+                clamped,
+                spacing: dp,
+                material: self.material,
+                gravity: [0.0, -self.gravity],
+                hourglass: 0.0,
+            },
+        )?;
+        {
+            let solid: &mut TlsphSolid<T, 2> = scene.get_mut(s);
+            solid.m = vec![T::of(self.rho0 * dp * dp); n_plate];
+            (solid.rho0, solid.c0, solid.gamma) = (T::of(self.rho0), T::of(c0), T::of(gamma));
+            solid.damping = T::of(self.damping());
+        }
+        if self.damping() > 0.0 {
+            scene.update(s, (StructureDamping,));
+        }
+        // (The clamp again after the fluid's force; the plate alone has it from add_solid,
+        // and damping leaves its particles, at rest, at rest.)
+        if let Some(f) = f {
+            couple_to_wcsph(&mut scene, s, f, self.moving_wall, true);
+        }
+        Ok(ElasticPlateScene {
+            scene,
+            fluid: f.map(|f| f.index),
+            solid: s.index,
+            mid,
+            setup: self.clone(),
+        })
+    }
+
+    /// The particles on the plate's middle line nearest mid-span (two columns when the
+    /// span holds an even number of cells).
+    fn mid_span_particles<T: Real>(&self, x: &[Vector<T, 2>]) -> Vec<usize> {
+        let dp = self.spacing();
+        let tol = 0.5 * dp + 1e-9 * dp;
+        let nearest_row = x
+            .iter()
+            .map(|p| (p[1].f64() + 0.5 * self.thickness).abs())
+            .fold(f64::INFINITY, f64::min);
+        (0..x.len())
+            .filter(|&i| {
+                let p = x[i];
+                (p[0].f64() - 0.5 * self.span).abs() <= tol
+                    && (p[1].f64() + 0.5 * self.thickness).abs() <= nearest_row + 1e-9 * dp
+            })
+            .collect()
+    }
+}
+
+pub struct ElasticPlateScene<T: Real, K: Kernel> {
+    pub scene: Scene<T, 2, K>,
+    /// The water (none for the plate alone).
+    pub fluid: Option<usize>,
+    pub solid: usize,
+    /// The plate particles whose mean vertical displacement is the mid-span deflection.
+    pub mid: Vec<usize>,
+    pub setup: ElasticPlateSetup,
+}
+
+pub struct ElasticPlateResult<T: Real, K: Kernel> {
+    pub plate: ElasticPlateScene<T, K>,
+    pub stats: RunStats,
+    /// (t, mid-span deflection).
+    pub deflection: Vec<(f64, f64)>,
+}
+
+impl<T: Real, K: Kernel> ElasticPlateResult<T, K> {
+    /// The mean, smallest and largest deflection over the last acoustic period of the
+    /// column (the whole run if shorter).
+    pub fn steady(&self) -> (f64, f64, f64) {
+        let t_end = self.deflection.last().map(|d| d.0).unwrap_or(0.0);
+        let from = t_end - self.plate.setup.slowest_period();
+        let window: Vec<f64> = self
+            .deflection
+            .iter()
+            .filter(|d| d.0 >= from)
+            .map(|d| d.1)
+            .collect();
+        let n = window.len().max(1) as f64;
+        (
+            window.iter().sum::<f64>() / n,
+            window.iter().copied().fold(f64::INFINITY, f64::min),
+            window.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        )
+    }
+}
+
+/// Builds and runs the case to `opts.t_end`, sampling the mid-span deflection `samples`
+/// times per acoustic period.
+pub fn run_elastic_plate<T: Real, K: Kernel>(
+    setup: &ElasticPlateSetup,
+    opts: &RunOptions,
+    samples: usize,
+) -> Result<ElasticPlateResult<T, K>> {
+    let mut plate = setup.build::<T, K>()?;
+    let (solid, mid) = (plate.solid, plate.mid.clone());
+    let mut deflection = Vec::new();
+    let interval = setup.slowest_period() / samples.max(1) as f64;
+    let mut probe = Every::new(interval, |scene: &Scene<T, 2, K>, state: &RunState| {
+        let h = scene.handle(solid).expect("the plate is a TLSPH solid");
+        let s: &TlsphSolid<T, 2> = scene.get(h);
+        let uy: f64 = mid.iter().map(|&i| (s.x[i][1] - s.x0[i][1]).f64()).sum();
+        deflection.push((state.t, uy / mid.len() as f64));
+        Ok(())
+    });
+    let stats = run_scene(
+        &mut plate.scene,
+        opts,
+        setup.step_size(opts.cfl),
+        &mut probe,
+    )?;
+    Ok(ElasticPlateResult {
+        plate,
+        stats,
+        deflection,
+    })
+}
