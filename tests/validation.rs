@@ -225,15 +225,19 @@ fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time<T
                 msg.contains("field `") && msg.contains("particle") && msg.contains("t = "),
                 "{msg}"
             );
-            // The CPU names where the value was born: the pressure, by the equation of
-            // state (after the step every field is non-finite, `x` first).
-            if backend == Backend::Cpu {
-                assert!(
-                    msg.contains("field `p`")
-                        && msg.contains("first written by the pass `update fluid: tait"),
-                    "{msg}"
-                );
-            }
+            // Where the value was born: the pressure, by the equation of state (after the
+            // step every field is non-finite, `x` first). The GPU finds it by replaying its
+            // batch on the CPU.
+            assert!(
+                msg.contains("field `p`")
+                    && msg.contains("first written by the pass `update fluid: tait"),
+                "{msg}"
+            );
+            assert_eq!(
+                msg.contains("replaying the GPU's batch on the CPU"),
+                backend == Backend::Gpu,
+                "{msg}"
+            );
         }
         Err(e) => panic!("unexpected error {e}"),
         Ok(_) => panic!("a NaN sound speed must stop the run"),

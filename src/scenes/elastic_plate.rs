@@ -4,15 +4,11 @@
 //! under the water's weight and its own, q L^4 / (384 D).
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{
-    add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
-};
+use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
 use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::boundary::WallBoundary;
 use crate::methods::tlsph::{StructureDamping, TlsphSolid};
-use crate::methods::wcsph::WcsphFluid;
 use crate::setups::lattice;
 use crate::{input, Kernel, Real, Result, Scene, Vector};
 
@@ -184,47 +180,29 @@ impl ElasticPlateSetup {
         let c0 = self.sound_speed();
         let gamma = 1.0;
         let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
-        let b = self.rho0 * c0 * c0 / gamma;
-        let mut fluid = WcsphFluid::<T, 2>::new(fluid_x);
-        fluid.rho = fluid
-            .x
-            .iter()
-            .map(|x| {
-                let p = self.rho0 * self.gravity * (self.water_height - x[1].f64());
-                T::of(self.rho0 * (p / b + 1.0).powf(1.0 / gamma))
-            })
-            .collect();
-        fluid.m = fluid.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
-        fluid.rho0 = T::of(self.rho0);
-        fluid.c0 = T::of(c0);
-        fluid.gamma = T::of(gamma);
+        let tait = TaitFluid {
+            rho0: self.rho0,
+            c0,
+            gamma,
+        };
+        let mut fluid = tait.fluid(fluid_x, dp * dp, |x| {
+            self.rho0 * self.gravity * (self.water_height - x[1].f64())
+        });
         fluid.alpha = T::of(self.alpha);
         fluid.delta = T::of(self.delta);
         fluid.g = g;
-        let mut wall = WallBoundary::<T, 2>::new(wall_x);
-        wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
-        (wall.rho0, wall.c0, wall.gamma) = (fluid.rho0, fluid.c0, fluid.gamma);
-        wall.g = g;
+        let wall = tait.walls(wall_x, dp * dp, g);
 
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_factor * dp)?;
         let wet = self.water_height > 0.0;
         let f = wet.then(|| scene.add("fluid", fluid));
         let w = wet.then(|| scene.add("wall", wall));
-        let terms = FluidTerms {
-            scheme: Scheme::Wcsph,
-            density: DensityModel::Continuity,
-            diffusion: if self.delta > 0.0 {
-                DensityDiffusion::MolteniColagrossi
-            } else {
-                DensityDiffusion::None
-            },
-            artificial_viscosity: self.alpha > 0.0,
-            viscosity: PhysicalViscosity::None,
-            transport_velocity: false,
-            average_pressure: false,
-            no_slip: false,
-            gravity: true,
-        };
+        let terms = FluidTerms::wcsph_continuity(
+            DensityDiffusion::MolteniColagrossi,
+            self.alpha,
+            self.delta,
+            true,
+        );
         if let Some(f) = f {
             add_wcsph(&mut scene, f, w, &terms);
         }

@@ -4,11 +4,10 @@
 //! with large deformation: the test of tensile clumping at a stretching surface.
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity};
+use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
 use super::taylor_green::min_pair_distance;
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::wcsph::WcsphFluid;
 use crate::setups::sphere;
 use crate::{input, Kernel, Real, Result, Scene, Vector};
 
@@ -100,45 +99,24 @@ impl EllipticDropSetup {
         let dp = self.spacing();
         let x = sphere::<T, 2>(dp, [0.0, 0.0], self.radius, None)?;
         let (a0, r2) = (self.strain_rate, self.radius * self.radius);
-        let b = self.rho0 * self.sound_speed * self.sound_speed / self.gamma;
-        let mut fluid = WcsphFluid::<T, 2>::new(x);
+        let tait = TaitFluid {
+            rho0: self.rho0,
+            c0: self.sound_speed,
+            gamma: self.gamma,
+        };
+        // The incompressible flow's pressure at t = 0 (dA/dt = 0 while a = 1):
+        // p = rho0 A0^2 (R^2 - x^2 - y^2) / 2, zero on the surface.
+        let mut fluid = tait.fluid(x, dp * dp, |x| {
+            0.5 * self.rho0 * a0 * a0 * (r2 - x.norm_squared().f64()).max(0.0)
+        });
         fluid.v = fluid
             .x
             .iter()
             .map(|x| Vector::<T, 2>::new(T::of(-a0) * x[0], T::of(a0) * x[1]))
             .collect();
-        // The incompressible flow's pressure at t = 0 (dA/dt = 0 while a = 1):
-        // p = rho0 A0^2 (R^2 - x^2 - y^2) / 2, zero on the surface; the density from
-        // the inverse equation of state, the mass keeping each volume at dp^2.
-        fluid.rho = fluid
-            .x
-            .iter()
-            .map(|x| {
-                let p = 0.5 * self.rho0 * a0 * a0 * (r2 - x.norm_squared().f64()).max(0.0);
-                T::of(self.rho0 * (p / b + 1.0).powf(1.0 / self.gamma))
-            })
-            .collect();
-        fluid.m = fluid.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
-        fluid.rho0 = T::of(self.rho0);
-        fluid.c0 = T::of(self.sound_speed);
-        fluid.gamma = T::of(self.gamma);
         fluid.alpha = T::of(self.alpha);
         fluid.delta = T::of(self.delta);
-        let terms = FluidTerms {
-            scheme: super::fluid::Scheme::Wcsph,
-            density: DensityModel::Continuity,
-            diffusion: if self.delta > 0.0 {
-                self.diffusion
-            } else {
-                DensityDiffusion::None
-            },
-            artificial_viscosity: self.alpha > 0.0,
-            viscosity: PhysicalViscosity::None,
-            transport_velocity: false,
-            average_pressure: false,
-            no_slip: false,
-            gravity: false,
-        };
+        let terms = FluidTerms::wcsph_continuity(self.diffusion, self.alpha, self.delta, false);
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_factor * dp)?;
         let f = scene.add("fluid", fluid);
         add_wcsph(&mut scene, f, None, &terms);

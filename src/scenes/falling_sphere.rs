@@ -4,15 +4,11 @@
 //! pressure pushes back on the sphere.
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{
-    add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
-};
+use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
 use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::boundary::WallBoundary;
 use crate::methods::tlsph::TlsphSolid;
-use crate::methods::wcsph::WcsphFluid;
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::setups::{lattice, sphere};
 use crate::{input, Kernel, Real, Result, Scene, Vector};
@@ -129,46 +125,28 @@ impl FallingSphereSetup {
         g[up] = T::of(-self.gravity);
         let volume = dp.powi(D as i32);
         let gamma = 7.0;
-        let b = self.rho0 * c0 * c0 / gamma;
-        let mut fluid = WcsphFluid::<T, D>::new(fluid_x);
-        fluid.rho = fluid
-            .x
-            .iter()
-            .map(|x| {
-                let p = self.rho0 * self.gravity * (self.water_depth - x[up].f64());
-                T::of(self.rho0 * (p / b + 1.0).powf(1.0 / gamma))
-            })
-            .collect();
-        fluid.m = fluid.rho.iter().map(|r| *r * T::of(volume)).collect();
-        fluid.rho0 = T::of(self.rho0);
-        fluid.c0 = T::of(c0);
-        fluid.gamma = T::of(gamma);
+        let tait = TaitFluid {
+            rho0: self.rho0,
+            c0,
+            gamma,
+        };
+        let mut fluid = tait.fluid(fluid_x, volume, |x| {
+            self.rho0 * self.gravity * (self.water_depth - x[up].f64())
+        });
         fluid.alpha = T::of(self.alpha);
         fluid.delta = T::of(self.delta);
         fluid.g = g;
-        let mut wall = WallBoundary::<T, D>::new(wall_x);
-        wall.m = vec![T::of(self.rho0 * volume); wall.x.len()];
-        (wall.rho0, wall.c0, wall.gamma) = (fluid.rho0, fluid.c0, fluid.gamma);
-        wall.g = g;
+        let wall = tait.walls(wall_x, volume, g);
 
         let mut scene = Scene::<T, D, K>::new(self.smoothing_factor * dp)?;
         let f = scene.add("fluid", fluid);
         let w = scene.add("wall", wall);
-        let terms = FluidTerms {
-            scheme: Scheme::Wcsph,
-            density: DensityModel::Continuity,
-            diffusion: if self.delta > 0.0 {
-                DensityDiffusion::MolteniColagrossi
-            } else {
-                DensityDiffusion::None
-            },
-            artificial_viscosity: self.alpha > 0.0,
-            viscosity: PhysicalViscosity::None,
-            transport_velocity: false,
-            average_pressure: false,
-            no_slip: false,
-            gravity: true,
-        };
+        let terms = FluidTerms::wcsph_continuity(
+            DensityDiffusion::MolteniColagrossi,
+            self.alpha,
+            self.delta,
+            true,
+        );
         add_wcsph(&mut scene, f, Some(w), &terms);
         let n_solid = solid_x.len();
         let s = add_solid(

@@ -455,3 +455,79 @@ pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
         }
     }
 }
+
+impl FluidTerms {
+    /// WCSPH with the continuity equation (the dam break's model): Monaghan's viscosity
+    /// where alpha > 0, `diffusion` where delta > 0, no physical viscosity.
+    pub fn wcsph_continuity(
+        diffusion: DensityDiffusion,
+        alpha: f64,
+        delta: f64,
+        gravity: bool,
+    ) -> Self {
+        FluidTerms {
+            scheme: Scheme::Wcsph,
+            density: DensityModel::Continuity,
+            diffusion: if delta > 0.0 {
+                diffusion
+            } else {
+                DensityDiffusion::None
+            },
+            artificial_viscosity: alpha > 0.0,
+            viscosity: PhysicalViscosity::None,
+            transport_velocity: false,
+            average_pressure: false,
+            no_slip: false,
+            gravity,
+        }
+    }
+}
+
+/// The Tait equation's parameters of a WCSPH fluid.
+#[derive(Clone, Copy, Debug)]
+pub struct TaitFluid {
+    pub rho0: f64,
+    pub c0: f64,
+    pub gamma: f64,
+}
+
+impl TaitFluid {
+    /// A WCSPH fluid at `x` with the pressure `p(x)`: the density from the inverse Tait
+    /// equation, and a mass that keeps each particle's volume at `volume`.
+    pub fn fluid<T: Real, const D: usize>(
+        &self,
+        x: Vec<Vector<T, D>>,
+        volume: f64,
+        p: impl Fn(&Vector<T, D>) -> f64,
+    ) -> WcsphFluid<T, D> {
+        let b = self.rho0 * self.c0 * self.c0 / self.gamma;
+        let mut fluid = WcsphFluid::<T, D>::new(x);
+        fluid.rho = fluid
+            .x
+            .iter()
+            .map(|x| T::of(self.rho0 * (p(x) / b + 1.0).powf(1.0 / self.gamma)))
+            .collect();
+        fluid.m = fluid.rho.iter().map(|r| *r * T::of(volume)).collect();
+        fluid.rho0 = T::of(self.rho0);
+        fluid.c0 = T::of(self.c0);
+        fluid.gamma = T::of(self.gamma);
+        fluid
+    }
+
+    /// Dummy-particle walls at `x` for this fluid: the mass of a fluid particle of
+    /// `volume` at rest, the fluid's equation of state and body force.
+    pub fn walls<T: Real, const D: usize>(
+        &self,
+        x: Vec<Vector<T, D>>,
+        volume: f64,
+        g: Vector<T, D>,
+    ) -> WallBoundary<T, D> {
+        let mut wall = WallBoundary::<T, D>::new(x);
+        wall.m = vec![T::of(self.rho0 * volume); wall.x.len()];
+        wall.rho0 = T::of(self.rho0);
+        wall.c0 = T::of(self.c0);
+        wall.gamma = T::of(self.gamma);
+        wall.g = g;
+        wall
+    }
+}

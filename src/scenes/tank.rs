@@ -2,7 +2,7 @@
 //! and the dam break. The scene names its terms from what the setup asks for, so a run
 //! without density diffusion has no diffusion code in its loops and no diffusion fields.
 
-use super::fluid::{add_edac, add_wcsph, FluidTerms, PhysicalViscosity};
+use super::fluid::{add_edac, add_wcsph, FluidTerms, PhysicalViscosity, TaitFluid};
 pub use super::fluid::{DensityDiffusion, DensityModel, Scheme};
 use crate::methods::boundary::*;
 use crate::methods::edac::*;
@@ -166,19 +166,13 @@ impl TankSetup {
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
         let (fluid, wall_index) = match self.scheme {
             Scheme::Wcsph => {
-                let b = self.rho0 * self.sound_speed * self.sound_speed / self.gamma;
-                let mut fluid = WcsphFluid::<T, 2>::new(tank.fluid);
-                // Hydrostatic initial pressure, density from the inverse equation of state,
-                // and a mass that keeps each particle's volume at dp^2.
-                fluid.rho = fluid
-                    .x
-                    .iter()
-                    .map(|x| T::of(self.rho0 * (hydrostatic(x) / b + 1.0).powf(1.0 / self.gamma)))
-                    .collect();
-                fluid.m = fluid.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
-                fluid.rho0 = T::of(self.rho0);
-                fluid.c0 = T::of(self.sound_speed);
-                fluid.gamma = T::of(self.gamma);
+                let tait = TaitFluid {
+                    rho0: self.rho0,
+                    c0: self.sound_speed,
+                    gamma: self.gamma,
+                };
+                // Hydrostatic initial pressure.
+                let mut fluid = tait.fluid(tank.fluid, dp * dp, hydrostatic);
                 fluid.alpha = T::of(self.alpha);
                 fluid.delta = T::of(self.delta);
                 fluid.g = g;

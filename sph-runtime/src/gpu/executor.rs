@@ -24,6 +24,8 @@ struct DeviceSystem {
     layout: SystemLayout,
     data: wgpu::Buffer,
     staging: wgpu::Buffer,
+    /// The particle data at the start of the current batch, for the watchdog's replay.
+    snapshot: wgpu::Buffer,
     grid: Option<DeviceGrid>,
     moves: bool,
     integrate: Option<Kernels>,
@@ -240,6 +242,12 @@ impl DeviceScene {
                 usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             });
+            let snapshot = dev.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("snapshot"),
+                size: data.size(),
+                usage: wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
             metas.push(meta);
             systems.push(DeviceSystem {
                 name: slot.name.clone(),
@@ -248,6 +256,7 @@ impl DeviceScene {
                 layout,
                 data,
                 staging,
+                snapshot,
                 grid,
                 integrate,
                 check,
@@ -485,9 +494,35 @@ impl DeviceScene {
         &self,
         scene: &mut Scene<T, D, K>,
     ) -> Result<()> {
+        self.download_from(scene, false)
+    }
+
+    /// Keeps the particle data as it is now, on the device, for `download_snapshot`.
+    pub fn snapshot(&self) {
         let mut enc = self.gpu.device.create_command_encoder(&Default::default());
         for s in &self.systems {
-            enc.copy_buffer_to_buffer(&s.data, 0, &s.staging, 0, s.data.size());
+            enc.copy_buffer_to_buffer(&s.data, 0, &s.snapshot, 0, s.data.size());
+        }
+        self.gpu.queue.submit([enc.finish()]);
+    }
+
+    /// Brings the particle data of the last `snapshot` back into the scene.
+    pub fn download_snapshot<T: Real, const D: usize, K: Kernel>(
+        &self,
+        scene: &mut Scene<T, D, K>,
+    ) -> Result<()> {
+        self.download_from(scene, true)
+    }
+
+    fn download_from<T: Real, const D: usize, K: Kernel>(
+        &self,
+        scene: &mut Scene<T, D, K>,
+        snapshot: bool,
+    ) -> Result<()> {
+        let mut enc = self.gpu.device.create_command_encoder(&Default::default());
+        for s in &self.systems {
+            let from = if snapshot { &s.snapshot } else { &s.data };
+            enc.copy_buffer_to_buffer(from, 0, &s.staging, 0, s.data.size());
         }
         self.gpu.queue.submit([enc.finish()]);
         for (s, slot) in self.systems.iter().zip(&mut scene.slots) {
@@ -549,6 +584,53 @@ impl DeviceScene {
     }
 }
 
+/// Where the device found a non-finite value: the batch's steps again on the CPU, in the
+/// same precision from the state at the batch's start, whose watchdog checks every pass as
+/// it writes and so names the field where the value was born and the pass that wrote it.
+/// `None` when the replay stays finite (rounding differs between the two); the scene then
+/// holds the replay's state, which the caller replaces by the device's.
+fn replay_on_cpu<T: Real, const D: usize, K: Kernel>(
+    dev: &DeviceScene,
+    scene: &mut Scene<T, D, K>,
+    integrator: Integrator,
+    dts: &[f64],
+    t0: f64,
+    step0: u64,
+) -> Result<Option<Error>> {
+    dev.download_snapshot(scene)?;
+    let (mut t, mut n, mut fresh) = (t0, step0, false);
+    for &dt in dts {
+        let stepped = integrator.step(scene, dt, &mut fresh);
+        t += dt;
+        n += 1;
+        match stepped.and_then(|()| scene.check_finite(t, n)) {
+            Ok(()) => {}
+            Err(Error::NonFinite {
+                system,
+                field,
+                particle,
+                value,
+                time,
+                step,
+                origin,
+            }) => {
+                return Ok(Some(Error::NonFinite {
+                    system,
+                    field,
+                    particle,
+                    value,
+                    time,
+                    step,
+                    origin: origin
+                        .map(|o| format!("{o} (found by replaying the GPU's batch on the CPU)")),
+                }))
+            }
+            Err(other) => return Err(other),
+        }
+    }
+    Ok(None)
+}
+
 /// As the CPU counts them: Verlet evaluates once more before its first step.
 fn rhs_evaluations(integrator: Integrator, steps: u64) -> u64 {
     steps * integrator.stages() + u64::from(integrator == Integrator::VerletKdk && steps > 0)
@@ -605,6 +687,8 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
         // Enough steps to reach the stop if dt stays as it was, and one for the landing.
         let steps = (remaining / dt_estimate).ceil().min(MAX_BATCH as f64) as usize + 1;
         let t0 = state.t;
+        let step0 = state.step;
+        dev.snapshot();
         let report = dev.run_batch(&step, h, remaining, steps)?;
         // Only steps taken come back: after a non-finite step or the landing the device
         // steps by zero.
@@ -620,6 +704,9 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
             state.t = t_stop;
         }
         if let Some((s, field, particle, _)) = report.bad {
+            if let Some(e) = replay_on_cpu(&dev, scene, integrator, &report.dts, t0, step0)? {
+                return Err(e);
+            }
             dev.download(scene)?;
             let fields = scene.slots[s].system.fields();
             let value = scene.slots[s]
@@ -635,7 +722,8 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
                 value,
                 time: state.t,
                 step: state.step,
-                // The device checks once per step, after the integrator.
+                // The device checks once per step, after the integrator, and the CPU's
+                // replay of the batch stayed finite.
                 origin: None,
             });
         }
