@@ -102,6 +102,12 @@ pub struct RunArgs {
     /// of the first step (0: never).
     #[arg(long, default_value_t = sph_runtime::scene::DEFAULT_STEP_FLOOR, value_parser = step_floor)]
     pub step_floor: f64,
+    /// Run verlet or symplectic-euler even for a fluid whose density (WCSPH with the
+    /// continuity equation) or pressure (EDAC) they would kick with its velocity, which
+    /// makes sound waves grow: for throughput measurements over a few hundred steps, or
+    /// strongly viscous flows.
+    #[arg(long)]
+    pub force_integrator: bool,
 }
 
 /// `--step-floor`: a fraction of the first step, from 0 (no guard) up to, not including, 1.
@@ -245,6 +251,7 @@ impl RunArgs {
             backend: self.backend(),
             wall_limit: self.wall_limit,
             step_floor: self.step_floor,
+            force_integrator: self.force_integrator,
         }
     }
 

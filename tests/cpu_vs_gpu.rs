@@ -82,6 +82,7 @@ fn surge_front_curves_agree_within_one_percent() {
             backend,
             wall_limit: None,
             step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+            force_integrator: false,
         };
         run_tank::<f32, WendlandC2>(&setup, &o).unwrap().front
     };

@@ -35,6 +35,7 @@ fn taylor_green_vortex_decays_at_the_viscous_rate<T: Real>(backend: Backend) {
         backend,
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
     };
     let r = run_taylor_green::<T, QuinticSpline>(&setup, &opts, 50).unwrap();
     let rate = r.fitted_decay_rate();
@@ -77,6 +78,7 @@ fn periodic_particles_stay_in_the_box() {
         backend: Backend::Cpu,
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
     };
     let r = run_taylor_green::<f64, QuinticSpline>(&setup, &opts, 10).unwrap();
     let x = r.tgv.positions();
@@ -105,6 +107,7 @@ fn edac_dam_break_follows_martin_moyce<T: Real>(backend: Backend) {
         backend,
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
     };
     let r = run_tank::<T, WendlandC2>(&setup, &opts).unwrap();
     let errs = surge_front_errors(&r.front, setup.gravity);
@@ -136,6 +139,7 @@ fn lid_driven_cavity_matches_ghia_on_the_centre_line() {
         backend: Backend::Cpu,
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
     };
     let r = run_cavity::<f64, QuinticSpline>(&setup, &opts).unwrap();
     let (max, mean) = r.cavity.ghia_errors().unwrap();

@@ -334,6 +334,7 @@ fn settled_pile() {
         backend: Backend::Cpu,
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
     };
     let r = run_granular(case, &opts, 30.0).unwrap();
     let released = r.initial_potential - potential_energy(r.case.grains());

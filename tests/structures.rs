@@ -61,6 +61,7 @@ fn beam_options(t_end: f64, backend: Backend) -> RunOptions {
         backend,
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
     }
 }
 

@@ -23,6 +23,7 @@ fn opts(t_end: f64) -> RunOptions {
         backend: Backend::Cpu,
         wall_limit: None,
         step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
     }
 }
 
@@ -276,6 +277,15 @@ fn the_symplectic_integrators_are_refused_where_they_would_kick_the_density() {
         }
         let r = run_tank::<f64, WendlandC2>(&summation, &o).unwrap();
         assert!(r.stats.time_steps > 0 && r.max_escaped == 0, "{i:?}");
+        // Forced, it runs (a few steps are not enough for the waves to grow).
+        let forced = RunOptions {
+            force_integrator: true,
+            ..o.clone()
+        };
+        assert!(
+            run_tank::<f64, WendlandC2>(&setup, &forced).is_ok(),
+            "{i:?}"
+        );
     }
 }
 

@@ -22,6 +22,8 @@ pub struct RunOptions {
     pub wall_limit: Option<f64>,
     /// The crawl guard's floor, a fraction of the first step (`Scene::step_floor`).
     pub step_floor: f64,
+    /// Run Verlet or symplectic Euler where `check_integrator` refuses them.
+    pub force_integrator: bool,
 }
 
 /// Stops a run that has taken longer than its wall-time limit.
@@ -140,7 +142,9 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
     probe: &mut dyn Callback<T, D, K>,
 ) -> Result<RunStats> {
     scene.step_floor = opts.step_floor;
-    check_integrator(scene, opts.integrator)?;
+    if !opts.force_integrator {
+        check_integrator(scene, opts.integrator)?;
+    }
     let mut progress = Progress::new(opts.quiet);
     let mut saver = opts
         .vtk
@@ -185,8 +189,10 @@ const ACOUSTIC_RATES: &[(&str, &str)] = &[("WcsphFluid", "d_rho"), ("EdacFluid",
 /// 1 + (omega dt)^2 / 2 each step, at every CFL number. Measured: the Martin & Moyce dam
 /// break at 16 particles per height blew up (the crawl guard stopped it) at CFL 0.25, 0.2,
 /// 0.15 and 0.1, at h/dp from 1 to 2, with either density diffusion or none, while
-/// summation density (a function of the positions) ran. The granular and structure
-/// scenes, whose states are positions and velocities, keep them.
+/// summation density (a function of the positions) ran; EDAC's dam break too. The
+/// granular and structure scenes, whose states are positions and velocities, keep them.
+/// `--force-integrator` runs them anyway: a strongly viscous flow survives (the channel
+/// at Re = 10), and a throughput measurement over a few hundred steps does not see it.
 pub fn check_integrator<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
     integrator: Integrator,
@@ -211,7 +217,8 @@ pub fn check_integrator<T: Real, const D: usize, K: Kernel>(
             return crate::input(format!(
                 "--integrator {} cannot run system `{}`: it advances the fluid's {} and its velocity \
                  from one evaluation, which on sound waves is explicit Euler and grows at every CFL \
-                 number. Use ck2n54 (the default) or dp54, or, for WCSPH, --density summation",
+                 number. Use ck2n54 (the default) or dp54, or, for WCSPH, --density summation \
+                 (--force-integrator runs it anyway)",
                 integrator.name(),
                 slot.name,
                 if slot.system.type_name() == "EdacFluid" {
