@@ -35,6 +35,10 @@ pub struct Cli {
     /// Hourglass penalty coefficient (Ganzenmueller 2015; 0 = none).
     #[arg(long, default_value_t = 0.0)]
     pub hourglass: f64,
+    /// Particles at cell centres (spacing H / n: the plate exactly H thick), instead of
+    /// on its surfaces (spacing H / (n - 1), Gray et al.'s layout).
+    #[arg(long)]
+    pub cell_centred: bool,
     /// Simulated time in periods of thin-plate theory (--t-end, in seconds, overrides it).
     #[arg(long, default_value_t = 10.0)]
     pub periods: f64,
@@ -59,6 +63,7 @@ fn run_one<T: Real, K: Kernel>(
     let a = &cli.run;
     let mut setup = PlateSetup::new(cli.particles_across, velocity_factor);
     setup.hourglass = cli.hourglass;
+    setup.cell_centred = cli.cell_centred;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let (period, amplitude) = setup.theory();
     if !(cli.periods > 0.0 && cli.periods.is_finite()) {
@@ -79,6 +84,9 @@ fn run_one<T: Real, K: Kernel>(
     );
     settings.insert("velocity_factor".into(), number(velocity_factor));
     settings.insert("hourglass".into(), number(setup.hourglass));
+    if setup.cell_centred {
+        settings.insert("layout".into(), "cell-centred".into());
+    }
     crate::study::expect("oscillating_plate_2d", &settings, a.quiet);
     let opts = a.options(t_end, integrator, cfl, Some((out, period / 10.0)));
     let threads = a.threads()?;

@@ -30,6 +30,9 @@ pub struct PlateSetup {
     pub smoothing_factor: f64,
     /// Hourglass penalty coefficient (0: no term).
     pub hourglass: f64,
+    /// Particles at cell centres (spacing H / n, the body exactly H thick) instead of on
+    /// the surfaces (spacing H / (n - 1), as Gray et al.'s and the beam's).
+    pub cell_centred: bool,
 }
 
 impl PlateSetup {
@@ -49,11 +52,16 @@ impl PlateSetup {
             velocity_factor,
             smoothing_factor: std::f64::consts::SQRT_2,
             hourglass: 0.0,
+            cell_centred: false,
         }
     }
 
     pub fn spacing(&self) -> f64 {
-        self.thickness / (self.particles_across.max(2) - 1) as f64
+        if self.cell_centred {
+            self.thickness / self.particles_across.max(2) as f64
+        } else {
+            self.thickness / (self.particles_across.max(2) - 1) as f64
+        }
     }
 
     /// The bulk sound speed sqrt(K / rho), K = E / (3 (1 - 2 nu)): Gray et al.'s c, which
@@ -118,12 +126,20 @@ impl PlateSetup {
         }
         let dp = self.spacing();
         let clamp_cells = (self.clamp_length / dp).round() as usize;
-        let along = (self.length / dp).round() as usize + clamp_cells + 1;
         let across = self.particles_across;
-        let start = -(clamp_cells as f64) * dp;
-        let positions = lattice::<T, 2>(dp, [start, 0.0], [along, across])?;
-        let tol = 1e-9 * dp;
-        let clamped: Vec<bool> = positions.iter().map(|p| p[0].f64() <= tol).collect();
+        let (along, start, clamped_below) = if self.cell_centred {
+            // Cells from the clamp's end to the tip, centred; those left of x = 0 clamped.
+            let along = (self.length / dp).round() as usize + clamp_cells;
+            (along, [(0.5 - clamp_cells as f64) * dp, 0.5 * dp], 0.0)
+        } else {
+            let along = (self.length / dp).round() as usize + clamp_cells + 1;
+            (along, [-(clamp_cells as f64) * dp, 0.0], 1e-9 * dp)
+        };
+        let positions = lattice::<T, 2>(dp, start, [along, across])?;
+        let clamped: Vec<bool> = positions
+            .iter()
+            .map(|p| p[0].f64() <= clamped_below)
+            .collect();
         let tip_speed = self.velocity_factor * self.bulk_sound_speed();
         let velocities: Vec<Vector<T, 2>> = positions
             .iter()
