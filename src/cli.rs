@@ -122,6 +122,15 @@ fn step_floor(s: &str) -> std::result::Result<f64, String> {
     }
 }
 
+/// The density diffusion that runs (none for a zero delta) and, where one does, its delta.
+pub fn insert_diffusion_settings(s: &mut Settings, diffusion: DensityDiffusion, delta: f64) {
+    let diffusion = diffusion.unless_zero(delta);
+    s.insert("diffusion".into(), diffusion.name().into());
+    if diffusion != DensityDiffusion::None {
+        s.insert("delta".into(), number(delta));
+    }
+}
+
 /// The flags of the tank examples (hydrostatic column, dam break).
 #[derive(Clone, Debug, Args)]
 pub struct TankArgs {
@@ -158,15 +167,7 @@ impl TankArgs {
         s.insert("scheme".into(), setup.scheme.name().into());
         if setup.scheme == Scheme::Wcsph {
             s.insert("density".into(), setup.density.name().into());
-            let diffusion = if setup.delta > 0.0 {
-                setup.diffusion
-            } else {
-                DensityDiffusion::None
-            };
-            s.insert("diffusion".into(), diffusion.name().into());
-            if diffusion != DensityDiffusion::None {
-                s.insert("delta".into(), number(setup.delta));
-            }
+            insert_diffusion_settings(s, setup.diffusion, setup.delta);
         }
         s.insert("alpha".into(), number(setup.alpha));
     }

@@ -66,15 +66,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         "particles_per_radius".into(),
         setup.particles_per_radius.to_string(),
     );
-    let diffusion = if setup.delta > 0.0 {
-        setup.diffusion
-    } else {
-        DensityDiffusion::None
-    };
-    settings.insert("diffusion".into(), diffusion.name().into());
-    if diffusion != DensityDiffusion::None {
-        settings.insert("delta".into(), number(setup.delta));
-    }
+    crate::cli::insert_diffusion_settings(&mut settings, setup.diffusion, setup.delta);
     settings.insert("alpha".into(), number(setup.alpha));
     crate::study::expect("elliptic_drop_2d", &settings, a.quiet);
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 20.0)));

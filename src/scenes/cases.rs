@@ -180,8 +180,12 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
 }
 
 /// The fluids whose density (WCSPH with the continuity equation) or pressure (EDAC) is
-/// advanced from a rate that depends on the velocity: (system type, rate field).
-const ACOUSTIC_RATES: &[(&str, &str)] = &[("WcsphFluid", "d_rho"), ("EdacFluid", "d_p")];
+/// advanced from a rate that depends on the velocity: (system type, rate field, what it
+/// advances).
+const ACOUSTIC_RATES: &[(&str, &str, &str)] = &[
+    ("WcsphFluid", "d_rho", "density"),
+    ("EdacFluid", "d_p", "pressure"),
+];
 
 /// Refuses Verlet and symplectic Euler for a scene with such a fluid. Both kick its
 /// density (or pressure) and its velocity from one evaluation, and on a sound wave, an
@@ -206,14 +210,14 @@ pub fn check_integrator<T: Real, const D: usize, K: Kernel>(
     scene.prepare()?;
     for slot in &scene.slots {
         let fields = slot.system.fields();
-        let kicked = ACOUSTIC_RATES.iter().any(|(ty, rate)| {
+        let kicked = ACOUSTIC_RATES.iter().find(|(ty, rate, _)| {
             slot.system.type_name() == *ty
                 && fields
                     .iter()
                     .position(|f| f.name == *rate)
                     .is_some_and(|i| slot.cleared() & (1 << i) != 0)
         });
-        if kicked {
+        if let Some((_, _, what)) = kicked {
             return crate::input(format!(
                 "--integrator {} cannot run system `{}`: it advances the fluid's {} and its velocity \
                  from one evaluation, which on sound waves is explicit Euler and grows at every CFL \
@@ -221,11 +225,7 @@ pub fn check_integrator<T: Real, const D: usize, K: Kernel>(
                  (--force-integrator runs it anyway)",
                 integrator.name(),
                 slot.name,
-                if slot.system.type_name() == "EdacFluid" {
-                    "pressure"
-                } else {
-                    "density"
-                }
+                what
             ));
         }
     }

@@ -4,13 +4,14 @@
 //! under the water's weight and its own, q L^4 / (384 D).
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
+use super::fluid::{add_wcsph, alpha_viscosity, DensityDiffusion, FluidTerms, TaitFluid};
 use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::tlsph::{StructureDamping, TlsphSolid};
+use crate::methods::wcsph::WcsphFluid;
 use crate::setups::lattice;
-use crate::{input, Kernel, Real, Result, Scene, Vector};
+use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
 
 /// beta L of a clamped-clamped beam's first mode: cos bL cosh bL = 1.
 const CLAMPED_FIRST_MODE_BL: f64 = 4.730;
@@ -114,8 +115,11 @@ impl ElasticPlateSetup {
             sound_speed: self.material.sound_speed().max(self.sound_speed()),
             // (the fluid's terms, which the plate alone does not have, are the rest)
             gravity: self.gravity,
-            viscosity: self.alpha * self.smoothing_factor * self.spacing() * self.sound_speed()
-                / 8.0,
+            viscosity: alpha_viscosity(
+                self.alpha,
+                self.smoothing_factor * self.spacing(),
+                self.sound_speed(),
+            ),
             max: f64::INFINITY,
         }
     }
@@ -153,10 +157,9 @@ impl ElasticPlateSetup {
         }
         let dp = self.spacing();
         let cells = |len: f64| (len / dp).round() as usize;
-        let (nx, nh, l) = (cells(self.span), cells(self.water_height), self.wall_layers);
-        // Cell centres throughout: the water above y = 0, the plate's cells below it
-        // running on under the side walls, where they are clamped.
-        let fluid_x = lattice::<T, 2>(dp, [0.5 * dp, 0.5 * dp], [nx, nh.max(1)])?;
+        let (nx, l) = (cells(self.span), self.wall_layers);
+        // Cell centres throughout: the plate's cells below y = 0 running on under the side
+        // walls, where they are clamped; the water above (`add_water`).
         let plate_x = lattice::<T, 2>(
             dp,
             [(0.5 - l as f64) * dp, 0.5 * dp - self.thickness],
@@ -166,47 +169,12 @@ impl ElasticPlateSetup {
             .iter()
             .map(|p| p[0].f64() < 0.0 || p[0].f64() > self.span)
             .collect();
-        let wall_rows = cells(1.25 * self.water_height);
-        let wall_x: Vec<Vector<T, 2>> = lattice::<f64, 2>(
-            dp,
-            [(0.5 - l as f64) * dp, 0.5 * dp],
-            [nx + 2 * l, wall_rows],
-        )?
-        .into_iter()
-        .filter(|x| x[0] < 0.0 || x[0] > self.span)
-        .map(|x| x.map(T::of))
-        .collect();
-
-        let c0 = self.sound_speed();
-        let gamma = 1.0;
-        let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
-        let tait = TaitFluid {
-            rho0: self.rho0,
-            c0,
-            gamma,
-        };
-        let mut fluid = tait.fluid(fluid_x, dp * dp, |x| {
-            self.rho0 * self.gravity * (self.water_height - x[1].f64())
-        });
-        fluid.alpha = T::of(self.alpha);
-        fluid.delta = T::of(self.delta);
-        fluid.g = g;
-        let wall = tait.walls(wall_x, dp * dp, g);
-
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_factor * dp)?;
-        let wet = self.water_height > 0.0;
-        let f = wet.then(|| scene.add("fluid", fluid));
-        let w = wet.then(|| scene.add("wall", wall));
-        let terms = FluidTerms::wcsph_continuity(
-            DensityDiffusion::MolteniColagrossi,
-            self.alpha,
-            self.delta,
-            true,
-        );
-        if let Some(f) = f {
-            add_wcsph(&mut scene, f, w, &terms);
-        }
-        let n_plate = plate_x.len();
+        let f = if self.water_height > 0.0 {
+            Some(self.add_water(&mut scene)?)
+        } else {
+            None
+        };
         let mid = self.mid_span_particles(&plate_x);
         let s = add_solid(
             &mut scene,
@@ -220,12 +188,7 @@ impl ElasticPlateSetup {
                 hourglass: 0.0,
             },
         )?;
-        {
-            let solid: &mut TlsphSolid<T, 2> = scene.get_mut(s);
-            solid.m = vec![T::of(self.rho0 * dp * dp); n_plate];
-            (solid.rho0, solid.c0, solid.gamma) = (T::of(self.rho0), T::of(c0), T::of(gamma));
-            solid.damping = T::of(self.damping());
-        }
+        scene.get_mut(s).damping = T::of(self.damping());
         if self.damping() > 0.0 {
             scene.update(s, (StructureDamping,));
         }
@@ -241,6 +204,50 @@ impl ElasticPlateSetup {
             mid,
             setup: self.clone(),
         })
+    }
+
+    /// The water column at rest (hydrostatic) above the plate, between side walls of
+    /// `wall_layers` layers, and its passes.
+    fn add_water<T: Real, K: Kernel>(
+        &self,
+        scene: &mut Scene<T, 2, K>,
+    ) -> Result<Handle<WcsphFluid<T, 2>>> {
+        let dp = self.spacing();
+        let cells = |len: f64| (len / dp).round() as usize;
+        let (nx, l) = (cells(self.span), self.wall_layers);
+        let fluid_x = lattice::<T, 2>(dp, [0.5 * dp, 0.5 * dp], [nx, cells(self.water_height)])?;
+        let wall_x: Vec<Vector<T, 2>> = lattice::<f64, 2>(
+            dp,
+            [(0.5 - l as f64) * dp, 0.5 * dp],
+            [nx + 2 * l, cells(1.25 * self.water_height)],
+        )?
+        .into_iter()
+        .filter(|x| x[0] < 0.0 || x[0] > self.span)
+        .map(|x| x.map(T::of))
+        .collect();
+        let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
+        // The dam break's equation of state (Tait exponent 1).
+        let tait = TaitFluid {
+            rho0: self.rho0,
+            c0: self.sound_speed(),
+            gamma: 1.0,
+        };
+        let mut fluid = tait.fluid(fluid_x, dp * dp, |x| {
+            self.rho0 * self.gravity * (self.water_height - x[1].f64())
+        });
+        fluid.alpha = T::of(self.alpha);
+        fluid.delta = T::of(self.delta);
+        fluid.g = g;
+        let f = scene.add("fluid", fluid);
+        let w = scene.add("wall", tait.walls(wall_x, dp * dp, g));
+        let terms = FluidTerms::wcsph_continuity(
+            DensityDiffusion::MolteniColagrossi,
+            self.alpha,
+            self.delta,
+            true,
+        );
+        add_wcsph(scene, f, Some(w), &terms);
+        Ok(f)
     }
 
     /// The particles on the plate's middle line nearest mid-span (two columns when the

@@ -8,7 +8,6 @@ use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
 use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::tlsph::TlsphSolid;
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::setups::{lattice, sphere};
 use crate::{input, Kernel, Real, Result, Scene, Vector};
@@ -148,7 +147,6 @@ impl FallingSphereSetup {
             true,
         );
         add_wcsph(&mut scene, f, Some(w), &terms);
-        let n_solid = solid_x.len();
         let s = add_solid(
             &mut scene,
             "sphere",
@@ -161,11 +159,6 @@ impl FallingSphereSetup {
                 hourglass: 0.0,
             },
         )?;
-        {
-            let solid: &mut TlsphSolid<T, D> = scene.get_mut(s);
-            solid.m = vec![T::of(self.rho0 * volume); n_solid];
-            (solid.rho0, solid.c0, solid.gamma) = (T::of(self.rho0), T::of(c0), T::of(gamma));
-        }
         // The coupling: the sphere's wall pressure from the water, then the water against
         // the sphere and the sphere against the water.
         couple_to_wcsph(&mut scene, s, f, true, false);

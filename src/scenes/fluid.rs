@@ -62,6 +62,15 @@ impl DensityDiffusion {
             Self::Antuono => "antuono",
         }
     }
+    /// This diffusion where its coefficient is positive, none where it is 0 (a zero delta
+    /// names no term).
+    pub fn unless_zero(self, delta: f64) -> Self {
+        if delta > 0.0 {
+            self
+        } else {
+            Self::None
+        }
+    }
     pub fn parse(s: &str) -> Result<Self> {
         match s {
             "none" => Ok(Self::None),
@@ -423,7 +432,7 @@ pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
             f.m = vec![T::of(dp.powi(D as i32)); p.len()];
             f.rho0 = T::one();
             f.c0 = T::of(c0);
-            f.nu_edac = T::of(fluid.edac_alpha * h * c0 / 8.0);
+            f.nu_edac = T::of(alpha_viscosity(fluid.edac_alpha, h, c0));
             f.nu = T::of(fluid.nu);
             f.p_tv = T::of(p_tv);
             f.tv_time = T::of(tv_time);
@@ -468,11 +477,7 @@ impl FluidTerms {
         FluidTerms {
             scheme: Scheme::Wcsph,
             density: DensityModel::Continuity,
-            diffusion: if delta > 0.0 {
-                diffusion
-            } else {
-                DensityDiffusion::None
-            },
+            diffusion: diffusion.unless_zero(delta),
             artificial_viscosity: alpha > 0.0,
             viscosity: PhysicalViscosity::None,
             transport_velocity: false,
@@ -481,6 +486,12 @@ impl FluidTerms {
             gravity,
         }
     }
+}
+
+/// The kinematic viscosity alpha h c0 / 8 (2D) that a coefficient alpha stands for:
+/// Monaghan's artificial viscosity's (for the step size), and EDAC's pressure damping.
+pub fn alpha_viscosity(alpha: f64, h: f64, c0: f64) -> f64 {
+    alpha * h * c0 / 8.0
 }
 
 /// The Tait equation's parameters of a WCSPH fluid.

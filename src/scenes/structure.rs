@@ -188,8 +188,9 @@ pub fn non_affine_residual<T: Real, const D: usize>(s: &TlsphSolid<T, D>, radius
 /// Couples a solid both ways to a WCSPH fluid: the solid's wall pressure from the fluid
 /// (Adami's extrapolation; with `moving`, his moving-wall term, which needs the solid's
 /// acceleration kept by a last pass), the fluid against the solid, the solid against the
-/// fluid, and the clamp again, after the fluid's force. Call after both systems' own
-/// passes.
+/// fluid, and the clamp again, after the fluid's force. The solid's view as a wall (the
+/// fluid's equation of state, the mass of the fluid its volume holds at rho0) is taken
+/// from the fluid. Call after both systems' own passes.
 pub fn couple_to_wcsph<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
     s: Handle<TlsphSolid<T, D>>,
@@ -200,6 +201,17 @@ pub fn couple_to_wcsph<T: Real, const D: usize, K: Kernel>(
     use crate::methods::boundary::{AdamiPressureExtrapolation, AdamiPressureSums};
     use crate::methods::fluid::PressureGradient;
     use crate::methods::wcsph::Continuity;
+    let (rho0, c0, gamma) = {
+        let fluid = scene.get(f);
+        (fluid.rho0, fluid.c0, fluid.gamma)
+    };
+    let solid = scene.get_mut(s);
+    solid.m = solid
+        .vol
+        .iter()
+        .map(|v| T::of(rho0.f64() * v.f64()))
+        .collect();
+    (solid.rho0, solid.c0, solid.gamma) = (rho0, c0, gamma);
     scene.pairs(s, f, (AdamiPressureSums,));
     if moving {
         scene.update(s, (MovingWallPressureExtrapolation,));

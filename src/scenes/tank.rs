@@ -2,7 +2,7 @@
 //! and the dam break. The scene names its terms from what the setup asks for, so a run
 //! without density diffusion has no diffusion code in its loops and no diffusion fields.
 
-use super::fluid::{add_edac, add_wcsph, FluidTerms, PhysicalViscosity, TaitFluid};
+use super::fluid::{add_edac, add_wcsph, alpha_viscosity, FluidTerms, TaitFluid};
 pub use super::fluid::{DensityDiffusion, DensityModel, Scheme};
 use crate::methods::boundary::*;
 use crate::methods::edac::*;
@@ -96,7 +96,7 @@ impl TankSetup {
 
     /// Kinematic viscosity of the artificial viscosity (2D), for the step size.
     pub fn viscosity(&self) -> f64 {
-        self.alpha * self.smoothing_length() * self.sound_speed / 8.0
+        alpha_viscosity(self.alpha, self.smoothing_length(), self.sound_speed)
     }
 }
 
@@ -145,17 +145,12 @@ impl TankSetup {
         let terms = self.terms.unwrap_or(FluidTerms {
             scheme: self.scheme,
             density: self.density,
-            diffusion: if self.delta > 0.0 {
-                self.diffusion
-            } else {
-                DensityDiffusion::None
-            },
-            artificial_viscosity: self.alpha > 0.0,
-            viscosity: PhysicalViscosity::None,
-            transport_velocity: false,
-            average_pressure: false,
-            no_slip: false,
-            gravity: self.gravity > 0.0,
+            ..FluidTerms::wcsph_continuity(
+                self.diffusion,
+                self.alpha,
+                self.delta,
+                self.gravity > 0.0,
+            )
         });
 
         let mut wall = WallBoundary::<T, 2>::new(tank.wall);
@@ -188,8 +183,11 @@ impl TankSetup {
                 fluid.m = vec![T::of(self.rho0 * dp * dp); fluid.x.len()];
                 fluid.rho0 = T::of(self.rho0);
                 fluid.c0 = T::of(self.sound_speed);
-                fluid.nu_edac =
-                    T::of(self.edac_alpha * self.smoothing_length() * self.sound_speed / 8.0);
+                fluid.nu_edac = T::of(alpha_viscosity(
+                    self.edac_alpha,
+                    self.smoothing_length(),
+                    self.sound_speed,
+                ));
                 fluid.alpha = T::of(self.alpha);
                 fluid.g = g;
                 // The walls' density from their pressure by the linear equation of state

@@ -605,25 +605,14 @@ fn replay_on_cpu<T: Real, const D: usize, K: Kernel>(
         n += 1;
         match stepped.and_then(|()| scene.check_finite(t, n)) {
             Ok(()) => {}
-            Err(Error::NonFinite {
-                system,
-                field,
-                particle,
-                value,
-                time,
-                step,
-                origin,
-            }) => {
-                return Ok(Some(Error::NonFinite {
-                    system,
-                    field,
-                    particle,
-                    value,
-                    time,
-                    step,
-                    origin: origin
-                        .map(|o| format!("{o} (found by replaying the GPU's batch on the CPU)")),
-                }))
+            Err(mut e @ Error::NonFinite { .. }) => {
+                if let Error::NonFinite {
+                    origin: Some(o), ..
+                } = &mut e
+                {
+                    o.push_str(" (found by replaying the GPU's batch on the CPU)");
+                }
+                return Ok(Some(e));
             }
             Err(other) => return Err(other),
         }
