@@ -85,7 +85,7 @@ fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Resu
         let mut fresh = false;
         let dt = rule.dt(&tank.scene);
         integrator.step(&mut tank.scene, dt, &mut fresh)?;
-        tank.scene.times = PhaseTimes::default();
+        tank.scene.reset_times();
         let start = Instant::now();
         for _ in 0..steps {
             let dt = rule.dt(&tank.scene);
@@ -102,7 +102,7 @@ fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Resu
             particles: tank.scene.particles(),
             steps,
             seconds,
-            phases: tank.scene.times,
+            phases: tank.scene.times(),
         })
     })
 }
@@ -110,7 +110,7 @@ fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Resu
 fn gpu_row(setup: &TankSetup, pph: usize, steps: usize) -> sph::Result<Row> {
     let device = gpu()?;
     let mut tank = setup.build::<f32, WendlandC2>()?;
-    let h = tank.scene.kernel.h as f64;
+    let h = tank.scene.kernel().h as f64;
     let rule = step_size(setup);
     let mut dev = DeviceScene::new(device, &mut tank.scene, Integrator::CarpenterKennedy2N54)?;
     dev.run_steps(&rule, h, 1)?;

@@ -6,7 +6,7 @@
 //! `cargo run --release --example effects_cost -- --particles-per-height 200`
 
 use clap::Parser;
-use sph::integrators::{Integrator, StepSize};
+use sph::integrators::{Backend, Integrator, StepSize};
 use sph::methods::kernels::WendlandC2;
 use sph::scenes::fluid::{FluidTerms, PhysicalViscosity};
 use sph::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
@@ -21,8 +21,8 @@ struct Cli {
     #[arg(long, default_value_t = 10)]
     steps: usize,
     /// cpu or gpu.
-    #[arg(long, default_value = "cpu")]
-    backend: String,
+    #[arg(long, value_parser = sph::cli::named::<Backend>(), default_value = "cpu")]
+    backend: Backend,
 }
 
 /// The configurations: name, the terms, and the coefficients (alpha, delta).
@@ -63,14 +63,12 @@ fn run(cli: &Cli) -> sph::Result<()> {
     if cli.steps == 0 || cli.particles_per_height < 2 {
         return sph::input("--steps must be at least 1 and --particles-per-height at least 2");
     }
-    let gpu = match cli.backend.as_str() {
-        "cpu" => false,
-        "gpu" => true,
-        other => return sph::input(format!("unknown --backend `{other}`: use cpu or gpu")),
-    };
+    let gpu = cli.backend == Backend::Gpu;
     println!(
         "dam break, {} particles per height, {} steps of Carpenter-Kennedy 2N54, {}, f32",
-        cli.particles_per_height, cli.steps, cli.backend
+        cli.particles_per_height,
+        cli.steps,
+        cli.backend.name()
     );
     println!(
         "| scene | particles | M particle-steps/s | relative | bytes/particle |\n|---|---|---|---|---|"

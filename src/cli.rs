@@ -2,11 +2,12 @@
 //! (precision x kernel).
 
 use crate::examples::Settings;
-use crate::integrators::Integrator;
+use crate::integrators::{Backend, Integrator};
 use crate::scenes::cases::RunOptions;
 use crate::scenes::fluid::{FlowModel, PhysicalViscosity};
 use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
-use crate::{input, Result};
+use crate::{input, Named, Result};
+use clap::builder::TypedValueParser;
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
 
@@ -36,21 +37,21 @@ pub enum KernelChoice {
     QuinticSpline,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
-pub enum Backend {
-    /// rayon over the CPU's cores.
-    Cpu,
-    /// WGSL compute kernels through wgpu (f32); lavapipe where there is no GPU.
-    Gpu,
-}
-
-impl From<Backend> for crate::integrators::Backend {
-    fn from(b: Backend) -> Self {
-        match b {
-            Backend::Cpu => Self::Cpu,
-            Backend::Gpu => Self::Gpu,
-        }
-    }
+/// A flag's value by name (`Named`: a backend, an integrator, a method's option): clap
+/// checks it, lists the names in `--help` (the first name of each value; the others are
+/// accepted as aliases) and names them in its error for a wrong one.
+pub fn named<T: Named>() -> impl clap::builder::TypedValueParser<Value = T> {
+    let values = T::NAMES.iter().enumerate().map(|(i, (name, v))| {
+        let alias = T::NAMES[..i].iter().any(|(_, w)| w == v);
+        clap::builder::PossibleValue::new(*name).hide(alias)
+    });
+    clap::builder::PossibleValuesParser::new(values).map(|s| {
+        T::NAMES
+            .iter()
+            .find(|(n, _)| *n == s)
+            .expect("clap checked the name")
+            .1
+    })
 }
 
 /// The flags every example shares: where and how to run, and what to write.
@@ -68,7 +69,7 @@ pub struct RunArgs {
     /// Floating-point precision [default: f64 on the CPU, f32 on the GPU].
     #[arg(long, value_enum)]
     pub precision: Option<Precision>,
-    #[arg(long, value_enum, default_value_t = Backend::Cpu)]
+    #[arg(long, value_parser = named::<Backend>(), default_value = "cpu")]
     pub backend: Backend,
     /// Smoothing kernel [default: the case's own].
     #[arg(long, value_enum)]
@@ -78,8 +79,8 @@ pub struct RunArgs {
     pub smoothing_length: Option<f64>,
     /// Time integrator: ck2n54 (Carpenter-Kennedy low-storage RK4), verlet,
     /// symplectic-euler, dp54 (adaptive Dormand-Prince 5(4), CPU only) [default: the case's own].
-    #[arg(long)]
-    pub integrator: Option<String>,
+    #[arg(long, value_parser = named::<Integrator>())]
+    pub integrator: Option<Integrator>,
     /// Absolute tolerance of the adaptive integrator's local error.
     #[arg(long, default_value_t = 1e-6)]
     pub abstol: f64,
@@ -138,14 +139,14 @@ pub struct TankArgs {
     #[arg(long, default_value_t = 40)]
     pub particles_per_height: usize,
     /// Scheme: wcsph (Tait equation of state) or edac (pressure evolution, summation density).
-    #[arg(long, default_value = "wcsph")]
-    pub scheme: String,
+    #[arg(long, value_parser = named::<Scheme>(), default_value = "wcsph")]
+    pub scheme: Scheme,
     /// Density (WCSPH): continuity or summation.
-    #[arg(long, default_value = "continuity")]
-    pub density: String,
+    #[arg(long, value_parser = named::<DensityModel>(), default_value = "continuity")]
+    pub density: DensityModel,
     /// Density diffusion (WCSPH): molteni-colagrossi, antuono or none [default: the case's own].
-    #[arg(long)]
-    pub diffusion: Option<String>,
+    #[arg(long, value_parser = named::<DensityDiffusion>())]
+    pub diffusion: Option<DensityDiffusion>,
     /// Density diffusion coefficient delta.
     #[arg(long, default_value_t = 0.1)]
     pub delta: f64,
@@ -183,18 +184,10 @@ impl TankArgs {
         s.smoothing_factor = self.run.smoothing_length.unwrap_or(s.smoothing_factor);
         s.alpha = self.alpha;
         s.delta = self.delta;
-        s.scheme = Scheme::parse(&self.scheme)?;
-        s.density = match self.density.as_str() {
-            "continuity" => DensityModel::Continuity,
-            "summation" => DensityModel::Summation,
-            other => {
-                return input(format!(
-                    "unknown --density `{other}`: use continuity or summation"
-                ))
-            }
-        };
-        if let Some(d) = &self.diffusion {
-            s.diffusion = DensityDiffusion::parse(d)?;
+        s.scheme = self.scheme;
+        s.density = self.density;
+        if let Some(d) = self.diffusion {
+            s.diffusion = d;
         }
         Ok(s)
     }
@@ -224,7 +217,7 @@ impl RunArgs {
             s.insert("cfl".into(), number(cfl));
         }
         s.insert("precision".into(), value_name(&self.precision()));
-        s.insert("backend".into(), value_name(&self.backend));
+        s.insert("backend".into(), self.backend.name().into());
         s.insert("t_end".into(), number(t_end));
         s
     }
@@ -270,13 +263,14 @@ impl RunArgs {
             .unwrap_or_else(|| format!("out/{example}").into())
     }
 
-    pub fn backend(&self) -> crate::integrators::Backend {
-        self.backend.into()
+    pub fn backend(&self) -> Backend {
+        self.backend
     }
 
-    /// The integrator the flags name, `default` where they name none.
-    pub fn integrator_or(&self, default: &str) -> Result<Integrator> {
-        match Integrator::parse(self.integrator.as_deref().unwrap_or(default))? {
+    /// The integrator the flags name, `default` where they name none (dp54 with the
+    /// tolerances of `--abstol` and `--reltol`).
+    pub fn integrator_or(&self, default: Integrator) -> Result<Integrator> {
+        match self.integrator.unwrap_or(default) {
             Integrator::DormandPrince54(_) => {
                 for (name, v) in [("abstol", self.abstol), ("reltol", self.reltol)] {
                     if !(v > 0.0 && v.is_finite()) {
@@ -294,7 +288,7 @@ impl RunArgs {
 
     /// The integrator the flags name (Carpenter-Kennedy 2N54 by default).
     pub fn integrator(&self) -> Result<Integrator> {
-        self.integrator_or("ck2n54")
+        self.integrator_or(Integrator::CarpenterKennedy2N54)
     }
 
     pub fn cfl(&self) -> Result<f64> {
@@ -352,17 +346,17 @@ pub struct FlowArgs {
 #[derive(Clone, Debug, Args)]
 pub struct FlowModelArgs {
     /// Scheme: edac or wcsph.
-    #[arg(long, default_value = "edac")]
-    pub scheme: String,
+    #[arg(long, value_parser = named::<Scheme>(), default_value = "edac")]
+    pub scheme: Scheme,
     /// Physical viscosity: adami or morris.
-    #[arg(long, default_value = "adami")]
-    pub viscosity: String,
+    #[arg(long, value_parser = named::<PhysicalViscosity>(), default_value = "adami")]
+    pub viscosity: PhysicalViscosity,
     /// The transport-velocity formulation (Adami et al. 2013): on or off.
-    #[arg(long, default_value = "on")]
-    pub transport_velocity: String,
+    #[arg(long, value_parser = named::<bool>(), default_value = "on", action = clap::ArgAction::Set)]
+    pub transport_velocity: bool,
     /// EDAC: subtract the neighbours' average pressure in the pressure gradient: on or off.
-    #[arg(long, default_value = "on")]
-    pub average_pressure: String,
+    #[arg(long, value_parser = named::<bool>(), default_value = "on", action = clap::ArgAction::Set)]
+    pub average_pressure: bool,
     /// EDAC pressure damping alpha (nu_edac = alpha h c0 / 8).
     #[arg(long, default_value_t = 0.5)]
     pub edac_alpha: f64,
@@ -370,50 +364,35 @@ pub struct FlowModelArgs {
 
 impl FlowModelArgs {
     pub fn parse(&self) -> Result<FlowModel> {
-        let viscosity = PhysicalViscosity::parse(&self.viscosity)?;
+        let viscosity = self.viscosity;
         if viscosity == PhysicalViscosity::None {
             return input("a viscous flow needs a viscosity: adami or morris");
         }
         Ok(FlowModel {
-            scheme: Scheme::parse(&self.scheme)?,
+            scheme: self.scheme,
             viscosity,
-            transport_velocity: on_off("transport-velocity", &self.transport_velocity)?,
-            average_pressure: on_off("average-pressure", &self.average_pressure)?,
+            transport_velocity: self.transport_velocity,
+            average_pressure: self.average_pressure,
             edac_alpha: self.edac_alpha,
         })
     }
 }
 
-impl FlowModel {
-    /// Adds the flow model's settings (the average pressure and the EDAC damping only
-    /// where the scheme is EDAC, which alone uses them).
-    pub fn add_settings(&self, s: &mut Settings) {
-        s.insert("scheme".into(), self.scheme.name().into());
-        s.insert("viscosity".into(), self.viscosity.name().into());
+/// Adds the flow model's settings (the average pressure and the EDAC damping only where
+/// the scheme is EDAC, which alone uses them).
+pub fn add_flow_settings(flow: &FlowModel, s: &mut Settings) {
+    s.insert("scheme".into(), flow.scheme.name().into());
+    s.insert("viscosity".into(), flow.viscosity.name().into());
+    s.insert(
+        "transport_velocity".into(),
+        flow.transport_velocity.name().into(),
+    );
+    if flow.scheme == Scheme::Edac {
         s.insert(
-            "transport_velocity".into(),
-            on_off_name(self.transport_velocity),
+            "average_pressure".into(),
+            flow.average_pressure.name().into(),
         );
-        if self.scheme == Scheme::Edac {
-            s.insert(
-                "average_pressure".into(),
-                on_off_name(self.average_pressure),
-            );
-            s.insert("edac_alpha".into(), number(self.edac_alpha));
-        }
-    }
-}
-
-fn on_off_name(v: bool) -> String {
-    if v { "on" } else { "off" }.into()
-}
-
-/// A flag that is `on` or `off`.
-pub fn on_off(name: &str, v: &str) -> Result<bool> {
-    match v {
-        "on" => Ok(true),
-        "off" => Ok(false),
-        _ => input(format!("--{name} is on or off, got `{v}`")),
+        s.insert("edac_alpha".into(), number(flow.edac_alpha));
     }
 }
 

@@ -51,7 +51,7 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
     m.insert("terms".into(), json!(scene.terms()));
     m.insert("passes".into(), json!(scene.describe()));
     m.insert("kernel".into(), json!(K::NAME));
-    m.insert("smoothing_length".into(), json!(scene.kernel.h.f64()));
+    m.insert("smoothing_length".into(), json!(scene.kernel().h.f64()));
     m.insert("integrator".into(), json!(settings.get("integrator")));
     m.insert("settings".into(), json!(settings));
     m.insert("simulated_time".into(), json!(stats.t));

@@ -298,3 +298,76 @@ fn scene_wgsl_and_storage_hold_exactly_the_named_terms() {
         }
     }
 }
+
+/// A `#[param]` starts unset: a scene whose terms read one nobody set is refused at
+/// prepare, naming the system and the parameter (a silent zero gave the wall's density
+/// `powf(x, 1 / 0)` for a forgotten gamma). A parameter with a declared default (the
+/// wall's `p_bg`, 0) or one no term reads is no error.
+#[test]
+fn a_parameter_nobody_set_is_refused_at_prepare() {
+    let x: Vec<Vector<f64, 2>> = (0..49)
+        .map(|i| Vector::<f64, 2>::new((i % 7) as f64 * 0.1, (i / 7) as f64 * 0.1))
+        .collect();
+    let mut scene = Scene::<f64, 2, WendlandC2>::new(0.13).unwrap();
+    let mut fluid = WcsphFluid::<f64, 2>::new(x.clone());
+    fluid.rho = vec![1000.0; 49];
+    fluid.m = vec![10.0; 49];
+    (fluid.rho0, fluid.c0, fluid.gamma) = (1000.0, 10.0, 7.0);
+    let mut wall = WallBoundary::<f64, 2>::new(x.iter().map(|x| x.add_scalar(-1.0)).collect());
+    wall.m = vec![10.0; 49];
+    (wall.rho0, wall.c0) = (1000.0, 10.0);
+    let f = scene.add("fluid", fluid);
+    let w = scene.add("wall", wall);
+    scene.update(f, (TaitEquationOfState,));
+    scene.pairs(w, f, (AdamiPressureSums,));
+    scene.update(w, (AdamiPressureExtrapolation,));
+    scene.pairs(f, f, (Continuity, PressureGradient));
+    scene.pairs(f, w, (Continuity, PressureGradient));
+    let e = scene.prepare().unwrap_err().to_string();
+    assert!(
+        e.contains("parameter `gamma` of system `wall`") && e.contains("never set"),
+        "{e}"
+    );
+    scene.get_mut(w).gamma = 7.0;
+    scene.prepare().unwrap();
+}
+
+/// A pass that reads a computed field no earlier pass writes is refused at prepare,
+/// naming the pass, the field and the system: here the fluid's pressure gradient reads
+/// the wall's pressure and density, but the wall's extrapolation passes were left out, so it would
+/// read zero. A field declared `#[aux(or_zero)]` (the wall's velocity, zero on a
+/// free-slip wall) is no error.
+#[test]
+fn a_pass_reading_a_field_no_earlier_pass_writes_is_refused() {
+    let x: Vec<Vector<f64, 2>> = (0..49)
+        .map(|i| Vector::<f64, 2>::new((i % 7) as f64 * 0.1, (i / 7) as f64 * 0.1))
+        .collect();
+    let build = |with_wall_passes: bool| {
+        let mut scene = Scene::<f64, 2, WendlandC2>::new(0.13).unwrap();
+        let mut fluid = WcsphFluid::<f64, 2>::new(x.clone());
+        fluid.rho = vec![1000.0; 49];
+        fluid.m = vec![10.0; 49];
+        (fluid.rho0, fluid.c0, fluid.gamma, fluid.nu) = (1000.0, 10.0, 7.0, 1e-3);
+        let mut wall = WallBoundary::<f64, 2>::new(x.iter().map(|x| x.add_scalar(-1.0)).collect());
+        wall.m = vec![10.0; 49];
+        (wall.rho0, wall.c0, wall.gamma) = (1000.0, 10.0, 7.0);
+        let f = scene.add("fluid", fluid);
+        let w = scene.add("wall", wall);
+        scene.update(f, (TaitEquationOfState,));
+        if with_wall_passes {
+            scene.pairs(w, f, (AdamiPressureSums,));
+            scene.update(w, (AdamiPressureExtrapolation,));
+        }
+        scene.pairs(f, f, (Continuity, PressureGradient));
+        scene.pairs(f, w, (Continuity, PressureGradient, MorrisViscosity));
+        scene
+    };
+    let e = build(false).prepare().unwrap_err().to_string();
+    assert!(
+        e.contains("pair fluid <- wall")
+            && (e.contains("`p` of `wall`") || e.contains("`rho` of `wall`"))
+            && e.contains("no earlier pass writes"),
+        "{e}"
+    );
+    build(true).prepare().unwrap();
+}

@@ -74,11 +74,7 @@ struct Track<const D: usize> {
 }
 impl<T: Real, const D: usize> Callback<T, D, K> for Track<D> {
     fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> sph::Result<()> {
-        let g: &DemParticles<T, D> = scene.slots[self.grain]
-            .system
-            .as_any()
-            .downcast_ref()
-            .unwrap();
+        let g: &DemParticles<T, D> = scene.system(self.grain).as_any().downcast_ref().unwrap();
         self.rows
             .push((state.t, g.x[0][D - 1].f64(), g.v[0][D - 1].f64()));
         Ok(())
@@ -391,8 +387,7 @@ fn grains_beside_a_fluid_do_not_interact() {
         )
         .unwrap();
     };
-    let positions =
-        |scene: &Scene<f64, 2, K>, slot: usize| scene.slots[slot].system.positions().to_vec();
+    let positions = |scene: &Scene<f64, 2, K>, slot: usize| scene.positions(slot).to_vec();
 
     let mut both = setup.build::<f64, K>().unwrap();
     let fluid = both.fluid;
@@ -464,4 +459,112 @@ fn restitution_error_against_steps_per_contact() {
     }
     assert!(errors[3] < 0.006, "{errors:?}");
     assert!(errors[4] < 0.6 * errors[3], "{errors:?}");
+}
+
+/// Stops the run every `every` seconds, as an output would, and reads nothing.
+struct Stops {
+    every: f64,
+    next: f64,
+}
+impl<T: Real, const D: usize> Callback<T, D, K> for Stops {
+    fn next_time(&self) -> Option<f64> {
+        Some(self.next)
+    }
+    fn step(&mut self, _scene: &Scene<T, D, K>, state: &RunState) -> sph::Result<()> {
+        while self.next <= state.t * (1.0 + 1e-12) {
+            self.next += self.every;
+        }
+        Ok(())
+    }
+}
+
+/// The restitution case (Verlet, a damping force that depends on the velocity) with a
+/// step size that is a power of two, so that every landing is exact in f32: the final
+/// (height, velocity) for a stop every `every` steps.
+fn stopped_rebound<T: Real>(backend: Backend, integrator: Integrator, every: usize) -> (f64, f64) {
+    let (_, m) = linear_restitution();
+    let (r, v) = (0.005, 0.5);
+    let mut c = one_grain::<T, 2>(m, r, 0.05 * r, [0.0, -v], 0.0);
+    let dt = 2f64.powi((c.contact_time / 50.0).log2().floor() as i32);
+    let steps = ((0.05 * r / v + 3.0 * c.contact_time) / dt).ceil();
+    let rule = sph::integrators::StepSize::fixed(dt);
+    let every = every as f64 * dt;
+    let mut stops = Stops { every, next: every };
+    let stats = run_on(
+        backend,
+        &mut c.scene,
+        integrator,
+        rule,
+        steps * dt,
+        &mut [&mut stops],
+    )
+    .unwrap();
+    assert_eq!(stats.time_steps, steps as u64, "{backend:?} {integrator:?}");
+    assert!(
+        stats.min_dt == dt && stats.max_dt == dt,
+        "a fixed step of {dt} s: {} to {} s",
+        stats.min_dt,
+        stats.max_dt
+    );
+    let g = c.scene.get(c.grain);
+    (g.x[0][1].f64(), g.v[0][1].f64())
+}
+
+/// The integrators the GPU has.
+const GPU_INTEGRATORS: [Integrator; 3] = [
+    Integrator::VerletKdk,
+    Integrator::SymplecticEuler,
+    Integrator::CarpenterKennedy2N54,
+];
+
+/// The GPU lands on every stop and steps by zero until the batch ends; those idle steps
+/// must leave no trace. Verlet reuses the rates of a step's end, which an idle step's
+/// evaluation would overwrite (the restitution came out 0.49982 / 0.49964 / 0.49951 with a
+/// stop every 1, 2 or 19 steps before the rates were kept): with exact landings the runs
+/// agree bit for bit, whatever the stops.
+#[test]
+fn gpu_results_do_not_depend_on_how_often_callbacks_stop_the_run() {
+    if !common::gpu_available() {
+        return;
+    }
+    for integrator in GPU_INTEGRATORS {
+        let runs: Vec<(f64, f64)> = [1, 2, 19, 1000]
+            .iter()
+            .map(|&every| stopped_rebound::<f32>(Backend::Gpu, integrator, every))
+            .collect();
+        eprintln!(
+            "{integrator:?}: (height, velocity) for a stop every 1, 2, 19, 1000 steps: {runs:?}"
+        );
+        assert!(
+            runs.windows(2).all(|w| w[0] == w[1]),
+            "{integrator:?}: {runs:?}"
+        );
+    }
+}
+
+/// Every integrator the GPU has, on both backends in f32, after the same steps: the
+/// rebound velocity agrees to 1e-4 relative. Both round in f32 but sum in different
+/// orders (a few 1e-7 per step, over about 160 steps); a wrong stage or coefficient
+/// changes the velocity by percents.
+#[test]
+fn cpu_and_gpu_agree_for_every_integrator() {
+    if !common::gpu_available() {
+        return;
+    }
+    for integrator in GPU_INTEGRATORS {
+        let (xc, vc) = stopped_rebound::<f32>(Backend::Cpu, integrator, 7);
+        let (xg, vg) = stopped_rebound::<f32>(Backend::Gpu, integrator, 7);
+        let (dx, dv) = ((xc - xg).abs() / xc.abs(), (vc - vg).abs() / vc.abs());
+        eprintln!(
+            "{integrator:?}: CPU ({xc}, {vc}), GPU ({xg}, {vg}): relative {dx:.1e}, {dv:.1e}"
+        );
+        assert!(
+            vc > 0.0,
+            "{integrator:?}: the grain has not rebounded: {vc}"
+        );
+        assert!(
+            dx < 1e-4 && dv < 1e-4,
+            "{integrator:?}: CPU ({xc}, {vc}) against GPU ({xg}, {vg})"
+        );
+    }
 }

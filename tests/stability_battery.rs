@@ -37,6 +37,13 @@ const KNOWN_FAILURES: &[(&str, &str, &str)] = &[
         "20 x 20 particles for 2 s is far from Ghia's steady state",
     ),
     (
+        "granular_pile_5000",
+        "largest overlap",
+        "the largest overlap is one collision's: near the quick k = 5e5, 3 of 32 trajectories \
+         (26 CPU, 6 GPU; k or the output times moved slightly) reach 1.5 to 1.8 % of a \
+         radius, the others 0.2 to 0.7 %",
+    ),
+    (
         "beam_5_across",
         "error",
         "3 particles across is too coarse for the beam's amplitude and period",

@@ -1,6 +1,9 @@
-//! The built-in particle methods, written in the `sph` DSL only: no loops, no threads, no
-//! GPU code. Each method is a folder; each concern (equation of state, continuity,
-//! momentum, viscosity, ...) is a file of a few formulas a scene can name.
+//! The built-in particle methods. Each method is a folder that tells its whole story: its
+//! systems and formulas in the `sph` DSL, each concern (equation of state, continuity,
+//! momentum, viscosity, ...) a file of a few formulas a scene can name; and `scheme.rs`,
+//! plain Rust for its parameters, derived constants and assembly (the passes in order).
+//! No loops over particles, no threads, no GPU code: what the DSL cannot say, the DSL
+//! grows to say.
 
 // The DSL's generated code names `::sph`; inside the workspace that is the runtime itself.
 extern crate sph_runtime as sph;

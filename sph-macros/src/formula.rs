@@ -476,10 +476,58 @@ impl Translator {
             ),
             Expr::Return(r) => err(r, "`return` is not part of a formula: the last expression is the result"),
             Expr::Assign(a) => err(a, "an assignment is a statement: end it with `;`"),
-            Expr::Index(i) => err(i, "indexing is not part of a formula: a formula sees one particle `a` and one neighbour `b`"),
+            Expr::Index(i) => self.index(i),
             Expr::Cast(c) => err(c, "casts are not part of a formula: every number is a real"),
             Expr::Macro(m) => err(&m.mac.path, "macros are not part of a formula"),
             other => err(other, "this expression is not part of the formula language"),
+        }
+    }
+
+    /// `v[i]`, a vector's component, and `m[(i, j)]`, a matrix's entry (row i, column j),
+    /// with integer literals: a formula sees one particle `a` and one neighbour `b`, so
+    /// nothing else is indexed.
+    fn index(&mut self, e: &syn::ExprIndex) -> R<(TokenStream, String)> {
+        let literal = |x: &Expr| -> R<usize> {
+            match x {
+                Expr::Lit(syn::ExprLit { lit: Lit::Int(i), .. }) => {
+                    let v: usize = i.base10_parse()?;
+                    if v < 3 {
+                        Ok(v)
+                    } else {
+                        err(i, "a component index is 0, 1 or 2 (at most three dimensions)")
+                    }
+                }
+                other => err(
+                    other,
+                    "a component index is an integer literal: `v[0]` for a vector, `m[(0, 1)]` for a matrix (row, column)",
+                ),
+            }
+        };
+        if let Expr::Index(inner) = &*e.expr {
+            return err(
+                inner,
+                "a matrix entry is `m[(row, column)]`, not `m[row][column]`",
+            );
+        }
+        let (base, wgsl) = self.expr(&e.expr)?;
+        let span = e.span();
+        match &*e.index {
+            Expr::Tuple(t) if t.elems.len() == 2 => {
+                let (i, j) = (literal(&t.elems[0])?, literal(&t.elems[1])?);
+                // WGSL's matrices are indexed by column, then row.
+                Ok((
+                    quote_spanned!(span=> ::sph::dsl::entry(#base, #i, #j)),
+                    format!("({wgsl})[{j}][{i}]"),
+                ))
+            }
+            Expr::Tuple(t) => err(t, "a matrix entry is `m[(row, column)]`"),
+            other => {
+                let i = literal(other)?;
+                Ok((
+                    quote_spanned!(span=> ::sph::dsl::component(#base, #i)),
+                    format!("({wgsl})[{i}]"),
+                ))
+            }
         }
     }
 
@@ -529,7 +577,10 @@ impl Translator {
                 self.usage.reads_b.insert("v".into());
                 let span = field.span();
                 return Ok((
-                    quote_spanned!(span=> ::sph::dsl::sub(__a.v(__i), __b.v(__j))),
+                    quote_spanned!(span=> ::sph::dsl::sub(
+                        ::sph::dsl::PairVelocity::pair_velocity(__a, __i),
+                        ::sph::dsl::PairVelocity::pair_velocity(__b, __j)
+                    )),
                     "(A_v(i) - B_v(j))".into(),
                 ));
             }

@@ -31,6 +31,10 @@ struct Field {
     role: Role,
     vis: syn::Visibility,
     docs: Vec<syn::Attribute>,
+    /// `#[param(default = 0.0)]`: the value a new system starts with (else unset).
+    default: Option<syn::Expr>,
+    /// `#[aux(or_zero)]`: zero (or what the user gave) where no pass writes it.
+    or_zero: bool,
 }
 
 const ROLES: &str =
@@ -54,6 +58,8 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         let name = f.ident.clone().unwrap();
         let mut role = None;
         let mut docs = Vec::new();
+        let mut default = None;
+        let mut or_zero = false;
         for a in &f.attrs {
             let r = match a.path().get_ident().map(|i| i.to_string()).as_deref() {
                 Some("position") => Role::Position,
@@ -61,9 +67,39 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 Some("advection") => Role::Advection,
                 Some("reference") => Role::Reference,
                 Some("state") => Role::State,
-                Some("aux") => Role::Aux,
+                Some("aux") => {
+                    if let syn::Meta::List(_) = &a.meta {
+                        a.parse_nested_meta(|m| {
+                            if m.path.is_ident("or_zero") {
+                                or_zero = true;
+                                Ok(())
+                            } else {
+                                Err(m.error(
+                                    "an auxiliary field takes `#[aux]` (computed by a pass before \
+                                     any pass reads it) or `#[aux(or_zero)]` (zero, or a value you \
+                                     give, where no pass writes it)",
+                                ))
+                            }
+                        })?;
+                    }
+                    Role::Aux
+                }
                 Some("constant") => Role::Constant,
-                Some("param") => Role::Param,
+                Some("param") => {
+                    if let syn::Meta::List(_) = &a.meta {
+                        a.parse_nested_meta(|m| {
+                            if m.path.is_ident("default") {
+                                default = Some(m.value()?.parse::<syn::Expr>()?);
+                                Ok(())
+                            } else {
+                                Err(m.error(
+                                    "a parameter takes `#[param]` or `#[param(default = 0.0)]`",
+                                ))
+                            }
+                        })?;
+                    }
+                    Role::Param
+                }
                 Some("doc") => {
                     docs.push(a.clone());
                     continue;
@@ -114,6 +150,8 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             role,
             vis: f.vis.clone(),
             docs,
+            default,
+            or_zero,
         });
     }
     let positions: Vec<_> = fields.iter().filter(|f| f.role == Role::Position).collect();
@@ -168,6 +206,8 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 role: Role::Derivative,
                 vis: f.vis.clone(),
                 docs: vec![],
+                default: None,
+                or_zero: false,
             });
         }
     }
@@ -219,7 +259,10 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     });
     let new_params = params.iter().map(|f| {
         let n = &f.name;
-        quote! { #n: ::sph::dsl::Zero::zero(), }
+        match &f.default {
+            Some(d) => quote! { #n: ::sph::dsl::Unset::with_default(#d), },
+            None => quote! { #n: ::sph::dsl::Unset::unset(), },
+        }
     });
 
     let field_infos = fields.iter().map(|f| {
@@ -240,7 +283,8 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             Kind::Vector => quote!(Vector),
             Kind::Matrix => quote!(Matrix),
         };
-        quote! { ::sph::FieldInfo { name: #n, role: ::sph::Role::#role, kind: ::sph::FieldKind::#kind }, }
+        let or_zero = f.or_zero;
+        quote! { ::sph::FieldInfo { name: #n, role: ::sph::Role::#role, kind: ::sph::FieldKind::#kind, or_zero: #or_zero }, }
     });
     let index_of = |n: &Ident| fields.iter().position(|f| &f.name == n).unwrap();
 
@@ -391,6 +435,19 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         Some(v) => quote! { ::core::option::Option::Some(*p.#v.add(i)) },
         None => quote! { ::core::option::Option::None },
     };
+    // `k.v_ab` reads a vector field `v` on both sides of a pair.
+    let pair_velocity = per_particle
+        .iter()
+        .find(|f| f.name == "v" && f.kind == Kind::Vector)
+        .map(|f| {
+            let n = &f.name;
+            quote! {
+                impl<T: ::sph::Real, const D: usize> ::sph::dsl::PairVelocity<T, D> for #ptrs<T, D> {
+                    #[inline(always)]
+                    unsafe fn pair_velocity(&self, i: usize) -> ::sph::Vector<T, D> { *self.#n.add(i) }
+                }
+            }
+        });
     let type_name = name.to_string();
     let (reference_fn, has_reference) = match &reference {
         Some(r) => (
@@ -402,6 +459,9 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
 
     Ok(quote! {
         #(#attrs)*
+        // Field names are the formulas' symbols (`T` for a temperature, `E`): as the user
+        // spells them, in the struct, its derivatives and its views.
+        #[allow(non_snake_case)]
         #vis struct #name<T: ::sph::Real, const D: usize> {
             #(#storage_fields)*
             #(#param_fields)*
@@ -410,7 +470,9 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
 
         impl<T: ::sph::Real, const D: usize> #name<T, D> {
             /// A system of `x.len()` particles at these positions; every other field starts
-            /// unallocated (the scene allocates what its terms use), parameters at zero.
+            /// unallocated (the scene allocates what its terms use), parameters at their
+            /// declared default or unset (`Scene::prepare` refuses a scene whose terms read
+            /// an unset one).
             pub fn new(#pos: ::std::vec::Vec<::sph::Vector<T, D>>) -> Self {
                 Self {
                     #pos,
@@ -425,13 +487,14 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         /// the particle it computes (gather), which makes parallel writes disjoint.
         #[doc(hidden)]
         #[derive(Clone, Copy)]
+        #[allow(non_snake_case)]
         pub struct #ptrs<T: ::sph::Real, const D: usize> {
             #(#ptr_fields)*
             #(#ptr_params)*
         }
         unsafe impl<T: ::sph::Real, const D: usize> Send for #ptrs<T, D> {}
         unsafe impl<T: ::sph::Real, const D: usize> Sync for #ptrs<T, D> {}
-        #[allow(clippy::missing_safety_doc)]
+        #[allow(clippy::missing_safety_doc, non_snake_case)]
         impl<T: ::sph::Real, const D: usize> #ptrs<T, D> {
             #(#ptr_methods)*
             #(#ptr_param_methods)*
@@ -440,12 +503,14 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         /// What one particle accumulates over its neighbours in a pair pass.
         #[doc(hidden)]
         #[derive(Clone, Copy)]
+        #[allow(non_snake_case)]
         pub struct #acc<T: ::sph::Real, const D: usize> {
             #(#acc_fields)*
             #[doc(hidden)]
             pub __dim: ::core::marker::PhantomData<[T; D]>,
         }
 
+        #[allow(non_snake_case)]
         impl<T: ::sph::Real, const D: usize> ::sph::ParticleSystem<T, D> for #name<T, D> {
             const TYPE_NAME: &'static str = #type_name;
             const FIELDS: &'static [::sph::FieldInfo] = &[#(#field_infos)*];
@@ -495,5 +560,6 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             fn max_speed(&self) -> T { #max_speed }
         }
         #has_reference
+        #pair_velocity
     })
 }

@@ -23,6 +23,56 @@ impl<T: Real, const R: usize, const C: usize> Zero for SMatrix<T, R, C> {
     }
 }
 
+/// The value a `#[param]` starts with: its declared default, or unset (`Real::unset`, a
+/// NaN of its own), so that `Scene::prepare` can refuse a scene whose terms read a
+/// parameter nobody set (a silent zero gave `powf(x, 1 / 0)` for a wall's forgotten gamma).
+pub trait Unset {
+    fn unset() -> Self;
+    fn with_default(value: f64) -> Self;
+}
+impl<T: Real> Unset for T {
+    fn unset() -> Self {
+        T::unset()
+    }
+    fn with_default(value: f64) -> Self {
+        T::of(value)
+    }
+}
+impl<T: Real, const R: usize, const C: usize> Unset for SMatrix<T, R, C> {
+    fn unset() -> Self {
+        SMatrix::repeat(T::unset())
+    }
+    fn with_default(value: f64) -> Self {
+        SMatrix::repeat(T::of(value))
+    }
+}
+
+/// The velocity `k.v_ab` reads on each side of a pair: a system's field `v` (its
+/// `#[velocity]`, or a wall's `#[aux(or_zero)] v`). The system macro implements it for
+/// every system with a vector field `v`.
+#[diagnostic::on_unimplemented(
+    message = "`k.v_ab` needs a vector field `v` in both systems of the pair, and `{Self}` has none",
+    label = "`k.v_ab` is v_a - v_b",
+    note = "give the system a `#[velocity] v: Vector` (a wall: `#[aux(or_zero)] v: Vector`), or write the formula without `k.v_ab`"
+)]
+pub trait PairVelocity<T: Real, const D: usize> {
+    /// # Safety
+    /// `i` is a particle of the system the views were taken of.
+    unsafe fn pair_velocity(&self, i: usize) -> SMatrix<T, D, 1>;
+}
+
+/// Component `i` of a vector (`v[i]` in a formula).
+#[inline(always)]
+pub fn component<T: Real, const D: usize>(v: SMatrix<T, D, 1>, i: usize) -> T {
+    v[i]
+}
+
+/// Entry (row `i`, column `j`) of a matrix (`m[(i, j)]` in a formula).
+#[inline(always)]
+pub fn entry<T: Real, const D: usize>(m: SMatrix<T, D, D>, i: usize, j: usize) -> T {
+    m[(i, j)]
+}
+
 /// A literal in a formula, converted to the scene's precision.
 #[inline(always)]
 pub fn lit<T: Real>(v: f64) -> T {
@@ -319,7 +369,8 @@ pub fn outer<T: Real, const D: usize>(a: Vector<T, D>, b: Vector<T, D>) -> Matri
     a * b.transpose()
 }
 /// The inverse, or the identity where the matrix is singular (a particle with too few
-/// neighbours keeps its uncorrected gradient); the WGSL prelude does the same.
+/// neighbours keeps its uncorrected gradient), a NaN determinant included; the WGSL prelude
+/// does the same.
 #[inline(always)]
 pub fn inverse<T: Real, const D: usize>(m: Matrix<T, D>) -> Matrix<T, D> {
     let d = det(m);

@@ -2,8 +2,10 @@
 //! and the composition of the generated WGSL. Methods (in `sph-methods`) are written in the
 //! DSL only; everything that loops, allocates or talks to the machine lives here.
 
-pub mod adaptive;
 pub mod callbacks;
+pub mod cpu;
+pub use cpu::adaptive;
+pub mod driver;
 pub mod dsl;
 pub mod energy;
 pub mod error;
@@ -30,6 +32,25 @@ pub use system::{
     ParticleSystem, Role, UpdateTerm, WgslFunction,
 };
 
+/// A choice with names (a backend, an integrator, a method's option), for flags and
+/// files: the facade's command lines parse them from `NAMES` (clap lists them in `--help`
+/// and in its errors), and summaries write `name()`.
+pub trait Named: Copy + PartialEq + Send + Sync + 'static {
+    /// Every name and what it stands for; the first name of a value is its own.
+    const NAMES: &'static [(&'static str, Self)];
+    fn name(&self) -> &'static str {
+        Self::NAMES
+            .iter()
+            .find(|(_, v)| v == self)
+            .map_or("unnamed", |(n, _)| n)
+    }
+}
+
+/// A switch, as flags and files name it.
+impl Named for bool {
+    const NAMES: &'static [(&'static str, Self)] = &[("on", true), ("off", false)];
+}
+
 /// A vector of the scene's dimension.
 pub type Vector<T, const D: usize> = nalgebra::SVector<T, D>;
 /// A D x D matrix.
@@ -51,9 +72,22 @@ pub trait Real:
     const NAME: &'static str;
     fn of(x: f64) -> Self;
     fn f64(self) -> f64;
+    /// The mark of a `#[param]` nobody set: a NaN with a payload of its own, so that a
+    /// NaN set on purpose (to test the watchdog) is not taken for it.
+    fn unset() -> Self;
+    fn is_unset(self) -> bool;
 }
+const UNSET_F64: u64 = 0x7ff8_0000_0000_5e75;
+const UNSET_F32: u32 = 0x7fc0_5e75;
+
 impl Real for f64 {
     const NAME: &'static str = "f64";
+    fn unset() -> Self {
+        f64::from_bits(UNSET_F64)
+    }
+    fn is_unset(self) -> bool {
+        self.to_bits() == UNSET_F64
+    }
     #[inline(always)]
     fn of(x: f64) -> Self {
         x
@@ -65,6 +99,12 @@ impl Real for f64 {
 }
 impl Real for f32 {
     const NAME: &'static str = "f32";
+    fn unset() -> Self {
+        f32::from_bits(UNSET_F32)
+    }
+    fn is_unset(self) -> bool {
+        self.to_bits() == UNSET_F32
+    }
     #[inline(always)]
     fn of(x: f64) -> Self {
         x as f32

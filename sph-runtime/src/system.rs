@@ -40,6 +40,11 @@ pub struct FieldInfo {
     pub name: &'static str,
     pub role: Role,
     pub kind: FieldKind,
+    /// An auxiliary field that reads as zero (or the values given, or what a later pass
+    /// of the last evaluation wrote) where no earlier pass writes it (`#[aux(or_zero)]`): a
+    /// wall's velocity, zero unless a no-slip pass sets it; a solid's last acceleration.
+    /// Any other auxiliary field must be written by an earlier pass before a pass reads it.
+    pub or_zero: bool,
 }
 
 impl FieldInfo {

@@ -27,14 +27,14 @@ pub fn prelude(dim: usize) -> String {
             "fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }\n\
              fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }\n\
              fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }\n\
-             fn inverse_or_identity(m: MatN) -> MatN {\n    let d = determinant(m);\n    if (abs(d) < 1e-12) { return identity(); }\n    return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);\n}\n",
+             fn inverse_or_identity(m: MatN) -> MatN {\n    let d = determinant(m);\n    if (!(abs(d) > 1e-12)) { return identity(); }\n    return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);\n}\n",
         );
     } else {
         s.push_str(
             "fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0); }\n\
              fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y, a * b.z); }\n\
              fn trace(m: MatN) -> Real { return m[0][0] + m[1][1] + m[2][2]; }\n\
-             fn inverse_or_identity(m: MatN) -> MatN {\n    let d = determinant(m);\n    if (abs(d) < 1e-12) { return identity(); }\n    let adj = transpose(MatN(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])));\n    return adj * (1.0 / d);\n}\n",
+             fn inverse_or_identity(m: MatN) -> MatN {\n    let d = determinant(m);\n    if (!(abs(d) > 1e-12)) { return identity(); }\n    let adj = transpose(MatN(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])));\n    return adj * (1.0 / d);\n}\n",
         );
     }
     s.push_str("struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }\n");
@@ -402,7 +402,7 @@ pub fn integrate_module(
                 info.kind,
                 false,
                 dim,
-                false,
+                true,
             ));
         }
         let reg = format!("k_{}", fields[f].name);
@@ -454,6 +454,29 @@ pub fn integrate_module(
         }
     }
     s.push_str("}\n");
+    // Verlet reuses the rates of a step's end in the next step. A batch's idle steps
+    // (dt = 0, after the landing) evaluate once more; the rates the evaluation writes
+    // (not the velocity) are kept in the registers around it, so the next step sees
+    // the rates it would have seen without the idle steps.
+    let computed: Vec<(usize, usize)> = integrated
+        .iter()
+        .copied()
+        .filter(|&(_, rate)| !integrated.iter().any(|&(g, _)| g == rate))
+        .collect();
+    for (entry, keep) in [("keep_rates", true), ("restore_rates", false)] {
+        s.push_str(&head(entry));
+        s.push_str("    if (dt != 0.0) { return; }\n");
+        for &(f, rate) in &computed {
+            let (register, rate) = (format!("k_{}", fields[f].name), fields[rate].name);
+            let (to, from) = if keep {
+                (register.as_str(), rate)
+            } else {
+                (rate, register.as_str())
+            };
+            let _ = writeln!(s, "    A_set_{to}(i, A_{from}(i));");
+        }
+        s.push_str("}\n");
+    }
     for (stage, (a, b)) in lsrk.iter().enumerate() {
         s.push_str(&head(&format!("lsrk_{stage}")));
         // All rates are read before any field moves: the position's rate is the velocity.

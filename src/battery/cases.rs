@@ -523,8 +523,9 @@ pub fn cases() -> Vec<Case> {
             example: "dem_rectangular_tank_2d",
             about: "5,040 grains (2D) poured into the tank and settled for 2 s",
             full: vec!["--columns", "80", "--rows", "63", "--radii", "0.0015", "0.0025", "--t-end", "2"],
-            // Softer contacts (a tenth of the stiffness, overlaps ten times larger, still
-            // far below the bound) make the quick run's contact time three times longer.
+            // Softer contacts (a tenth of the stiffness) make the quick run's contact time
+            // three times longer. Its largest overlap is one collision's, and chaotic: 3 of
+            // 32 trajectories reach 1.5 to 1.8 % (README, "The FAILs, explained").
             quick: Some(vec!["--columns", "12", "--rows", "8", "--t-end", "0.4", "--stiffness", "5e5"]),
             gpu_full: vec![],
             gpu: (false, true),

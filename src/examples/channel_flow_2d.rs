@@ -59,7 +59,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         setup.particles_across.to_string(),
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
-    flow.add_settings(&mut settings);
+    crate::cli::add_flow_settings(&flow, &mut settings);
     crate::study::expect("channel_flow_2d", &settings, a.quiet);
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;

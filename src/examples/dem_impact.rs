@@ -6,6 +6,7 @@
 //! `track.csv` (time, height) and `summary.json`.
 
 use super::Summary;
+use crate::integrators::Integrator;
 use crate::methods::kernels::WendlandC2;
 use crate::scenes::granular::ContactLaw;
 use crate::scenes::granular_cases::{DemArgs, ImpactSetup};
@@ -33,7 +34,7 @@ entry_points!("dem_impact");
 pub fn run(cli: &Cli) -> Result<Summary> {
     use crate::cli::Precision;
     cli.dem.check()?;
-    let hertz = cli.dem.contact == "hertz";
+    let hertz = cli.dem.contact == crate::scenes::granular::ContactKind::Hertz;
     match (cli.dem.run.precision(), hertz) {
         (Precision::F64, false) => run_with::<f64, 2>(cli),
         (Precision::F32, false) => run_with::<f32, 2>(cli),
@@ -54,7 +55,7 @@ fn run_with<T: Real, const D: usize>(cli: &Cli) -> Result<Summary> {
     };
     setup.material = args.material(setup.material)?;
     let out = a.out_or("dem_impact");
-    let integrator = a.integrator_or("verlet")?;
+    let integrator = a.integrator_or(Integrator::VerletKdk)?;
     let t_end = a.t_end.unwrap_or(f64::INFINITY);
     let mut settings = a.settings(None, integrator, None, t_end);
     args.add_settings(&mut settings);

@@ -8,9 +8,10 @@
 //! `out/deflection.svg`.
 
 use super::Summary;
-use crate::cli::{number, on_off, RunArgs};
+use crate::cli::{number, RunArgs};
 use crate::plot::{Plot, Series, Style, COLOURS};
 use crate::scenes::elastic_plate::{run_elastic_plate, ElasticPlateSetup};
+use crate::Named;
 use crate::{input, Kernel, Real, Result};
 use clap::Parser;
 use serde_json::json;
@@ -35,8 +36,8 @@ pub struct Cli {
     #[arg(long)]
     pub damping: Option<f64>,
     /// Adami's moving-wall term in the plate's pressure extrapolation: on or off.
-    #[arg(long, default_value = "on")]
-    pub moving_wall: String,
+    #[arg(long, value_parser = crate::cli::named::<bool>(), default_value = "on", action = clap::ArgAction::Set)]
+    pub moving_wall: bool,
     /// Without the plate-alone control run (with water, the example also runs the plate
     /// under its own weight alone, which separates the coupling's error from the plate's
     /// own under-resolution).
@@ -68,7 +69,7 @@ fn run_one<T: Real, K: Kernel>(
     let mut setup = ElasticPlateSetup::new(thick);
     setup.water_height = cli.water_height;
     setup.damping = cli.damping;
-    setup.moving_wall = on_off("--moving-wall", &cli.moving_wall)?;
+    setup.moving_wall = cli.moving_wall;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     if !(cli.periods > 0.0 && cli.periods.is_finite()) {
         return input(format!("--periods must be positive, got {}", cli.periods));
@@ -85,7 +86,7 @@ fn run_one<T: Real, K: Kernel>(
     settings.insert("particles_thick".into(), thick.to_string());
     settings.insert("water_height".into(), number(setup.water_height));
     settings.insert("damping".into(), number(setup.damping()));
-    settings.insert("moving_wall".into(), cli.moving_wall.clone());
+    settings.insert("moving_wall".into(), cli.moving_wall.name().into());
     crate::study::expect("elastic_plate_2d", &settings, a.quiet);
     let opts = a.options(t_end, integrator, cfl, Some((out, t_end / 20.0)));
     let threads = a.threads()?;

@@ -24,8 +24,8 @@ pub struct Cli {
     #[arg(long, default_value_t = 40)]
     pub particles_per_radius: usize,
     /// Density diffusion: molteni-colagrossi, antuono or none.
-    #[arg(long, default_value = "molteni-colagrossi")]
-    pub diffusion: String,
+    #[arg(long, value_parser = crate::cli::named::<DensityDiffusion>(), default_value = "molteni-colagrossi")]
+    pub diffusion: DensityDiffusion,
     /// Density diffusion coefficient delta.
     #[arg(long, default_value_t = 0.1)]
     pub delta: f64,
@@ -49,7 +49,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     let a = &cli.run;
     let mut setup = EllipticDropSetup::new(cli.particles_per_radius);
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
-    setup.diffusion = DensityDiffusion::parse(&cli.diffusion)?;
+    setup.diffusion = cli.diffusion;
     setup.delta = cli.delta;
     setup.alpha = cli.alpha;
     let out = a.out_or("elliptic_drop_2d");

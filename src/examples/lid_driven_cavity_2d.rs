@@ -8,6 +8,7 @@
 use super::{report_speed, Summary};
 use crate::cli::{FlowArgs, RunArgs};
 use crate::scenes::cavity::{ghia_reference, run_cavity, CavitySetup};
+use crate::Named;
 use crate::{Kernel, Real, Result};
 use clap::Parser;
 use serde_json::json;
@@ -55,7 +56,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         setup.particles_per_side.to_string(),
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
-    flow.add_settings(&mut settings);
+    crate::cli::add_flow_settings(&flow, &mut settings);
     crate::study::expect("lid_driven_cavity_2d", &settings, a.quiet);
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;

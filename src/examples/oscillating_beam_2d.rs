@@ -57,7 +57,7 @@ fn run_one<T: Real, K: Kernel>(
     let t_end = a.t_end.unwrap_or(10.0);
     // Carpenter-Kennedy 2N54 by default: the accuracy-cost study measured the same tip
     // amplitude as dp54 (3.64 % off at 5 across) in a third of the time.
-    let integrator = a.integrator_or("ck2n54")?;
+    let integrator = a.integrator()?;
     let cfl = a.cfl_for(integrator)?;
     let mut settings = a.settings(
         Some((K::NAME, setup.smoothing_factor)),

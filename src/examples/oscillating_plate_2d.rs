@@ -70,7 +70,7 @@ fn run_one<T: Real, K: Kernel>(
         return input(format!("--periods must be positive, got {}", cli.periods));
     }
     let t_end = a.t_end.unwrap_or(cli.periods * period);
-    let integrator = a.integrator_or("ck2n54")?;
+    let integrator = a.integrator()?;
     let cfl = a.cfl_for(integrator)?;
     let mut settings = a.settings(
         Some((K::NAME, setup.smoothing_factor)),

@@ -7,6 +7,7 @@
 use super::{report_speed, Summary};
 use crate::cli::{FlowArgs, RunArgs};
 use crate::scenes::taylor_green::{run_taylor_green, TaylorGreenSetup};
+use crate::Named;
 use crate::{Kernel, Real, Result};
 use clap::Parser;
 use serde_json::json;
@@ -54,7 +55,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         setup.particles_per_side.to_string(),
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
-    flow.add_settings(&mut settings);
+    crate::cli::add_flow_settings(&flow, &mut settings);
     crate::study::expect("taylor_green_vortex_2d", &settings, a.quiet);
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;

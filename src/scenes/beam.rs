@@ -161,11 +161,10 @@ pub fn run_beam<T: Real, K: Kernel>(
     let (solid, tip) = (beam.solid, beam.tip);
     let mut samples = Vec::new();
     let mut probe = Every::new(TIP_INTERVAL, |scene: &Scene<T, 2, K>, state: &RunState| {
-        let slot = &scene.slots[solid];
-        let x0 = slot
-            .reference_positions()
+        let x0 = scene
+            .reference_positions(solid)
             .expect("a solid has reference positions");
-        let u = slot.system.positions()[tip] - x0[tip];
+        let u = scene.positions(solid)[tip] - x0[tip];
         samples.push((state.t, u[0].f64(), u[1].f64()));
         Ok(())
     });

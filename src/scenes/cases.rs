@@ -110,7 +110,7 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
         while self.next <= state.t * (1.0 + 1e-9) {
             self.next += self.every;
         }
-        let x = scene.slots[self.fluid].system.positions();
+        let x = scene.positions(self.fluid);
         self.front.push((state.t, front(x)));
         self.max_escaped = self.max_escaped.max(escaped(x, self.tank_size));
         let rho0 = self.setup.rho0;
@@ -123,7 +123,7 @@ impl<T: Real, K: Kernel> Callback<T, 2, K> for Probe {
         }
         self.max_speed = self
             .max_speed
-            .max(scene.slots[self.fluid].system.max_speed().f64());
+            .max(scene.system(self.fluid).max_speed().f64());
         if let Some(crate::FieldData::Scalar(p)) = scene.field(self.fluid, "p") {
             let profile = hydrostatic_profile(&self.setup, x, p.iter().map(|p| p.f64()));
             self.pressure_l2
@@ -141,7 +141,7 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
     step: StepSize,
     probe: &mut dyn Callback<T, D, K>,
 ) -> Result<RunStats> {
-    scene.step_floor = opts.step_floor;
+    scene.set_step_floor(opts.step_floor);
     if !opts.force_integrator {
         check_integrator(scene, opts.integrator)?;
     }
@@ -208,15 +208,11 @@ pub fn check_integrator<T: Real, const D: usize, K: Kernel>(
         return Ok(());
     }
     scene.prepare()?;
-    for slot in &scene.slots {
-        let fields = slot.system.fields();
-        let kicked = ACOUSTIC_RATES.iter().find(|(ty, rate, _)| {
-            slot.system.type_name() == *ty
-                && fields
-                    .iter()
-                    .position(|f| f.name == *rate)
-                    .is_some_and(|i| slot.cleared() & (1 << i) != 0)
-        });
+    for index in 0..scene.system_count() {
+        let system = scene.system(index);
+        let kicked = ACOUSTIC_RATES
+            .iter()
+            .find(|(ty, rate, _)| system.type_name() == *ty && scene.accumulates(index, rate));
         if let Some((_, _, what)) = kicked {
             return crate::input(format!(
                 "--integrator {} cannot run system `{}`: it advances the fluid's {} and its velocity \
@@ -224,7 +220,7 @@ pub fn check_integrator<T: Real, const D: usize, K: Kernel>(
                  number. Use ck2n54 (the default) or dp54, or, for WCSPH, --density summation \
                  (--force-integrator runs it anyway)",
                 integrator.name(),
-                slot.name,
+                scene.name(index),
                 what
             ));
         }

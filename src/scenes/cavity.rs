@@ -113,7 +113,7 @@ impl CavitySetup {
         let h = self.smoothing_length();
         let mut scene = Scene::<T, 2, K>::new(h)?;
         // Enough wall layers to fill the kernel's support.
-        let layers = (scene.kernel.radius.f64() / dp).ceil() as usize;
+        let layers = (scene.kernel().radius.f64() / dp).ceil() as usize;
         let tank = RectangularTank::<T>::new(dp, [SIDE, SIDE], [SIDE, SIDE], layers)?;
         // The lid: the same lattice continued above the fluid, across the side walls too,
         // as in PySPH's cavity (fixed corner columns under a sliding lid make a singular
@@ -180,11 +180,11 @@ pub fn interpolate_velocity<T: Real, K: Kernel>(
     fluid: usize,
     points: &[[f64; 2]],
 ) -> Vec<[f64; 2]> {
-    let x = scene.slots[fluid].system.positions();
+    let x = scene.positions(fluid);
     let v = scene.field(fluid, "v").expect("a fluid has a velocity");
     let m = scene.field(fluid, "m").expect("a fluid has a mass");
     let rho = scene.field(fluid, "rho").expect("a fluid has a density");
-    let radius = scene.kernel.radius.f64();
+    let radius = scene.kernel().radius.f64();
     points
         .iter()
         .map(|p| {
@@ -194,7 +194,7 @@ pub fn interpolate_velocity<T: Real, K: Kernel>(
                 if r >= radius {
                     continue;
                 }
-                let w = scene.kernel.w(T::of(r)).f64() * m.get(b, 0).f64() / rho.get(b, 0).f64();
+                let w = scene.kernel().w(T::of(r)).f64() * m.get(b, 0).f64() / rho.get(b, 0).f64();
                 sum[0] += w * v.get(b, 0).f64();
                 sum[1] += w * v.get(b, 1).f64();
                 weight += w;

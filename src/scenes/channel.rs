@@ -165,7 +165,7 @@ pub struct ChannelScene<T: Real, K: Kernel> {
 impl<T: Real, K: Kernel> ChannelScene<T, K> {
     /// (y, u) of every fluid particle.
     pub fn profile(&self) -> Vec<(f64, f64)> {
-        let x = self.scene.slots[self.fluid].system.positions();
+        let x = self.scene.positions(self.fluid);
         let v = self
             .scene
             .field(self.fluid, "v")
@@ -202,7 +202,7 @@ fn mean_velocity<T: Real, K: Kernel>(
     setup: &ChannelSetup,
     t: f64,
 ) -> (f64, f64) {
-    let x = scene.slots[fluid].system.positions();
+    let x = scene.positions(fluid);
     let v = scene.field(fluid, "v").expect("a fluid has a velocity");
     let n = x.len().max(1) as f64;
     let mean = (0..x.len()).map(|i| v.get(i, 0).f64()).sum::<f64>() / n;

@@ -163,7 +163,7 @@ pub struct EllipticDropScene<T: Real, K: Kernel> {
 
 /// The second moments (mean x^2, mean y^2) of a system's positions about the origin.
 fn second_moments<T: Real, K: Kernel>(scene: &Scene<T, 2, K>, fluid: usize) -> (f64, f64) {
-    let x = scene.slots[fluid].system.positions();
+    let x = scene.positions(fluid);
     let (sx, sy) = x.iter().fold((0.0, 0.0), |(a, b), p| {
         (a + p[0].f64().powi(2), b + p[1].f64().powi(2))
     });

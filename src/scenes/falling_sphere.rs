@@ -188,7 +188,7 @@ fn centroid<T: Real, const D: usize>(x: &[Vector<T, D>]) -> Vector<f64, D> {
 
 impl<T: Real, const D: usize, K: Kernel> FallingSphere<T, D, K> {
     pub fn sphere_positions(&self) -> &[Vector<T, D>] {
-        self.scene.slots[self.solid].system.positions()
+        self.scene.positions(self.solid)
     }
     pub fn centre(&self) -> Vector<f64, D> {
         centroid(self.sphere_positions())
@@ -215,9 +215,8 @@ impl<T: Real, const D: usize, K: Kernel> FallingSphere<T, D, K> {
     pub fn fluid_inside(&self) -> usize {
         let c = self.centre();
         let r = self.setup.radius - self.setup.spacing;
-        self.scene.slots[self.fluid]
-            .system
-            .positions()
+        self.scene
+            .positions(self.fluid)
             .iter()
             .filter(|x| (x.map(|v| v.f64()) - c).norm() < r)
             .count()
@@ -246,7 +245,7 @@ pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
     let solid = case.solid;
     let mut centre = Vec::new();
     let mut probe = Every::new(0.01, |scene: &Scene<T, D, K>, state: &RunState| {
-        let c = centroid(scene.slots[solid].system.positions());
+        let c = centroid(scene.positions(solid));
         centre.push((state.t, c.iter().copied().collect()));
         Ok(())
     });

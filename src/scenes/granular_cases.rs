@@ -4,10 +4,10 @@
 use super::cases::{run_scene, NoProbe, RunOptions};
 use super::granular::*;
 use crate::callbacks::{Every, RunState};
-use crate::integrators::RunStats;
+use crate::integrators::{Integrator, RunStats};
 use crate::methods::dem::{DemParticles, DemWall};
 use crate::setups::Random;
-use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
+use crate::{input, Handle, Kernel, Named, Real, Result, Scene, Vector};
 
 /// Faces of the box `lo`..`hi` that are walls: (axis, upper).
 pub struct WallBox<const D: usize> {
@@ -349,8 +349,8 @@ pub fn run_granular<T: Real, const D: usize, K: Kernel>(
 #[derive(Clone, Debug, clap::Args)]
 pub struct DemArgs {
     /// Normal contact law: linear (spring-dashpot) or hertz.
-    #[arg(long, default_value = "linear")]
-    pub contact: String,
+    #[arg(long, value_parser = crate::cli::named::<ContactKind>(), default_value = "linear")]
+    pub contact: ContactKind,
     /// Normal stiffness of the linear law (N/m, per metre of thickness in 2D) [default: the case's own].
     #[arg(long)]
     pub stiffness: Option<f64>,
@@ -384,11 +384,11 @@ impl DemArgs {
     /// where `--stiffness` is not given is the case's, and not repeated here).
     pub fn add_settings(&self, s: &mut crate::examples::Settings) {
         use crate::cli::number;
-        s.insert("contact".into(), self.contact.clone());
+        s.insert("contact".into(), self.contact.name().into());
         if let Some(k) = self.stiffness {
             s.insert("stiffness".into(), number(k));
         }
-        if self.contact == "hertz" {
+        if self.contact == ContactKind::Hertz {
             s.insert("young".into(), number(self.young));
             s.insert("poisson".into(), number(self.poisson));
         }
@@ -407,7 +407,7 @@ impl DemArgs {
             (None, _) => 0.0,
         };
         let m = GrainMaterial {
-            law: ContactLaw::parse(&self.contact, stiffness, self.young, self.poisson)?,
+            law: ContactLaw::new(self.contact, stiffness, self.young, self.poisson),
             restitution: self.restitution,
             friction: self.friction,
             rolling: self.rolling,
@@ -443,7 +443,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     let a = &args.run;
     let out = args.run.out_or(name);
     let t_end = a.t_end.unwrap_or(t_end);
-    let integrator = a.integrator_or("verlet")?;
+    let integrator = a.integrator_or(Integrator::VerletKdk)?;
     let mut settings = a.settings(None, integrator, None, t_end);
     args.add_settings(&mut settings);
     let opts = a.options(

@@ -243,7 +243,7 @@ pub fn run_plate<T: Real, K: Kernel>(
         max: f64::INFINITY,
     };
     let (solid, tip) = (plate.solid, plate.tip);
-    let support = plate.scene.kernel.radius.f64();
+    let support = plate.scene.kernel().radius.f64();
     let mut samples = Vec::new();
     let interval = setup.theory().0 / samples_per_period.max(1) as f64;
     let mut probe = Every::new(interval, |scene: &Scene<T, 2, K>, state: &RunState| {

@@ -211,7 +211,7 @@ impl TankSetup {
 
 impl<T: Real, K: Kernel> TankScene<T, K> {
     pub fn positions(&self) -> &[Vector<T, 2>] {
-        self.scene.slots[self.fluid].system.positions()
+        self.scene.positions(self.fluid)
     }
 
     /// The fluid's pressure, whichever its scheme.

@@ -134,7 +134,7 @@ pub struct TaylorGreenScene<T: Real, K: Kernel> {
 
 impl<T: Real, K: Kernel> TaylorGreenScene<T, K> {
     pub fn positions(&self) -> &[Vector<T, 2>] {
-        self.scene.slots[self.fluid].system.positions()
+        self.scene.positions(self.fluid)
     }
     pub fn velocities(&self) -> Vec<[f64; 2]> {
         let v = self
@@ -236,9 +236,9 @@ pub fn min_pair_distance<T: Real, const D: usize, K: Kernel>(
     system: usize,
     spacing: f64,
 ) -> f64 {
-    let x = scene.slots[system].system.positions();
-    let mut grid = CellGrid::<T, D>::new(scene.kernel.radius);
-    if let Some(p) = &scene.periodic {
+    let x = scene.positions(system);
+    let mut grid = CellGrid::<T, D>::new(scene.kernel().radius);
+    if let Some(p) = scene.periodic() {
         grid.set_periodic(p.clone());
     }
     grid.update(x);

@@ -39,8 +39,8 @@ fn particles<T: Real>(x: Vec<Vector<T, 2>>, dp: f64, c0: f64, nu: f64) -> Fluid<
 pub fn dam_break<T: Real>(particles_per_height: usize) -> sph::Result<DamBreak<T>> {
     let dp = H / particles_per_height as f64;
     let (h, c0, layers) = (1.3 * dp, 20.0 * (G * H).sqrt(), 3);
-    // The viscosity of Monaghan's alpha = 0.02: nu = alpha h c0 / 8.
-    let nu = 0.02 * h * c0 / 8.0;
+    // The viscosity of Monaghan's alpha = 0.02 (alpha h c0 / 8).
+    let nu = sph::methods::fluid::alpha_viscosity(0.02, h, c0);
     let n = |len: f64| (len / dp).round() as usize;
     let fluid_x = sph::setups::lattice::<T, 2>(dp, [0.5 * dp; 2], [n(2.0 * H), n(H)])?;
     let (length, height) = (5.366 * H, 2.0 * H);
@@ -83,6 +83,6 @@ pub fn step_size(c: &DamBreak<impl Real>) -> sph::integrators::StepSize {
 
 /// The surge front: the largest x of the fluid.
 pub fn front<T: Real>(c: &DamBreak<T>) -> f64 {
-    let x = c.scene.slots[c.fluid].system.positions();
+    let x = c.scene.positions(c.fluid);
     x.iter().map(|p| p[0].f64()).fold(f64::MIN, f64::max)
 }

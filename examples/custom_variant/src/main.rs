@@ -16,8 +16,8 @@ struct Cli {
     #[arg(long, default_value_t = 1.0)]
     t_end: f64,
     /// cpu (rayon, f64) or gpu (wgpu, f32).
-    #[arg(long, default_value = "cpu")]
-    backend: String,
+    #[arg(long, value_parser = sph::cli::named::<Backend>(), default_value = "cpu")]
+    backend: Backend,
     #[arg(long, default_value_t = 40)]
     particles_per_height: usize,
     /// Seconds of simulated time between VTK outputs.
@@ -54,12 +54,9 @@ fn run<T: Real>(cli: &Cli, backend: Backend) -> sph::Result<()> {
 
 fn main() {
     let cli = Cli::parse();
-    let result = match cli.backend.as_str() {
-        "cpu" => run::<f64>(&cli, Backend::Cpu),
-        "gpu" => run::<f32>(&cli, Backend::Gpu),
-        other => Err(sph::Error::Input(format!(
-            "unknown --backend `{other}`: use cpu or gpu"
-        ))),
+    let result = match cli.backend {
+        Backend::Cpu => run::<f64>(&cli, Backend::Cpu),
+        Backend::Gpu => run::<f32>(&cli, Backend::Gpu),
     };
     sph::cli::exit_on_error(result);
 }

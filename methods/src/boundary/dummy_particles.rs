@@ -25,7 +25,7 @@ pub struct WallBoundary {
     pub p: Real,
     /// The wall velocity the fluid sees: zero for fixed free-slip walls, the no-slip
     /// velocity where the scene names `NoSlipWallVelocity`.
-    #[aux]
+    #[aux(or_zero)]
     pub v: Vector,
     /// The wall's own (prescribed) velocity, for no-slip walls.
     #[constant]
@@ -45,10 +45,10 @@ pub struct WallBoundary {
     pub c0: Real,
     #[param]
     pub gamma: Real,
-    #[param]
+    #[param(default = 0.0)]
     pub p_bg: Real,
     /// Body force per unit mass minus the wall's acceleration.
-    #[param]
+    #[param(default = 0.0)]
     pub g: Vector,
 }
 

@@ -1,5 +1,7 @@
 //! Wall boundaries.
 
 mod dummy_particles;
+mod scheme;
 
 pub use dummy_particles::*;
+pub use scheme::*;

@@ -9,6 +9,7 @@ mod friction;
 mod hertz;
 mod linear;
 mod rolling;
+mod scheme;
 mod system;
 
 pub use contact_laws::*;
@@ -17,4 +18,5 @@ pub use friction::*;
 pub use hertz::*;
 pub use linear::*;
 pub use rolling::*;
+pub use scheme::*;
 pub use system::*;

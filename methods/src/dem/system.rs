@@ -29,22 +29,22 @@ pub struct DemParticles {
     pub e_star: Real,
     /// Damping ratio set from the coefficient of restitution e:
     /// zeta = -ln e / sqrt(pi^2 + ln^2 e) (0 for an elastic contact).
-    #[param]
+    #[param(default = 0.0)]
     pub zeta: Real,
     /// Coulomb friction coefficient.
-    #[param]
+    #[param(default = 0.0)]
     pub mu: Real,
     /// Rolling resistance coefficient mu_r (the torque's bound over R* F_n).
-    #[param]
+    #[param(default = 0.0)]
     pub mu_r: Real,
     /// Rate (1/s) of the tangential force below the Coulomb bound, m* eta_t |v_t|.
-    #[param]
+    #[param(default = 0.0)]
     pub eta_t: Real,
     /// Body force per unit mass.
-    #[param]
+    #[param(default = 0.0)]
     pub g: Vector,
     /// Background damping rate (1/s) of `VelocityDamping` and `SpinDamping`.
-    #[param]
+    #[param(default = 0.0)]
     pub damping: Real,
 }
 

@@ -7,9 +7,11 @@
 mod average_pressure;
 mod energy;
 mod pressure_evolution;
+mod scheme;
 mod system;
 
 pub use average_pressure::*;
 pub use energy::*;
 pub use pressure_evolution::*;
+pub use scheme::*;
 pub use system::*;

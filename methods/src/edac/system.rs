@@ -40,19 +40,19 @@ pub struct EdacFluid {
     #[param]
     pub nu_edac: Real,
     /// Kinematic viscosity of the physical viscosity terms.
-    #[param]
+    #[param(default = 0.0)]
     pub nu: Real,
     /// Monaghan viscosity coefficients.
-    #[param]
+    #[param(default = 0.0)]
     pub alpha: Real,
-    #[param]
+    #[param(default = 0.0)]
     pub beta: Real,
     /// Background pressure and time scale of the transport velocity.
-    #[param]
+    #[param(default = 0.0)]
     pub p_tv: Real,
-    #[param]
+    #[param(default = 0.0)]
     pub tv_time: Real,
     /// Body force per unit mass.
-    #[param]
+    #[param(default = 0.0)]
     pub g: Vector,
 }

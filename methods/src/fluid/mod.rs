@@ -5,12 +5,14 @@
 
 mod gravity;
 mod pressure_gradient;
+pub mod scheme;
 mod summation_density;
 mod transport_velocity;
 mod viscosity;
 
 pub use gravity::*;
 pub use pressure_gradient::*;
+pub use scheme::*;
 pub use summation_density::*;
 pub use transport_velocity::*;
 pub use viscosity::*;

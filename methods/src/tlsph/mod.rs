@@ -15,6 +15,7 @@ mod fluid_coupling;
 mod hourglass;
 mod kernel_correction;
 mod momentum;
+mod scheme;
 mod stress;
 mod system;
 
@@ -25,5 +26,6 @@ pub use fluid_coupling::*;
 pub use hourglass::*;
 pub use kernel_correction::*;
 pub use momentum::*;
+pub use scheme::*;
 pub use stress::*;
 pub use system::*;

@@ -41,11 +41,12 @@ pub struct TlsphSolid {
     pub sum_pw: Real,
     #[aux]
     pub sum_rho_r_w: Vector,
-    /// The acceleration of the last evaluation, for the moving-wall pressure extrapolation.
-    #[aux]
+    /// The acceleration of the last evaluation, for the moving-wall pressure extrapolation
+    /// (read before this evaluation's is known: zero at the start).
+    #[aux(or_zero)]
     pub acc: Vector,
     /// Velocity damping (1/s), where the scene names `StructureDamping`.
-    #[param]
+    #[param(default = 0.0)]
     pub damping: Real,
     /// Density of the solid.
     #[param]
@@ -59,10 +60,10 @@ pub struct TlsphSolid {
     #[param]
     pub young: Real,
     /// Hourglass penalty coefficient (Ganzenmueller 2015), 0.01 to 0.1.
-    #[param]
+    #[param(default = 0.0)]
     pub alpha_hg: Real,
     /// Body force per unit mass.
-    #[param]
+    #[param(default = 0.0)]
     pub g: Vector,
     /// The fluid's equation of state, for the wall density (as `WallBoundary`'s).
     #[param]
@@ -71,6 +72,6 @@ pub struct TlsphSolid {
     pub c0: Real,
     #[param]
     pub gamma: Real,
-    #[param]
+    #[param(default = 0.0)]
     pub p_bg: Real,
 }

@@ -7,10 +7,12 @@ mod continuity;
 mod density_diffusion;
 mod energy;
 mod equation_of_state;
+mod scheme;
 mod system;
 
 pub use continuity::*;
 pub use density_diffusion::*;
 pub use energy::*;
 pub use equation_of_state::*;
+pub use scheme::*;
 pub use system::*;

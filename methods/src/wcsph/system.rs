@@ -43,25 +43,25 @@ pub struct WcsphFluid {
     #[param]
     pub gamma: Real,
     /// Background pressure.
-    #[param]
+    #[param(default = 0.0)]
     pub p_bg: Real,
     /// Monaghan viscosity coefficients.
-    #[param]
+    #[param(default = 0.0)]
     pub alpha: Real,
-    #[param]
+    #[param(default = 0.0)]
     pub beta: Real,
     /// Density diffusion coefficient.
-    #[param]
+    #[param(default = 0.0)]
     pub delta: Real,
     /// Kinematic viscosity of the physical viscosity terms.
-    #[param]
+    #[param(default = 0.0)]
     pub nu: Real,
     /// Background pressure and time scale of the transport velocity.
-    #[param]
+    #[param(default = 0.0)]
     pub p_tv: Real,
-    #[param]
+    #[param(default = 0.0)]
     pub tv_time: Real,
     /// Body force per unit mass.
-    #[param]
+    #[param(default = 0.0)]
     pub g: Vector,
 }

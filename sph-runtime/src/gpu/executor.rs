@@ -6,11 +6,9 @@ use super::layout::SystemLayout;
 use super::machinery::{ControlInit, DeviceGrid, StepMachinery, MAX_BATCH};
 use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Binding, Kernels};
 use super::Gpu;
-use crate::callbacks::{Callback, RunState};
+use crate::driver::{Advance, Executor, Leg};
 use crate::error::{input, Error, Result};
-use crate::integrators::{
-    check_crawl, check_end_time, crawling, next_stop, Integrator, RunStats, StepSize, CK_A, CK_B,
-};
+use crate::integrators::{Integrator, StepSize, CK_A, CK_B};
 pub use crate::scene::PhaseTimes;
 use crate::scene::Scene;
 use crate::system::{FieldInfo, Role};
@@ -203,7 +201,13 @@ impl DeviceScene {
             let integrate = if layout.integrated.is_empty() {
                 None
             } else {
-                let mut entries = vec!["kick_full", "kick_half", "drift"];
+                let mut entries = vec![
+                    "kick_full",
+                    "kick_half",
+                    "drift",
+                    "keep_rates",
+                    "restore_rates",
+                ];
                 let names: Vec<String> = (0..lsrk.len()).map(|i| format!("lsrk_{i}")).collect();
                 entries.extend(names.iter().map(|s| s.as_str()));
                 Some(Kernels::new(
@@ -402,9 +406,11 @@ impl DeviceScene {
                 if !self.fresh {
                     self.encode_rhs(rec);
                 }
-                self.encode_integrate(rec, &["kick_half", "drift"]);
+                // An idle step (dt = 0, after the landing) keeps the rates around its
+                // evaluation: the next step needs this step's (`integrate_module`).
+                self.encode_integrate(rec, &["kick_half", "drift", "keep_rates"]);
                 self.encode_rhs(rec);
-                self.encode_integrate(rec, &["kick_half"]);
+                self.encode_integrate(rec, &["restore_rates", "kick_half"]);
                 self.fresh = true;
             }
             Integrator::CarpenterKennedy2N54 => {
@@ -644,125 +650,124 @@ fn read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
     Ok(bytes)
 }
 
-/// Runs the scene from t = 0 to `t_end` on the GPU, in f32, with the same integrator,
-/// step-size rule, landing on callback times, and watchdog as `integrators::run`.
-pub fn run<T: Real, const D: usize, K: Kernel>(
-    scene: &mut Scene<T, D, K>,
-    integrator: Integrator,
-    step: StepSize,
-    t_end: f64,
-    callbacks: &mut [&mut dyn Callback<T, D, K>],
-) -> Result<RunStats> {
-    check_end_time(t_end)?;
-    scene.prepare()?;
-    crate::integrators::initial_evaluation(scene)?;
-    let gpu = super::gpu()?;
-    let start = Instant::now();
-    let mut dev = DeviceScene::new(gpu, scene, integrator)?;
-    let h = scene.kernel.h.f64();
-    let mut state = RunState::new(t_end, scene.particles());
-    let mut stats = RunStats {
-        min_dt: f64::INFINITY,
-        ..Default::default()
-    };
-    for c in callbacks.iter_mut() {
-        c.start(scene, &state)?;
+/// Advances a scene on the device, in f32, a batch of steps per `advance`: as many as
+/// reach the stop if the step size holds (the device lands on the stop and then steps by
+/// zero), so the particles come back only when a callback needs them.
+pub struct GpuExecutor {
+    dev: DeviceScene,
+    h: f64,
+    /// The last step's size, to size the next batch.
+    dt_estimate: f64,
+    /// The watchdog's find in the last batch: (system, field, particle, step).
+    bad: Option<(usize, usize, usize, usize)>,
+}
+
+impl GpuExecutor {
+    /// Uploads a prepared scene (its state after the initial evaluation).
+    pub fn new<T: Real, const D: usize, K: Kernel>(
+        scene: &mut Scene<T, D, K>,
+        integrator: Integrator,
+    ) -> Result<Self> {
+        let gpu = super::gpu()?;
+        let dev = DeviceScene::new(gpu, scene, integrator)?;
+        Ok(GpuExecutor {
+            dev,
+            h: scene.kernel.h.f64(),
+            dt_estimate: f64::NAN,
+            bad: None,
+        })
     }
-    let mut dt_estimate = step.dt(scene);
-    let first_dt = dt_estimate;
-    while state.t < t_end * (1.0 - 1e-12) {
-        let t_stop = next_stop(callbacks, state.t, t_end);
-        let remaining = t_stop - state.t;
+}
+
+impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for GpuExecutor {
+    fn advance(
+        &mut self,
+        scene: &mut Scene<T, D, K>,
+        rule: &StepSize,
+        leg: Leg,
+        _t: f64,
+    ) -> Result<Advance> {
+        if !self.dt_estimate.is_finite() {
+            self.dt_estimate = rule.dt(scene);
+        }
         // Enough steps to reach the stop if dt stays as it was, and one for the landing.
-        let steps = (remaining / dt_estimate).ceil().min(MAX_BATCH as f64) as usize + 1;
-        let t0 = state.t;
-        let step0 = state.step;
-        dev.snapshot();
-        let report = dev.run_batch(&step, h, remaining, steps)?;
-        // Only steps taken come back: after a non-finite step or the landing the device
-        // steps by zero.
-        for &dt in &report.dts {
-            state.t += dt;
-            state.step += 1;
-            state.dt = dt;
-            stats.min_dt = stats.min_dt.min(dt);
-            stats.max_dt = stats.max_dt.max(dt);
-        }
-        stats.rhs_evaluations = rhs_evaluations(integrator, state.step);
-        if report.landed {
-            state.t = t_stop;
-        }
-        if let Some((s, field, particle, _)) = report.bad {
-            if let Some(e) = replay_on_cpu(&dev, scene, integrator, &report.dts, t0, step0)? {
-                return Err(e);
-            }
-            dev.download(scene)?;
-            let fields = scene.slots[s].system.fields();
-            let value = scene.slots[s]
-                .system
-                .field_data(field)
-                .first_non_finite()
-                .map(|v| v.1.f64())
-                .unwrap_or(f64::NAN);
-            return Err(Error::NonFinite {
-                system: scene.slots[s].name.clone(),
-                field: fields[field].name.to_string(),
-                particle,
-                value,
-                time: state.t,
-                step: state.step,
-                // The device checks once per step, after the integrator, and the CPU's
-                // replay of the batch stayed finite.
-                origin: None,
-            });
-        }
-        if let Some(dt) = report.failed_dt {
-            return input(format!("the step size became {dt} at t = {}", state.t));
-        }
+        let steps = (leg.remaining / self.dt_estimate)
+            .ceil()
+            .min(MAX_BATCH as f64) as usize
+            + 1;
+        self.dev.snapshot();
+        let report = self.dev.run_batch(rule, self.h, leg.remaining, steps)?;
+        self.bad = report.bad;
         // The crawl guard, on the steps the rule chose (a landing step may be short).
         let ruled = report.dts.len().saturating_sub(usize::from(report.landed));
-        if let Some(k) = report.dts[..ruled]
+        let crawl = report.dts[..ruled]
             .iter()
-            .position(|&dt| crawling(scene, first_dt, dt))
-        {
-            // The state that comes back is the batch's last; the time and step are the
-            // crawling step's.
-            dev.download(scene)?;
-            let t = t0 + report.dts[..k].iter().sum::<f64>();
-            let n = state.step - report.dts.len() as u64 + k as u64;
-            check_crawl(scene, first_dt, report.dts[k], t, n)?;
-        }
-        if state.t <= t0 && !report.landed {
-            return input(format!("the GPU made no progress at t = {}", state.t));
-        }
+            .position(|&dt| dt < leg.floor)
+            .map(|k| (k, report.dts[k]));
         if let Some(&dt) = report.dts.last() {
-            dt_estimate = dt.max(1e-300);
+            self.dt_estimate = dt.max(1e-300);
         }
-        state.rhs_evaluations = stats.rhs_evaluations;
-        state.wall_seconds = start.elapsed().as_secs_f64();
-        let synced = report.landed;
-        if synced {
-            dev.download(scene)?;
+        Ok(Advance {
+            dts: report.dts,
+            landed: report.landed,
+            failed_dt: report.failed_dt,
+            crawl,
+        })
+    }
+
+    fn watchdog(
+        &mut self,
+        scene: &mut Scene<T, D, K>,
+        advance: &Advance,
+        before: (f64, u64),
+        after: (f64, u64),
+    ) -> Result<()> {
+        let Some((s, field, particle, _)) = self.bad.take() else {
+            return Ok(());
+        };
+        let integrator = self.dev.integrator;
+        if let Some(e) = replay_on_cpu(
+            &self.dev,
+            scene,
+            integrator,
+            &advance.dts,
+            before.0,
+            before.1,
+        )? {
+            return Err(e);
         }
-        for c in callbacks.iter_mut() {
-            if synced || !c.needs_state() {
-                c.step(scene, &state)?;
-            }
-        }
+        self.dev.download(scene)?;
+        let fields = scene.slots[s].system.fields();
+        let value = scene.slots[s]
+            .system
+            .field_data(field)
+            .first_non_finite()
+            .map(|v| v.1.f64())
+            .unwrap_or(f64::NAN);
+        Err(Error::NonFinite {
+            system: scene.slots[s].name.clone(),
+            field: fields[field].name.to_string(),
+            particle,
+            value,
+            time: after.0,
+            step: after.1,
+            // The device checks once per step, after the integrator, and the CPU's
+            // replay of the batch stayed finite.
+            origin: None,
+        })
     }
-    dev.download(scene)?;
-    for c in callbacks.iter_mut() {
-        c.finish(scene, &state)?;
+
+    fn sync(&mut self, scene: &mut Scene<T, D, K>) -> Result<()> {
+        self.dev.download(scene)
     }
-    stats.time_steps = state.step;
-    stats.rhs_evaluations = rhs_evaluations(integrator, state.step);
-    stats.wall_seconds = start.elapsed().as_secs_f64();
-    stats.t = state.t;
-    scene.rhs_evaluations += stats.rhs_evaluations;
-    if stats.time_steps == 0 {
-        stats.min_dt = 0.0;
+
+    fn on_host(&self) -> bool {
+        false
     }
-    Ok(stats)
+
+    fn rhs_evaluations(&self, _scene: &Scene<T, D, K>, steps: u64) -> u64 {
+        rhs_evaluations(self.dev.integrator, steps)
+    }
 }
 
 /// A list with at least one element (a storage binding cannot be empty).

@@ -13,7 +13,7 @@ mod layout;
 mod machinery;
 mod pipelines;
 
-pub use executor::{run, DeviceScene, PhaseTimes};
+pub use executor::{DeviceScene, GpuExecutor, PhaseTimes};
 
 use crate::error::{Error, Result};
 use std::sync::OnceLock;
@@ -65,9 +65,10 @@ fn open() -> std::result::Result<Gpu, String> {
     ))
     .map_err(|e| {
         format!(
-            "no GPU adapter found ({e}). The GPU backend needs a Vulkan driver: a GPU's own, or \
-             Mesa's software one, lavapipe (`apt-get install mesa-vulkan-drivers libvulkan1`). \
-             Or run on the CPU with `--backend cpu`."
+            "no GPU adapter found ({e}). The GPU backend needs a Vulkan driver on Linux (a \
+             GPU's own, or Mesa's software one, lavapipe: `apt-get install mesa-vulkan-drivers \
+             libvulkan1`), Metal on macOS, DX12 or Vulkan on Windows. Or run on the CPU with \
+             `--backend cpu`."
         )
     })?;
     let info = adapter.get_info();

@@ -16,7 +16,7 @@ fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y, a * b.z); }
 fn trace(m: MatN) -> Real { return m[0][0] + m[1][1] + m[2][2]; }
 fn inverse_or_identity(m: MatN) -> MatN {
     let d = determinant(m);
-    if (abs(d) < 1e-12) { return identity(); }
+    if (!(abs(d) > 1e-12)) { return identity(); }
     let adj = transpose(MatN(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])));
     return adj * (1.0 / d);
 }

@@ -16,7 +16,7 @@ fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }
 fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
 fn inverse_or_identity(m: MatN) -> MatN {
     let d = determinant(m);
-    if (abs(d) < 1e-12) { return identity(); }
+    if (!(abs(d) > 1e-12)) { return identity(); }
     return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);
 }
 struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }

@@ -19,13 +19,17 @@ pub struct Tolerances {
     pub rel: f64,
 }
 
-impl Default for Tolerances {
+impl Tolerances {
     /// TrixiParticles' choice for its structures (abstol 1e-6, reltol 1e-4).
+    pub const DEFAULT: Tolerances = Tolerances {
+        abs: 1e-6,
+        rel: 1e-4,
+    };
+}
+
+impl Default for Tolerances {
     fn default() -> Self {
-        Tolerances {
-            abs: 1e-6,
-            rel: 1e-4,
-        }
+        Tolerances::DEFAULT
     }
 }
 

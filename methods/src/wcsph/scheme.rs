@@ -1,0 +1,121 @@
+//! The passes of a WCSPH fluid, in order, from the options of `fluid::scheme`, and the
+//! Tait fluid's parameters.
+
+use super::*;
+use crate::boundary::{add_wall, WallBoundary};
+use crate::fluid::*;
+use sph::{Handle, Kernel, Real, Scene, Vector};
+
+/// The passes of a WCSPH fluid (and its walls, if any).
+pub fn add_wcsph<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<WcsphFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
+    t: &FluidTerms,
+) {
+    let summation = t.density == DensityModel::Summation;
+    let continuity = !summation;
+    if summation {
+        scene.pairs(f, f, (SummationDensity,));
+        if let Some(w) = w {
+            scene.pairs(f, w, (SummationDensity,));
+        }
+        scene.update(f, (UseSummationDensity,));
+    }
+    scene.update(f, (TaitEquationOfState,));
+    scene.add_energy(f, "compressive", |s: &WcsphFluid<T, D>, i| {
+        s.m[i].f64()
+            * super::tait_internal_energy(
+                s.rho[i].f64(),
+                s.rho0.f64(),
+                s.c0.f64(),
+                s.gamma.f64(),
+                s.p_bg.f64(),
+            )
+    });
+    if let Some(w) = w {
+        add_wall(scene, w, f, t.no_slip);
+    }
+    // Summation density has no continuity equation, hence nothing to diffuse.
+    let diffusion = if continuity {
+        t.diffusion
+    } else {
+        DensityDiffusion::None
+    };
+    if diffusion == DensityDiffusion::Antuono {
+        scene.pairs(f, f, (DensityGradientSums,));
+        scene.update(f, (RenormalisedDensityGradient,));
+    }
+    add_transport_velocity(scene, f, w, t);
+    use DensityDiffusion as Dd;
+    let (mc, an) = (diffusion == Dd::MolteniColagrossi, diffusion == Dd::Antuono);
+    fused_pairs!(scene, f, f, []
+        { continuity => Continuity }
+        { _ => PressureGradient }
+        { t.artificial_viscosity => MonaghanViscosity }
+        { mc => DensityDiffusionMolteniColagrossi, an => DensityDiffusionAntuono });
+    // The physical viscosity and the transport-velocity stress of WCSPH scenes in a pass
+    // of their own (EDAC fuses them; WCSPH's combinations are many already).
+    let (morris, adami) = viscosity_flags(t);
+    fused_pairs!(scene, f, f, []
+        { morris => MorrisViscosity, adami => AdamiViscosity }
+        { t.transport_velocity => TransportVelocityStress });
+    if let Some(w) = w {
+        fused_pairs!(scene, f, w, []
+            { continuity => Continuity }
+            { _ => PressureGradient }
+            { morris => MorrisViscosity, adami => AdamiViscosity });
+    }
+    if t.gravity {
+        scene.update(f, (Gravity,));
+    }
+}
+
+/// The Tait equation's parameters of a WCSPH fluid.
+#[derive(Clone, Copy, Debug)]
+pub struct TaitFluid {
+    pub rho0: f64,
+    pub c0: f64,
+    pub gamma: f64,
+}
+
+impl TaitFluid {
+    /// A WCSPH fluid at `x` with the pressure `p(x)`: the density from the inverse Tait
+    /// equation, and a mass that keeps each particle's volume at `volume`.
+    pub fn fluid<T: Real, const D: usize>(
+        &self,
+        x: Vec<Vector<T, D>>,
+        volume: f64,
+        p: impl Fn(&Vector<T, D>) -> f64,
+    ) -> WcsphFluid<T, D> {
+        let b = self.rho0 * self.c0 * self.c0 / self.gamma;
+        let mut fluid = WcsphFluid::<T, D>::new(x);
+        fluid.rho = fluid
+            .x
+            .iter()
+            .map(|x| T::of(self.rho0 * (p(x) / b + 1.0).powf(1.0 / self.gamma)))
+            .collect();
+        fluid.m = fluid.rho.iter().map(|r| *r * T::of(volume)).collect();
+        fluid.rho0 = T::of(self.rho0);
+        fluid.c0 = T::of(self.c0);
+        fluid.gamma = T::of(self.gamma);
+        fluid
+    }
+
+    /// Dummy-particle walls at `x` for this fluid: the mass of a fluid particle of
+    /// `volume` at rest, the fluid's equation of state and body force.
+    pub fn walls<T: Real, const D: usize>(
+        &self,
+        x: Vec<Vector<T, D>>,
+        volume: f64,
+        g: Vector<T, D>,
+    ) -> WallBoundary<T, D> {
+        let mut wall = WallBoundary::<T, D>::new(x);
+        wall.m = vec![T::of(self.rho0 * volume); wall.x.len()];
+        wall.rho0 = T::of(self.rho0);
+        wall.c0 = T::of(self.c0);
+        wall.gamma = T::of(self.gamma);
+        wall.g = g;
+        wall
+    }
+}

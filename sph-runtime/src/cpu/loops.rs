@@ -1,0 +1,157 @@
+//! The CPU's loops: a pair pass sums its terms over each particle's neighbours in
+//! parallel (rayon), each particle writing only its own slots, so the result does not
+//! depend on the thread count; an update pass maps over the particles.
+
+use crate::kernel::KernelAt;
+use crate::neighbors::NeighborSearch;
+use crate::scene::{downcast, PairPass, PairTerms, Scene, Slot, UpdatePass, UpdateTerms};
+use crate::system::{FieldDataMut, Pair, ParticleSystem, Role};
+use crate::{Kernel, Real, Result, Vector};
+use rayon::prelude::*;
+use std::any::Any;
+
+/// How the CPU runs a pass over the scene's systems.
+pub trait CpuPass<T: Real, const D: usize, K: Kernel> {
+    fn run(&self, slots: &mut [Slot<T, D>], kernel: &KernelAt<K, T>);
+}
+
+impl<T, const D: usize, K, A, B, P> CpuPass<T, D, K> for PairPass<A, B, P>
+where
+    T: Real,
+    K: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    fn run(&self, slots: &mut [Slot<T, D>], kernel: &KernelAt<K, T>) {
+        let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
+        let pb: B::Ptrs = if self.a == self.b {
+            *(&pa as &dyn Any)
+                .downcast_ref::<B::Ptrs>()
+                .expect("same system, same type")
+        } else {
+            downcast::<B, T, D>(&mut slots[self.b]).ptrs()
+        };
+        let n = slots[self.a].system.len();
+        let grid = &slots[self.b].grid;
+        let list = P::INITIAL.then(|| {
+            slots[self.a]
+                .initial_neighbors(self.b)
+                .expect("Scene::prepare builds the neighbours of every initial pass")
+        });
+        let mask = self.mask;
+        let h = kernel.h;
+        let tiny = kernel.h * T::of(1e-9);
+        (0..n)
+            .into_par_iter()
+            .with_min_len(128)
+            .for_each(|i| unsafe {
+                let mut acc = A::acc_zero();
+                let mut pair = |j: usize, r_ab: Vector<T, D>, r2: T| {
+                    let r = r2.sqrt();
+                    let w = if P::USES_W { kernel.w(r) } else { T::zero() };
+                    let (dw, grad_w) = if P::USES_DW {
+                        let dw = kernel.dw(r);
+                        let g = if r > tiny {
+                            r_ab * (dw / r)
+                        } else {
+                            Vector::zeros()
+                        };
+                        (dw, g)
+                    } else {
+                        (T::zero(), Vector::zeros())
+                    };
+                    let k = Pair {
+                        r_ab,
+                        r,
+                        w,
+                        dw,
+                        grad_w,
+                        h,
+                    };
+                    P::eval(&pa, i, &pb, j, &k, &mut acc);
+                };
+                match list {
+                    Some(list) => {
+                        let xi = A::reference(&pa, i);
+                        for &j in list.neighbors(i) {
+                            let r_ab = xi - B::reference(&pb, j as usize);
+                            pair(j as usize, r_ab, r_ab.norm_squared());
+                        }
+                    }
+                    None => grid.for_each_neighbor(&A::position(&pa, i), pair),
+                }
+                A::acc_add(&pa, i, &acc, mask);
+            });
+    }
+}
+
+impl<T, const D: usize, K, A, U> CpuPass<T, D, K> for UpdatePass<A, U>
+where
+    T: Real,
+    K: Kernel,
+    A: ParticleSystem<T, D>,
+    U: UpdateTerms<T, D, A>,
+{
+    fn run(&self, slots: &mut [Slot<T, D>], _kernel: &KernelAt<K, T>) {
+        let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
+        let n = slots[self.a].system.len();
+        (0..n)
+            .into_par_iter()
+            .with_min_len(crate::storage::MIN_CHUNK)
+            .for_each(|i| unsafe { U::eval(&pa, i) });
+    }
+}
+
+impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
+    /// One right-hand-side evaluation: neighbour search, then the passes in order.
+    pub fn rhs(&mut self) -> Result<()> {
+        self.prepare()?;
+        let start = std::time::Instant::now();
+        for s in self.slots.iter_mut().filter(|s| s.searched) {
+            if s.moves() || !s.grid_built {
+                let pos = s.system.positions();
+                s.grid.update(pos);
+                s.grid_built = true;
+            }
+        }
+        for s in &mut self.slots {
+            let fields = s.system.fields().len();
+            for i in 0..fields {
+                if s.cleared & (1 << i) != 0 {
+                    s.system.zero_field(i);
+                }
+            }
+        }
+        let searched = std::time::Instant::now();
+        for (i, p) in self.passes.iter().enumerate() {
+            p.run(&mut self.slots, &self.kernel);
+            self.note_non_finite(i);
+        }
+        self.times.neighbor_search += (searched - start).as_secs_f64();
+        self.times.interactions += searched.elapsed().as_secs_f64();
+        self.rhs_evaluations += 1;
+        Ok(())
+    }
+
+    /// Wraps the moving systems' positions back into the periodic box (after a move).
+    pub fn wrap_positions(&mut self) {
+        let Some(p) = &self.periodic else { return };
+        for s in &mut self.slots {
+            if !s.moves() {
+                continue;
+            }
+            let x = s
+                .system
+                .fields()
+                .iter()
+                .position(|f| f.role == Role::Position)
+                .expect("a system has a position");
+            if let FieldDataMut::Vector(x) = s.system.field_data_mut(x) {
+                x.par_iter_mut()
+                    .with_min_len(crate::storage::MIN_CHUNK)
+                    .for_each(|x| p.wrap(x));
+            }
+        }
+    }
+}

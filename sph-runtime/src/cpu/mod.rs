@@ -1,0 +1,116 @@
+//! The CPU backend: the pair and update loops (rayon), the integrators, and the executor
+//! the driver advances, one step at a time, in the scene's own storage.
+
+pub mod adaptive;
+mod integrators;
+mod loops;
+
+pub use loops::CpuPass;
+
+use crate::driver::{land, Advance, Executor, Leg};
+use crate::integrators::{Integrator, StepSize};
+use crate::scene::Scene;
+use crate::{Kernel, Real, Result};
+use adaptive::Adaptive;
+use std::time::Instant;
+
+/// Advances a scene on the CPU, one step per `advance`.
+pub struct CpuExecutor<T> {
+    integrator: Integrator,
+    /// The derivatives in storage belong to the current state (Verlet reuses them).
+    fresh: bool,
+    adaptive: Option<Adaptive<T>>,
+    /// The scene's evaluations when the run started.
+    rhs0: u64,
+}
+
+impl<T: Real> CpuExecutor<T> {
+    pub fn new<const D: usize, K: Kernel>(
+        scene: &Scene<T, D, K>,
+        integrator: Integrator,
+        rule: &StepSize,
+    ) -> Self {
+        let adaptive = match integrator {
+            Integrator::DormandPrince54(tol) => Some(Adaptive::new(tol, rule.dt(scene))),
+            _ => None,
+        };
+        CpuExecutor {
+            integrator,
+            fresh: false,
+            adaptive,
+            rhs0: scene.rhs_evaluations,
+        }
+    }
+}
+
+impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
+    fn advance(
+        &mut self,
+        scene: &mut Scene<T, D, K>,
+        rule: &StepSize,
+        leg: Leg,
+        t: f64,
+    ) -> Result<Advance> {
+        let start = Instant::now();
+        if let Some(a) = self.adaptive.as_mut() {
+            let before = scene.times.neighbor_search + scene.times.interactions;
+            let max = leg.remaining.min(rule.limit(scene.kernel.h.f64()));
+            let dt = a.step(scene, max, t)?;
+            let rhs = scene.times.neighbor_search + scene.times.interactions - before;
+            scene.times.integration += start.elapsed().as_secs_f64() - rhs;
+            let crawl = (dt < leg.remaining && dt < leg.floor).then_some((0, dt));
+            return Ok(Advance {
+                dts: vec![dt],
+                landed: dt >= leg.remaining,
+                failed_dt: None,
+                crawl,
+            });
+        }
+        let ruled = rule.dt(scene);
+        if ruled < leg.floor {
+            return Ok(Advance {
+                crawl: Some((0, ruled)),
+                ..Default::default()
+            });
+        }
+        let (dt, landed) = land(ruled, leg.remaining);
+        scene.times.integration += start.elapsed().as_secs_f64();
+        if dt.is_nan() || dt <= 0.0 {
+            return Ok(Advance {
+                failed_dt: Some(dt),
+                ..Default::default()
+            });
+        }
+        self.integrator.step(scene, dt, &mut self.fresh)?;
+        Ok(Advance {
+            dts: vec![dt],
+            landed,
+            ..Default::default()
+        })
+    }
+
+    fn watchdog(
+        &mut self,
+        scene: &mut Scene<T, D, K>,
+        _advance: &Advance,
+        _before: (f64, u64),
+        after: (f64, u64),
+    ) -> Result<()> {
+        let check = Instant::now();
+        let checked = scene.check_finite(after.0, after.1);
+        scene.times.integration += check.elapsed().as_secs_f64();
+        checked
+    }
+
+    fn sync(&mut self, _scene: &mut Scene<T, D, K>) -> Result<()> {
+        Ok(())
+    }
+
+    fn on_host(&self) -> bool {
+        true
+    }
+
+    fn rhs_evaluations(&self, scene: &Scene<T, D, K>, _steps: u64) -> u64 {
+        scene.rhs_evaluations - self.rhs0
+    }
+}

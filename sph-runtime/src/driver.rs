@@ -1,0 +1,297 @@
+//! The one time loop both backends run: the callbacks, the landing on the times they ask
+//! for, the watchdog, the crawl guard and the run's statistics. How a backend advances
+//! the state is its `Executor` (`cpu::CpuExecutor`, `gpu::GpuExecutor`).
+
+use crate::callbacks::{Callback, RunState};
+use crate::error::{input, Result};
+use crate::integrators::{Backend, Integrator, StepSize};
+use crate::scene::Scene;
+use crate::{Kernel, Real};
+use std::time::Instant;
+
+/// What a run did.
+#[derive(Clone, Debug, Default)]
+pub struct RunStats {
+    /// The energy budget, where the run recorded one (`energy::EnergyBudget`).
+    pub energy: Option<crate::energy::EnergyLog>,
+    pub time_steps: u64,
+    pub rhs_evaluations: u64,
+    pub wall_seconds: f64,
+    pub min_dt: f64,
+    pub max_dt: f64,
+    pub t: f64,
+}
+
+/// What the driver asks of one advance.
+#[derive(Clone, Copy, Debug)]
+pub struct Leg {
+    /// Seconds to the next stop (an output, the end): the steps land on it.
+    pub remaining: f64,
+    /// The crawl guard's floor in seconds (0: off). A step the rule makes shorter is
+    /// reported, not taken where the executor can tell before taking it.
+    pub floor: f64,
+}
+
+/// What one advance did.
+#[derive(Clone, Debug, Default)]
+pub struct Advance {
+    /// The sizes of the steps taken, in order.
+    pub dts: Vec<f64>,
+    /// The last step landed on the stop.
+    pub landed: bool,
+    /// A step size the rule chose that is not a positive number (the step was not taken).
+    pub failed_dt: Option<f64>,
+    /// (steps taken before it, its size): the first step the rule made shorter than the
+    /// crawl guard's floor.
+    pub crawl: Option<(usize, f64)>,
+}
+
+/// A backend's way of advancing a prepared scene. The driver calls `advance` until the
+/// end, `watchdog` after each, `sync` before callbacks that read particles.
+pub trait Executor<T: Real, const D: usize, K: Kernel> {
+    /// Some steps towards a stop: one on the CPU (callbacks see every step), a batch on
+    /// the GPU (as many as reach the stop if the step size holds).
+    fn advance(
+        &mut self,
+        scene: &mut Scene<T, D, K>,
+        rule: &StepSize,
+        leg: Leg,
+        t: f64,
+    ) -> Result<Advance>;
+    /// The first non-finite value the last advance made, as an error naming the field,
+    /// particle and where it was born; `before` and `after` are (time, step) at the
+    /// advance's start and end.
+    fn watchdog(
+        &mut self,
+        scene: &mut Scene<T, D, K>,
+        advance: &Advance,
+        before: (f64, u64),
+        after: (f64, u64),
+    ) -> Result<()>;
+    /// Brings the current state into the scene's storage (a no-op where it lives there).
+    fn sync(&mut self, scene: &mut Scene<T, D, K>) -> Result<()>;
+    /// Whether the scene's storage holds the current state after every advance.
+    fn on_host(&self) -> bool;
+    /// Right-hand-side evaluations since the run started, `steps` steps in.
+    fn rhs_evaluations(&self, scene: &Scene<T, D, K>, steps: u64) -> u64;
+}
+
+/// Runs the scene on the chosen backend; the GPU computes in f32 and refuses an f64
+/// scene rather than silently rounding it.
+pub fn run_on<T: Real, const D: usize, K: Kernel>(
+    backend: Backend,
+    scene: &mut Scene<T, D, K>,
+    integrator: Integrator,
+    step: StepSize,
+    t_end: f64,
+    callbacks: &mut [&mut dyn Callback<T, D, K>],
+) -> Result<RunStats> {
+    match backend {
+        Backend::Cpu => run(scene, integrator, step, t_end, callbacks),
+        Backend::Gpu if T::NAME != "f32" => input(format!(
+            "the GPU computes in f32, but the scene is {}: use --precision f32 (the default on the GPU) or --backend cpu",
+            T::NAME
+        )),
+        #[cfg(feature = "gpu")]
+        Backend::Gpu => drive(scene, step, t_end, callbacks, |scene| {
+            crate::gpu::GpuExecutor::new(scene, integrator)
+        }),
+        #[cfg(not(feature = "gpu"))]
+        Backend::Gpu => {
+            let _ = (integrator, step, t_end, callbacks);
+            input("this build of sph-runtime has no GPU backend: enable its `gpu` feature")
+        }
+    }
+}
+
+/// Runs the scene from t = 0 to `t_end` on the CPU (see `drive`).
+pub fn run<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    integrator: Integrator,
+    step: StepSize,
+    t_end: f64,
+    callbacks: &mut [&mut dyn Callback<T, D, K>],
+) -> Result<RunStats> {
+    drive(scene, step, t_end, callbacks, |scene| {
+        Ok(crate::cpu::CpuExecutor::new(scene, integrator, &step))
+    })
+}
+
+/// The time loop: from t = 0 to `t_end`, the executor `start` makes advancing the scene.
+/// After every advance the watchdog looks for a non-finite value, the crawl guard for a
+/// collapsing step; callbacks see the state after each advance (on the GPU, those that
+/// read particles only when it landed on a time they asked for: `Callback::next_time`).
+pub fn drive<T, const D: usize, K, E>(
+    scene: &mut Scene<T, D, K>,
+    rule: StepSize,
+    t_end: f64,
+    callbacks: &mut [&mut dyn Callback<T, D, K>],
+    start_executor: impl FnOnce(&mut Scene<T, D, K>) -> Result<E>,
+) -> Result<RunStats>
+where
+    T: Real,
+    K: Kernel,
+    E: Executor<T, D, K>,
+{
+    check_end_time(t_end)?;
+    scene.prepare()?;
+    let start = Instant::now();
+    initial_evaluation(scene)?;
+    let first_dt = rule.dt(scene);
+    let mut executor = start_executor(scene)?;
+    let mut state = RunState::new(t_end, scene.particles());
+    let mut stats = RunStats {
+        min_dt: f64::INFINITY,
+        ..Default::default()
+    };
+    for c in callbacks.iter_mut() {
+        c.start(scene, &state)?;
+    }
+    let leg_floor = if scene.step_floor > 0.0 {
+        scene.step_floor * first_dt
+    } else {
+        0.0
+    };
+    while state.t < t_end * (1.0 - 1e-12) {
+        let t_stop = next_stop(callbacks, state.t, t_end);
+        let leg = Leg {
+            remaining: t_stop - state.t,
+            floor: leg_floor,
+        };
+        let before = (state.t, state.step);
+        let advance = executor.advance(scene, &rule, leg, state.t)?;
+        for &dt in &advance.dts {
+            state.t += dt;
+            state.step += 1;
+            state.dt = dt;
+            stats.min_dt = stats.min_dt.min(dt);
+            stats.max_dt = stats.max_dt.max(dt);
+        }
+        if advance.landed {
+            state.t = t_stop;
+        }
+        state.rhs_evaluations = executor.rhs_evaluations(scene, state.step);
+        executor.watchdog(scene, &advance, before, (state.t, state.step))?;
+        if let Some(dt) = advance.failed_dt {
+            return input(format!("the step size became {dt} at t = {}", state.t));
+        }
+        if let Some((k, dt)) = advance.crawl {
+            // The state is the advance's last; the time and step are the crawling step's.
+            executor.sync(scene)?;
+            let t = before.0 + advance.dts[..k].iter().sum::<f64>();
+            check_crawl(scene, first_dt, dt, t, before.1 + k as u64)?;
+        }
+        if state.t <= before.0 && !advance.landed {
+            return input(format!("the run made no progress at t = {}", state.t));
+        }
+        state.wall_seconds = start.elapsed().as_secs_f64();
+        let synced = executor.on_host() || advance.landed;
+        if synced {
+            executor.sync(scene)?;
+        }
+        for c in callbacks.iter_mut() {
+            if synced || !c.needs_state() {
+                c.step(scene, &state)?;
+            }
+        }
+    }
+    executor.sync(scene)?;
+    for c in callbacks.iter_mut() {
+        c.finish(scene, &state)?;
+    }
+    stats.time_steps = state.step;
+    stats.rhs_evaluations = executor.rhs_evaluations(scene, state.step);
+    stats.wall_seconds = start.elapsed().as_secs_f64();
+    stats.t = state.t;
+    if !executor.on_host() {
+        // The device's evaluations, counted where the CPU's are.
+        scene.rhs_evaluations += stats.rhs_evaluations;
+    }
+    if stats.time_steps == 0 {
+        stats.min_dt = 0.0;
+    }
+    Ok(stats)
+}
+
+/// The next time a run stops at: the end, or the earliest time a callback asks to see.
+pub fn next_stop<T: Real, const D: usize, K: Kernel>(
+    callbacks: &[&mut dyn Callback<T, D, K>],
+    t: f64,
+    t_end: f64,
+) -> f64 {
+    let tiny = 1e-12 * t_end.max(1e-300);
+    callbacks
+        .iter()
+        .filter_map(|c| c.next_time())
+        .filter(|&s| s > t + tiny)
+        .fold(t_end, f64::min)
+}
+
+/// Lands on a stop `remaining` seconds away rather than stepping past it: the rest is
+/// taken whole within one step, and halved within 1.5 steps (no sliver of a last step).
+/// The device does the same in f32 (`gpu` step size).
+pub fn land(dt: f64, remaining: f64) -> (f64, bool) {
+    if dt >= remaining {
+        (remaining, true)
+    } else if 1.5 * dt > remaining {
+        (0.5 * remaining, false)
+    } else {
+        (dt, false)
+    }
+}
+
+pub(crate) fn check_end_time(t_end: f64) -> Result<()> {
+    if !(t_end >= 0.0 && t_end.is_finite()) {
+        return input(format!(
+            "the end time must be a non-negative number of seconds, got {t_end}"
+        ));
+    }
+    Ok(())
+}
+
+/// One evaluation before the first step, outside the run's count, so that what callbacks
+/// see at t = 0 has its auxiliary fields (pressure, deformation gradient, stress) from the
+/// initial state, as every later output has. The stepping does not use it.
+pub fn initial_evaluation<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+) -> Result<()> {
+    let rhs0 = scene.rhs_evaluations;
+    scene.rhs()?;
+    scene.rhs_evaluations = rhs0;
+    Ok(())
+}
+
+/// Whether a step of `dt` is below the crawl guard's floor (`Scene::step_floor` times the
+/// first step).
+pub fn crawling<T: Real, const D: usize, K: Kernel>(
+    scene: &Scene<T, D, K>,
+    first_dt: f64,
+    dt: f64,
+) -> bool {
+    scene.step_floor > 0.0 && dt < scene.step_floor * first_dt
+}
+
+/// The crawl guard: an error naming the fastest and the most accelerated particle when the
+/// step `dt` (as the step-size rule chose it, before landing) is below the floor.
+pub fn check_crawl<T: Real, const D: usize, K: Kernel>(
+    scene: &Scene<T, D, K>,
+    first_dt: f64,
+    dt: f64,
+    time: f64,
+    step: u64,
+) -> Result<()> {
+    if !crawling(scene, first_dt, dt) {
+        return Ok(());
+    }
+    let (fastest, accelerated) = scene.extremes();
+    Err(crate::Error::Crawl(Box::new(crate::error::Crawl {
+        dt,
+        floor: scene.step_floor * first_dt,
+        fraction: scene.step_floor,
+        first_dt,
+        time,
+        step,
+        fastest,
+        accelerated,
+    })))
+}

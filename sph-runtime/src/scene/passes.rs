@@ -1,0 +1,155 @@
+//! The passes of a right-hand side as the plan sees them: the systems they touch, the
+//! fields they read and write, their WGSL module.
+
+use super::{PairTerms, Slot, UpdateTerms};
+use crate::cpu::CpuPass;
+use crate::periodic::Periodic;
+use crate::system::{FieldInfo, ParticleSystem};
+use crate::{Kernel, Real};
+use std::any::Any;
+use std::marker::PhantomData;
+
+/// One step of a right-hand-side evaluation.
+/// What the plan knows of it; how the CPU runs it is `cpu::CpuPass`, how the GPU does its
+/// WGSL module.
+pub trait Pass<T: Real, const D: usize, K: Kernel>: CpuPass<T, D, K> + Send + Sync {
+    /// Human-readable: `pair fluid <- wall: continuity, momentum`.
+    fn describe(&self, slots: &[Slot<T, D>]) -> String;
+    fn term_names(&self) -> Vec<&'static str>;
+    /// The WGSL compute module of this pass: only its terms, the functions they call and
+    /// the layout of the systems they touch (and the periodic box of a periodic scene).
+    fn wgsl_module(&self, periodic: Option<&Periodic>) -> String;
+    /// (system, fields) pairs this pass reads and writes.
+    fn usage(&self) -> PassUsage;
+    fn as_any(&self) -> &dyn Any;
+}
+
+pub struct PassUsage {
+    pub a: usize,
+    pub b: Option<usize>,
+    pub reads_a: Vec<&'static str>,
+    pub reads_b: Vec<&'static str>,
+    pub writes: Vec<&'static str>,
+    pub is_pair: bool,
+    /// A pair pass in the initial configuration (reference positions, fixed neighbours).
+    pub initial: bool,
+    /// A pair pass whose terms read the kernel (W or its gradient): an SPH sum, which
+    /// needs enough neighbours (`Scene::prepare` checks them).
+    pub uses_kernel: bool,
+}
+
+/// The types a pair pass is monomorphised over: particle system, neighbour system, terms.
+type PairTypes<A, B, P> = PhantomData<fn() -> (A, B, P)>;
+
+pub struct PairPass<A, B, P> {
+    pub a: usize,
+    pub b: usize,
+    pub(crate) mask: u64,
+    pub(crate) _p: PairTypes<A, B, P>,
+}
+
+pub struct UpdatePass<A, U> {
+    pub a: usize,
+    pub(crate) _p: PhantomData<fn() -> (A, U)>,
+}
+
+pub(crate) fn mask_of(fields: &[FieldInfo], names: &[&str]) -> u64 {
+    names
+        .iter()
+        .filter_map(|n| fields.iter().position(|f| f.name == *n))
+        .fold(0, |m, i| m | (1u64 << i))
+}
+
+pub(crate) fn downcast<S: 'static, T: Real, const D: usize>(slot: &mut Slot<T, D>) -> &mut S {
+    slot.system
+        .as_any_mut()
+        .downcast_mut::<S>()
+        .expect("a handle points to a system of its own type")
+}
+
+impl<T, const D: usize, K, A, B, P> Pass<T, D, K> for PairPass<A, B, P>
+where
+    T: Real,
+    K: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    fn describe(&self, slots: &[Slot<T, D>]) -> String {
+        format!(
+            "pair {} <- {}: {}",
+            slots[self.a].name,
+            slots[self.b].name,
+            P::names().join(", ")
+        )
+    }
+    fn term_names(&self) -> Vec<&'static str> {
+        P::names()
+    }
+    fn wgsl_module(&self, periodic: Option<&Periodic>) -> String {
+        let (mut terms, mut functions) = (Vec::new(), Vec::new());
+        P::wgsl(&mut terms, &mut functions);
+        crate::wgsl::pair_module::<K>(
+            D,
+            A::FIELDS,
+            B::FIELDS,
+            self.a == self.b,
+            P::INITIAL,
+            &P::names(),
+            &terms,
+            &functions,
+            &P::writes(),
+            periodic,
+        )
+    }
+    fn usage(&self) -> PassUsage {
+        PassUsage {
+            a: self.a,
+            b: Some(self.b),
+            reads_a: P::reads_a(),
+            reads_b: P::reads_b(),
+            writes: P::writes(),
+            is_pair: true,
+            initial: P::INITIAL,
+            uses_kernel: P::USES_W || P::USES_DW,
+        }
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}
+
+impl<T, const D: usize, K, A, U> Pass<T, D, K> for UpdatePass<A, U>
+where
+    T: Real,
+    K: Kernel,
+    A: ParticleSystem<T, D>,
+    U: UpdateTerms<T, D, A>,
+{
+    fn describe(&self, slots: &[Slot<T, D>]) -> String {
+        format!("update {}: {}", slots[self.a].name, U::names().join(", "))
+    }
+    fn term_names(&self) -> Vec<&'static str> {
+        U::names()
+    }
+    fn wgsl_module(&self, _periodic: Option<&Periodic>) -> String {
+        let (mut terms, mut functions) = (Vec::new(), Vec::new());
+        U::wgsl(&mut terms, &mut functions);
+        crate::wgsl::update_module(D, A::FIELDS, &U::names(), &terms, &functions)
+    }
+    fn usage(&self) -> PassUsage {
+        PassUsage {
+            a: self.a,
+            b: None,
+            reads_a: U::reads(),
+            reads_b: vec![],
+            writes: U::writes(),
+            is_pair: false,
+            initial: false,
+            uses_kernel: false,
+        }
+    }
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+}
