@@ -8,7 +8,7 @@
 use clap::Parser;
 use serde_json::json;
 use sph::gpu::{gpu, DeviceScene};
-use sph::integrators::{Integrator, StepSize};
+use sph::integrators::{Backend, Integrator, StepSize};
 use sph::methods::kernels::WendlandC2;
 use sph::scene::PhaseTimes;
 use sph::scenes::tank::TankSetup;
@@ -80,19 +80,13 @@ fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Resu
         .map_err(|e| sph::Error::Input(format!("cannot start {threads} threads: {e}")))?;
     pool.install(|| {
         let mut tank = setup.build::<f32, WendlandC2>()?;
-        let rule = step_size(setup);
-        let integrator = Integrator::CarpenterKennedy2N54;
-        let mut fresh = false;
-        let dt = rule.dt(&tank.scene);
-        integrator.step(&mut tank.scene, dt, &mut fresh)?;
-        tank.scene.reset_times();
-        let start = Instant::now();
-        for _ in 0..steps {
-            let dt = rule.dt(&tank.scene);
-            integrator.step(&mut tank.scene, dt, &mut fresh)?;
-        }
-        let seconds = start.elapsed().as_secs_f64();
-        tank.scene.check_finite(0.0, steps as u64)?;
+        let seconds = sph::driver::time_steps(
+            Backend::Cpu,
+            &mut tank.scene,
+            Integrator::CarpenterKennedy2N54,
+            &step_size(setup),
+            steps,
+        )?;
         Ok(Row {
             backend: format!(
                 "cpu f32, {threads} thread{}",

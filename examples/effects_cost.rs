@@ -10,7 +10,6 @@ use sph::integrators::{Backend, Integrator, StepSize};
 use sph::methods::kernels::WendlandC2;
 use sph::scenes::fluid::{FluidTerms, PhysicalViscosity};
 use sph::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
-use std::time::Instant;
 
 #[derive(Parser, Debug)]
 #[command(about = "Particle-steps per second of the dam break as terms are added", long_about = None)]
@@ -63,7 +62,6 @@ fn run(cli: &Cli) -> sph::Result<()> {
     if cli.steps == 0 || cli.particles_per_height < 2 {
         return sph::input("--steps must be at least 1 and --particles-per-height at least 2");
     }
-    let gpu = cli.backend == Backend::Gpu;
     println!(
         "dam break, {} particles per height, {} steps of Carpenter-Kennedy 2N54, {}, f32",
         cli.particles_per_height,
@@ -98,31 +96,13 @@ fn run(cli: &Cli) -> sph::Result<()> {
         };
         let particles = tank.scene.particles();
         let bytes = tank.scene.bytes() as f64 / particles as f64;
-        let seconds = if gpu {
-            let device = sph::gpu::gpu()?;
-            let h = setup.smoothing_length();
-            let mut dev = sph::gpu::DeviceScene::new(
-                device,
-                &mut tank.scene,
-                Integrator::CarpenterKennedy2N54,
-            )?;
-            dev.run_steps(&rule, h, 1)?;
-            let start = Instant::now();
-            dev.run_steps(&rule, h, cli.steps)?;
-            start.elapsed().as_secs_f64()
-        } else {
-            let integrator = Integrator::CarpenterKennedy2N54;
-            let mut fresh = false;
-            let dt = rule.dt(&tank.scene);
-            integrator.step(&mut tank.scene, dt, &mut fresh)?;
-            let start = Instant::now();
-            for _ in 0..cli.steps {
-                let dt = rule.dt(&tank.scene);
-                integrator.step(&mut tank.scene, dt, &mut fresh)?;
-            }
-            tank.scene.check_finite(0.0, cli.steps as u64)?;
-            start.elapsed().as_secs_f64()
-        };
+        let seconds = sph::driver::time_steps(
+            cli.backend,
+            &mut tank.scene,
+            Integrator::CarpenterKennedy2N54,
+            &rule,
+            cli.steps,
+        )?;
         let rate = particles as f64 * cli.steps as f64 / seconds;
         let base = *first.get_or_insert(rate);
         println!(

@@ -104,6 +104,55 @@ pub fn run_on<T: Real, const D: usize, K: Kernel>(
     }
 }
 
+/// Times `steps` steps on a backend for a throughput benchmark: after one untimed step
+/// (caches, the GPU's pipelines), with no callbacks and no landing, each step of the
+/// size `rule` gives, as a run's would. The watchdog checks the end state. Returns the
+/// seconds the steps took; on the CPU, `Scene::times` has their breakdown.
+pub fn time_steps<T: Real, const D: usize, K: Kernel>(
+    backend: Backend,
+    scene: &mut Scene<T, D, K>,
+    integrator: Integrator,
+    rule: &StepSize,
+    steps: usize,
+) -> Result<f64> {
+    scene.prepare()?;
+    match backend {
+        Backend::Cpu => {
+            let mut fresh = false;
+            let mut step = |scene: &mut Scene<T, D, K>| {
+                let dt = rule.dt(scene);
+                integrator.step(scene, dt, &mut fresh)
+            };
+            step(scene)?;
+            scene.reset_times();
+            let start = Instant::now();
+            for _ in 0..steps {
+                step(scene)?;
+            }
+            let seconds = start.elapsed().as_secs_f64();
+            scene.check_finite(0.0, steps as u64)?;
+            Ok(seconds)
+        }
+        Backend::Gpu if T::NAME != "f32" => input(format!(
+            "the GPU computes in f32, but the scene is {}",
+            T::NAME
+        )),
+        #[cfg(feature = "gpu")]
+        Backend::Gpu => {
+            let mut dev = crate::gpu::DeviceScene::new(crate::gpu::gpu()?, scene, integrator)?;
+            let h = scene.kernel().h.f64();
+            dev.run_steps(rule, h, 1)?;
+            let start = Instant::now();
+            dev.run_steps(rule, h, steps)?;
+            Ok(start.elapsed().as_secs_f64())
+        }
+        #[cfg(not(feature = "gpu"))]
+        Backend::Gpu => {
+            input("this build of sph-runtime has no GPU backend: enable its `gpu` feature")
+        }
+    }
+}
+
 /// Runs the scene from t = 0 to `t_end` on the CPU (see `drive`).
 pub fn run<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
