@@ -47,7 +47,8 @@ pub struct Advance {
 }
 
 /// A backend's way of advancing a prepared scene. The driver calls `advance` until the
-/// end, `watchdog` after each, `sync` before callbacks that read particles.
+/// end, `watchdog` after each, `sync` before callbacks that read particles. Each counts
+/// the evaluations it makes in `Scene::rhs_evaluations`.
 pub trait Executor<T: Real, const D: usize, K: Kernel> {
     /// Some steps towards a stop: one on the CPU (callbacks see every step), a batch on
     /// the GPU (as many as reach the stop if the step size holds).
@@ -72,8 +73,6 @@ pub trait Executor<T: Real, const D: usize, K: Kernel> {
     fn sync(&mut self, scene: &mut Scene<T, D, K>) -> Result<()>;
     /// Whether the scene's storage holds the current state after every advance.
     fn on_host(&self) -> bool;
-    /// Right-hand-side evaluations since the run started, `steps` steps in.
-    fn rhs_evaluations(&self, scene: &Scene<T, D, K>, steps: u64) -> u64;
 }
 
 /// Runs the scene on the chosen backend; the GPU computes in f32 and refuses an f64
@@ -88,20 +87,31 @@ pub fn run_on<T: Real, const D: usize, K: Kernel>(
 ) -> Result<RunStats> {
     match backend {
         Backend::Cpu => run(scene, integrator, step, t_end, callbacks),
-        Backend::Gpu if T::NAME != "f32" => input(format!(
-            "the GPU computes in f32, but the scene is {}: use --precision f32 (the default on the GPU) or --backend cpu",
-            T::NAME
-        )),
-        #[cfg(feature = "gpu")]
-        Backend::Gpu => drive(scene, step, t_end, callbacks, |scene| {
-            crate::gpu::GpuExecutor::new(scene, integrator)
-        }),
-        #[cfg(not(feature = "gpu"))]
         Backend::Gpu => {
-            let _ = (integrator, step, t_end, callbacks);
-            input("this build of sph-runtime has no GPU backend: enable its `gpu` feature")
+            check_gpu::<T>()?;
+            #[cfg(feature = "gpu")]
+            return drive(scene, step, t_end, callbacks, |scene| {
+                crate::gpu::GpuExecutor::new(scene, integrator)
+            });
+            #[cfg(not(feature = "gpu"))]
+            unreachable!("check_gpu refuses a build without the GPU backend")
         }
     }
+}
+
+/// Refuses the GPU for a scene it cannot run: one in f64 (the GPU computes in f32, and
+/// does not round a scene silently), or any, in a build without the GPU backend.
+fn check_gpu<T: Real>() -> Result<()> {
+    if cfg!(not(feature = "gpu")) {
+        return input("this build of sph-runtime has no GPU backend: enable its `gpu` feature");
+    }
+    if T::NAME != "f32" {
+        return input(format!(
+            "the GPU computes in f32, but the scene is {}: use --precision f32 (the default on the GPU) or --backend cpu",
+            T::NAME
+        ));
+    }
+    Ok(())
 }
 
 /// Times `steps` steps on a backend for a throughput benchmark: after one untimed step
@@ -133,22 +143,19 @@ pub fn time_steps<T: Real, const D: usize, K: Kernel>(
             scene.check_finite(0.0, steps as u64)?;
             Ok(seconds)
         }
-        Backend::Gpu if T::NAME != "f32" => input(format!(
-            "the GPU computes in f32, but the scene is {}",
-            T::NAME
-        )),
-        #[cfg(feature = "gpu")]
         Backend::Gpu => {
-            let mut dev = crate::gpu::DeviceScene::new(crate::gpu::gpu()?, scene, integrator)?;
-            let h = scene.kernel().h.f64();
-            dev.run_steps(rule, h, 1)?;
-            let start = Instant::now();
-            dev.run_steps(rule, h, steps)?;
-            Ok(start.elapsed().as_secs_f64())
-        }
-        #[cfg(not(feature = "gpu"))]
-        Backend::Gpu => {
-            input("this build of sph-runtime has no GPU backend: enable its `gpu` feature")
+            check_gpu::<T>()?;
+            #[cfg(feature = "gpu")]
+            {
+                let mut dev = crate::gpu::DeviceScene::new(crate::gpu::gpu()?, scene, integrator)?;
+                let h = scene.kernel().h.f64();
+                dev.run_steps(rule, h, 1)?;
+                let start = Instant::now();
+                dev.run_steps(rule, h, steps)?;
+                Ok(start.elapsed().as_secs_f64())
+            }
+            #[cfg(not(feature = "gpu"))]
+            unreachable!("check_gpu refuses a build without the GPU backend")
         }
     }
 }
@@ -186,6 +193,7 @@ where
     scene.prepare()?;
     let start = Instant::now();
     initial_evaluation(scene)?;
+    let rhs0 = scene.rhs_evaluations;
     let first_dt = rule.dt(scene);
     let mut executor = start_executor(scene)?;
     let mut state = RunState::new(t_end, scene.particles());
@@ -196,16 +204,12 @@ where
     for c in callbacks.iter_mut() {
         c.start(scene, &state)?;
     }
-    let leg_floor = if scene.step_floor > 0.0 {
-        scene.step_floor * first_dt
-    } else {
-        0.0
-    };
+    let floor = crawl_floor(scene, first_dt);
     while state.t < t_end * (1.0 - 1e-12) {
         let t_stop = next_stop(callbacks, state.t, t_end);
         let leg = Leg {
             remaining: t_stop - state.t,
-            floor: leg_floor,
+            floor,
         };
         let before = (state.t, state.step);
         let advance = executor.advance(scene, &rule, leg, state.t)?;
@@ -219,7 +223,7 @@ where
         if advance.landed {
             state.t = t_stop;
         }
-        state.rhs_evaluations = executor.rhs_evaluations(scene, state.step);
+        state.rhs_evaluations = scene.rhs_evaluations - rhs0;
         executor.watchdog(scene, &advance, before, (state.t, state.step))?;
         if let Some(dt) = advance.failed_dt {
             return input(format!("the step size became {dt} at t = {}", state.t));
@@ -249,13 +253,9 @@ where
         c.finish(scene, &state)?;
     }
     stats.time_steps = state.step;
-    stats.rhs_evaluations = executor.rhs_evaluations(scene, state.step);
+    stats.rhs_evaluations = scene.rhs_evaluations - rhs0;
     stats.wall_seconds = start.elapsed().as_secs_f64();
     stats.t = state.t;
-    if !executor.on_host() {
-        // The device's evaluations, counted where the CPU's are.
-        scene.rhs_evaluations += stats.rhs_evaluations;
-    }
     if stats.time_steps == 0 {
         stats.min_dt = 0.0;
     }
@@ -310,14 +310,26 @@ pub fn initial_evaluation<T: Real, const D: usize, K: Kernel>(
     Ok(())
 }
 
-/// Whether a step of `dt` is below the crawl guard's floor (`Scene::step_floor` times the
-/// first step).
+/// The crawl guard's floor in seconds: `Scene::step_floor` times the first step, or 0
+/// (no guard).
+pub fn crawl_floor<T: Real, const D: usize, K: Kernel>(
+    scene: &Scene<T, D, K>,
+    first_dt: f64,
+) -> f64 {
+    if scene.step_floor > 0.0 {
+        scene.step_floor * first_dt
+    } else {
+        0.0
+    }
+}
+
+/// Whether a step of `dt` is below the crawl guard's floor (`crawl_floor`).
 pub fn crawling<T: Real, const D: usize, K: Kernel>(
     scene: &Scene<T, D, K>,
     first_dt: f64,
     dt: f64,
 ) -> bool {
-    scene.step_floor > 0.0 && dt < scene.step_floor * first_dt
+    dt < crawl_floor(scene, first_dt)
 }
 
 /// The crawl guard: an error naming the fastest and the most accelerated particle when the

@@ -8,7 +8,7 @@ use crate::scene::Scene;
 use crate::{Kernel, Named, Real};
 
 pub use crate::driver::{
-    check_crawl, crawling, initial_evaluation, land, next_stop, run, run_on, RunStats,
+    check_crawl, crawl_floor, crawling, initial_evaluation, land, next_stop, run, run_on, RunStats,
 };
 
 #[derive(Clone, Copy, Debug, PartialEq)]

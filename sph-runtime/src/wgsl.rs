@@ -379,6 +379,13 @@ pub fn integrate_module(
          @group(0) @binding(2) var<storage, read> control: StepControl;\n",
     );
     let integrated = integrated_fields(fields, allocated);
+    // The rates the right-hand side computes: every one but the velocity (which is
+    // integrated itself).
+    let computed: Vec<(usize, usize)> = integrated
+        .iter()
+        .copied()
+        .filter(|&(_, rate)| !integrated.iter().any(|&(g, _)| g == rate))
+        .collect();
     for &(f, _) in &integrated {
         s.push_str(&accessor(
             "A",
@@ -392,7 +399,7 @@ pub fn integrate_module(
         ));
     }
     for (r, &(f, rate)) in integrated.iter().enumerate() {
-        if !integrated.iter().any(|&(g, _)| g == rate) {
+        if computed.contains(&(f, rate)) {
             let info = &fields[rate];
             s.push_str(&accessor(
                 "A",
@@ -456,13 +463,8 @@ pub fn integrate_module(
     s.push_str("}\n");
     // Verlet reuses the rates of a step's end in the next step. A batch's idle steps
     // (dt = 0, after the landing) evaluate once more; the rates the evaluation writes
-    // (not the velocity) are kept in the registers around it, so the next step sees
-    // the rates it would have seen without the idle steps.
-    let computed: Vec<(usize, usize)> = integrated
-        .iter()
-        .copied()
-        .filter(|&(_, rate)| !integrated.iter().any(|&(g, _)| g == rate))
-        .collect();
+    // are kept in the registers around it, so the next step sees the rates it would
+    // have seen without the idle steps.
     for (entry, keep) in [("keep_rates", true), ("restore_rates", false)] {
         s.push_str(&head(entry));
         s.push_str("    if (dt != 0.0) { return; }\n");

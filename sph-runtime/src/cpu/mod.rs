@@ -20,8 +20,6 @@ pub struct CpuExecutor<T> {
     /// The derivatives in storage belong to the current state (Verlet reuses them).
     fresh: bool,
     adaptive: Option<Adaptive<T>>,
-    /// The scene's evaluations when the run started.
-    rhs0: u64,
 }
 
 impl<T: Real> CpuExecutor<T> {
@@ -38,7 +36,6 @@ impl<T: Real> CpuExecutor<T> {
             integrator,
             fresh: false,
             adaptive,
-            rhs0: scene.rhs_evaluations,
         }
     }
 }
@@ -108,9 +105,5 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
 
     fn on_host(&self) -> bool {
         true
-    }
-
-    fn rhs_evaluations(&self, scene: &Scene<T, D, K>, _steps: u64) -> u64 {
-        scene.rhs_evaluations - self.rhs0
     }
 }

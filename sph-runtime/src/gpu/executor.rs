@@ -660,6 +660,8 @@ pub struct GpuExecutor {
     dt_estimate: f64,
     /// The watchdog's find in the last batch: (system, field, particle, step).
     bad: Option<(usize, usize, usize, usize)>,
+    /// Steps taken so far, for the count of evaluations.
+    steps: u64,
 }
 
 impl GpuExecutor {
@@ -675,6 +677,7 @@ impl GpuExecutor {
             h: scene.kernel.h.f64(),
             dt_estimate: f64::NAN,
             bad: None,
+            steps: 0,
         })
     }
 }
@@ -707,6 +710,10 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for GpuExecutor {
         if let Some(&dt) = report.dts.last() {
             self.dt_estimate = dt.max(1e-300);
         }
+        // The device's evaluations, counted where the CPU's are.
+        let counted = rhs_evaluations(self.dev.integrator, self.steps);
+        self.steps += report.dts.len() as u64;
+        scene.rhs_evaluations += rhs_evaluations(self.dev.integrator, self.steps) - counted;
         Ok(Advance {
             dts: report.dts,
             landed: report.landed,
@@ -763,10 +770,6 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for GpuExecutor {
 
     fn on_host(&self) -> bool {
         false
-    }
-
-    fn rhs_evaluations(&self, _scene: &Scene<T, D, K>, steps: u64) -> u64 {
-        rhs_evaluations(self.dev.integrator, steps)
     }
 }
 
