@@ -63,14 +63,8 @@ impl Row {
     }
 }
 
-fn step_size(setup: &TankSetup) -> StepSize {
-    StepSize {
-        cfl: Integrator::CarpenterKennedy2N54.default_cfl(),
-        sound_speed: setup.sound_speed,
-        gravity: setup.gravity,
-        viscosity: setup.viscosity(),
-        max: f64::INFINITY,
-    }
+fn step_size() -> StepSize {
+    StepSize::cfl(Integrator::CarpenterKennedy2N54.default_cfl())
 }
 
 fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Result<Row> {
@@ -84,7 +78,7 @@ fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Resu
             Backend::Cpu,
             &mut tank.scene,
             Integrator::CarpenterKennedy2N54,
-            &step_size(setup),
+            &step_size(),
             steps,
         )?;
         Ok(Row {
@@ -105,7 +99,7 @@ fn gpu_row(setup: &TankSetup, pph: usize, steps: usize) -> sph::Result<Row> {
     let device = gpu()?;
     let mut tank = setup.build::<f32, WendlandC2>()?;
     let h = tank.scene.kernel().h as f64;
-    let rule = step_size(setup);
+    let rule = step_size();
     let mut dev = DeviceScene::new(device, &mut tank.scene, Integrator::CarpenterKennedy2N54)?;
     dev.run_steps(&rule, h, 1)?;
     let start = Instant::now();

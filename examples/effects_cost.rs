@@ -87,13 +87,7 @@ fn run(cli: &Cli) -> sph::Result<()> {
             f.p_tv = (setup.rho0 * c0 * c0) as f32;
             f.tv_time = (0.25 * h / c0) as f32;
         }
-        let rule = StepSize {
-            cfl: Integrator::CarpenterKennedy2N54.default_cfl(),
-            sound_speed: setup.sound_speed,
-            gravity: setup.gravity,
-            viscosity: setup.viscosity(),
-            max: f64::INFINITY,
-        };
+        let rule = StepSize::cfl(Integrator::CarpenterKennedy2N54.default_cfl());
         let particles = tank.scene.particles();
         let bytes = tank.scene.bytes() as f64 / particles as f64;
         let seconds = sph::driver::time_steps(

@@ -14,15 +14,9 @@ mod common;
 fn fixed_steps(backend: Backend, steps: usize) -> TankScene<f32, WendlandC2> {
     let setup = TankSetup::martin_moyce(16);
     let mut tank = setup.build::<f32, WendlandC2>().unwrap();
-    let mut rule = StepSize {
-        cfl: 0.9,
-        sound_speed: setup.sound_speed,
-        gravity: setup.gravity,
-        viscosity: setup.viscosity(),
-        max: f64::INFINITY,
-    };
+    let mut rule = StepSize::cfl(0.9);
     // A step size that is a power of two lands exactly in f32 and f64 alike.
-    let dt = 2f64.powi((0.5 * rule.dt(&tank.scene)).log2().floor() as i32);
+    let dt = 2f64.powi((0.5 * rule.dt(&mut tank.scene)).log2().floor() as i32);
     rule.max = dt;
     let callbacks: &mut [&mut dyn Callback<f32, 2, WendlandC2>] = &mut [];
     let stats = run_on(

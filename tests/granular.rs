@@ -368,14 +368,7 @@ fn grains_beside_a_fluid_do_not_interact() {
         set_friction_rate(scene, g, 4e-3);
         g.index
     };
-    let step = sph::integrators::StepSize {
-        cfl: 0.25,
-        sound_speed: setup.sound_speed,
-        gravity: setup.gravity,
-        viscosity: setup.viscosity(),
-        // Below the fluid's own step, so that every run takes the same steps.
-        max: 5e-5,
-    };
+    let step = sph::integrators::StepSize::cfl(0.25).at_most(5e-5);
     let run = |scene: &mut Scene<f64, 2, K>| {
         run_on(
             Backend::Cpu,

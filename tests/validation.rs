@@ -133,13 +133,7 @@ fn run_briefly<T: Real>(
     tank: &mut sph::scenes::tank::TankScene<T, WendlandC2>,
     backend: Backend,
 ) -> sph::Result<sph::integrators::RunStats> {
-    let step = sph::integrators::StepSize {
-        cfl: 0.9,
-        sound_speed: 20.0,
-        gravity: 9.81,
-        viscosity: 0.0,
-        max: 1.0,
-    };
+    let step = sph::integrators::StepSize::cfl(0.9).at_most(1.0);
     sph::integrators::run_on(
         backend,
         &mut tank.scene,

@@ -19,6 +19,9 @@ pub enum Context {
     Update,
     /// `#[sph::function]`: parameters only.
     Function,
+    /// `#[sph::step_limit]`: `a` read only and `k` (the step's `h` and `cfl`); the last
+    /// expression is the particle's bound on the step.
+    StepLimit,
 }
 
 /// The names of the parameters of the declaration, as the user spelt them.
@@ -60,6 +63,15 @@ pub const PAIR_QUANTITIES: &[(&str, &str)] = &[
     ("dw", "kernel derivative dW/dr at |r_ab|"),
     ("grad_w", "kernel gradient with respect to x_a"),
     ("h", "smoothing length"),
+];
+
+/// What a step limit may read from `k`.
+pub const STEP_QUANTITIES: &[(&str, &str)] = &[
+    ("h", "smoothing length"),
+    (
+        "cfl",
+        "the run's CFL number (infinite where only the other bounds are wanted)",
+    ),
 ];
 
 /// The maths library: name, arity, Rust function in `sph::dsl`, WGSL spelling.
@@ -221,7 +233,8 @@ impl Translator {
                 })
             }
             Stmt::Expr(e, semi) => {
-                if self.ctx == Context::Function && last && semi.is_none() {
+                let returns = matches!(self.ctx, Context::Function | Context::StepLimit);
+                if returns && last && semi.is_none() {
                     let (r, w) = self.expr(e)?;
                     wgsl.push_str(&format!("{}return {w};\n", self.pad()));
                     return Ok(r);
@@ -385,6 +398,10 @@ impl Translator {
                         }
                     }
                     Context::Function => err(f, "a function cannot write particle fields"),
+                    Context::StepLimit => err(
+                        f,
+                        "a step limit only reads its particle: its last expression is the bound on the step",
+                    ),
                 }
             }
             other => err(
@@ -560,15 +577,20 @@ impl Translator {
         let (owner, field) = self.field_parts(f)?;
         let name = field.to_string();
         if Some(owner.as_str()) == self.names.k.as_deref() {
-            if !PAIR_QUANTITIES.iter().any(|q| q.0 == name) {
-                let list = PAIR_QUANTITIES
+            let (quantities, what) = if self.ctx == Context::StepLimit {
+                (STEP_QUANTITIES, "step")
+            } else {
+                (PAIR_QUANTITIES, "pair")
+            };
+            if !quantities.iter().any(|q| q.0 == name) {
+                let list = quantities
                     .iter()
                     .map(|q| format!("`{}.{}` ({})", owner, q.0, q.1))
                     .collect::<Vec<_>>()
                     .join(", ");
                 return err(
                     &field,
-                    format!("the pair has no quantity `{name}`; it has {list}"),
+                    format!("the {what} has no quantity `{name}`; it has {list}"),
                 );
             }
             self.usage.pair.insert(name.clone());

@@ -1,4 +1,4 @@
-//! The `sph` DSL. Four attribute macros turn ordinary-looking Rust items into particle
+//! The `sph` DSL. Five attribute macros turn ordinary-looking Rust items into particle
 //! systems and the terms that act on them; each formula is translated once into Rust (for
 //! the CPU executor) and once into WGSL (for the GPU executor), from the same syntax tree.
 //!
@@ -6,6 +6,8 @@
 //! - `#[sph::pair]` on `fn f(a: &mut A, b: &B, k: &Pair)`: a pairwise interaction that
 //!   accumulates into `a` (gather; `b` is read only).
 //! - `#[sph::update]` on `fn f(a: &mut A)`: a per-particle update.
+//! - `#[sph::step_limit]` on `fn f(a: &A, k: &Step) -> Real`: a bound on the step size at
+//!   one particle (the scene takes the least).
 //! - `#[sph::function]` on `fn f(x: Real, ...) -> Real`: a function formulas may call.
 //!
 //! Each takes one optional argument, `debug` (`#[sph::pair(debug)]`): the compiler then
@@ -100,6 +102,14 @@ pub fn pair(attr: TokenStream, item: TokenStream) -> TokenStream {
 #[proc_macro_attribute]
 pub fn update(attr: TokenStream, item: TokenStream) -> TokenStream {
     run(attr, "update", || terms::update(syn::parse(item)?))
+}
+
+/// Declares a bound on the step size at one particle, `fn name(a: &System, k: &Step) ->
+/// Real` (`k.h`, `k.cfl`); a scene takes the least over the particles of every system it
+/// names the limit for (`Scene::step_limit`).
+#[proc_macro_attribute]
+pub fn step_limit(attr: TokenStream, item: TokenStream) -> TokenStream {
+    run(attr, "step_limit", || terms::step_limit(syn::parse(item)?))
 }
 
 /// Declares a function of reals, vectors and matrices that formulas may call.

@@ -1,4 +1,5 @@
-//! `#[sph::pair]`, `#[sph::update]` and `#[sph::function]`: formulas as terms.
+//! `#[sph::pair]`, `#[sph::update]`, `#[sph::step_limit]` and `#[sph::function]`:
+//! formulas as terms.
 
 use crate::formula::{kind_of, rust_type, wgsl_type, Context, Kind, Names, Translator};
 use proc_macro2::TokenStream;
@@ -259,6 +260,87 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
                 #[inline(always)]
                 #[allow(unused_variables, unused_mut, unused_parens, clippy::all)]
                 unsafe fn eval(__a: &<#a_ty as ::sph::ParticleSystem<T, D>>::Ptrs, __i: usize) {
+                    #body
+                }
+            }
+        }
+    });
+    Ok(quote! {
+        #(#docs)*
+        #[derive(Clone, Copy, Debug, Default)]
+        #vis struct #sname;
+        #(#impls)*
+    })
+}
+
+/// `fn name(a: &System, k: &Step) -> Real`: a bound on the step size at one particle; the
+/// runtime takes the least over the system's particles, on both backends.
+pub fn step_limit(f: ItemFn) -> syn::Result<TokenStream> {
+    check_plain(&f)?;
+    let args: Vec<&FnArg> = f.sig.inputs.iter().collect();
+    let shape = "a step limit is `fn name(a: &System, k: &Step) -> Real`";
+    if args.len() != 2 {
+        return Err(syn::Error::new(f.sig.inputs.span(), shape));
+    }
+    let (an, at) = arg(args[0])?;
+    let (kn, kt) = arg(args[1])?;
+    let a_types = system_types(at, false, "the particle `a` of a step limit")?;
+    let is_step = matches!(kt, Type::Reference(r) if r.mutability.is_none()
+        && matches!(&*r.elem, Type::Path(p) if p.path.segments.last().is_some_and(|s| s.ident == "Step")));
+    if !is_step {
+        return Err(syn::Error::new(
+            kt.span(),
+            "the step is `k: &Step` (its `h` and `cfl`)",
+        ));
+    }
+    match &f.sig.output {
+        syn::ReturnType::Type(_, ret) if kind_of(ret)? == Kind::Real => {}
+        other => {
+            return Err(syn::Error::new(
+                other.span(),
+                "a step limit returns the bound as a `Real`: `-> Real`",
+            ))
+        }
+    }
+    let names = Names {
+        a: Some(an),
+        b: None,
+        k: Some(kn),
+    };
+    let mut tr = Translator::new(Context::StepLimit, names, &[]);
+    let mut wgsl_body = String::new();
+    let body = tr.block(&f.block, &mut wgsl_body)?;
+    if !wgsl_body.contains("return ") {
+        return Err(syn::Error::new(
+            f.block.span(),
+            "a step limit ends with the bound it gives (an expression without `;`)",
+        ));
+    }
+    let fname = f.sig.ident.to_string();
+    let wgsl = format!("fn step_limit_{fname}(i: u32, k: Step) -> Real {{\n{wgsl_body}}}\n");
+    let reads = str_list(&tr.usage.reads_a);
+    let deps = function_deps(&tr.usage.functions);
+    let sname = format_ident!("{}", camel(&fname), span = f.sig.ident.span());
+    let vis = &f.vis;
+    let docs: Vec<_> = f
+        .attrs
+        .iter()
+        .filter(|a| a.path().is_ident("doc"))
+        .collect();
+    let impls = a_types.iter().map(|a_ty| {
+        quote! {
+            impl<T: ::sph::Real, const D: usize> ::sph::StepLimitTerm<T, D, #a_ty> for #sname {
+                const NAME: &'static str = #fname;
+                const READS: &'static [&'static str] = #reads;
+                const WGSL: &'static str = #wgsl;
+                fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) { #deps }
+                #[inline(always)]
+                #[allow(unused_variables, unused_parens, clippy::all)]
+                unsafe fn eval(
+                    __a: &<#a_ty as ::sph::ParticleSystem<T, D>>::Ptrs,
+                    __i: usize,
+                    __k: &::sph::Step<T>,
+                ) -> T {
                     #body
                 }
             }

@@ -5,6 +5,7 @@
 use crate::adaptive::Tolerances;
 
 use crate::scene::Scene;
+use crate::system::Step;
 use crate::{Kernel, Named, Real};
 
 pub use crate::driver::{
@@ -20,7 +21,7 @@ pub enum Integrator {
     /// Carpenter & Kennedy (1994), five-stage fourth-order low-storage Runge-Kutta.
     CarpenterKennedy2N54,
     /// Dormand-Prince 5(4) with error control (`adaptive`): the step size follows the
-    /// tolerances, within the CFL-free bounds of `StepSize::limit`. CPU only.
+    /// tolerances, within the CFL-free bounds of `StepSize::ceiling`. CPU only.
     DormandPrince54(Tolerances),
 }
 
@@ -86,45 +87,72 @@ impl Named for Integrator {
     }
 }
 
-/// The step size: dt = min(cfl h / (c0 + |v|max), 0.25 sqrt(h / |g|), 0.125 h^2 / nu).
+/// The step-size rule of a run: each step is the least of the scene's step limits (which
+/// the methods name: `Scene::step_limit`, evaluated at the run's CFL number) and `max`, as
+/// TrixiParticles' `calculate_dt` takes the least over its systems. A scene that names no
+/// limit steps at `max`: `StepSize::fixed`.
 #[derive(Clone, Copy, Debug)]
 pub struct StepSize {
+    /// The CFL number the limits scale with (`k.cfl` in a `#[sph::step_limit]`).
     pub cfl: f64,
-    pub sound_speed: f64,
-    pub gravity: f64,
-    pub viscosity: f64,
-    /// An upper bound, e.g. the output interval.
+    /// An upper bound on every step, e.g. the output interval (infinite: none).
     pub max: f64,
+    /// Whether the scene's step limits apply (`fixed` turns them off).
+    pub limits: bool,
 }
 
 impl StepSize {
-    /// A fixed step of `dt` seconds (the landing on output times may still shorten one).
+    /// The scene's step limits at CFL number `cfl`, with no upper bound.
+    pub fn cfl(cfl: f64) -> Self {
+        StepSize {
+            cfl,
+            max: f64::INFINITY,
+            limits: true,
+        }
+    }
+
+    /// A fixed step of `dt` seconds, whatever the scene's limits (the landing on output
+    /// times may still shorten one).
     pub fn fixed(dt: f64) -> Self {
         StepSize {
             cfl: f64::INFINITY,
-            sound_speed: 0.0,
-            gravity: 0.0,
-            viscosity: 0.0,
             max: dt,
+            limits: false,
         }
     }
 
-    pub fn dt<T: Real, const D: usize, K: Kernel>(&self, scene: &Scene<T, D, K>) -> f64 {
-        let h = scene.kernel.h.f64();
-        let v = scene.max_speed().f64();
-        (self.cfl * h / (self.sound_speed + v)).min(self.limit(h))
+    /// The same rule with no step longer than `max`.
+    pub fn at_most(self, max: f64) -> Self {
+        StepSize {
+            max: self.max.min(max),
+            ..self
+        }
     }
 
-    /// The bounds that do not depend on the velocities: gravity, viscosity, `max`.
-    pub fn limit(&self, h: f64) -> f64 {
-        let mut dt = self.max;
-        if self.gravity > 0.0 {
-            dt = dt.min(0.25 * (h / self.gravity).sqrt());
+    /// The next step's size, from the scene's current state.
+    pub fn dt<T: Real, const D: usize, K: Kernel>(&self, scene: &mut Scene<T, D, K>) -> f64 {
+        self.with_cfl(scene, self.cfl)
+    }
+
+    /// The bound that does not scale with the CFL number (the limits at an infinite one,
+    /// and `max`): the adaptive integrator's ceiling.
+    pub fn ceiling<T: Real, const D: usize, K: Kernel>(&self, scene: &mut Scene<T, D, K>) -> f64 {
+        self.with_cfl(scene, f64::INFINITY)
+    }
+
+    fn with_cfl<T: Real, const D: usize, K: Kernel>(
+        &self,
+        scene: &mut Scene<T, D, K>,
+        cfl: f64,
+    ) -> f64 {
+        if !self.limits {
+            return self.max;
         }
-        if self.viscosity > 0.0 {
-            dt = dt.min(0.125 * h * h / self.viscosity);
-        }
-        dt
+        let k = Step {
+            h: scene.kernel.h,
+            cfl: T::of(cfl),
+        };
+        scene.step_limit_at(k).min(self.max)
     }
 }
 

@@ -26,10 +26,10 @@ pub mod wgsl;
 pub use error::{input, Error, Result};
 pub use kernel::Kernel;
 pub use scene::{Handle, Scene};
-pub use sph_macros::{function, pair, system, update};
+pub use sph_macros::{function, pair, step_limit, system, update};
 pub use system::{
     FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Pair, PairTerm,
-    ParticleSystem, Role, UpdateTerm, WgslFunction,
+    ParticleSystem, Role, Step, StepLimitTerm, UpdateTerm, WgslFunction,
 };
 
 /// A choice with names (a backend, an integrator, a method's option), for flags and

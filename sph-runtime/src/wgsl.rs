@@ -329,6 +329,58 @@ pub fn update_module(
     s
 }
 
+/// The bits of the largest finite f32: the least bound of no particle (a bound that
+/// overflows to infinity reads as none).
+pub const NO_BOUND_BITS: u32 = 0x7f7f_ffff;
+
+/// The compute module of one step limit: each workgroup reduces its particles' bounds to
+/// the least, and the least of those goes into `least` (non-negative floats order as
+/// their bits; a bound that is not a positive number counts as 0, a failed step).
+pub fn step_limit_module(
+    dim: usize,
+    a: &[FieldInfo],
+    name: &str,
+    term: &str,
+    functions: &[&str],
+) -> String {
+    let mut s = prelude(dim);
+    s.push_str(STEP_CONTROL);
+    s.push_str(
+        "struct Step { h: Real, cfl: Real }\n\
+         @group(0) @binding(0) var<storage, read> A_data: array<f32>;\n\
+         @group(0) @binding(1) var<storage, read> A_meta: array<u32>;\n\
+         @group(0) @binding(2) var<storage, read> control: StepControl;\n\
+         @group(0) @binding(3) var<storage, read_write> least: array<atomic<u32>>;\n\
+         var<workgroup> red: array<f32, 64>;\n",
+    );
+    s.push_str(&accessors("A", "A", a, dim, false));
+    for f in functions.iter().chain(std::iter::once(&term)) {
+        if !s.contains(f) {
+            s.push_str(f);
+        }
+    }
+    let _ = write!(
+        s,
+        "@compute @workgroup_size(64)\n\
+         fn main({ENTRY_ARGS}, @builtin(local_invocation_index) l: u32) {{\n\
+         \x20   let i = {PARTICLE_INDEX};\n\
+         \x20   var s = bitcast<f32>({NO_BOUND_BITS}u);\n\
+         \x20   if (i < A_meta[0]) {{\n\
+         \x20       let b = step_limit_{name}(i, Step(control.h, control.cfl));\n\
+         \x20       s = select(0.0, b, b > 0.0);\n\
+         \x20   }}\n\
+         \x20   red[l] = s;\n\
+         \x20   workgroupBarrier();\n\
+         \x20   for (var off = 32u; off > 0u; off = off >> 1u) {{\n\
+         \x20       if (l < off) {{ red[l] = min(red[l], red[l + off]); }}\n\
+         \x20       workgroupBarrier();\n\
+         \x20   }}\n\
+         \x20   if (l == 0u) {{ atomicMin(&least[0], bitcast<u32>(red[0])); }}\n\
+         }}\n"
+    );
+    s
+}
+
 /// The fields a time integrator advances, each with the field its rate is read from and
 /// its low-storage register: the position (rate: the velocity) first, then the velocity
 /// and state fields whose derivative some term writes.
@@ -498,7 +550,7 @@ pub fn integrate_module(
 }
 
 /// The step control the device keeps between steps (its step-size kernel is in `gpu::machinery`).
-pub const STEP_CONTROL: &str = "struct StepControl {\n    dt: f32, remaining: f32, step: u32, landed: u32,\n    cfl_h: f32, sound_speed: f32, dt_limit: f32, systems: u32,\n    steps_taken: u32, failed: u32, pad0: u32, pad1: u32,\n}\n";
+pub const STEP_CONTROL: &str = "struct StepControl {\n    dt: f32, remaining: f32, step: u32, landed: u32,\n    cfl: f32, h: f32, dt_limit: f32, systems: u32,\n    steps_taken: u32, failed: u32, pad0: u32, pad1: u32,\n}\n";
 
 /// The watchdog for one system: after every step, the first non-finite value of each
 /// allocated per-particle field, as `field * n + particle`, so the smallest key is the

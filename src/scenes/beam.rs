@@ -151,13 +151,7 @@ pub fn run_beam<T: Real, K: Kernel>(
     opts: &RunOptions,
 ) -> Result<BeamResult<T, K>> {
     let mut beam = setup.build::<T, K>()?;
-    let step = StepSize {
-        cfl: opts.cfl,
-        sound_speed: setup.material.sound_speed(),
-        gravity: 0.0,
-        viscosity: 0.0,
-        max: f64::INFINITY,
-    };
+    let step = StepSize::cfl(opts.cfl);
     let (solid, tip) = (beam.solid, beam.tip);
     let mut samples = Vec::new();
     let mut probe = Every::new(TIP_INTERVAL, |scene: &Scene<T, 2, K>, state: &RunState| {

@@ -297,13 +297,7 @@ pub fn run_tank_with_sensors<T: Real, K: Kernel>(
     sensors: Option<f64>,
 ) -> Result<CaseResult<T, K>> {
     let mut tank = setup.build::<T, K>()?;
-    let step = StepSize {
-        cfl: opts.cfl,
-        sound_speed: setup.sound_speed,
-        gravity: setup.gravity,
-        viscosity: setup.viscosity(),
-        max: f64::INFINITY,
-    };
+    let step = StepSize::cfl(opts.cfl);
     let mut probe = Probe {
         front: Vec::new(),
         max_escaped: 0,

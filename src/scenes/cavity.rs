@@ -93,15 +93,6 @@ impl CavitySetup {
     pub fn nu(&self) -> f64 {
         LID_VELOCITY * SIDE / self.reynolds
     }
-    pub fn step_size(&self, cfl: f64) -> StepSize {
-        StepSize {
-            cfl,
-            sound_speed: self.sound_speed(),
-            gravity: 0.0,
-            viscosity: self.nu(),
-            max: f64::INFINITY,
-        }
-    }
 
     pub fn build<T: Real, K: Kernel>(&self) -> Result<CavityScene<T, K>> {
         check_viscous_flow(
@@ -309,12 +300,7 @@ pub fn run_cavity<T: Real, K: Kernel>(
             Ok(())
         },
     );
-    let stats = run_scene(
-        &mut cavity.scene,
-        opts,
-        setup.step_size(opts.cfl),
-        &mut probe,
-    )?;
+    let stats = run_scene(&mut cavity.scene, opts, StepSize::cfl(opts.cfl), &mut probe)?;
     Ok(CavityResult {
         cavity,
         stats,

@@ -59,15 +59,6 @@ impl ChannelSetup {
     pub fn default_end_time(&self) -> f64 {
         0.5 * WIDTH * WIDTH / self.nu()
     }
-    pub fn step_size(&self, cfl: f64) -> StepSize {
-        StepSize {
-            cfl,
-            sound_speed: self.sound_speed(),
-            gravity: self.body_force(),
-            viscosity: self.nu(),
-            max: f64::INFINITY,
-        }
-    }
 
     /// The exact velocity at height y (0 at the lower wall) and time t.
     pub fn velocity(&self, y: f64, t: f64) -> f64 {
@@ -236,7 +227,7 @@ pub fn run_channel<T: Real, K: Kernel>(
     let stats = run_scene(
         &mut channel.scene,
         opts,
-        setup.step_size(opts.cfl),
+        StepSize::cfl(opts.cfl),
         &mut probe,
     )?;
     Ok(ChannelResult {

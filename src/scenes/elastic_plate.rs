@@ -4,7 +4,7 @@
 //! under the water's weight and its own, q L^4 / (384 D).
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{add_wcsph, alpha_viscosity, DensityDiffusion, FluidTerms, TaitFluid};
+use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
 use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
@@ -106,21 +106,6 @@ impl ElasticPlateSetup {
             4.0 * self.water_height / self.sound_speed()
         } else {
             2.0 * std::f64::consts::PI / self.first_mode()
-        }
-    }
-
-    pub fn step_size(&self, cfl: f64) -> StepSize {
-        StepSize {
-            cfl,
-            sound_speed: self.material.sound_speed().max(self.sound_speed()),
-            // (the fluid's terms, which the plate alone does not have, are the rest)
-            gravity: self.gravity,
-            viscosity: alpha_viscosity(
-                self.alpha,
-                self.smoothing_factor * self.spacing(),
-                self.sound_speed(),
-            ),
-            max: f64::INFINITY,
         }
     }
 
@@ -325,12 +310,7 @@ pub fn run_elastic_plate<T: Real, K: Kernel>(
         deflection.push((state.t, uy / mid.len() as f64));
         Ok(())
     });
-    let stats = run_scene(
-        &mut plate.scene,
-        opts,
-        setup.step_size(opts.cfl),
-        &mut probe,
-    )?;
+    let stats = run_scene(&mut plate.scene, opts, StepSize::cfl(opts.cfl), &mut probe)?;
     Ok(ElasticPlateResult {
         plate,
         stats,

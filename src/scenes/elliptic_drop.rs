@@ -61,16 +61,6 @@ impl EllipticDropSetup {
         )
     }
 
-    pub fn step_size(&self, cfl: f64) -> StepSize {
-        StepSize {
-            cfl,
-            sound_speed: self.sound_speed,
-            gravity: 0.0,
-            viscosity: self.viscosity(),
-            max: f64::INFINITY,
-        }
-    }
-
     pub fn build<T: Real, K: Kernel>(&self) -> Result<EllipticDropScene<T, K>> {
         if self.particles_per_radius < 4 {
             return input(format!(
@@ -246,7 +236,7 @@ pub fn run_elliptic_drop<T: Real, K: Kernel>(
             Ok(())
         },
     );
-    let step = setup.step_size(opts.cfl);
+    let step = StepSize::cfl(opts.cfl);
     let stats = run_scene(&mut drop.scene, opts, step, &mut probe)?;
     Ok(EllipticDropResult {
         drop,

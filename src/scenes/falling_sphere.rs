@@ -235,13 +235,7 @@ pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
     opts: &RunOptions,
 ) -> Result<FallingSphereResult<T, D, K>> {
     let mut case = setup.build::<T, D, K>()?;
-    let step = StepSize {
-        cfl: opts.cfl,
-        sound_speed: setup.sound_speed().max(setup.material.sound_speed()),
-        gravity: setup.gravity,
-        viscosity: 0.0,
-        max: f64::INFINITY,
-    };
+    let step = StepSize::cfl(opts.cfl);
     let solid = case.solid;
     let mut centre = Vec::new();
     let mut probe = Every::new(0.01, |scene: &Scene<T, D, K>, state: &RunState| {

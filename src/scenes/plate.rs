@@ -235,13 +235,7 @@ pub fn run_plate<T: Real, K: Kernel>(
     samples_per_period: usize,
 ) -> Result<PlateResult<T, K>> {
     let mut plate = setup.build::<T, K>()?;
-    let step = StepSize {
-        cfl: opts.cfl,
-        sound_speed: setup.material.sound_speed(),
-        gravity: 0.0,
-        viscosity: 0.0,
-        max: f64::INFINITY,
-    };
+    let step = StepSize::cfl(opts.cfl);
     let (solid, tip) = (plate.solid, plate.tip);
     let support = plate.scene.kernel().radius.f64();
     let mut samples = Vec::new();

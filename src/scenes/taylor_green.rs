@@ -68,17 +68,6 @@ impl TaylorGreenSetup {
         -RHO0 * U * U * (2.0 * self.decay_rate() * t).exp() * ((k * x).cos() + (k * y).cos()) / 4.0
     }
 
-    /// The step-size control: CFL on c0 + |v|, and the viscous limit.
-    pub fn step_size(&self, cfl: f64) -> StepSize {
-        StepSize {
-            cfl,
-            sound_speed: self.sound_speed(),
-            gravity: 0.0,
-            viscosity: self.nu(),
-            max: f64::INFINITY,
-        }
-    }
-
     pub fn build<T: Real, K: Kernel>(&self) -> Result<TaylorGreenScene<T, K>> {
         check_viscous_flow(
             self.particles_per_side,
@@ -220,7 +209,7 @@ pub fn run_taylor_green<T: Real, K: Kernel>(
             Ok(())
         },
     );
-    let stats = run_scene(&mut tgv.scene, opts, setup.step_size(opts.cfl), &mut probe)?;
+    let stats = run_scene(&mut tgv.scene, opts, StepSize::cfl(opts.cfl), &mut probe)?;
     Ok(TaylorGreenResult {
         tgv,
         stats,

@@ -59,6 +59,7 @@ pub fn dam_break<T: Real>(particles_per_height: usize) -> sph::Result<DamBreak<T
     scene.pairs(f, w, (Continuity, Momentum));
     scene.pairs(w, f, (Continuity,));
     scene.update(f, (AdvectAndFall,));
+    scene.step_limit(f, StepBound);
     Ok(DamBreak {
         scene,
         fluid: f.index,
@@ -68,17 +69,11 @@ pub fn dam_break<T: Real>(particles_per_height: usize) -> sph::Result<DamBreak<T
     })
 }
 
-/// The step: CFL 0.5 on the sound speed, and the viscous and body-force bounds, for the
-/// Carpenter-Kennedy 2N54 integrator. (With Verlet the XSPH velocity, computed before the
-/// kick, lags the velocity it corrects, and this variant goes unstable.)
-pub fn step_size(c: &DamBreak<impl Real>) -> sph::integrators::StepSize {
-    sph::integrators::StepSize {
-        cfl: 0.5,
-        sound_speed: c.c0,
-        gravity: G,
-        viscosity: c.nu,
-        max: f64::INFINITY,
-    }
+/// The step: the fluid's `step_bound` at CFL 0.5, for the Carpenter-Kennedy 2N54
+/// integrator. (With Verlet the XSPH velocity, computed before the kick, lags the velocity
+/// it corrects, and this variant goes unstable.)
+pub fn step_size() -> sph::integrators::StepSize {
+    sph::integrators::StepSize::cfl(0.5)
 }
 
 /// The surge front: the largest x of the fluid.

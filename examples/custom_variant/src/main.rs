@@ -27,7 +27,7 @@ struct Cli {
 
 fn run<T: Real>(cli: &Cli, backend: Backend) -> sph::Result<()> {
     let mut case = dam_break::<T>(cli.particles_per_height)?;
-    let step = step_size(&case);
+    let step = step_size();
     let mut save = SaveSolution::new(&cli.out, cli.output_interval);
     let mut progress = Progress::new(false);
     let callbacks: &mut [&mut dyn Callback<T, 2, _>] = &mut [&mut save, &mut progress];

@@ -1,5 +1,5 @@
 //! The variant, in the sph DSL: the only code here that the CPU and the GPU both run.
-use sph::{pair, system, update};
+use sph::{pair, step_limit, system, update};
 
 /// The fluid, and (the same type, never moved) its walls: DualSPHysics' dynamic boundary.
 /// XSPH: particles move with u = v + eps sum_b 2 m_b / (rho_a + rho_b) (v_b - v_a) W_ab.
@@ -48,4 +48,13 @@ pub fn xsph(a: &mut Fluid, b: &Fluid, k: &Pair) {
 pub fn advect_and_fall(a: &mut Fluid) {
     a.u += a.v;
     a.d_v += a.g;
+}
+
+/// The step: the CFL condition on the sound speed, and the viscous and body-force bounds.
+#[step_limit]
+pub fn step_bound(a: &Fluid, k: &Step) -> Real {
+    let acoustic = k.cfl * k.h / (a.c0 + norm(a.v));
+    let viscous = 0.125 * k.h * k.h / a.nu;
+    let body = 0.25 * sqrt(k.h / norm(a.g));
+    min(acoustic, min(viscous, body))
 }

@@ -8,7 +8,7 @@ use sph::Real;
 
 fn front_after<T: Real>(backend: Backend, t: f64) -> f64 {
     let mut case = dam_break::<T>(10).unwrap();
-    let step = step_size(&case);
+    let step = step_size();
     run_on(
         backend,
         &mut case.scene,

@@ -10,6 +10,7 @@ mod hertz;
 mod linear;
 mod rolling;
 mod scheme;
+mod step_limit;
 mod system;
 
 pub use contact_laws::*;
@@ -19,4 +20,5 @@ pub use hertz::*;
 pub use linear::*;
 pub use rolling::*;
 pub use scheme::*;
+pub use step_limit::*;
 pub use system::*;

@@ -300,6 +300,7 @@ pub fn add_dem_terms<T: Real, const D: usize, K: Kernel>(
             );
         }
     }
+    scene.step_limit(g, GrainTravel);
     if terms.gravity {
         scene.update(g, (Gravity,));
     }
@@ -325,11 +326,5 @@ pub fn set_friction_rate<T: Real, const D: usize, K: Kernel>(
 /// The step: a fraction of the contact time, and no grain moving more than a tenth of the
 /// smoothing length per step (which only binds for very fast grains).
 pub fn step_size(contact_time: f64, steps_per_contact: f64) -> StepSize {
-    StepSize {
-        cfl: 0.1,
-        sound_speed: 0.0,
-        gravity: 0.0,
-        viscosity: 0.0,
-        max: contact_time / steps_per_contact,
-    }
+    StepSize::cfl(0.1).at_most(contact_time / steps_per_contact)
 }

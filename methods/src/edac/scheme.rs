@@ -12,6 +12,7 @@ pub fn add_edac<T: Real, const D: usize, K: Kernel>(
     w: Option<Handle<WallBoundary<T, D>>>,
     t: &FluidTerms,
 ) {
+    scene.step_limit(f, FluidStep);
     scene.pairs(f, f, (SummationDensity,));
     if let Some(w) = w {
         scene.pairs(f, w, (SummationDensity,));

@@ -6,6 +6,7 @@
 mod gravity;
 mod pressure_gradient;
 pub mod scheme;
+mod step_limit;
 mod summation_density;
 mod transport_velocity;
 mod viscosity;
@@ -13,6 +14,7 @@ mod viscosity;
 pub use gravity::*;
 pub use pressure_gradient::*;
 pub use scheme::*;
+pub use step_limit::*;
 pub use summation_density::*;
 pub use transport_velocity::*;
 pub use viscosity::*;

@@ -16,6 +16,7 @@ mod hourglass;
 mod kernel_correction;
 mod momentum;
 mod scheme;
+mod step_limit;
 mod stress;
 mod system;
 
@@ -27,5 +28,6 @@ pub use hourglass::*;
 pub use kernel_correction::*;
 pub use momentum::*;
 pub use scheme::*;
+pub use step_limit::*;
 pub use stress::*;
 pub use system::*;

@@ -102,6 +102,7 @@ pub fn add_solid<T: Real, const D: usize, K: Kernel>(
     let h = scene.add(name, solid);
     scene.setup_pairs(h, h, (KernelCorrectionSums,));
     scene.setup_update(h, (KernelCorrection,));
+    scene.step_limit(h, SolidStep);
     scene.pairs(h, h, (DeformationGradient,));
     scene.update(h, (StVenantKirchhoffStress,));
     // The solid's mass is rho_s V0 (it has no per-particle `m`).

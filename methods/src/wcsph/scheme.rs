@@ -13,6 +13,7 @@ pub fn add_wcsph<T: Real, const D: usize, K: Kernel>(
     w: Option<Handle<WallBoundary<T, D>>>,
     t: &FluidTerms,
 ) {
+    scene.step_limit(f, FluidStep);
     let summation = t.density == DensityModel::Summation;
     let continuity = !summation;
     if summation {

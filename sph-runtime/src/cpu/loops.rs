@@ -4,8 +4,10 @@
 
 use crate::kernel::KernelAt;
 use crate::neighbors::NeighborSearch;
-use crate::scene::{downcast, PairPass, PairTerms, Scene, Slot, UpdatePass, UpdateTerms};
-use crate::system::{FieldDataMut, Pair, ParticleSystem, Role};
+use crate::scene::{
+    downcast, PairPass, PairTerms, Scene, Slot, StepLimitOf, UpdatePass, UpdateTerms,
+};
+use crate::system::{FieldDataMut, Pair, ParticleSystem, Role, Step, StepLimitTerm};
 use crate::{Kernel, Real, Result, Vector};
 use rayon::prelude::*;
 use std::any::Any;
@@ -100,6 +102,29 @@ where
             .into_par_iter()
             .with_min_len(crate::storage::MIN_CHUNK)
             .for_each(|i| unsafe { U::eval(&pa, i) });
+    }
+}
+
+/// How the CPU reduces a step limit over its system's particles.
+pub trait CpuStepLimit<T: Real, const D: usize> {
+    fn least(&self, slots: &mut [Slot<T, D>], k: &Step<T>) -> T;
+}
+
+impl<T, const D: usize, A, L> CpuStepLimit<T, D> for StepLimitOf<A, L>
+where
+    T: Real,
+    A: ParticleSystem<T, D>,
+    L: StepLimitTerm<T, D, A>,
+{
+    /// The least is exact, so it does not depend on how rayon splits the particles.
+    fn least(&self, slots: &mut [Slot<T, D>], k: &Step<T>) -> T {
+        let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
+        let n = slots[self.a].system.len();
+        (0..n)
+            .into_par_iter()
+            .with_min_len(crate::storage::MIN_CHUNK)
+            .map(|i| unsafe { L::eval(&pa, i, k) })
+            .reduce(|| T::of(f64::INFINITY), crate::scene::least)
     }
 }
 

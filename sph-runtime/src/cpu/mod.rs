@@ -5,7 +5,7 @@ pub mod adaptive;
 mod integrators;
 mod loops;
 
-pub use loops::CpuPass;
+pub use loops::{CpuPass, CpuStepLimit};
 
 use crate::driver::{land, Advance, Executor, Leg};
 use crate::integrators::{Integrator, StepSize};
@@ -24,7 +24,7 @@ pub struct CpuExecutor<T> {
 
 impl<T: Real> CpuExecutor<T> {
     pub fn new<const D: usize, K: Kernel>(
-        scene: &Scene<T, D, K>,
+        scene: &mut Scene<T, D, K>,
         integrator: Integrator,
         rule: &StepSize,
     ) -> Self {
@@ -51,7 +51,7 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
         let start = Instant::now();
         if let Some(a) = self.adaptive.as_mut() {
             let before = scene.times.neighbor_search + scene.times.interactions;
-            let max = leg.remaining.min(rule.limit(scene.kernel.h.f64()));
+            let max = leg.remaining.min(rule.ceiling(scene));
             let dt = a.step(scene, max, t)?;
             let rhs = scene.times.neighbor_search + scene.times.interactions - before;
             scene.times.integration += start.elapsed().as_secs_f64() - rhs;

@@ -101,6 +101,8 @@ pub struct DeviceScene {
     integrator: Integrator,
     fresh: bool,
     grids_built: bool,
+    /// Whether the current batch's rule applies the step limits (`StepSize::limits`).
+    limits: bool,
 }
 
 /// What the device reports after a batch.
@@ -154,22 +156,8 @@ impl DeviceScene {
             layouts.push(layout);
             datas.push(data);
         }
-        // The step control comes before the systems' kernels, which bind its buffers; the
-        // largest speed reads every allocated velocity.
-        let velocities: Vec<(&wgpu::Buffer, usize, u32)> = scene
-            .slots
-            .iter()
-            .enumerate()
-            .filter_map(|(s, slot)| {
-                let v = slot
-                    .system
-                    .fields()
-                    .iter()
-                    .position(|f| f.role == Role::Velocity)?;
-                Some((&datas[s], layouts[s].n, layouts[s].offsets[v]?))
-            })
-            .collect();
-        let step = StepMachinery::new(gpu, D, scene.slots.len(), &velocities)?;
+        // The step control comes before the systems' kernels, which bind its buffers.
+        let mut step = StepMachinery::new(gpu, scene.slots.len())?;
         step.reset_watchdog(gpu, scene.slots.len());
         let mut metas = Vec::new();
         for (s, (slot, (layout, data))) in scene
@@ -267,6 +255,18 @@ impl DeviceScene {
                 cleared,
             });
         }
+        for l in &scene.step_limits {
+            let a = &systems[l.system()];
+            let label = format!("step limit {}: {}", a.name, l.name());
+            step.add_limit(
+                gpu,
+                &label,
+                &l.wgsl_module(),
+                &a.data,
+                &metas[l.system()],
+                a.layout.n,
+            )?;
+        }
         let (norm_w, norm_dw) = scene.kernel.norms();
         let mut passes = Vec::new();
         // The fixed neighbours of initial-configuration passes, uploaded once per (a, b).
@@ -352,6 +352,7 @@ impl DeviceScene {
             integrator,
             fresh: false,
             grids_built: false,
+            limits: true,
         })
     }
 
@@ -395,7 +396,7 @@ impl DeviceScene {
         rec.phase(Phase::Integration);
         {
             let mut pass = rec.encoder.begin_compute_pass(&Default::default());
-            self.step.encode_step_size(&mut pass);
+            self.step.encode_step_size(&mut pass, self.limits);
         }
         match self.integrator {
             Integrator::SymplecticEuler => {
@@ -428,14 +429,17 @@ impl DeviceScene {
         }
     }
 
-    fn control(&self, step: &StepSize, h: f64, remaining: f64) -> ControlInit {
-        ControlInit {
+    /// Sets the control for a batch of steps of the rule `step`.
+    fn start_batch(&mut self, step: &StepSize, h: f64, remaining: f64) {
+        self.limits = step.limits;
+        let control = ControlInit {
             remaining: remaining as f32,
-            cfl_h: (step.cfl * h) as f32,
-            sound_speed: step.sound_speed as f32,
-            dt_limit: step.limit(h).min(f32::MAX as f64) as f32,
+            cfl: step.cfl.min(f32::MAX as f64) as f32,
+            h: h as f32,
+            dt_limit: step.max.min(f32::MAX as f64) as f32,
             systems: self.systems.len() as u32,
-        }
+        };
+        self.step.start_batch(self.gpu, &control);
     }
 
     /// Up to `steps` steps towards a stop `remaining` seconds away.
@@ -447,8 +451,7 @@ impl DeviceScene {
         steps: usize,
     ) -> Result<BatchReport> {
         let gpu = self.gpu;
-        self.step
-            .start_batch(gpu, &self.control(step, h, remaining));
+        self.start_batch(step, h, remaining);
         let mut rec = Recorder::new(gpu, false);
         for _ in 0..steps.clamp(1, MAX_BATCH) {
             self.encode_step(&mut rec);
@@ -546,8 +549,7 @@ impl DeviceScene {
     /// returns where the time went. Slower than a batch: for the benchmark's breakdown.
     pub fn profile(&mut self, step: &StepSize, h: f64, steps: usize) -> PhaseTimes {
         let gpu = self.gpu;
-        self.step
-            .start_batch(gpu, &self.control(step, h, f64::MAX / 4.0));
+        self.start_batch(step, h, f64::MAX / 4.0);
         let mut rec = Recorder::new(gpu, true);
         rec.flush();
         if let Some(p) = &mut rec.profile {

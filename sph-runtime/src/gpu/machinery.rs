@@ -1,11 +1,12 @@
 //! Hand-written runtime machinery on the device (no method code): the neighbour grid's
-//! counting sort and prefix sum, the largest speed and the step size.
+//! counting sort and prefix sum, and the step size (the least of the step limits the
+//! methods declare, whose kernels `wgsl::step_limit_module` generates).
 
-use super::pipelines::{groups64, uniform, words, zeroed, Binding, Kernels};
+use super::pipelines::{groups64, storage, uniform, words, zeroed, Binding, Kernels};
 use super::Gpu;
 use crate::error::Result;
 use crate::periodic::Periodic;
-use crate::wgsl::{grid_functions, prelude, STEP_CONTROL};
+use crate::wgsl::{grid_functions, prelude, NO_BOUND_BITS, STEP_CONTROL};
 
 /// Counts per workgroup of the scan: 256 invocations of 4 cells each.
 const SCAN_BLOCK: u32 = 1024;
@@ -204,48 +205,19 @@ impl DeviceGrid {
     }
 }
 
-const SPEED: &str = r#"
-struct SpeedParams { n: u32, vel_offset: u32, pad0: u32, pad1: u32 }
-@group(0) @binding(0) var<storage, read> data: array<f32>;
-@group(0) @binding(1) var<uniform> params: SpeedParams;
-@group(0) @binding(2) var<storage, read_write> vmax: array<atomic<u32>>;
-var<workgroup> red: array<f32, 64>;
-
-@compute @workgroup_size(64)
-fn max_speed(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>,
-             @builtin(local_invocation_index) l: u32) {
-    let i = gid.x + gid.y * nwg.x * 64u;
-    var s = 0.0;
-    if (i < params.n) {
-        var v = VecN();
-        for (var k = 0u; k < DIM; k++) { v[k] = data[params.vel_offset + DIM * i + k]; }
-        s = length(v);
-    }
-    red[l] = s;
-    workgroupBarrier();
-    for (var off = 32u; off > 0u; off = off >> 1u) {
-        if (l < off) { red[l] = max(red[l], red[l + off]); }
-        workgroupBarrier();
-    }
-    // Non-negative floats order as their bits.
-    if (l == 0u) { atomicMax(&vmax[0], bitcast<u32>(red[0])); }
-}
-"#;
-
 const STEP: &str = r#"
 @group(0) @binding(0) var<storage, read_write> control: StepControl;
-@group(0) @binding(1) var<storage, read_write> vmax: array<atomic<u32>>;
+@group(0) @binding(1) var<storage, read_write> least: array<atomic<u32>>;
 @group(0) @binding(2) var<storage, read_write> status: array<atomic<u32>>;
 @group(0) @binding(3) var<storage, read_write> dts: array<f32>;
 
-// dt = min(cfl h / (c0 + |v|max), the fixed limits), landing on the next stop: the
+// dt = min(the least of the step limits, the run's bound), landing on the next stop: the
 // remaining time is taken whole when it is within one step, halved within 1.5 steps.
 @compute @workgroup_size(1)
 fn step_size() {
     let s = control.step;
-    var dt = control.cfl_h / (control.sound_speed + bitcast<f32>(atomicLoad(&vmax[0])));
-    atomicStore(&vmax[0], 0u);
-    dt = min(dt, control.dt_limit);
+    var dt = min(bitcast<f32>(atomicLoad(&least[0])), control.dt_limit);
+    atomicStore(&least[0], NO_BOUND_BITSu);
     var bad = false;
     for (var k = 0u; k < control.systems; k++) {
         bad = bad || atomicLoad(&status[2u * k]) != 0xffffffffu;
@@ -273,21 +245,23 @@ fn step_size() {
 }
 "#;
 
-/// The step control on the device: the largest speed, the step size of every step of a
-/// batch, and the watchdog's report.
+/// The step control on the device: the least of the step limits, the step size of every
+/// step of a batch, and the watchdog's report.
 pub struct StepMachinery {
     pub control: wgpu::Buffer,
     pub status: wgpu::Buffer,
     pub dts: wgpu::Buffer,
+    least: wgpu::Buffer,
     step: Kernels,
-    speeds: Vec<(Kernels, usize)>,
+    /// One kernel per step limit, with its system's particle count.
+    limits: Vec<(Kernels, usize)>,
 }
 
 /// What the host sets before a batch.
 pub struct ControlInit {
     pub remaining: f32,
-    pub cfl_h: f32,
-    pub sound_speed: f32,
+    pub cfl: f32,
+    pub h: f32,
     pub dt_limit: f32,
     pub systems: u32,
 }
@@ -295,54 +269,61 @@ pub struct ControlInit {
 pub const MAX_BATCH: usize = 256;
 
 impl StepMachinery {
-    /// `velocities`: (data buffer, particle count, velocity offset) of each moving system.
-    pub fn new(
-        gpu: &Gpu,
-        dim: usize,
-        systems: usize,
-        velocities: &[(&wgpu::Buffer, usize, u32)],
-    ) -> Result<Self> {
+    pub fn new(gpu: &Gpu, systems: usize) -> Result<Self> {
         let dev = &gpu.device;
         let control = zeroed(dev, "step control", 12);
         let status = zeroed(dev, "watchdog", 2 * systems);
         let dts = zeroed(dev, "step sizes", MAX_BATCH);
-        let vmax = zeroed(dev, "largest speed", 1);
+        let least = storage(dev, "least step limit", &words(&[NO_BOUND_BITS]));
         let step = Kernels::new(
             dev,
             "step size",
-            &format!("{STEP_CONTROL}{STEP}"),
+            &format!(
+                "{STEP_CONTROL}{}",
+                STEP.replace("NO_BOUND_BITS", &NO_BOUND_BITS.to_string())
+            ),
             &["step_size"],
             &[
                 (Binding::ReadWrite, &control),
-                (Binding::ReadWrite, &vmax),
+                (Binding::ReadWrite, &least),
                 (Binding::ReadWrite, &status),
                 (Binding::ReadWrite, &dts),
             ],
         )?;
-        let source = format!("{}const DIM: u32 = {dim}u;\n{SPEED}", prelude(dim));
-        let mut speeds = Vec::new();
-        for &(data, n, offset) in velocities {
-            let params = uniform(dev, "speed params", &words(&[n as u32, offset, 0, 0]));
-            let k = Kernels::new(
-                dev,
-                "largest speed",
-                &source,
-                &["max_speed"],
-                &[
-                    (Binding::Read, data),
-                    (Binding::Uniform, &params),
-                    (Binding::ReadWrite, &vmax),
-                ],
-            )?;
-            speeds.push((k, n));
-        }
         Ok(StepMachinery {
             control,
             status,
             dts,
+            least,
             step,
-            speeds,
+            limits: Vec::new(),
         })
+    }
+
+    /// A step limit's kernel (`wgsl::step_limit_module`) over a system's `n` particles.
+    pub fn add_limit(
+        &mut self,
+        gpu: &Gpu,
+        label: &str,
+        source: &str,
+        data: &wgpu::Buffer,
+        meta: &wgpu::Buffer,
+        n: usize,
+    ) -> Result<()> {
+        let k = Kernels::new(
+            &gpu.device,
+            label,
+            source,
+            &["main"],
+            &[
+                (Binding::Read, data),
+                (Binding::Read, meta),
+                (Binding::Read, &self.control),
+                (Binding::ReadWrite, &self.least),
+            ],
+        )?;
+        self.limits.push((k, n));
+        Ok(())
     }
 
     /// Resets the control for a batch (the watchdog keeps its report).
@@ -351,8 +332,8 @@ impl StepMachinery {
         b.extend(0f32.to_le_bytes()); // dt
         b.extend(c.remaining.to_le_bytes());
         b.extend(words(&[0, 0])); // step, landed
-        b.extend(c.cfl_h.to_le_bytes());
-        b.extend(c.sound_speed.to_le_bytes());
+        b.extend(c.cfl.to_le_bytes());
+        b.extend(c.h.to_le_bytes());
         b.extend(c.dt_limit.to_le_bytes());
         b.extend(words(&[c.systems, 0, 0, 0, 0])); // systems, steps_taken, failed, pad
         gpu.queue.write_buffer(&self.control, 0, &b);
@@ -363,10 +344,13 @@ impl StepMachinery {
             .write_buffer(&self.status, 0, &words(&vec![u32::MAX; 2 * systems]));
     }
 
-    /// The step size of the next step, from the current velocities.
-    pub fn encode_step_size(&self, pass: &mut wgpu::ComputePass<'_>) {
-        for (k, n) in &self.speeds {
-            k.dispatch(pass, "max_speed", groups64(*n));
+    /// The size of the next step, from the current state (`limits`: whether the scene's
+    /// step limits apply; without them the step is the run's bound).
+    pub fn encode_step_size(&self, pass: &mut wgpu::ComputePass<'_>, limits: bool) {
+        if limits {
+            for (k, n) in &self.limits {
+                k.dispatch(pass, "main", groups64(*n));
+            }
         }
         self.step.dispatch(pass, "step_size", 1);
     }

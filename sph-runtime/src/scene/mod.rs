@@ -11,12 +11,15 @@
 mod passes;
 mod plan;
 mod slot;
+mod step_limits;
 mod terms;
 mod watchdog;
 
 pub(crate) use passes::{downcast, mask_of};
 pub use passes::{PairPass, Pass, PassUsage, UpdatePass};
 pub use slot::{DynSystem, Handle, Slot};
+pub(crate) use step_limits::least;
+pub use step_limits::{StepLimitOf, StepLimitPass};
 pub use terms::{PairTerms, UpdateTerms};
 
 use crate::error::{input, Result};
@@ -51,6 +54,8 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     /// Passes run once, before the first evaluation (quantities of the initial
     /// configuration, such as TLSPH's kernel correction).
     pub(crate) setup_passes: Vec<Box<dyn Pass<T, D, K>>>,
+    /// The bounds on the step size the methods name (`step_limit`).
+    pub(crate) step_limits: Vec<Box<dyn StepLimitPass<T, D>>>,
     pub(crate) kernel: KernelAt<K, T>,
     pub(crate) rhs_evaluations: u64,
     /// Where the CPU's time went (the GPU measures its own, see `gpu::DeviceScene::profile`).
@@ -90,6 +95,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             slots: Vec::new(),
             passes: Vec::new(),
             setup_passes: Vec::new(),
+            step_limits: Vec::new(),
             kernel: KernelAt::new(h, D),
             rhs_evaluations: 0,
             times: PhaseTimes::default(),
@@ -157,6 +163,20 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         U: UpdateTerms<T, D, A>,
     {
         self.passes.push(Box::new(UpdatePass::<A, U> {
+            a: a.index,
+            _p: PhantomData,
+        }));
+        self.prepared = false;
+    }
+
+    /// Bounds the step size by `limit` at every particle of `a` (`#[sph::step_limit]`):
+    /// each step is the least bound over the limits the scene names, and the run's `max`.
+    pub fn step_limit<A, L>(&mut self, a: Handle<A>, _limit: L)
+    where
+        A: ParticleSystem<T, D>,
+        L: crate::system::StepLimitTerm<T, D, A> + Send + Sync + 'static,
+    {
+        self.step_limits.push(Box::new(StepLimitOf::<A, L> {
             a: a.index,
             _p: PhantomData,
         }));
@@ -347,17 +367,21 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         out
     }
 
-    /// One WGSL module per pass, with the pass's description.
+    /// One WGSL module per pass, with the pass's description, then one per step limit.
     pub fn wgsl_modules(&self) -> Vec<(String, String)> {
-        self.passes
-            .iter()
-            .map(|p| {
-                (
-                    p.describe(&self.slots),
-                    p.wgsl_module(self.periodic.as_ref()),
-                )
-            })
-            .collect()
+        let passes = self.passes.iter().map(|p| {
+            (
+                p.describe(&self.slots),
+                p.wgsl_module(self.periodic.as_ref()),
+            )
+        });
+        let limits = self.step_limits.iter().map(|l| {
+            (
+                format!("step limit {}: {}", self.slots[l.system()].name, l.name()),
+                l.wgsl_module(),
+            )
+        });
+        passes.chain(limits).collect()
     }
 
     /// The passes, setup passes first (marked `once:`).

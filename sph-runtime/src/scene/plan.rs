@@ -76,6 +76,10 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 }
             }
         }
+        for l in &self.step_limits {
+            let s = &mut self.slots[l.system()];
+            s.used |= mask_of(s.system.fields(), l.reads());
+        }
         self.check_reads_are_written()?;
         for s in &mut self.slots {
             let fields = s.system.fields();

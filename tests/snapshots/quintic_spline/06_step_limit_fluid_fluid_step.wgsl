@@ -1,0 +1,81 @@
+// step limit fluid: fluid_step
+alias Real = f32;
+alias VecN = vec2<f32>;
+alias MatN = mat2x2<f32>;
+fn norm2(v: VecN) -> Real { return dot(v, v); }
+fn powi(x: Real, n: i32) -> Real {
+    var r = 1.0;
+    for (var e = 0; e < abs(n); e++) { r = r * x; }
+    if (n < 0) { return 1.0 / r; }
+    return r;
+}
+fn zero_vector() -> VecN { return VecN(); }
+fn zero_matrix() -> MatN { return MatN(); }
+fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
+fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }
+fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
+fn inverse_or_identity(m: MatN) -> MatN {
+    let d = determinant(m);
+    if (!(abs(d) > 1e-12)) { return identity(); }
+    return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);
+}
+struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
+struct StepControl {
+    dt: f32, remaining: f32, step: u32, landed: u32,
+    cfl: f32, h: f32, dt_limit: f32, systems: u32,
+    steps_taken: u32, failed: u32, pad0: u32, pad1: u32,
+}
+struct Step { h: Real, cfl: Real }
+@group(0) @binding(0) var<storage, read> A_data: array<f32>;
+@group(0) @binding(1) var<storage, read> A_meta: array<u32>;
+@group(0) @binding(2) var<storage, read> control: StepControl;
+@group(0) @binding(3) var<storage, read_write> least: array<atomic<u32>>;
+var<workgroup> red: array<f32, 64>;
+fn A_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_v_adv(i: u32) -> VecN { let o = A_meta[3u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_rho(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_p(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_rho_sum(i: u32) -> Real { let o = A_meta[7u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_grad_rho_raw(i: u32) -> VecN { let o = A_meta[8u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_correction(i: u32) -> MatN { let o = A_meta[9u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_grad_rho(i: u32) -> VecN { let o = A_meta[10u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_a_tv(i: u32) -> VecN { let o = A_meta[11u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_rho0(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
+fn A_c0(i: u32) -> Real { let o = A_meta[13u]; return Real(A_data[o + 0u]); }
+fn A_gamma(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
+fn A_p_bg(i: u32) -> Real { let o = A_meta[15u]; return Real(A_data[o + 0u]); }
+fn A_alpha(i: u32) -> Real { let o = A_meta[16u]; return Real(A_data[o + 0u]); }
+fn A_beta(i: u32) -> Real { let o = A_meta[17u]; return Real(A_data[o + 0u]); }
+fn A_delta(i: u32) -> Real { let o = A_meta[18u]; return Real(A_data[o + 0u]); }
+fn A_nu(i: u32) -> Real { let o = A_meta[19u]; return Real(A_data[o + 0u]); }
+fn A_p_tv(i: u32) -> Real { let o = A_meta[20u]; return Real(A_data[o + 0u]); }
+fn A_tv_time(i: u32) -> Real { let o = A_meta[21u]; return Real(A_data[o + 0u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[22u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[23u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn step_limit_fluid_step(i: u32, k: Step) -> Real {
+    let l_acoustic = ((k.cfl * k.h) / ((A_c0(i) + length(A_v(i)))));
+    let l_g = length(A_g(i));
+    let l_body = select(l_acoustic, (0.25 * sqrt((k.h / l_g))), (l_g > 0.0));
+    let l_nu = max(A_nu(i), (((A_alpha(i) * k.h) * A_c0(i)) / 8.0));
+    let l_viscous = select(l_acoustic, (((0.125 * k.h) * k.h) / l_nu), (l_nu > 0.0));
+    return min(l_acoustic, min(l_body, l_viscous));
+}
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>, @builtin(local_invocation_index) l: u32) {
+    let i = gid.x + gid.y * nwg.x * 64u;
+    var s = bitcast<f32>(2139095039u);
+    if (i < A_meta[0]) {
+        let b = step_limit_fluid_step(i, Step(control.h, control.cfl));
+        s = select(0.0, b, b > 0.0);
+    }
+    red[l] = s;
+    workgroupBarrier();
+    for (var off = 32u; off > 0u; off = off >> 1u) {
+        if (l < off) { red[l] = min(red[l], red[l + off]); }
+        workgroupBarrier();
+    }
+    if (l == 0u) { atomicMin(&least[0], bitcast<u32>(red[0])); }
+}
