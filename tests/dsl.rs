@@ -371,3 +371,77 @@ fn a_pass_reading_a_field_no_earlier_pass_writes_is_refused() {
     );
     build(true).prepare().unwrap();
 }
+
+/// A system with no velocity, whose step is bounded by a formula of its own: a cooling
+/// rod, d temp / dt = -kappa temp, with the bound cfl m / kappa per particle (m differs
+/// per particle, so the least is one particle's, in a later GPU workgroup than the first).
+#[sph::system]
+pub struct Rod {
+    #[position]
+    pub x: Vector,
+    #[state]
+    pub temp: Real,
+    #[constant]
+    pub m: Real,
+    #[param]
+    pub kappa: Real,
+}
+
+#[sph::update]
+pub fn cooling(a: &mut Rod) {
+    a.d_temp -= a.kappa * a.temp;
+}
+
+#[sph::step_limit]
+pub fn cooling_step(a: &Rod, k: &Step) -> Real {
+    k.cfl * a.m / a.kappa
+}
+
+/// Two rods of 200 particles, the least bound at particle `least_at` of the second.
+fn rods<T: sph::Real>(least: f64, least_at: usize) -> Scene<T, 2, WendlandC2> {
+    let mut scene = Scene::<T, 2, WendlandC2>::new(0.01).unwrap();
+    for (name, base) in [("first", 3e-3), ("second", 2e-3)] {
+        let x = (0..200)
+            .map(|i| Vector::<T, 2>::new(T::of(0.01 * i as f64), T::zero()))
+            .collect();
+        let mut rod = Rod::<T, 2>::new(x);
+        rod.temp = vec![T::of(1.0); 200];
+        rod.m = (0..200).map(|i| T::of(base * (1.0 + i as f64))).collect();
+        if name == "second" {
+            rod.m[least_at] = T::of(least);
+        }
+        rod.kappa = T::of(1.0);
+        let r = scene.add(name, rod);
+        scene.update(r, (Cooling,));
+        scene.step_limit(r, CoolingStep);
+    }
+    scene
+}
+
+/// Each system's step limit bounds the step and the scene takes the least over every
+/// particle of every system, on both backends; `at_most` caps it; `StepSize::fixed`
+/// ignores the limits; a bound that is not a positive number stops the run.
+fn step_limits_bound_the_step<T: sph::Real>(backend: sph::integrators::Backend) {
+    use sph::integrators::{run_on, Integrator, StepSize};
+    let run = |rule: StepSize, least: f64, t_end: f64| {
+        let mut scene = rods::<T>(least, 150);
+        run_on(backend, &mut scene, Integrator::CarpenterKennedy2N54, rule, t_end, &mut [])
+    };
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-6 * b;
+    // cfl 0.5, the least m 1e-3 (the second rod's particle 150): dt = 5e-4.
+    let stats = run(StepSize::cfl(0.5), 1e-3, 5e-3).unwrap();
+    assert!(close(stats.max_dt, 5e-4), "{stats:?}");
+    assert!(stats.time_steps >= 10, "{stats:?}");
+    let capped = run(StepSize::cfl(0.5).at_most(2e-4), 1e-3, 2e-3).unwrap();
+    assert!(close(capped.max_dt, 2e-4), "{capped:?}");
+    let fixed = run(StepSize::fixed(1e-3), 1e-3, 5e-3).unwrap();
+    assert!(close(fixed.max_dt, 1e-3), "{fixed:?}");
+    // Without the small particle, the second rod's least is its first (2e-3), below the
+    // first rod's (3e-3).
+    let second = run(StepSize::cfl(0.5), 1.0, 1e-2).unwrap();
+    assert!(close(second.max_dt, 1e-3), "{second:?}");
+    let e = run(StepSize::cfl(0.5), 0.0, 5e-3).unwrap_err().to_string();
+    assert!(e.contains("step size became 0"), "{e}");
+}
+
+on_both_backends!(step_limits_bound_the_step);
