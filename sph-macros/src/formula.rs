@@ -68,10 +68,7 @@ pub const PAIR_QUANTITIES: &[(&str, &str)] = &[
 /// What a step limit may read from `k`.
 pub const STEP_QUANTITIES: &[(&str, &str)] = &[
     ("h", "smoothing length"),
-    (
-        "cfl",
-        "the run's CFL number (infinite where only the other bounds are wanted)",
-    ),
+    ("cfl", "the run's CFL number"),
 ];
 
 /// The maths library: name, arity, Rust function in `sph::dsl`, WGSL spelling.
