@@ -425,7 +425,14 @@ fn step_limits_bound_the_step<T: sph::Real>(backend: sph::integrators::Backend) 
     use sph::integrators::{run_on, Integrator, StepSize};
     let run = |rule: StepSize, least: f64, t_end: f64| {
         let mut scene = rods::<T>(least, 150);
-        run_on(backend, &mut scene, Integrator::CarpenterKennedy2N54, rule, t_end, &mut [])
+        run_on(
+            backend,
+            &mut scene,
+            Integrator::CarpenterKennedy2N54,
+            rule,
+            t_end,
+            &mut [],
+        )
     };
     let close = |a: f64, b: f64| (a - b).abs() <= 1e-6 * b;
     // cfl 0.5, the least m 1e-3 (the second rod's particle 150): dt = 5e-4.

@@ -66,10 +66,8 @@ pub const PAIR_QUANTITIES: &[(&str, &str)] = &[
 ];
 
 /// What a step limit may read from `k`.
-pub const STEP_QUANTITIES: &[(&str, &str)] = &[
-    ("h", "smoothing length"),
-    ("cfl", "the run's CFL number"),
-];
+pub const STEP_QUANTITIES: &[(&str, &str)] =
+    &[("h", "smoothing length"), ("cfl", "the run's CFL number")];
 
 /// The maths library: name, arity, Rust function in `sph::dsl`, WGSL spelling.
 const LIBRARY: &[(&str, usize, &str, &str)] = &[
