@@ -32,6 +32,7 @@ on_both_backends!(
     low_resolution_dam_break,
     the_watchdog_names_a_nan_in_initial_data,
     the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time,
+    a_nan_sound_speed_stops_the_run_before_its_first_step,
 );
 
 #[test]
@@ -196,12 +197,14 @@ fn the_watchdog_names_a_nan_in_initial_data<T: Real>(backend: Backend) {
 fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time<T: Real>(
     backend: Backend,
 ) {
-    // A sound speed of NaN passes the initial check (it is a parameter, not particle data)
-    // and turns the first step's pressure, and from it everything, non-finite.
+    // A NaN exponent of the equation of state passes the initial check (it is a parameter,
+    // not particle data) and turns the first step's pressure, and from it everything,
+    // non-finite. (It used to be the sound speed, which the fluid's step limit reads since
+    // the step rule is the methods': that run stops before its first step, below.)
     let mut tank = TankSetup::martin_moyce(10)
         .build::<T, WendlandC2>()
         .unwrap();
-    tank.wcsph_mut().c0 = T::of(f64::NAN);
+    tank.wcsph_mut().gamma = T::of(f64::NAN);
     match run_briefly(&mut tank, backend) {
         Err(e @ Error::NonFinite { .. }) => {
             let msg = e.to_string();
@@ -233,6 +236,35 @@ fn the_watchdog_stops_a_run_that_turns_non_finite_with_field_particle_and_time<T
                 backend == Backend::Gpu,
                 "{msg}"
             );
+        }
+        Err(e) => panic!("unexpected error {e}"),
+        Ok(_) => panic!("a NaN sound speed must stop the run"),
+    }
+}
+
+/// A NaN sound speed makes the fluid's step limit NaN, which both backends take as no
+/// step: the run stops before its first step, at t = 0, on the pressure the initial
+/// evaluation already made NaN (the CPU also names the pass that wrote it).
+fn a_nan_sound_speed_stops_the_run_before_its_first_step<T: Real>(backend: Backend) {
+    let mut tank = TankSetup::martin_moyce(10)
+        .build::<T, WendlandC2>()
+        .unwrap();
+    tank.wcsph_mut().c0 = T::of(f64::NAN);
+    match run_briefly(&mut tank, backend) {
+        Err(e @ Error::NonFinite { .. }) => {
+            let msg = e.to_string();
+            let Error::NonFinite {
+                time,
+                step,
+                system,
+                field,
+                ..
+            } = e
+            else {
+                unreachable!()
+            };
+            assert_eq!((time, step), (0.0, 0), "{msg}");
+            assert_eq!((system.as_str(), field.as_str()), ("fluid", "p"), "{msg}");
         }
         Err(e) => panic!("unexpected error {e}"),
         Ok(_) => panic!("a NaN sound speed must stop the run"),

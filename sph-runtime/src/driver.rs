@@ -226,7 +226,13 @@ where
         state.rhs_evaluations = scene.rhs_evaluations - rhs0;
         executor.watchdog(scene, &advance, before, (state.t, state.step))?;
         if let Some(dt) = advance.failed_dt {
-            return input(format!("the step size became {dt} at t = {}", state.t));
+            return input(format!(
+                "the step size became {dt} at t = {}: the least of the step limits ({}) and \
+                 the run's bound is not a positive number; check the parameters the limits \
+                 read (a sound speed, a viscosity, a stiffness)",
+                state.t,
+                scene.step_limit_names().join(", ")
+            ));
         }
         if let Some((k, dt)) = advance.crawl {
             // The state is the advance's last; the time and step are the crawling step's.

@@ -335,7 +335,9 @@ pub const NO_BOUND_BITS: u32 = 0x7f7f_ffff;
 
 /// The compute module of one step limit: each workgroup reduces its particles' bounds to
 /// the least, and the least of those goes into `least` (non-negative floats order as
-/// their bits; a bound that is not a positive number counts as 0, a failed step).
+/// their bits; a bound that is not a positive number counts as 0, a failed step). NaN is
+/// told by its bits: a comparison with NaN is not to be trusted on every driver (Mesa's
+/// lavapipe let one through).
 pub fn step_limit_module(
     dim: usize,
     a: &[FieldInfo],
@@ -367,7 +369,8 @@ pub fn step_limit_module(
          \x20   var s = bitcast<f32>({NO_BOUND_BITS}u);\n\
          \x20   if (i < A_meta[0]) {{\n\
          \x20       let b = step_limit_{name}(i, Step(control.h, control.cfl));\n\
-         \x20       s = select(0.0, b, b > 0.0);\n\
+         \x20       let nan = (bitcast<u32>(b) & 0x7fffffffu) > 0x7f800000u;\n\
+         \x20       s = select(b, 0.0, nan || b <= 0.0);\n\
          \x20   }}\n\
          \x20   red[l] = s;\n\
          \x20   workgroupBarrier();\n\
