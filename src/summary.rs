@@ -3,11 +3,63 @@
 use crate::examples::Settings;
 use crate::integrators::RunStats;
 use crate::{Kernel, Real, Result, Scene};
-use serde_json::{json, Map, Value};
+use serde::Serialize;
+use serde_json::{Map, Value};
+use std::collections::BTreeMap;
 use std::path::Path;
 
-/// The common keys of a run's summary, with its resolved `settings`; add case-specific
-/// keys, and named errors against references (relative) to `errors`.
+/// The keys every example's `summary.json` has (`summary` fills them; the examples add
+/// their own beside them, and their errors against references under `errors`).
+#[derive(Serialize)]
+pub struct RunSummary<'a> {
+    pub particles: usize,
+    pub time_steps: u64,
+    pub rhs_evaluations: u64,
+    pub wall_seconds: f64,
+    pub particle_steps_per_second: f64,
+    pub particle_rhs_per_second: f64,
+    pub threads: usize,
+    pub precision: &'static str,
+    pub backend: &'static str,
+    /// The CPU's model, or the GPU adapter's name (absent where no adapter answers).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub device: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub device_software: Option<bool>,
+    pub terms: Vec<&'static str>,
+    pub passes: Vec<String>,
+    pub kernel: &'static str,
+    pub smoothing_length: f64,
+    pub integrator: Option<&'a String>,
+    pub settings: &'a Settings,
+    pub simulated_time: f64,
+    pub min_dt: f64,
+    pub max_dt: f64,
+    pub bytes_per_particle: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub energy: Option<EnergySummary>,
+    /// Relative errors against references, by name (the examples fill it).
+    pub errors: Map<String, Value>,
+}
+
+/// The energy budget in brief: each form at the start and the end, the energy exchanged
+/// between forms, and the total's drift, largest rise and largest deviation relative to it
+/// (`energy.csv` has the series).
+#[derive(Serialize)]
+pub struct EnergySummary {
+    pub initial: BTreeMap<String, f64>,
+    #[serde(rename = "final")]
+    pub last: BTreeMap<String, f64>,
+    pub exchanged: f64,
+    pub drift_relative: f64,
+    pub max_rise_relative: f64,
+    pub max_deviation_relative: f64,
+    pub samples: usize,
+    pub not_counted: &'static str,
+}
+
+/// The common keys of a run's summary, with its resolved `settings`, as a map the example
+/// adds its own keys to.
 pub fn summary<T: Real, const D: usize, K: Kernel>(
     scene: &Scene<T, D, K>,
     stats: &RunStats,
@@ -23,75 +75,68 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
             0.0
         }
     };
-    let mut m = Map::new();
-    m.insert("particles".into(), json!(particles));
-    m.insert("time_steps".into(), json!(stats.time_steps));
-    m.insert("rhs_evaluations".into(), json!(stats.rhs_evaluations));
-    m.insert("wall_seconds".into(), json!(stats.wall_seconds));
-    m.insert(
-        "particle_steps_per_second".into(),
-        json!(per_second(stats.time_steps)),
-    );
-    m.insert(
-        "particle_rhs_per_second".into(),
-        json!(per_second(stats.rhs_evaluations)),
-    );
-    m.insert("threads".into(), json!(threads));
-    m.insert("precision".into(), json!(T::NAME));
-    m.insert("backend".into(), json!(backend.name()));
-    if backend == crate::integrators::Backend::Gpu {
-        if let Ok(gpu) = crate::gpu::gpu() {
-            m.insert("device".into(), json!(gpu.describe()));
-            m.insert("device_software".into(), json!(gpu.is_software()));
+    let (device, device_software) = if backend == crate::integrators::Backend::Gpu {
+        match crate::gpu::gpu() {
+            Ok(gpu) => (Some(gpu.describe()), Some(gpu.is_software())),
+            Err(_) => (None, None),
         }
     } else {
-        m.insert("device".into(), json!(cpu_model()));
-        m.insert("device_software".into(), json!(false));
+        (Some(cpu_model()), Some(false))
+    };
+    let s = RunSummary {
+        particles,
+        time_steps: stats.time_steps,
+        rhs_evaluations: stats.rhs_evaluations,
+        wall_seconds: stats.wall_seconds,
+        particle_steps_per_second: per_second(stats.time_steps),
+        particle_rhs_per_second: per_second(stats.rhs_evaluations),
+        threads,
+        precision: T::NAME,
+        backend: backend.name(),
+        device,
+        device_software,
+        terms: scene.terms(),
+        passes: scene.describe(),
+        kernel: K::NAME,
+        smoothing_length: scene.kernel().h.f64(),
+        integrator: settings.get("integrator"),
+        settings,
+        simulated_time: stats.t,
+        min_dt: stats.min_dt,
+        max_dt: stats.max_dt,
+        bytes_per_particle: scene.bytes() as f64 / particles.max(1) as f64,
+        energy: stats.energy.as_ref().map(energy_summary),
+        errors: Map::new(),
+    };
+    match serde_json::to_value(s) {
+        Ok(Value::Object(m)) => m,
+        _ => unreachable!("a struct serialises to a JSON object"),
     }
-    m.insert("terms".into(), json!(scene.terms()));
-    m.insert("passes".into(), json!(scene.describe()));
-    m.insert("kernel".into(), json!(K::NAME));
-    m.insert("smoothing_length".into(), json!(scene.kernel().h.f64()));
-    m.insert("integrator".into(), json!(settings.get("integrator")));
-    m.insert("settings".into(), json!(settings));
-    m.insert("simulated_time".into(), json!(stats.t));
-    m.insert("min_dt".into(), json!(stats.min_dt));
-    m.insert("max_dt".into(), json!(stats.max_dt));
-    m.insert(
-        "bytes_per_particle".into(),
-        json!(scene.bytes() as f64 / particles.max(1) as f64),
-    );
-    if let Some(e) = &stats.energy {
-        m.insert("energy".into(), energy_summary(e));
-    }
-    m.insert("errors".into(), json!({}));
-    m
 }
 
-/// The energy budget in brief: each form at the start and the end, the energy exchanged
-/// between forms, and the total's drift, largest rise and largest deviation relative to it
-/// (`energy.csv` has the series).
-pub fn energy_summary(e: &crate::energy::EnergyLog) -> Value {
+pub fn energy_summary(e: &crate::energy::EnergyLog) -> EnergySummary {
     let at = |row: Option<&Vec<f64>>| {
-        let mut m = Map::new();
+        let mut m = BTreeMap::new();
         if let Some(r) = row {
             for (k, name) in e.names.iter().enumerate() {
-                m.insert((*name).into(), json!(r[k + 1]));
+                m.insert((*name).to_string(), r[k + 1]);
             }
-            m.insert("total".into(), json!(r.last()));
+            if let Some(&total) = r.last() {
+                m.insert("total".into(), total);
+            }
         }
-        Value::Object(m)
+        m
     };
-    json!({
-        "initial": at(e.rows.first()),
-        "final": at(e.rows.last()),
-        "exchanged": e.exchanged(),
-        "drift_relative": e.drift(),
-        "max_rise_relative": e.max_rise(),
-        "max_deviation_relative": e.max_deviation(),
-        "samples": e.rows.len(),
-        "not_counted": "the work of viscosity, density diffusion and damping, and the DEM contacts' elastic energy",
-    })
+    EnergySummary {
+        initial: at(e.rows.first()),
+        last: at(e.rows.last()),
+        exchanged: e.exchanged(),
+        drift_relative: e.drift(),
+        max_rise_relative: e.max_rise(),
+        max_deviation_relative: e.max_deviation(),
+        samples: e.rows.len(),
+        not_counted: "the work of viscosity, density diffusion and damping, and the DEM contacts' elastic energy",
+    }
 }
 
 /// The CPU's model name (Linux), or "cpu".

@@ -69,33 +69,6 @@ pub const PAIR_QUANTITIES: &[(&str, &str)] = &[
 pub const STEP_QUANTITIES: &[(&str, &str)] =
     &[("h", "smoothing length"), ("cfl", "the run's CFL number")];
 
-/// The maths library: name, arity, Rust function in `sph::dsl`, WGSL spelling.
-const LIBRARY: &[(&str, usize, &str, &str)] = &[
-    ("dot", 2, "dot", "dot"),
-    ("norm", 1, "norm", "length"),
-    ("norm2", 1, "norm2", "norm2"),
-    ("sqrt", 1, "sqrt", "sqrt"),
-    ("abs", 1, "abs", "abs"),
-    ("exp", 1, "exp", "exp"),
-    ("ln", 1, "ln", "log"),
-    ("sin", 1, "sin", "sin"),
-    ("cos", 1, "cos", "cos"),
-    ("tanh", 1, "tanh", "tanh"),
-    ("min", 2, "min", "min"),
-    ("max", 2, "max", "max"),
-    ("clamp", 3, "clamp", "clamp"),
-    ("powf", 2, "powf", "pow"),
-    ("powi", 2, "powi", "powi"),
-    ("outer", 2, "outer", "outer"),
-    ("inverse", 1, "inverse", "inverse_or_identity"),
-    ("transpose", 1, "transpose", "transpose"),
-    ("trace", 1, "trace", "trace"),
-    ("det", 1, "det", "determinant"),
-    ("identity", 0, "identity", "identity"),
-    ("zero_vector", 0, "zero_vector", "zero_vector"),
-    ("zero_matrix", 0, "zero_matrix", "zero_matrix"),
-];
-
 /// Names a formula might reach for (Rust's float methods, C's maths) that the library
 /// does not have: a call to one is an error that says so, not a missing user function.
 const NOT_IN_LIBRARY: &[&str] = &[
@@ -125,7 +98,7 @@ const NOT_IN_LIBRARY: &[&str] = &[
 ];
 
 pub fn library_names() -> String {
-    LIBRARY.iter().map(|l| l.0).collect::<Vec<_>>().join(", ")
+    crate::maths::names()
 }
 
 fn err<T>(span: impl Spanned, msg: impl std::fmt::Display) -> R<T> {
@@ -713,22 +686,27 @@ impl Translator {
             rs.push(r);
             ws.push(w);
         }
-        if let Some(lib) = LIBRARY.iter().find(|l| l.0 == name) {
-            if lib.1 != rs.len() {
+        if let Some(lib) = crate::maths::find(&name) {
+            if lib.args.len() != rs.len() {
                 return err(
                     c,
-                    format!("`{name}` takes {} argument(s), not {}", lib.1, rs.len()),
+                    format!(
+                        "`{name}` takes {} argument(s) {}, not {}",
+                        lib.args.len(),
+                        crate::maths::signature(lib),
+                        rs.len()
+                    ),
                 );
             }
-            let f = syn::Ident::new(lib.2, ident.span());
+            // The Rust function of an entry is `sph::dsl::<name>`.
+            let f = syn::Ident::new(lib.name, ident.span());
             let span = ident.span();
-            let needs_t = lib.1 == 0;
-            let call = if needs_t {
+            let call = if lib.args.is_empty() {
                 quote_spanned!(span=> ::sph::dsl::#f::<T, D>())
             } else {
                 quote_spanned!(span=> ::sph::dsl::#f(#(#rs),*))
             };
-            return Ok((call, format!("{}({})", lib.3, ws.join(", "))));
+            return Ok((call, format!("{}({})", lib.wgsl, ws.join(", "))));
         }
         if NOT_IN_LIBRARY.contains(&name.as_str()) {
             return err(

@@ -14,6 +14,10 @@
 //! prints the Rust and the WGSL generated for that declaration.
 
 mod formula;
+/// The maths library's table, shared with the runtime (which makes the WGSL prelude from it).
+#[allow(dead_code)]
+#[path = "../../sph-runtime/src/maths.rs"]
+mod maths;
 mod system;
 mod terms;
 

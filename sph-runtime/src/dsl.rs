@@ -1,7 +1,9 @@
 //! The maths library that formulas call, on the CPU. Every operator of a formula goes
 //! through these functions so that a formula that mixes kinds (a real plus a vector, say)
 //! is rejected at the user's operator with a message in the DSL's terms.
-//! The WGSL spelling of each function is in `wgsl::PRELUDE` or is a WGSL built-in.
+//! The library's table (`maths::LIBRARY`) names each function, its kinds and its WGSL (a
+//! built-in, or a prelude function that follows the one here); `gpu::maths_check` tests
+//! that both backends agree on every entry.
 
 use crate::{Matrix, Real, Vector};
 use nalgebra::SMatrix;
@@ -324,6 +326,8 @@ macro_rules! unary_real {
 }
 unary_real!(sqrt => sqrt, abs => abs, exp => exp, ln => ln, sin => sin, cos => cos, tanh => tanh);
 
+/// `b` where `b < a`, else `a` (so NaN in `a` wins, NaN in `b` does not), as the WGSL
+/// prelude's `dsl_min` (and `max`, `clamp` alike).
 #[inline(always)]
 pub fn min<T: Real>(a: T, b: T) -> T {
     if b < a {

@@ -13,6 +13,7 @@ pub mod error;
 pub mod gpu;
 pub mod integrators;
 pub mod kernel;
+pub mod maths;
 pub mod neighbors;
 pub mod periodic;
 pub mod probes;

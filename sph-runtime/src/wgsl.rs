@@ -8,34 +8,17 @@ use crate::system::{FieldInfo, FieldKind, Role};
 use crate::Kernel;
 use std::fmt::Write as _;
 
-/// Types and the maths library of the DSL in WGSL, for dimension `dim`.
+/// Types and the maths library of the DSL in WGSL, for dimension `dim`: the prelude
+/// functions of `maths::LIBRARY` (the rest are WGSL built-ins).
 pub fn prelude(dim: usize) -> String {
     let (v, m) = if dim == 2 {
         ("vec2<f32>", "mat2x2<f32>")
     } else {
         ("vec3<f32>", "mat3x3<f32>")
     };
-    let mut s = format!(
-        "alias Real = f32;\nalias VecN = {v};\nalias MatN = {m};\n\
-         fn norm2(v: VecN) -> Real {{ return dot(v, v); }}\n\
-         fn powi(x: Real, n: i32) -> Real {{\n    var r = 1.0;\n    for (var e = 0; e < abs(n); e++) {{ r = r * x; }}\n    if (n < 0) {{ return 1.0 / r; }}\n    return r;\n}}\n\
-         fn zero_vector() -> VecN {{ return VecN(); }}\n\
-         fn zero_matrix() -> MatN {{ return MatN(); }}\n"
-    );
-    if dim == 2 {
-        s.push_str(
-            "fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }\n\
-             fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }\n\
-             fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }\n\
-             fn inverse_or_identity(m: MatN) -> MatN {\n    let d = determinant(m);\n    if (!(abs(d) > 1e-12)) { return identity(); }\n    return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);\n}\n",
-        );
-    } else {
-        s.push_str(
-            "fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0); }\n\
-             fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y, a * b.z); }\n\
-             fn trace(m: MatN) -> Real { return m[0][0] + m[1][1] + m[2][2]; }\n\
-             fn inverse_or_identity(m: MatN) -> MatN {\n    let d = determinant(m);\n    if (!(abs(d) > 1e-12)) { return identity(); }\n    let adj = transpose(MatN(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])));\n    return adj * (1.0 / d);\n}\n",
-        );
+    let mut s = format!("alias Real = f32;\nalias VecN = {v};\nalias MatN = {m};\n");
+    for f in crate::maths::LIBRARY {
+        s.push_str(if dim == 2 { f.wgsl_2d } else { f.wgsl_3d });
     }
     s.push_str("struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }\n");
     s

@@ -633,7 +633,7 @@ fn rhs_evaluations(integrator: Integrator, steps: u64) -> u64 {
     steps * integrator.stages() + u64::from(integrator == Integrator::VerletKdk && steps > 0)
 }
 
-fn read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
+pub(super) fn read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
     let (tx, rx) = std::sync::mpsc::channel();
     buffer.map_async(wgpu::MapMode::Read, .., move |r| {
         let _ = tx.send(r);

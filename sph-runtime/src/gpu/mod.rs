@@ -11,6 +11,8 @@
 mod executor;
 mod layout;
 mod machinery;
+#[cfg(test)]
+mod maths_check;
 mod pipelines;
 
 pub use executor::{DeviceScene, GpuExecutor, PhaseTimes};
