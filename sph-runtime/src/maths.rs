@@ -128,20 +128,33 @@ pub const LIBRARY: &[MathsFunction] = &[
         "dsl_clamp",
         "fn dsl_clamp(x: Real, lo: Real, hi: Real) -> Real { return dsl_min(dsl_max(x, lo), hi); }\n",
     ),
-    // As C's pow, which Rust's powf is: x^0 = 1 and 1^y = 1 (NaN included), a negative
-    // base to an integer power keeps its sign, to another power is NaN. WGSL's pow is
-    // exp2(y log2(x)), NaN for any negative base and for 0^0.
+    // As C's pow, which Rust's powf is: x^0 = 1 and 1^y = 1 (NaN included), NaN else
+    // where x or y is; 0 to a negative power is infinite; a negative base to an integer
+    // power keeps the sign an odd one gives, to another power is NaN. WGSL's pow is
+    // exp2(y log2(x)): NaN for any negative base and for 0^0, and lavapipe's gives 0 for
+    // NaN^1 and 0^-1. (NaN is told by its bits: comparisons with it are not to be trusted
+    // on every driver.)
     prelude(
         "powf",
         &[R, R],
         R,
         "dsl_powf",
-        "fn dsl_powf(x: Real, y: Real) -> Real {\n\
+        "fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }\n\
+         fn dsl_powf(x: Real, y: Real) -> Real {\n\
          \x20   if (y == 0.0 || x == 1.0) { return 1.0; }\n\
+         \x20   if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }\n\
+         \x20   let zero = x - x;\n\
+         \x20   let odd = abs(y) < 16777216.0 && y == floor(y) && fract(0.5 * y) != 0.0;\n\
+         \x20   if (x == 0.0) {\n\
+         \x20       var r = 0.0;\n\
+         \x20       if (y < 0.0) { r = 1.0 / abs(zero); }\n\
+         \x20       if (odd && (bitcast<u32>(x) & 0x80000000u) != 0u) { r = -r; }\n\
+         \x20       return r;\n\
+         \x20   }\n\
          \x20   let r = pow(abs(x), y);\n\
          \x20   if (x < 0.0) {\n\
-         \x20       if (y != floor(y)) { let z = x - x; return z / z; }\n\
-         \x20       if (fract(0.5 * y) != 0.0) { return -r; }\n\
+         \x20       if (y != floor(y)) { return zero / zero; }\n\
+         \x20       if (odd) { return -r; }\n\
          \x20   }\n\
          \x20   return r;\n}\n",
     ),
@@ -232,7 +245,11 @@ pub fn find(name: &str) -> Option<&'static MathsFunction> {
 
 /// The library's names, for messages.
 pub fn names() -> String {
-    LIBRARY.iter().map(|f| f.name).collect::<Vec<_>>().join(", ")
+    LIBRARY
+        .iter()
+        .map(|f| f.name)
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// How an argument list reads in a message: `(Vector, Vector)`.

@@ -462,15 +462,18 @@ pub fn integrate_module(
             true,
         ));
     }
-    let head = |name: &str| {
+    let entry = |name: &str| {
         format!(
             "@compute @workgroup_size(64)\nfn {name}({ENTRY_ARGS}) {{\n    let i = {PARTICLE_INDEX};\n    if (i >= A_meta[0]) {{ return; }}\n    let dt = control.dt;\n"
         )
     };
+    // A step not taken (dt = 0: after the landing, or a step size that failed) moves
+    // nothing: x + 0 * rate is x, but not where a rate is NaN.
+    let head = |name: &str| format!("{}    if (dt == 0.0) {{ return; }}\n", entry(name));
     // Kick: every integrated field but the position; drift: the position.
     let pos = fields.iter().position(|f| f.role == Role::Position);
-    for (entry, factor) in [("kick_full", "1.0"), ("kick_half", "0.5")] {
-        s.push_str(&head(entry));
+    for (name, factor) in [("kick_full", "1.0"), ("kick_half", "0.5")] {
+        s.push_str(&head(name));
         for &(f, rate) in &integrated {
             if Some(f) != pos {
                 let (n, d) = (fields[f].name, fields[rate].name);
@@ -503,8 +506,8 @@ pub fn integrate_module(
     // (dt = 0, after the landing) evaluate once more; the rates the evaluation writes
     // are kept in the registers around it, so the next step sees the rates it would
     // have seen without the idle steps.
-    for (entry, keep) in [("keep_rates", true), ("restore_rates", false)] {
-        s.push_str(&head(entry));
+    for (name, keep) in [("keep_rates", true), ("restore_rates", false)] {
+        s.push_str(&entry(name));
         s.push_str("    if (dt != 0.0) { return; }\n");
         for &(f, rate) in &computed {
             let (register, rate) = (format!("k_{}", fields[f].name), fields[rate].name);

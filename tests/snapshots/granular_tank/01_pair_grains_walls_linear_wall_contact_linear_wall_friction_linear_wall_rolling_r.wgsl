@@ -3,22 +3,45 @@ alias Real = f32;
 alias VecN = vec2<f32>;
 alias MatN = mat2x2<f32>;
 fn norm2(v: VecN) -> Real { return dot(v, v); }
+fn dsl_min(a: Real, b: Real) -> Real { return select(a, b, b < a); }
+fn dsl_max(a: Real, b: Real) -> Real { return select(a, b, b > a); }
+fn dsl_clamp(x: Real, lo: Real, hi: Real) -> Real { return dsl_min(dsl_max(x, lo), hi); }
+fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
+fn dsl_powf(x: Real, y: Real) -> Real {
+    if (y == 0.0 || x == 1.0) { return 1.0; }
+    if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }
+    let zero = x - x;
+    let odd = abs(y) < 16777216.0 && y == floor(y) && fract(0.5 * y) != 0.0;
+    if (x == 0.0) {
+        var r = 0.0;
+        if (y < 0.0) { r = 1.0 / abs(zero); }
+        if (odd && (bitcast<u32>(x) & 0x80000000u) != 0u) { r = -r; }
+        return r;
+    }
+    let r = pow(abs(x), y);
+    if (x < 0.0) {
+        if (y != floor(y)) { return zero / zero; }
+        if (odd) { return -r; }
+    }
+    return r;
+}
 fn powi(x: Real, n: i32) -> Real {
     var r = 1.0;
     for (var e = 0; e < abs(n); e++) { r = r * x; }
     if (n < 0) { return 1.0 / r; }
     return r;
 }
-fn zero_vector() -> VecN { return VecN(); }
-fn zero_matrix() -> MatN { return MatN(); }
-fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
 fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }
-fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
 fn inverse_or_identity(m: MatN) -> MatN {
-    let d = determinant(m);
+    let d = dsl_det(m);
     if (!(abs(d) > 1e-12)) { return identity(); }
     return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);
 }
+fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
+fn dsl_det(m: MatN) -> Real { return m[0][0] * m[1][1] - m[1][0] * m[0][1]; }
+fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
+fn zero_vector() -> VecN { return VecN(); }
+fn zero_matrix() -> MatN { return MatN(); }
 struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
 struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real, inv_cell: Real, table_mask: u32, pad0: u32, pad1: u32 }
 @group(0) @binding(0) var<storage, read_write> A_data: array<f32>;
@@ -65,10 +88,10 @@ fn B_t2(i: u32) -> VecN { let o = B_meta[4u] + 2u * i; return VecN(B_data[o + 0u
 fn B_half(i: u32) -> Real { let o = B_meta[5u]; return Real(B_data[o + 0u]); }
 struct AccA { d_v: VecN, d_spin: MatN }
 fn wendland_c2_shape(l_q: Real) -> Real {
-    return (powi(max((1.0 - (0.5 * l_q)), 0.0), 4) * (((2.0 * l_q) + 1.0)));
+    return (powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 4) * (((2.0 * l_q) + 1.0)));
 }
 fn wendland_c2_derivative(l_q: Real) -> Real {
-    return (((-5.0) * l_q) * powi(max((1.0 - (0.5 * l_q)), 0.0), 3));
+    return (((-5.0) * l_q) * powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 3));
 }
 fn linear_normal_force(l_overlap: Real, l_rate: Real, l_m_eff: Real, l_stiffness: Real, l_zeta: Real) -> Real {
     return ((l_stiffness * l_overlap) + (((2.0 * l_zeta) * sqrt((l_m_eff * l_stiffness))) * l_rate));
@@ -84,16 +107,16 @@ fn tile_overlap(l_r_ab: VecN, l_normal: VecN, l_t1: VecN, l_t2: VecN, l_half: Re
 }
 fn coulomb_friction(l_v_t: VecN, l_normal_force: Real, l_m_eff: Real, l_eta_t: Real, l_mu: Real) -> VecN {
     let l_slip = length(l_v_t);
-    let l_force = min(((l_m_eff * l_eta_t) * l_slip), (l_mu * max(l_normal_force, 0.0)));
-    return (((0.0 - (l_force / max(l_slip, 1e-30)))) * l_v_t);
+    let l_force = dsl_min(((l_m_eff * l_eta_t) * l_slip), (l_mu * dsl_max(l_normal_force, 0.0)));
+    return (((0.0 - (l_force / dsl_max(l_slip, 1e-30)))) * l_v_t);
 }
 fn spin_rate(l_d: VecN, l_f: VecN, l_inertia: Real) -> MatN {
     return (((1.0 / l_inertia)) * ((outer(l_f, l_d) - outer(l_d, l_f))));
 }
 fn rolling_rate(l_w_rel: MatN, l_normal_force: Real, l_r_eff: Real, l_inertia: Real, l_eta_t: Real, l_mu_r: Real) -> MatN {
     let l_omega = sqrt((0.5 * trace((transpose(l_w_rel) * l_w_rel))));
-    let l_torque = min(((l_inertia * l_eta_t) * l_omega), ((l_mu_r * l_r_eff) * max(l_normal_force, 0.0)));
-    return (((0.0 - (l_torque / ((l_inertia * max(l_omega, 1e-30)))))) * l_w_rel);
+    let l_torque = dsl_min(((l_inertia * l_eta_t) * l_omega), ((l_mu_r * l_r_eff) * dsl_max(l_normal_force, 0.0)));
+    return (((0.0 - (l_torque / ((l_inertia * dsl_max(l_omega, 1e-30)))))) * l_w_rel);
 }
 fn pair_linear_wall_contact(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_overlap = tile_overlap(k.r_ab, B_normal(j), B_t1(j), B_t2(j), B_half(j), A_radius(i));

@@ -3,22 +3,45 @@ alias Real = f32;
 alias VecN = vec2<f32>;
 alias MatN = mat2x2<f32>;
 fn norm2(v: VecN) -> Real { return dot(v, v); }
+fn dsl_min(a: Real, b: Real) -> Real { return select(a, b, b < a); }
+fn dsl_max(a: Real, b: Real) -> Real { return select(a, b, b > a); }
+fn dsl_clamp(x: Real, lo: Real, hi: Real) -> Real { return dsl_min(dsl_max(x, lo), hi); }
+fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
+fn dsl_powf(x: Real, y: Real) -> Real {
+    if (y == 0.0 || x == 1.0) { return 1.0; }
+    if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }
+    let zero = x - x;
+    let odd = abs(y) < 16777216.0 && y == floor(y) && fract(0.5 * y) != 0.0;
+    if (x == 0.0) {
+        var r = 0.0;
+        if (y < 0.0) { r = 1.0 / abs(zero); }
+        if (odd && (bitcast<u32>(x) & 0x80000000u) != 0u) { r = -r; }
+        return r;
+    }
+    let r = pow(abs(x), y);
+    if (x < 0.0) {
+        if (y != floor(y)) { return zero / zero; }
+        if (odd) { return -r; }
+    }
+    return r;
+}
 fn powi(x: Real, n: i32) -> Real {
     var r = 1.0;
     for (var e = 0; e < abs(n); e++) { r = r * x; }
     if (n < 0) { return 1.0 / r; }
     return r;
 }
-fn zero_vector() -> VecN { return VecN(); }
-fn zero_matrix() -> MatN { return MatN(); }
-fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
 fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }
-fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
 fn inverse_or_identity(m: MatN) -> MatN {
-    let d = determinant(m);
+    let d = dsl_det(m);
     if (!(abs(d) > 1e-12)) { return identity(); }
     return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);
 }
+fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
+fn dsl_det(m: MatN) -> Real { return m[0][0] * m[1][1] - m[1][0] * m[0][1]; }
+fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
+fn zero_vector() -> VecN { return VecN(); }
+fn zero_matrix() -> MatN { return MatN(); }
 struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
 @group(0) @binding(0) var<storage, read_write> A_data: array<f32>;
 @group(0) @binding(1) var<storage, read> A_meta: array<u32>;

@@ -3,22 +3,45 @@ alias Real = f32;
 alias VecN = vec2<f32>;
 alias MatN = mat2x2<f32>;
 fn norm2(v: VecN) -> Real { return dot(v, v); }
+fn dsl_min(a: Real, b: Real) -> Real { return select(a, b, b < a); }
+fn dsl_max(a: Real, b: Real) -> Real { return select(a, b, b > a); }
+fn dsl_clamp(x: Real, lo: Real, hi: Real) -> Real { return dsl_min(dsl_max(x, lo), hi); }
+fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
+fn dsl_powf(x: Real, y: Real) -> Real {
+    if (y == 0.0 || x == 1.0) { return 1.0; }
+    if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }
+    let zero = x - x;
+    let odd = abs(y) < 16777216.0 && y == floor(y) && fract(0.5 * y) != 0.0;
+    if (x == 0.0) {
+        var r = 0.0;
+        if (y < 0.0) { r = 1.0 / abs(zero); }
+        if (odd && (bitcast<u32>(x) & 0x80000000u) != 0u) { r = -r; }
+        return r;
+    }
+    let r = pow(abs(x), y);
+    if (x < 0.0) {
+        if (y != floor(y)) { return zero / zero; }
+        if (odd) { return -r; }
+    }
+    return r;
+}
 fn powi(x: Real, n: i32) -> Real {
     var r = 1.0;
     for (var e = 0; e < abs(n); e++) { r = r * x; }
     if (n < 0) { return 1.0 / r; }
     return r;
 }
-fn zero_vector() -> VecN { return VecN(); }
-fn zero_matrix() -> MatN { return MatN(); }
-fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
 fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }
-fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
 fn inverse_or_identity(m: MatN) -> MatN {
-    let d = determinant(m);
+    let d = dsl_det(m);
     if (!(abs(d) > 1e-12)) { return identity(); }
     return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);
 }
+fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
+fn dsl_det(m: MatN) -> Real { return m[0][0] * m[1][1] - m[1][0] * m[0][1]; }
+fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
+fn zero_vector() -> VecN { return VecN(); }
+fn zero_matrix() -> MatN { return MatN(); }
 struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
 struct StepControl {
     dt: f32, remaining: f32, step: u32, landed: u32,
@@ -59,9 +82,9 @@ fn step_limit_fluid_step(i: u32, k: Step) -> Real {
     let l_acoustic = ((k.cfl * k.h) / ((A_c0(i) + length(A_v(i)))));
     let l_g = length(A_g(i));
     let l_body = select(l_acoustic, (0.25 * sqrt((k.h / l_g))), (l_g > 0.0));
-    let l_nu = max(A_nu(i), (((A_alpha(i) * k.h) * A_c0(i)) / 8.0));
+    let l_nu = dsl_max(A_nu(i), (((A_alpha(i) * k.h) * A_c0(i)) / 8.0));
     let l_viscous = select(l_acoustic, (((0.125 * k.h) * k.h) / l_nu), (l_nu > 0.0));
-    return min(l_acoustic, min(l_body, l_viscous));
+    return dsl_min(l_acoustic, dsl_min(l_body, l_viscous));
 }
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>, @builtin(local_invocation_index) l: u32) {
@@ -69,7 +92,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     var s = bitcast<f32>(2139095039u);
     if (i < A_meta[0]) {
         let b = step_limit_fluid_step(i, Step(control.h, control.cfl));
-        s = select(0.0, b, b > 0.0);
+        let nan = (bitcast<u32>(b) & 0x7fffffffu) > 0x7f800000u;
+        s = select(b, 0.0, nan || b <= 0.0);
     }
     red[l] = s;
     workgroupBarrier();
