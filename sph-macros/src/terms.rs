@@ -98,6 +98,32 @@ fn check_plain(f: &ItemFn) -> syn::Result<()> {
     Ok(())
 }
 
+/// The type a term is named by: its function's name in camel case (`continuity` gives
+/// `Continuity`), at the function's name.
+fn term_name(f: &ItemFn) -> syn::Ident {
+    format_ident!(
+        "{}",
+        camel(&f.sig.ident.to_string()),
+        span = f.sig.ident.span()
+    )
+}
+
+/// The term's type, with the function's docs and visibility, and its trait impls.
+fn term_item(
+    f: &ItemFn,
+    name: &syn::Ident,
+    impls: impl Iterator<Item = TokenStream>,
+) -> TokenStream {
+    let vis = &f.vis;
+    let docs = f.attrs.iter().filter(|a| a.path().is_ident("doc"));
+    quote! {
+        #(#docs)*
+        #[derive(Clone, Copy, Debug, Default)]
+        #vis struct #name;
+        #(#impls)*
+    }
+}
+
 pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     check_plain(&f)?;
     let args: Vec<&FnArg> = f.sig.inputs.iter().collect();
@@ -135,13 +161,7 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     let uses_w = u.pair.contains("w");
     let uses_dw = u.pair.contains("dw") || u.pair.contains("grad_w");
     let deps = function_deps(&u.functions);
-    let sname = format_ident!("{}", camel(&fname), span = f.sig.ident.span());
-    let vis = &f.vis;
-    let docs: Vec<_> = f
-        .attrs
-        .iter()
-        .filter(|a| a.path().is_ident("doc"))
-        .collect();
+    let sname = term_name(&f);
     let combos = a_types
         .iter()
         .flat_map(|a| b_types.iter().map(move |b| (a, b)));
@@ -190,11 +210,9 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     } else {
         quote!()
     };
+    let item = term_item(&f, &sname, impls);
     Ok(quote! {
-        #(#docs)*
-        #[derive(Clone, Copy, Debug, Default)]
-        #vis struct #sname;
-        #(#impls)*
+        #item
         #reference_check
     })
 }
@@ -242,13 +260,7 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
     let u = &tr.usage;
     let (reads, writes) = (str_list(&u.reads_a), str_list(&u.writes_a));
     let deps = function_deps(&u.functions);
-    let sname = format_ident!("{}", camel(&fname), span = f.sig.ident.span());
-    let vis = &f.vis;
-    let docs: Vec<_> = f
-        .attrs
-        .iter()
-        .filter(|a| a.path().is_ident("doc"))
-        .collect();
+    let sname = term_name(&f);
     let impls = a_types.iter().map(|a_ty| {
         quote! {
             impl<T: ::sph::Real, const D: usize> ::sph::UpdateTerm<T, D, #a_ty> for #sname {
@@ -265,12 +277,7 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
             }
         }
     });
-    Ok(quote! {
-        #(#docs)*
-        #[derive(Clone, Copy, Debug, Default)]
-        #vis struct #sname;
-        #(#impls)*
-    })
+    Ok(term_item(&f, &sname, impls))
 }
 
 /// `fn name(a: &System, k: &Step) -> Real`: a bound on the step size at one particle; the
@@ -320,13 +327,7 @@ pub fn step_limit(f: ItemFn) -> syn::Result<TokenStream> {
     let wgsl = format!("fn step_limit_{fname}(i: u32, k: Step) -> Real {{\n{wgsl_body}}}\n");
     let reads = str_list(&tr.usage.reads_a);
     let deps = function_deps(&tr.usage.functions);
-    let sname = format_ident!("{}", camel(&fname), span = f.sig.ident.span());
-    let vis = &f.vis;
-    let docs: Vec<_> = f
-        .attrs
-        .iter()
-        .filter(|a| a.path().is_ident("doc"))
-        .collect();
+    let sname = term_name(&f);
     let impls = a_types.iter().map(|a_ty| {
         quote! {
             impl<T: ::sph::Real, const D: usize> ::sph::StepLimitTerm<T, D, #a_ty> for #sname {
@@ -346,12 +347,7 @@ pub fn step_limit(f: ItemFn) -> syn::Result<TokenStream> {
             }
         }
     });
-    Ok(quote! {
-        #(#docs)*
-        #[derive(Clone, Copy, Debug, Default)]
-        #vis struct #sname;
-        #(#impls)*
-    })
+    Ok(term_item(&f, &sname, impls))
 }
 
 pub fn function(f: ItemFn) -> syn::Result<TokenStream> {

@@ -36,22 +36,17 @@ pub struct MathsFunction {
 
 use MathsKind::{Integer as I, Matrix as M, Real as R, Vector as V};
 
+/// An entry WGSL has built in.
 const fn builtin(
     name: &'static str,
     args: &'static [MathsKind],
     result: MathsKind,
     wgsl: &'static str,
 ) -> MathsFunction {
-    MathsFunction {
-        name,
-        args,
-        result,
-        wgsl,
-        wgsl_2d: "",
-        wgsl_3d: "",
-    }
+    by_dimension(name, args, result, wgsl, "", "")
 }
 
+/// An entry with a prelude function, the same text in 2D and in 3D.
 const fn prelude(
     name: &'static str,
     args: &'static [MathsKind],
@@ -59,14 +54,7 @@ const fn prelude(
     wgsl: &'static str,
     both: &'static str,
 ) -> MathsFunction {
-    MathsFunction {
-        name,
-        args,
-        result,
-        wgsl,
-        wgsl_2d: both,
-        wgsl_3d: both,
-    }
+    by_dimension(name, args, result, wgsl, both, both)
 }
 
 const fn by_dimension(
