@@ -385,6 +385,8 @@ pub struct Rod {
     pub m: Real,
     #[param]
     pub kappa: Real,
+    #[aux]
+    pub flux: Real,
 }
 
 #[sph::update]
@@ -395,6 +397,12 @@ pub fn cooling(a: &mut Rod) {
 #[sph::step_limit]
 pub fn cooling_step(a: &Rod, k: &Step) -> Real {
     k.cfl * a.m / a.kappa
+}
+
+/// A bound from a computed field no pass computes.
+#[sph::step_limit]
+pub fn flux_step(a: &Rod, k: &Step) -> Real {
+    k.cfl / a.flux
 }
 
 /// Two rods of 200 particles, the least bound at particle `least_at` of the second.
@@ -449,6 +457,15 @@ fn step_limits_bound_the_step<T: sph::Real>(backend: sph::integrators::Backend) 
     assert!(close(second.max_dt, 1e-3), "{second:?}");
     let e = run(StepSize::cfl(0.5), 0.0, 5e-3).unwrap_err().to_string();
     assert!(e.contains("step size became 0"), "{e}");
+    // A limit that reads a computed field no pass writes is refused at prepare.
+    let mut scene = rods::<T>(1e-3, 150);
+    let first = scene.handle::<Rod<T, 2>>(0).unwrap();
+    scene.step_limit(first, FluxStep);
+    let e = scene.prepare().unwrap_err().to_string();
+    assert!(
+        e.contains("step limit `flux_step` of `first` reads `flux`, which no pass writes"),
+        "{e}"
+    );
 }
 
 on_both_backends!(step_limits_bound_the_step);

@@ -199,6 +199,26 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             }
             written[u.a] |= mask_of(self.slots[u.a].system.fields(), &u.writes);
         }
+        // A step limit sees the state after a whole evaluation.
+        for l in &self.step_limits {
+            let s = l.system();
+            let fields = self.slots[s].system.fields();
+            for name in l.reads() {
+                let Some(i) = fields.iter().position(|f| f.name == *name) else {
+                    continue;
+                };
+                let f = &fields[i];
+                let computed = matches!(f.role, Role::Aux | Role::Advection) && !f.or_zero;
+                if computed && written[s] & (1 << i) == 0 {
+                    return input(format!(
+                        "the step limit `{}` of `{}` reads `{name}`, which no pass writes: add \
+                         the pass that computes it, or declare it `#[aux(or_zero)]`",
+                        l.name(),
+                        self.slots[s].name
+                    ));
+                }
+            }
+        }
         Ok(())
     }
 
