@@ -120,15 +120,13 @@ pub const LIBRARY: &[MathsFunction] = &[
     // where x or y is; 0 to a negative power is infinite; a negative base to an integer
     // power keeps the sign an odd one gives, to another power is NaN. WGSL's pow is
     // exp2(y log2(x)): NaN for any negative base and for 0^0, and lavapipe's gives 0 for
-    // NaN^1 and 0^-1. (NaN is told by its bits: comparisons with it are not to be trusted
-    // on every driver.)
+    // NaN^1 and 0^-1. (NaN is told by its bits, the prelude's `dsl_is_nan`.)
     prelude(
         "powf",
         &[R, R],
         R,
         "dsl_powf",
-        "fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }\n\
-         fn dsl_powf(x: Real, y: Real) -> Real {\n\
+        "fn dsl_powf(x: Real, y: Real) -> Real {\n\
          \x20   if (y == 0.0 || x == 1.0) { return 1.0; }\n\
          \x20   if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }\n\
          \x20   let zero = x - x;\n\

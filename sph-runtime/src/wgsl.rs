@@ -17,6 +17,10 @@ pub fn prelude(dim: usize) -> String {
         ("vec3<f32>", "mat3x3<f32>")
     };
     let mut s = format!("alias Real = f32;\nalias VecN = {v};\nalias MatN = {m};\n");
+    // NaN told by its bits: a comparison with NaN is not to be trusted on every driver.
+    s.push_str(
+        "fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }\n",
+    );
     for f in crate::maths::LIBRARY {
         s.push_str(if dim == 2 { f.wgsl_2d } else { f.wgsl_3d });
     }
@@ -202,11 +206,7 @@ pub fn pair_module<K: Kernel>(
     s.push_str(&acc_struct(a));
     let mut kf = Vec::new();
     K::wgsl(&mut kf);
-    for f in kf.iter().chain(functions.iter()) {
-        if !s.contains(f) {
-            s.push_str(f);
-        }
-    }
+    push_once(&mut s, kf.iter().chain(functions));
     for t in terms {
         s.push_str(t);
     }
@@ -281,6 +281,15 @@ fn pair_geometry<K: Kernel>(pad: &str) -> String {
     )
 }
 
+/// Appends each WGSL function not in `s` yet (a function two terms call, once).
+fn push_once<'a>(s: &mut String, sources: impl Iterator<Item = &'a &'a str>) {
+    for f in sources {
+        if !s.contains(*f) {
+            s.push_str(f);
+        }
+    }
+}
+
 /// The compute module of an update pass.
 pub fn update_module(
     dim: usize,
@@ -295,11 +304,7 @@ pub fn update_module(
          @group(0) @binding(1) var<storage, read> A_meta: array<u32>;\n",
     );
     s.push_str(&accessors("A", "A", a, dim, true));
-    for f in functions.iter().chain(terms.iter()) {
-        if !s.contains(f) {
-            s.push_str(f);
-        }
-    }
+    push_once(&mut s, functions.iter().chain(terms));
     let calls: String = names
         .iter()
         .map(|n| format!("    update_{n}(i);\n"))
@@ -319,8 +324,7 @@ pub const NO_BOUND_BITS: u32 = 0x7f7f_ffff;
 /// The compute module of one step limit: each workgroup reduces its particles' bounds to
 /// the least, and the least of those goes into `least` (non-negative floats order as
 /// their bits; a bound that is not a positive number counts as 0, a failed step). NaN is
-/// told by its bits: a comparison with NaN is not to be trusted on every driver (Mesa's
-/// lavapipe let one through).
+/// told by its bits (`dsl_is_nan`: Mesa's lavapipe let a NaN through `b > 0`).
 pub fn step_limit_module(
     dim: usize,
     a: &[FieldInfo],
@@ -339,11 +343,7 @@ pub fn step_limit_module(
          var<workgroup> red: array<f32, 64>;\n",
     );
     s.push_str(&accessors("A", "A", a, dim, false));
-    for f in functions.iter().chain(std::iter::once(&term)) {
-        if !s.contains(f) {
-            s.push_str(f);
-        }
-    }
+    push_once(&mut s, functions.iter().chain([&term]));
     let _ = write!(
         s,
         "@compute @workgroup_size(64)\n\
@@ -352,8 +352,7 @@ pub fn step_limit_module(
          \x20   var s = bitcast<f32>({NO_BOUND_BITS}u);\n\
          \x20   if (i < A_meta[0]) {{\n\
          \x20       let b = step_limit_{name}(i, Step(control.h, control.cfl));\n\
-         \x20       let nan = (bitcast<u32>(b) & 0x7fffffffu) > 0x7f800000u;\n\
-         \x20       s = select(b, 0.0, nan || b <= 0.0);\n\
+         \x20       s = select(b, 0.0, dsl_is_nan(b) || b <= 0.0);\n\
          \x20   }}\n\
          \x20   red[l] = s;\n\
          \x20   workgroupBarrier();\n\

@@ -4,7 +4,7 @@
 //! with large deformation: the test of tensile clumping at a stretching surface.
 
 use super::cases::{run_scene, RunOptions};
-use super::fluid::{add_wcsph, alpha_viscosity, DensityDiffusion, FluidTerms, TaitFluid};
+use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
 use super::taylor_green::min_pair_distance;
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
@@ -50,15 +50,6 @@ impl EllipticDropSetup {
 
     pub fn spacing(&self) -> f64 {
         self.radius / self.particles_per_radius as f64
-    }
-
-    /// Kinematic viscosity of the artificial viscosity (2D), for the step size.
-    pub fn viscosity(&self) -> f64 {
-        alpha_viscosity(
-            self.alpha,
-            self.smoothing_factor * self.spacing(),
-            self.sound_speed,
-        )
     }
 
     pub fn build<T: Real, K: Kernel>(&self) -> Result<EllipticDropScene<T, K>> {

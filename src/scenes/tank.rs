@@ -93,11 +93,6 @@ impl TankSetup {
     pub fn smoothing_length(&self) -> f64 {
         self.smoothing_factor * self.spacing
     }
-
-    /// Kinematic viscosity of the artificial viscosity (2D), for the step size.
-    pub fn viscosity(&self) -> f64 {
-        alpha_viscosity(self.alpha, self.smoothing_length(), self.sound_speed)
-    }
 }
 
 pub const MARTIN_MOYCE_A: f64 = 0.05715;

@@ -39,11 +39,6 @@ impl ElasticMaterial {
             e / (2.0 * (1.0 + nu)),
         )
     }
-    /// The P-wave speed sqrt(E (1 - nu) / (rho (1 + nu)(1 - 2 nu))), for the step size.
-    pub fn sound_speed(&self) -> f64 {
-        let (e, nu) = (self.young, self.poisson);
-        (e * (1.0 - nu) / (self.density * (1.0 + nu) * (1.0 - 2.0 * nu))).sqrt()
-    }
 }
 
 /// What a solid is made of and how it is held.

@@ -101,8 +101,6 @@ pub struct DeviceScene {
     integrator: Integrator,
     fresh: bool,
     grids_built: bool,
-    /// Whether the current batch's rule applies the step limits (`StepSize::limits`).
-    limits: bool,
 }
 
 /// What the device reports after a batch.
@@ -352,7 +350,6 @@ impl DeviceScene {
             integrator,
             fresh: false,
             grids_built: false,
-            limits: true,
         })
     }
 
@@ -391,12 +388,13 @@ impl DeviceScene {
         }
     }
 
-    /// One step: its size from the current state, the integrator's stages, the watchdog.
-    fn encode_step(&mut self, rec: &mut Recorder<'_>) {
+    /// One step: its size from the current state (`limits`: whether the rule applies the
+    /// step limits), the integrator's stages, the watchdog.
+    fn encode_step(&mut self, rec: &mut Recorder<'_>, limits: bool) {
         rec.phase(Phase::Integration);
         {
             let mut pass = rec.encoder.begin_compute_pass(&Default::default());
-            self.step.encode_step_size(&mut pass, self.limits);
+            self.step.encode_step_size(&mut pass, limits);
         }
         match self.integrator {
             Integrator::SymplecticEuler => {
@@ -430,8 +428,7 @@ impl DeviceScene {
     }
 
     /// Sets the control for a batch of steps of the rule `step`.
-    fn start_batch(&mut self, step: &StepSize, h: f64, remaining: f64) {
-        self.limits = step.limits;
+    fn start_batch(&self, step: &StepSize, h: f64, remaining: f64) {
         let control = ControlInit {
             remaining: remaining as f32,
             cfl: step.cfl.min(f32::MAX as f64) as f32,
@@ -454,7 +451,7 @@ impl DeviceScene {
         self.start_batch(step, h, remaining);
         let mut rec = Recorder::new(gpu, false);
         for _ in 0..steps.clamp(1, MAX_BATCH) {
-            self.encode_step(&mut rec);
+            self.encode_step(&mut rec, step.limits);
         }
         let n = self.systems.len() as u64;
         rec.encoder
@@ -556,7 +553,7 @@ impl DeviceScene {
             p.0 = PhaseTimes::default();
         }
         for _ in 0..steps {
-            self.encode_step(&mut rec);
+            self.encode_step(&mut rec, step.limits);
         }
         rec.flush();
         rec.profile.map(|p| p.0).unwrap_or_default()

@@ -217,7 +217,7 @@ const STEP: &str = r#"
 fn step_size() {
     let s = control.step;
     var dt = min(bitcast<f32>(atomicLoad(&least[0])), control.dt_limit);
-    atomicStore(&least[0], NO_BOUND_BITSu);
+    atomicStore(&least[0], NO_BOUND_BITS);
     var bad = false;
     for (var k = 0u; k < control.systems; k++) {
         bad = bad || atomicLoad(&status[2u * k]) != 0xffffffffu;
@@ -278,10 +278,7 @@ impl StepMachinery {
         let step = Kernels::new(
             dev,
             "step size",
-            &format!(
-                "{STEP_CONTROL}{}",
-                STEP.replace("NO_BOUND_BITS", &NO_BOUND_BITS.to_string())
-            ),
+            &format!("{STEP_CONTROL}const NO_BOUND_BITS: u32 = {NO_BOUND_BITS}u;\n{STEP}"),
             &["step_size"],
             &[
                 (Binding::ReadWrite, &control),

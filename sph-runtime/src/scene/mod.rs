@@ -454,11 +454,4 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         let [fastest, accelerated] = best;
         (fastest, accelerated)
     }
-
-    pub fn max_speed(&self) -> T {
-        self.slots
-            .iter()
-            .map(|s| s.system.max_speed())
-            .fold(T::zero(), |a, b| if b > a { b } else { a })
-    }
 }

@@ -48,12 +48,7 @@ where
 /// zero, negative) gives 0, which the driver refuses as a step.
 pub(crate) fn least<T: Real>(a: T, b: T) -> T {
     let clean = |x: T| if x > T::zero() { x } else { T::zero() };
-    let (a, b) = (clean(a), clean(b));
-    if b < a {
-        b
-    } else {
-        a
-    }
+    crate::dsl::min(clean(a), clean(b))
 }
 
 impl<T: Real, const D: usize, K: crate::Kernel> super::Scene<T, D, K> {
@@ -64,13 +59,12 @@ impl<T: Real, const D: usize, K: crate::Kernel> super::Scene<T, D, K> {
         if self.prepare().is_err() {
             return f64::NAN;
         }
-        let limits = std::mem::take(&mut self.step_limits);
-        let dt = limits
+        let slots = &mut self.slots;
+        self.step_limits
             .iter()
-            .map(|l| l.least(&mut self.slots, &k))
-            .fold(T::of(f64::INFINITY), least);
-        self.step_limits = limits;
-        dt.f64()
+            .map(|l| l.least(slots, &k))
+            .fold(T::of(f64::INFINITY), least)
+            .f64()
     }
 
     /// The names of the step limits, each with its system (`fluid: fluid_step`).

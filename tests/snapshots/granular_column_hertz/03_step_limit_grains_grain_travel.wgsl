@@ -2,11 +2,11 @@
 alias Real = f32;
 alias VecN = vec3<f32>;
 alias MatN = mat3x3<f32>;
+fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
 fn norm2(v: VecN) -> Real { return dot(v, v); }
 fn dsl_min(a: Real, b: Real) -> Real { return select(a, b, b < a); }
 fn dsl_max(a: Real, b: Real) -> Real { return select(a, b, b > a); }
 fn dsl_clamp(x: Real, lo: Real, hi: Real) -> Real { return dsl_min(dsl_max(x, lo), hi); }
-fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
 fn dsl_powf(x: Real, y: Real) -> Real {
     if (y == 0.0 || x == 1.0) { return 1.0; }
     if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }
@@ -84,8 +84,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     var s = bitcast<f32>(2139095039u);
     if (i < A_meta[0]) {
         let b = step_limit_grain_travel(i, Step(control.h, control.cfl));
-        let nan = (bitcast<u32>(b) & 0x7fffffffu) > 0x7f800000u;
-        s = select(b, 0.0, nan || b <= 0.0);
+        s = select(b, 0.0, dsl_is_nan(b) || b <= 0.0);
     }
     red[l] = s;
     workgroupBarrier();

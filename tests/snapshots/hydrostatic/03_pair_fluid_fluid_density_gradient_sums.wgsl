@@ -2,11 +2,11 @@
 alias Real = f32;
 alias VecN = vec2<f32>;
 alias MatN = mat2x2<f32>;
+fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
 fn norm2(v: VecN) -> Real { return dot(v, v); }
 fn dsl_min(a: Real, b: Real) -> Real { return select(a, b, b < a); }
 fn dsl_max(a: Real, b: Real) -> Real { return select(a, b, b > a); }
 fn dsl_clamp(x: Real, lo: Real, hi: Real) -> Real { return dsl_min(dsl_max(x, lo), hi); }
-fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
 fn dsl_powf(x: Real, y: Real) -> Real {
     if (y == 0.0 || x == 1.0) { return 1.0; }
     if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }

@@ -2,11 +2,11 @@
 alias Real = f32;
 alias VecN = vec2<f32>;
 alias MatN = mat2x2<f32>;
+fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
 fn norm2(v: VecN) -> Real { return dot(v, v); }
 fn dsl_min(a: Real, b: Real) -> Real { return select(a, b, b < a); }
 fn dsl_max(a: Real, b: Real) -> Real { return select(a, b, b > a); }
 fn dsl_clamp(x: Real, lo: Real, hi: Real) -> Real { return dsl_min(dsl_max(x, lo), hi); }
-fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
 fn dsl_powf(x: Real, y: Real) -> Real {
     if (y == 0.0 || x == 1.0) { return 1.0; }
     if (dsl_is_nan(x) || dsl_is_nan(y)) { return x + y; }
@@ -78,10 +78,13 @@ fn A_tv_time(i: u32) -> Real { let o = A_meta[21u]; return Real(A_data[o + 0u]);
 fn A_g(i: u32) -> VecN { let o = A_meta[22u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_d_v(i: u32) -> VecN { let o = A_meta[23u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_d_rho(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn body_force_step(l_h: Real, l_g: VecN, l_otherwise: Real) -> Real {
+    let l_magnitude = length(l_g);
+    return select(l_otherwise, (0.25 * sqrt((l_h / l_magnitude))), (l_magnitude > 0.0));
+}
 fn step_limit_fluid_step(i: u32, k: Step) -> Real {
     let l_acoustic = ((k.cfl * k.h) / ((A_c0(i) + length(A_v(i)))));
-    let l_g = length(A_g(i));
-    let l_body = select(l_acoustic, (0.25 * sqrt((k.h / l_g))), (l_g > 0.0));
+    let l_body = body_force_step(k.h, A_g(i), l_acoustic);
     let l_nu = dsl_max(A_nu(i), (((A_alpha(i) * k.h) * A_c0(i)) / 8.0));
     let l_viscous = select(l_acoustic, (((0.125 * k.h) * k.h) / l_nu), (l_nu > 0.0));
     return dsl_min(l_acoustic, dsl_min(l_body, l_viscous));
@@ -92,8 +95,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     var s = bitcast<f32>(2139095039u);
     if (i < A_meta[0]) {
         let b = step_limit_fluid_step(i, Step(control.h, control.cfl));
-        let nan = (bitcast<u32>(b) & 0x7fffffffu) > 0x7f800000u;
-        s = select(b, 0.0, nan || b <= 0.0);
+        s = select(b, 0.0, dsl_is_nan(b) || b <= 0.0);
     }
     red[l] = s;
     workgroupBarrier();
