@@ -469,3 +469,144 @@ fn step_limits_bound_the_step<T: sph::Real>(backend: sph::integrators::Backend) 
 }
 
 on_both_backends!(step_limits_bound_the_step);
+
+/// A fluid of a user's own (as their crate would declare it): the fields the built-in WCSPH
+/// and wall terms read, by their names and kinds, and a power-law viscosity of its own.
+#[sph::system]
+pub struct PowerLawFluid {
+    #[position]
+    pub x: Vector,
+    #[velocity]
+    pub v: Vector,
+    #[state]
+    pub rho: Real,
+    #[constant]
+    pub m: Real,
+    #[aux]
+    pub p: Real,
+    #[param]
+    pub rho0: Real,
+    #[param]
+    pub c0: Real,
+    #[param]
+    pub gamma: Real,
+    #[param(default = 0.0)]
+    pub p_bg: Real,
+    #[param(default = 0.0)]
+    pub g: Vector,
+    /// The power law's consistency (m^2 s^(n-2)) and flow index n: nu = K |shear|^(n-1).
+    #[param(default = 0.0)]
+    pub consistency: Real,
+    #[param(default = 1.0)]
+    pub flow_index: Real,
+}
+
+/// Morris' viscosity with the power law's apparent viscosity at the pair's shear rate.
+#[sph::pair]
+pub fn power_law_viscosity(a: &mut PowerLawFluid, b: &PowerLawFluid, k: &Pair) {
+    let shear = norm(k.v_ab) / max(k.r, 0.1 * k.h);
+    let nu = a.consistency * powf(max(shear, 1e-6), a.flow_index - 1.0);
+    a.d_v +=
+        2.0 * b.m * nu / b.rho * dot(k.r_ab, k.grad_w) / (k.r * k.r + 0.01 * k.h * k.h) * k.v_ab;
+}
+
+/// A column of 10 x 10 particles settling on a floor of dummy particles, as a WCSPH fluid
+/// or as the user's fluid, with the same built-in terms (Tait, continuity, pressure
+/// gradient, gravity, Adami's walls), plus the user's viscosity where `viscous`.
+fn column<T: sph::Real>(users: bool, viscous: bool) -> (Scene<T, 2, WendlandC2>, f64) {
+    use sph::setups::lattice;
+    let dp = 0.02;
+    let tait = TaitFluid {
+        rho0: 1000.0,
+        c0: 20.0,
+        gamma: 7.0,
+    };
+    let g = Vector::<T, 2>::new(T::zero(), T::of(-9.81));
+    let fluid = tait.fluid::<T, 2>(
+        lattice(dp, [0.5 * dp, 0.5 * dp], [10, 10]).unwrap(),
+        dp * dp,
+        |_| 0.0,
+    );
+    let walls = tait.walls(
+        lattice(dp, [-2.5 * dp, -2.5 * dp], [16, 3]).unwrap(),
+        dp * dp,
+        g,
+    );
+    let mut scene = Scene::<T, 2, WendlandC2>::new(1.3 * dp).unwrap();
+    let w = scene.add("walls", walls);
+    if users {
+        let mut own = PowerLawFluid::<T, 2>::new(fluid.x.clone());
+        own.rho = fluid.rho.clone();
+        own.m = fluid.m.clone();
+        (own.rho0, own.c0, own.gamma, own.g) = (fluid.rho0, fluid.c0, fluid.gamma, g);
+        own.consistency = T::of(if viscous { 0.2 } else { 0.0 });
+        own.flow_index = T::of(0.5);
+        let f = scene.add("fluid", own);
+        scene.update(f, (TaitEquationOfState,));
+        add_wall(&mut scene, w, f, false);
+        scene.pairs(f, f, (Continuity, PressureGradient));
+        if viscous {
+            scene.pairs(f, f, (PowerLawViscosity,));
+        }
+        scene.pairs(f, w, (Continuity, PressureGradient));
+        scene.update(f, (Gravity,));
+    } else {
+        let mut fluid = fluid;
+        fluid.g = g;
+        let f = scene.add("fluid", fluid);
+        scene.update(f, (TaitEquationOfState,));
+        add_wall(&mut scene, w, f, false);
+        scene.pairs(f, f, (Continuity, PressureGradient));
+        scene.pairs(f, w, (Continuity, PressureGradient));
+        scene.update(f, (Gravity,));
+    }
+    (scene, dp)
+}
+
+/// The built-in terms serve a system they do not list: the user's fluid, run through them,
+/// moves exactly as the built-in WCSPH fluid does (bit for bit on the CPU, to rounding on
+/// the GPU), and the user's own viscosity term composes with them (it dissipates).
+fn built_in_terms_serve_a_users_fluid<T: sph::Real>(backend: sph::integrators::Backend) {
+    use sph::integrators::{run_on, Integrator, StepSize};
+    let settle = |users: bool, viscous: bool| {
+        let (mut scene, dp) = column::<T>(users, viscous);
+        let rule = StepSize::fixed(1e-4);
+        run_on(
+            backend,
+            &mut scene,
+            Integrator::CarpenterKennedy2N54,
+            rule,
+            0.02,
+            &mut [],
+        )
+        .unwrap();
+        let i = scene.index_of("fluid").unwrap();
+        let x = scene.positions(i).to_vec();
+        let kinetic: f64 = match scene.field(i, "v") {
+            Some(sph::FieldData::Vector(v)) => v.iter().map(|v| v.norm_squared().f64()).sum(),
+            _ => panic!("the fluid has a velocity"),
+        };
+        (x, kinetic, dp)
+    };
+    let (builtin, k_builtin, dp) = settle(false, false);
+    let (own, k_own, _) = settle(true, false);
+    let largest = builtin
+        .iter()
+        .zip(&own)
+        .map(|(a, b)| (a - b).norm().f64())
+        .fold(0.0, f64::max);
+    match backend {
+        sph::integrators::Backend::Cpu => assert_eq!(largest, 0.0, "{largest}"),
+        sph::integrators::Backend::Gpu => assert!(largest <= 1e-4 * dp, "{largest}"),
+    }
+    // The column has moved (the comparison is not of two runs standing still).
+    let fallen = builtin[0].y.f64() - 0.5 * dp;
+    assert!(
+        fallen.abs() > 1e-4 * dp && k_builtin > 0.0,
+        "{fallen} {k_builtin}"
+    );
+    let (_, k_viscous, _) = settle(true, true);
+    assert!(k_viscous < 0.9 * k_own, "{k_viscous} {k_own}");
+}
+
+on_both_backends!(built_in_terms_serve_a_users_fluid);

@@ -42,17 +42,80 @@ pub struct Usage {
     pub pair: BTreeSet<String>,
     /// User DSL functions called: their WGSL is composed into every module that uses them.
     pub functions: BTreeSet<String>,
+    /// How the body reaches each field, at the first place it does: the bounds a term's
+    /// impl puts on the systems it serves.
+    pub accesses: Vec<Access>,
+}
+
+/// The particle (`a`) or the neighbour (`b`).
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Side {
+    A,
+    B,
+}
+
+/// How a body reaches a field: the runtime trait it goes through.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub enum Reach {
+    /// `sph::Field`: read at a particle.
+    Read,
+    /// `sph::FieldPlace`: written at a particle, in an update.
+    Write,
+    /// `sph::Accumulates`: summed over neighbours, in a pair term.
+    Accumulate,
+    /// `sph::dsl::PairVelocity`, for `k.v_ab`.
+    PairVelocity,
+}
+
+pub struct Access {
+    pub side: Side,
+    pub reach: Reach,
+    pub name: String,
+    pub span: Span,
+}
+
+impl Usage {
+    fn reach(&mut self, side: Side, reach: Reach, name: &str, span: Span) {
+        let known = self
+            .accesses
+            .iter()
+            .any(|a| a.side == side && a.reach == reach && a.name == name);
+        if !known {
+            self.accesses.push(Access {
+                side,
+                reach,
+                name: name.to_string(),
+                span,
+            });
+        }
+    }
+}
+
+/// A term's law parameter (`L` of `fn contact<L: NormalForce>`): calls `L(...)` go to
+/// the law the term is instantiated with.
+#[derive(Clone)]
+pub struct LawParam {
+    pub ident: syn::Ident,
+    pub family: syn::Path,
 }
 
 pub struct Translator {
     ctx: Context,
     names: Names,
+    laws: Vec<LawParam>,
     locals: Vec<HashMap<String, bool>>, // name -> mutable
     pub usage: Usage,
     indent: usize,
 }
 
 type R<T> = syn::Result<T>;
+
+/// A field's name as a type, `(Ch<'r'>, Ch<'h'>, Ch<'o'>)` for `rho`: the key of the
+/// runtime's `Field`, `FieldPlace` and `Accumulates` traits, by which terms reach fields.
+pub fn name_type(name: &str, span: Span) -> TokenStream {
+    let chars = name.chars();
+    quote_spanned!(span=> (#(::sph::Ch<#chars>,)*))
+}
 
 /// The pair quantities a formula may read from `k`, and their meaning (for error messages).
 pub const PAIR_QUANTITIES: &[(&str, &str)] = &[
@@ -124,10 +187,17 @@ impl Translator {
         Translator {
             ctx,
             names,
+            laws: Vec::new(),
             locals: vec![scope],
             usage: Usage::default(),
             indent: 1,
         }
+    }
+
+    /// The term's law parameters.
+    pub fn with_laws(mut self, laws: Vec<LawParam>) -> Self {
+        self.laws = laws;
+        self
     }
 
     fn local(&self, name: &str) -> Option<bool> {
@@ -344,13 +414,18 @@ impl Translator {
                                 ),
                             );
                         }
-                        let acc = quote_spanned!(field.span()=> __acc.#field);
+                        let key = name_type(&fname, field.span());
+                        self.usage
+                            .reach(Side::A, Reach::Accumulate, &fname, field.span());
+                        let acc = quote_spanned!(field.span()=> ::sph::Accumulates::<#key>::slot(__acc));
                         wgsl.push_str(&format!("{}(*acc).{fname} {op_text} {w};\n", self.pad()));
-                        Ok(quote! { #dsl_op(&mut #acc, #r); })
+                        Ok(quote! { #dsl_op(#acc, #r); })
                     }
                     Context::Update => {
-                        let setter = syn::Ident::new(&format!("{fname}_mut"), field.span());
-                        let place = quote_spanned!(field.span()=> __a.#setter(__i));
+                        let key = name_type(&fname, field.span());
+                        self.usage
+                            .reach(Side::A, Reach::Write, &fname, field.span());
+                        let place = quote_spanned!(field.span()=> ::sph::FieldPlace::<#key>::place(__a, __i));
                         if op.is_none() {
                             wgsl.push_str(&format!("{}A_set_{fname}(i, {w});\n", self.pad()));
                             let store = quote_spanned!(field.span()=> ::sph::dsl::store);
@@ -566,6 +641,8 @@ impl Translator {
                 self.usage.reads_a.insert("v".into());
                 self.usage.reads_b.insert("v".into());
                 let span = field.span();
+                self.usage.reach(Side::A, Reach::PairVelocity, "v", span);
+                self.usage.reach(Side::B, Reach::PairVelocity, "v", span);
                 return Ok((
                     quote_spanned!(span=> ::sph::dsl::sub(
                         ::sph::dsl::PairVelocity::pair_velocity(__a, __i),
@@ -579,9 +656,11 @@ impl Translator {
         }
         let (ptr, idx, side) = if Some(owner.as_str()) == self.names.a.as_deref() {
             self.usage.reads_a.insert(name.clone());
+            self.usage.reach(Side::A, Reach::Read, &name, field.span());
             (quote!(__a), quote!(__i), "A")
         } else if Some(owner.as_str()) == self.names.b.as_deref() {
             self.usage.reads_b.insert(name.clone());
+            self.usage.reach(Side::B, Reach::Read, &name, field.span());
             (quote!(__b), quote!(__j), "B")
         } else if self.local(&owner).is_some() {
             return err(
@@ -601,7 +680,8 @@ impl Translator {
             );
         }
         let idx_w = if side == "A" { "i" } else { "j" };
-        let r = quote_spanned!(field.span()=> #ptr.#field(#idx));
+        let key = name_type(&name, field.span());
+        let r = quote_spanned!(field.span()=> ::sph::Field::<#key>::get(#ptr, #idx));
         Ok((r, format!("{side}_{name}({idx_w})")))
     }
 
@@ -685,6 +765,16 @@ impl Translator {
             let (r, w) = self.expr(a)?;
             rs.push(r);
             ws.push(w);
+        }
+        if let Some(law) = self.laws.iter().find(|l| l.ident == name) {
+            // The law's Rust through its family's trait; in WGSL the alias the law defines.
+            let family = &law.family;
+            let last = family.segments.last().map(|s| s.ident.to_string());
+            let span = ident.span();
+            return Ok((
+                quote_spanned!(span=> <#ident as #family>::eval::<T, D>(#(#rs),*)),
+                format!("law_{}({})", last.unwrap_or_default(), ws.join(", ")),
+            ));
         }
         if let Some(lib) = crate::maths::find(&name) {
             if lib.args.len() != rs.len() {

@@ -117,7 +117,39 @@ pub fn step_limit(attr: TokenStream, item: TokenStream) -> TokenStream {
 }
 
 /// Declares a function of reals, vectors and matrices that formulas may call.
+/// `#[sph::function]`, `#[sph::function(debug)]`, or `#[sph::function(law = Family)]` for
+/// a function that is a law of a family declared with `sph::law!`.
 #[proc_macro_attribute]
 pub fn function(attr: TokenStream, item: TokenStream) -> TokenStream {
-    run(attr, "function", || terms::function(syn::parse(item)?))
+    let parsed = syn::parse::Parser::parse(
+        |input: syn::parse::ParseStream| -> syn::Result<Option<syn::Path>> {
+            if input.peek(syn::Ident) && input.fork().parse::<syn::Ident>()? == "law" {
+                input.parse::<syn::Ident>()?;
+                input.parse::<syn::Token![=]>()?;
+                let family = input.parse()?;
+                if !input.is_empty() {
+                    return Err(input.error("`#[sph::function(law = Family)]` takes one family"));
+                }
+                Ok(Some(family))
+            } else {
+                input.parse::<proc_macro2::TokenStream>()?;
+                Ok(None)
+            }
+        },
+        attr.clone(),
+    );
+    match parsed {
+        Ok(Some(family)) => finish(syn::parse(item).and_then(|f| terms::function(f, Some(family)))),
+        Ok(None) => run(attr, "function", || {
+            terms::function(syn::parse(item)?, None)
+        }),
+        Err(e) => finish(Err(e)),
+    }
+}
+
+/// `sph::law! { /// docs  pub trait Family(x: Real, ...) -> Real; }`: a family of laws, the
+/// functions (`#[sph::function(law = Family)]`) a pair term generic over it may call.
+#[proc_macro]
+pub fn law(input: TokenStream) -> TokenStream {
+    finish(syn::parse(input).and_then(terms::law))
 }

@@ -448,6 +448,57 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 }
             }
         });
+    // Every field by name (`sph::Field`, `sph::FieldPlace`, `sph::Accumulates`), which is
+    // how terms reach them: a term then serves any system with the fields it reads.
+    let named_fields = fields.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        let key = crate::formula::name_type(&n.to_string(), proc_macro2::Span::call_site());
+        let access = if f.role == Role::Param {
+            quote! {
+                impl<T: ::sph::Real, const D: usize> ::sph::Field<#key> for #ptrs<T, D> {
+                    type Value = #t;
+                    #[inline(always)]
+                    unsafe fn get(&self, _i: usize) -> #t { self.#n }
+                }
+                impl<T: ::sph::Real, const D: usize> ::sph::FieldPlace<#key> for #ptrs<T, D> {
+                    type Place = ::sph::dsl::SystemParameter<#t>;
+                    unsafe fn place(&self, _i: usize) -> &mut Self::Place {
+                        unreachable!("a formula cannot write a parameter")
+                    }
+                }
+            }
+        } else {
+            let place = if f.role.is_given() {
+                quote!(::sph::dsl::GivenOnce<#t>)
+            } else {
+                quote!(#t)
+            };
+            quote! {
+                impl<T: ::sph::Real, const D: usize> ::sph::Field<#key> for #ptrs<T, D> {
+                    type Value = #t;
+                    #[inline(always)]
+                    unsafe fn get(&self, i: usize) -> #t { *self.#n.add(i) }
+                }
+                impl<T: ::sph::Real, const D: usize> ::sph::FieldPlace<#key> for #ptrs<T, D> {
+                    type Place = #place;
+                    #[inline(always)]
+                    unsafe fn place(&self, i: usize) -> &mut Self::Place {
+                        &mut *(self.#n.add(i) as *mut Self::Place)
+                    }
+                }
+            }
+        };
+        let accumulates = accumulated.iter().any(|a| a.name == f.name).then(|| {
+            quote! {
+                impl<T: ::sph::Real, const D: usize> ::sph::Accumulates<#key> for #acc<T, D> {
+                    type Value = #t;
+                    #[inline(always)]
+                    fn slot(&mut self) -> &mut #t { &mut self.#n }
+                }
+            }
+        });
+        quote! { #access #accumulates }
+    });
     let type_name = name.to_string();
     let (reference_fn, has_reference) = match &reference {
         Some(r) => (
@@ -561,5 +612,6 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         }
         #has_reference
         #pair_velocity
+        #(#named_fields)*
     })
 }

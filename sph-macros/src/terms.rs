@@ -1,7 +1,10 @@
 //! `#[sph::pair]`, `#[sph::update]`, `#[sph::step_limit]` and `#[sph::function]`:
 //! formulas as terms.
 
-use crate::formula::{kind_of, rust_type, wgsl_type, Context, Kind, Names, Translator};
+use crate::formula::{
+    kind_of, name_type, rust_type, wgsl_type, Access, Context, Kind, LawParam, Names, Reach, Side,
+    Translator,
+};
 use proc_macro2::TokenStream;
 use quote::{format_ident, quote, quote_spanned};
 use syn::{spanned::Spanned, FnArg, ItemFn, Pat, Type};
@@ -86,9 +89,47 @@ fn check_plain(f: &ItemFn) -> syn::Result<()> {
     if !sig.generics.params.is_empty() {
         return Err(syn::Error::new(
             sig.generics.span(),
-            "a formula takes no generics",
+            "a formula takes no generics (a pair term may take laws: `fn name<L: Family>(...)`)",
         ));
     }
+    check_signature(f)
+}
+
+/// A pair term's laws, `<L: NormalForce, ...>`: type parameters, each bound by one law
+/// family of `sph::law!`.
+fn law_params(f: &ItemFn) -> syn::Result<Vec<LawParam>> {
+    let g = &f.sig.generics;
+    if let Some(w) = &g.where_clause {
+        return Err(syn::Error::new(
+            w.span(),
+            "a term's laws are bound in its brackets: `fn name<L: Family>(...)`",
+        ));
+    }
+    let shape = "a pair term's generics are laws, each bound by its family: `<L: NormalForce>`";
+    g.params
+        .iter()
+        .map(|p| match p {
+            syn::GenericParam::Type(t) if t.default.is_none() && t.bounds.len() == 1 => {
+                match t.bounds.first() {
+                    Some(syn::TypeParamBound::Trait(b))
+                        if b.lifetimes.is_none()
+                            && matches!(b.modifier, syn::TraitBoundModifier::None) =>
+                    {
+                        Ok(LawParam {
+                            ident: t.ident.clone(),
+                            family: b.path.clone(),
+                        })
+                    }
+                    _ => Err(syn::Error::new(t.span(), shape)),
+                }
+            }
+            other => Err(syn::Error::new(other.span(), shape)),
+        })
+        .collect()
+}
+
+fn check_signature(f: &ItemFn) -> syn::Result<()> {
+    let sig = &f.sig;
     if let Some(a) = &sig.asyncness {
         return Err(syn::Error::new(a.span(), "a formula cannot be async"));
     }
@@ -96,6 +137,125 @@ fn check_plain(f: &ItemFn) -> syn::Result<()> {
         return Err(syn::Error::new(u.span(), "a formula cannot be unsafe"));
     }
     Ok(())
+}
+
+/// The bounds a term's impl puts on the systems it serves (`__A`, `__B`): each field its
+/// body reaches, of the kind the field has in the first system the term lists for that
+/// side. So the term serves any system with fields of those names and kinds, and an
+/// unknown field is an error at the user's token.
+fn field_bounds(
+    accesses: &[Access],
+    src_a: &TokenStream,
+    src_b: Option<&TokenStream>,
+) -> Vec<TokenStream> {
+    accesses
+        .iter()
+        .map(|x| {
+            let span = x.span;
+            let (sys, src) = match x.side {
+                Side::A => (quote!(__A), src_a),
+                Side::B => (quote!(__B), src_b.expect("a neighbour in a pair term")),
+            };
+            let key = name_type(&x.name, span);
+            let view =
+                |s: &TokenStream| quote_spanned!(span=> <#s as ::sph::ParticleSystem<T, D>>::Ptrs);
+            let sums =
+                |s: &TokenStream| quote_spanned!(span=> <#s as ::sph::ParticleSystem<T, D>>::Acc);
+            let (own, given) = (view(&sys), view(src));
+            let bound = match x.reach {
+                Reach::Read => quote_spanned! {span=>
+                    #own: ::sph::Field<#key, Value = <#given as ::sph::Field<#key>>::Value>,
+                },
+                Reach::Write => quote_spanned! {span=>
+                    #own: ::sph::FieldPlace<#key, Place = <#given as ::sph::FieldPlace<#key>>::Place>,
+                },
+                Reach::Accumulate => {
+                    let (own, given) = (sums(&sys), sums(src));
+                    quote_spanned! {span=>
+                        #own: ::sph::Accumulates<#key, Value = <#given as ::sph::Accumulates<#key>>::Value>,
+                    }
+                }
+                Reach::PairVelocity => quote_spanned! {span=>
+                    #own: ::sph::dsl::PairVelocity<T, D>,
+                },
+            };
+            respan(bound, span)
+        })
+        .collect()
+}
+
+/// `tokens`, every one of them at `span`: so that the compiler reports a bound that fails
+/// at the user's token, whatever part of it fails.
+fn respan(tokens: TokenStream, span: proc_macro2::Span) -> TokenStream {
+    use proc_macro2::{Group, TokenTree};
+    tokens
+        .into_iter()
+        .map(|t| match t {
+            TokenTree::Group(g) => {
+                let mut inner = Group::new(g.delimiter(), respan(g.stream(), span));
+                inner.set_span(span);
+                TokenTree::Group(inner)
+            }
+            mut other => {
+                other.set_span(span);
+                other
+            }
+        })
+        .collect()
+}
+
+/// The checks of the systems a term lists, where it is declared (a scene naming the term
+/// for other systems checks those there): `serves` for each listed combination but the
+/// first, whose kinds the impl takes; `k.v_ab`'s velocities and an initial-configuration
+/// term's reference positions on every listed system, at the user's tokens.
+fn declaration_checks(
+    accesses: &[Access],
+    a_types: &[TokenStream],
+    b_types: &[TokenStream],
+    reference: Option<proc_macro2::Span>,
+    laws: TokenStream,
+    serves: TokenStream,
+) -> TokenStream {
+    let velocity = accesses
+        .iter()
+        .filter(|x| x.reach == Reach::PairVelocity)
+        .flat_map(|x| {
+            let types = if x.side == Side::A { a_types } else { b_types };
+            types
+                .iter()
+                .map(move |t| respan(quote!(__has_velocity::<T, D, #t>();), x.span))
+        });
+    let systems = a_types
+        .iter()
+        .chain(b_types)
+        .map(|t| quote!(__is_system::<T, D, #t>();));
+    let references = reference.into_iter().flat_map(|span| {
+        a_types
+            .iter()
+            .chain(b_types)
+            .map(move |t| respan(quote!(__needs_reference::<#t>();), span))
+    });
+    quote! {
+        const _: () = {
+            #[allow(dead_code)]
+            fn __has_velocity<T: ::sph::Real, const D: usize, S: ::sph::ParticleSystem<T, D>>()
+            where
+                S::Ptrs: ::sph::dsl::PairVelocity<T, D>,
+            {
+            }
+            #[allow(dead_code)]
+            fn __needs_reference<S: ::sph::HasReference>() {}
+            #[allow(dead_code)]
+            fn __is_system<T: ::sph::Real, const D: usize, S: ::sph::ParticleSystem<T, D>>() {}
+            #[allow(dead_code)]
+            fn __check<T: ::sph::Real, const D: usize, #laws>() {
+                #serves
+                #(#systems)*
+                #(#velocity)*
+                #(#references)*
+            }
+        };
+    }
 }
 
 /// The type a term is named by: its function's name in camel case (`continuity` gives
@@ -108,24 +268,81 @@ fn term_name(f: &ItemFn) -> syn::Ident {
     )
 }
 
-/// The term's type, with the function's docs and visibility, and its trait impls.
+/// The term's type, with the function's docs and visibility, its trait impl and the
+/// checks of the systems it lists. A term generic over laws is `Name<L, ...>`, made with
+/// `Name::new()` (or `default()`).
 fn term_item(
     f: &ItemFn,
     name: &syn::Ident,
-    impls: impl Iterator<Item = TokenStream>,
+    laws: &[&syn::Ident],
+    imp: TokenStream,
+    checks: TokenStream,
 ) -> TokenStream {
     let vis = &f.vis;
     let docs = f.attrs.iter().filter(|a| a.path().is_ident("doc"));
+    let ty = if laws.is_empty() {
+        quote! {
+            #[derive(Clone, Copy, Debug, Default)]
+            #vis struct #name;
+        }
+    } else {
+        let text = name.to_string();
+        quote! {
+            #vis struct #name<#(#laws),*>(::core::marker::PhantomData<fn() -> (#(#laws,)*)>);
+            impl<#(#laws),*> #name<#(#laws),*> {
+                pub const fn new() -> Self {
+                    Self(::core::marker::PhantomData)
+                }
+            }
+            impl<#(#laws),*> ::core::clone::Clone for #name<#(#laws),*> {
+                fn clone(&self) -> Self {
+                    *self
+                }
+            }
+            impl<#(#laws),*> ::core::marker::Copy for #name<#(#laws),*> {}
+            impl<#(#laws),*> ::core::default::Default for #name<#(#laws),*> {
+                fn default() -> Self {
+                    Self::new()
+                }
+            }
+            impl<#(#laws),*> ::core::fmt::Debug for #name<#(#laws),*> {
+                fn fmt(&self, f: &mut ::core::fmt::Formatter<'_>) -> ::core::fmt::Result {
+                    f.write_str(#text)
+                }
+            }
+        }
+    };
     quote! {
         #(#docs)*
-        #[derive(Clone, Copy, Debug, Default)]
-        #vis struct #name;
-        #(#impls)*
+        #ty
+        #imp
+        #checks
+    }
+}
+
+/// `__serves`, which holds where the term serves the systems `systems` (each a list of
+/// type arguments for the term's trait `bound`, of parameters `params`), and its calls.
+fn serves(
+    term: &TokenStream,
+    params: TokenStream,
+    bound: TokenStream,
+    systems: impl Iterator<Item = TokenStream>,
+    span: proc_macro2::Span,
+) -> TokenStream {
+    let calls = systems.map(|s| respan(quote!(__serves::<T, D, #s, #term>();), span));
+    quote! {
+        fn __serves<T: ::sph::Real, const D: usize, #params, P>()
+        where
+            P: #bound,
+        {
+        }
+        #(#calls)*
     }
 }
 
 pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
-    check_plain(&f)?;
+    check_signature(&f)?;
+    let laws = law_params(&f)?;
     let args: Vec<&FnArg> = f.sig.inputs.iter().collect();
     if args.len() != 3 {
         return Err(syn::Error::new(
@@ -137,7 +354,8 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     let (bn, bt) = arg(args[1])?;
     let (kn, kt) = arg(args[2])?;
     let initial = pair_kind(kt)?;
-    // Several `a` types (`&mut (FluidA, FluidB)`) share the formula: one impl per pair of types.
+    // Several `a` types (`&mut (FluidA, FluidB)`) share the formula; the first of each side
+    // gives the fields' kinds, and the term serves any system with fields of those kinds.
     let a_types = system_types(at, true, "the particle `a`")?;
     let b_types = system_types(bt, false, "the neighbour `b`")?;
     let names = Names {
@@ -145,7 +363,7 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
         b: Some(bn),
         k: Some(kn),
     };
-    let mut tr = Translator::new(Context::Pair, names, &[]);
+    let mut tr = Translator::new(Context::Pair, names, &[]).with_laws(laws.clone());
     let mut wgsl_body = String::new();
     let body = tr.block(&f.block, &mut wgsl_body)?;
     let fname = f.sig.ident.to_string();
@@ -162,59 +380,81 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     let uses_dw = u.pair.contains("dw") || u.pair.contains("grad_w");
     let deps = function_deps(&u.functions);
     let sname = term_name(&f);
-    let combos = a_types
+    // A term generic over laws is `Name<L, ...>`, and its WGSL calls each law's alias.
+    let law_names: Vec<&syn::Ident> = laws.iter().map(|l| &l.ident).collect();
+    let law_bounds: Vec<TokenStream> = laws
         .iter()
-        .flat_map(|a| b_types.iter().map(move |b| (a, b)));
-    let impls = combos.map(|(a_ty, b_ty)| {
-        quote! {
-            impl<T: ::sph::Real, const D: usize> ::sph::PairTerm<T, D, #a_ty, #b_ty> for #sname {
-                const NAME: &'static str = #fname;
-                const READS_A: &'static [&'static str] = #reads_a;
-                const READS_B: &'static [&'static str] = #reads_b;
-                const WRITES: &'static [&'static str] = #writes;
-                const USES_W: bool = #uses_w;
-                const USES_DW: bool = #uses_dw;
-                const INITIAL: bool = #initial;
-                const WGSL: &'static str = #wgsl;
-                fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) { #deps }
-                #[inline(always)]
-                #[allow(unused_variables, unused_mut, unused_parens, clippy::all)]
-                unsafe fn eval(
-                    __a: &<#a_ty as ::sph::ParticleSystem<T, D>>::Ptrs,
-                    __i: usize,
-                    __b: &<#b_ty as ::sph::ParticleSystem<T, D>>::Ptrs,
-                    __j: usize,
-                    __k: &::sph::Pair<T, D>,
-                    __acc: &mut <#a_ty as ::sph::ParticleSystem<T, D>>::Acc,
-                ) {
-                    #body
-                }
+        .map(|l| {
+            let (i, fam) = (&l.ident, &l.family);
+            quote!(#i: #fam)
+        })
+        .collect();
+    let term_ty = if laws.is_empty() {
+        quote!(#sname)
+    } else {
+        quote!(#sname<#(#law_names),*>)
+    };
+    let bounds = field_bounds(&u.accesses, &a_types[0], Some(&b_types[0]));
+    // Both sides of an initial-configuration term need reference positions.
+    let needs_reference =
+        initial.then(|| quote!(__A: ::sph::HasReference, __B: ::sph::HasReference,));
+    let imp = quote! {
+        impl<T: ::sph::Real, const D: usize, __A, __B, #(#law_bounds),*>
+            ::sph::PairTerm<T, D, __A, __B> for #term_ty
+        where
+            __A: ::sph::ParticleSystem<T, D>,
+            __B: ::sph::ParticleSystem<T, D>,
+            #needs_reference
+            #(#bounds)*
+        {
+            const NAME: &'static str = #fname;
+            const READS_A: &'static [&'static str] = #reads_a;
+            const READS_B: &'static [&'static str] = #reads_b;
+            const WRITES: &'static [&'static str] = #writes;
+            const USES_W: bool = #uses_w;
+            const USES_DW: bool = #uses_dw;
+            const INITIAL: bool = #initial;
+            const WGSL: &'static str = #wgsl;
+            fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) {
+                #deps
+                #( <#law_names as ::sph::Law>::collect_law(out); )*
+            }
+            #[inline(always)]
+            #[allow(unused_variables, unused_mut, unused_parens, clippy::all)]
+            unsafe fn eval(
+                __a: &<__A as ::sph::ParticleSystem<T, D>>::Ptrs,
+                __i: usize,
+                __b: &<__B as ::sph::ParticleSystem<T, D>>::Ptrs,
+                __j: usize,
+                __k: &::sph::Pair<T, D>,
+                __acc: &mut <__A as ::sph::ParticleSystem<T, D>>::Acc,
+            ) {
+                #body
             }
         }
-    });
-    // Both sides of an initial-configuration term need reference positions: checked here,
-    // at the user's `k` type, rather than where a scene names the term.
-    let reference_check = if initial {
-        let span = kt.span();
-        let checks = a_types
-            .iter()
-            .chain(&b_types)
-            .map(|t| quote_spanned!(span=> __needs_reference::<#t>();));
-        quote_spanned! {span=>
-            const _: () = {
-                fn __needs_reference<S: ::sph::HasReference>() {}
-                #[allow(dead_code)]
-                fn __check<T: ::sph::Real, const D: usize>() { #(#checks)* }
-            };
-        }
-    } else {
-        quote!()
     };
-    let item = term_item(&f, &sname, impls);
-    Ok(quote! {
-        #item
-        #reference_check
-    })
+    // The other pairs the term lists: the first fixes the fields' kinds, the impl checks it.
+    let others = a_types
+        .iter()
+        .flat_map(|a| b_types.iter().map(move |b| quote!(#a, #b)))
+        .skip(1);
+    let serves = serves(
+        &term_ty,
+        quote!(A: ::sph::ParticleSystem<T, D>, B: ::sph::ParticleSystem<T, D>),
+        quote!(::sph::PairTerm<T, D, A, B>),
+        others,
+        bt.span(),
+    );
+    let reference = initial.then(|| kt.span());
+    let checks = declaration_checks(
+        &u.accesses,
+        &a_types,
+        &b_types,
+        reference,
+        quote!(#(#law_bounds),*),
+        serves,
+    );
+    Ok(term_item(&f, &sname, &law_names, imp, checks))
 }
 
 /// `&Pair` (current configuration) or `&InitialPair` (reference configuration).
@@ -261,23 +501,35 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
     let (reads, writes) = (str_list(&u.reads_a), str_list(&u.writes_a));
     let deps = function_deps(&u.functions);
     let sname = term_name(&f);
-    let impls = a_types.iter().map(|a_ty| {
-        quote! {
-            impl<T: ::sph::Real, const D: usize> ::sph::UpdateTerm<T, D, #a_ty> for #sname {
-                const NAME: &'static str = #fname;
-                const READS: &'static [&'static str] = #reads;
-                const WRITES: &'static [&'static str] = #writes;
-                const WGSL: &'static str = #wgsl;
-                fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) { #deps }
-                #[inline(always)]
-                #[allow(unused_variables, unused_mut, unused_parens, clippy::all)]
-                unsafe fn eval(__a: &<#a_ty as ::sph::ParticleSystem<T, D>>::Ptrs, __i: usize) {
-                    #body
-                }
+    let bounds = field_bounds(&u.accesses, &a_types[0], None);
+    let imp = quote! {
+        impl<T: ::sph::Real, const D: usize, __A> ::sph::UpdateTerm<T, D, __A> for #sname
+        where
+            __A: ::sph::ParticleSystem<T, D>,
+            #(#bounds)*
+        {
+            const NAME: &'static str = #fname;
+            const READS: &'static [&'static str] = #reads;
+            const WRITES: &'static [&'static str] = #writes;
+            const WGSL: &'static str = #wgsl;
+            fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) { #deps }
+            #[inline(always)]
+            #[allow(unused_variables, unused_mut, unused_parens, clippy::all)]
+            unsafe fn eval(__a: &<__A as ::sph::ParticleSystem<T, D>>::Ptrs, __i: usize) {
+                #body
             }
         }
-    });
-    Ok(term_item(&f, &sname, impls))
+    };
+    let others = a_types.iter().skip(1).cloned();
+    let serves = serves(
+        &quote!(#sname),
+        quote!(A: ::sph::ParticleSystem<T, D>),
+        quote!(::sph::UpdateTerm<T, D, A>),
+        others,
+        at.span(),
+    );
+    let checks = declaration_checks(&u.accesses, &a_types, &[], None, quote!(), serves);
+    Ok(term_item(&f, &sname, &[], imp, checks))
 }
 
 /// `fn name(a: &System, k: &Step) -> Real`: a bound on the step size at one particle; the
@@ -328,29 +580,41 @@ pub fn step_limit(f: ItemFn) -> syn::Result<TokenStream> {
     let reads = str_list(&tr.usage.reads_a);
     let deps = function_deps(&tr.usage.functions);
     let sname = term_name(&f);
-    let impls = a_types.iter().map(|a_ty| {
-        quote! {
-            impl<T: ::sph::Real, const D: usize> ::sph::StepLimitTerm<T, D, #a_ty> for #sname {
-                const NAME: &'static str = #fname;
-                const READS: &'static [&'static str] = #reads;
-                const WGSL: &'static str = #wgsl;
-                fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) { #deps }
-                #[inline(always)]
-                #[allow(unused_variables, unused_parens, clippy::all)]
-                unsafe fn eval(
-                    __a: &<#a_ty as ::sph::ParticleSystem<T, D>>::Ptrs,
-                    __i: usize,
-                    __k: &::sph::Step<T>,
-                ) -> T {
-                    #body
-                }
+    let bounds = field_bounds(&tr.usage.accesses, &a_types[0], None);
+    let imp = quote! {
+        impl<T: ::sph::Real, const D: usize, __A> ::sph::StepLimitTerm<T, D, __A> for #sname
+        where
+            __A: ::sph::ParticleSystem<T, D>,
+            #(#bounds)*
+        {
+            const NAME: &'static str = #fname;
+            const READS: &'static [&'static str] = #reads;
+            const WGSL: &'static str = #wgsl;
+            fn wgsl_functions(out: &mut ::std::vec::Vec<&'static str>) { #deps }
+            #[inline(always)]
+            #[allow(unused_variables, unused_parens, clippy::all)]
+            unsafe fn eval(
+                __a: &<__A as ::sph::ParticleSystem<T, D>>::Ptrs,
+                __i: usize,
+                __k: &::sph::Step<T>,
+            ) -> T {
+                #body
             }
         }
-    });
-    Ok(term_item(&f, &sname, impls))
+    };
+    let others = a_types.iter().skip(1).cloned();
+    let serves = serves(
+        &quote!(#sname),
+        quote!(A: ::sph::ParticleSystem<T, D>),
+        quote!(::sph::StepLimitTerm<T, D, A>),
+        others,
+        at.span(),
+    );
+    let checks = declaration_checks(&tr.usage.accesses, &a_types, &[], None, quote!(), serves);
+    Ok(term_item(&f, &sname, &[], imp, checks))
 }
 
-pub fn function(f: ItemFn) -> syn::Result<TokenStream> {
+pub fn function(f: ItemFn, law: Option<syn::Path>) -> syn::Result<TokenStream> {
     check_plain(&f)?;
     let mut params = Vec::new();
     let mut kinds = Vec::new();
@@ -409,11 +673,48 @@ pub fn function(f: ItemFn) -> syn::Result<TokenStream> {
     let deps = function_deps(&tr.usage.functions);
     let vis = &f.vis;
     let attrs = &f.attrs;
+    // A law of a family: the family's trait calls it, and in WGSL its alias `law_<Family>`.
+    let law_impl = law.map(|family| {
+        let family_name = family.segments.last().map(|s| s.ident.to_string());
+        let args = params
+            .iter()
+            .map(|p| format!("l_{p}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let alias = format!(
+            "fn law_{}({wgsl_params}) -> {} {{\n    return {fname}({args});\n}}\n",
+            family_name.unwrap_or_default(),
+            wgsl_type(ret_kind)
+        );
+        let idents = params.iter().map(|p| format_ident!("{}", p));
+        let eval_params = params.iter().zip(&kinds).map(|(p, k)| {
+            let id = format_ident!("{}", p);
+            let t = rust_type(*k, proc_macro2::Span::call_site());
+            quote!(#id: #t)
+        });
+        quote! {
+            impl ::sph::Law for #fname {
+                const ALIAS: &'static str = #alias;
+            }
+            impl #family for #fname {
+                #[inline(always)]
+                fn eval<T: ::sph::Real, const D: usize>(#(#eval_params),*) -> #rt {
+                    #fname(#(#idents),*)
+                }
+            }
+        }
+    });
+    // A law may leave some of its family's arguments unused.
+    let unused = law_impl
+        .as_ref()
+        .map(|_| quote!(#[allow(unused_variables)]));
     Ok(quote! {
         #(#attrs)*
         #[inline(always)]
         #[allow(unused_parens, clippy::all)]
+        #unused
         #vis fn #fname #generics (#(#rust_params),*) -> #rt { #body }
+        #law_impl
 
         #[doc(hidden)]
         #[allow(non_camel_case_types)]
@@ -424,6 +725,67 @@ pub fn function(f: ItemFn) -> syn::Result<TokenStream> {
                 #deps
                 if !out.contains(&Self::WGSL) { out.push(Self::WGSL); }
             }
+        }
+    })
+}
+
+/// `sph::law! { pub trait Family(x: Real, ...) -> Real; }`: the trait of a family of laws,
+/// whose one function `eval` takes the family's arguments.
+pub struct LawFamily {
+    attrs: Vec<syn::Attribute>,
+    vis: syn::Visibility,
+    name: syn::Ident,
+    args: Vec<(syn::Ident, Type)>,
+    ret: Type,
+}
+
+impl syn::parse::Parse for LawFamily {
+    fn parse(input: syn::parse::ParseStream) -> syn::Result<Self> {
+        let attrs = input.call(syn::Attribute::parse_outer)?;
+        let vis = input.parse()?;
+        input.parse::<syn::Token![trait]>()?;
+        let name = input.parse()?;
+        let inner;
+        syn::parenthesized!(inner in input);
+        let mut args = Vec::new();
+        while !inner.is_empty() {
+            let n: syn::Ident = inner.parse()?;
+            inner.parse::<syn::Token![:]>()?;
+            let t: Type = inner.parse()?;
+            args.push((n, t));
+            if !inner.is_empty() {
+                inner.parse::<syn::Token![,]>()?;
+            }
+        }
+        input.parse::<syn::Token![->]>()?;
+        let ret = input.parse()?;
+        input.parse::<syn::Token![;]>()?;
+        Ok(LawFamily {
+            attrs,
+            vis,
+            name,
+            args,
+            ret,
+        })
+    }
+}
+
+pub fn law(family: LawFamily) -> syn::Result<TokenStream> {
+    let params = family
+        .args
+        .iter()
+        .map(|(n, t)| {
+            let ty = rust_type(kind_of(t)?, t.span());
+            Ok(quote!(#n: #ty))
+        })
+        .collect::<syn::Result<Vec<_>>>()?;
+    let ret = rust_type(kind_of(&family.ret)?, family.ret.span());
+    let (attrs, vis, name) = (&family.attrs, &family.vis, &family.name);
+    Ok(quote! {
+        #(#attrs)*
+        #vis trait #name: ::sph::Law + 'static {
+            #[allow(clippy::too_many_arguments)]
+            fn eval<T: ::sph::Real, const D: usize>(#(#params),*) -> #ret;
         }
     })
 }

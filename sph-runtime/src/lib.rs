@@ -9,6 +9,7 @@ pub mod driver;
 pub mod dsl;
 pub mod energy;
 pub mod error;
+pub mod field_names;
 #[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod integrators;
@@ -25,11 +26,12 @@ pub mod vtk;
 pub mod wgsl;
 
 pub use error::{input, Error, Result};
+pub use field_names::{Accumulates, Ch, Field, FieldPlace};
 pub use kernel::Kernel;
 pub use scene::{Handle, Scene};
-pub use sph_macros::{function, pair, step_limit, system, update};
+pub use sph_macros::{function, law, pair, step_limit, system, update};
 pub use system::{
-    FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Pair, PairTerm,
+    FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Law, Pair, PairTerm,
     ParticleSystem, Role, Step, StepLimitTerm, UpdateTerm, WgslFunction,
 };
 

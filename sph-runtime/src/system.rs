@@ -277,3 +277,17 @@ pub trait WgslFunction {
     const WGSL: &'static str;
     fn collect(out: &mut Vec<&'static str>);
 }
+
+/// A DSL function that is a law of a family declared with `sph::law!` (`#[sph::function(law
+/// = Family)]`): a term generic over the family (`fn contact<L: NormalForce>(...)`) calls
+/// it in WGSL by the family's name, `law_<Family>`, which `ALIAS` defines. One pass holds
+/// one law of a family.
+pub trait Law: WgslFunction + 'static {
+    const ALIAS: &'static str;
+    fn collect_law(out: &mut Vec<&'static str>) {
+        Self::collect(out);
+        if !out.contains(&Self::ALIAS) {
+            out.push(Self::ALIAS);
+        }
+    }
+}

@@ -1,17 +1,41 @@
 //! The force laws, shared by the grain-grain and grain-wall terms: each takes the overlap
 //! delta, its rate d(delta)/dt and the effective mass m* (and radius R*) of the contact.
+//! The normal force is a law of the `NormalForce` family, so that each contact term is
+//! written once for every law (`Contact<LinearLaw>`, `Contact<HertzLaw>`).
 
-use sph::function;
+use sph::{function, law};
+
+law! {
+    /// The normal force of a contact: from the overlap delta, its rate d(delta)/dt, the
+    /// contact's effective mass m* and radius R*, and the grain's stiffness (of the linear
+    /// law), effective modulus E* (of Hertz's) and damping ratio zeta.
+    pub trait NormalForce(
+        overlap: Real,
+        rate: Real,
+        m_eff: Real,
+        r_eff: Real,
+        stiffness: Real,
+        e_star: Real,
+        zeta: Real,
+    ) -> Real;
+}
+
+/// The linear spring-dashpot law.
+pub type LinearLaw = linear_normal_force;
+/// Hertz's law.
+pub type HertzLaw = hertz_normal_force;
 
 /// Linear spring-dashpot: stiffness delta + c_n d(delta)/dt with c_n = 2 zeta sqrt(m* stiffness).
 /// No tensile cut-off: the force may pull at the very end of a contact, which is what makes
 /// the rebound speed exactly e times the impact speed.
-#[function]
+#[function(law = NormalForce)]
 pub fn linear_normal_force(
     overlap: Real,
     rate: Real,
     m_eff: Real,
+    r_eff: Real,
     stiffness: Real,
+    e_star: Real,
     zeta: Real,
 ) -> Real {
     stiffness * overlap + 2.0 * zeta * sqrt(m_eff * stiffness) * rate
@@ -20,12 +44,13 @@ pub fn linear_normal_force(
 /// Hertz: 4/3 E* sqrt(R*) delta^(3/2), damped as Tsuji et al. (1992) with the constant of
 /// Antypov & Elliott (2011): 2 sqrt(5/6) zeta sqrt(m* S_n) d(delta)/dt, where
 /// S_n = 2 E* sqrt(R* delta) is the contact's tangent stiffness.
-#[function]
+#[function(law = NormalForce)]
 pub fn hertz_normal_force(
     overlap: Real,
     rate: Real,
     m_eff: Real,
     r_eff: Real,
+    stiffness: Real,
     e_star: Real,
     zeta: Real,
 ) -> Real {

@@ -1,52 +1,20 @@
 //! Coulomb friction at the contact point, bounded by mu times the normal force of the
-//! scene's contact law (so there is one friction term per law), turning the grains.
+//! scene's contact law `L`, turning the grains.
 
-use super::{
-    coulomb_friction, hertz_normal_force, linear_normal_force, spin_rate, tile_overlap,
-    DemParticles, DemWall,
-};
+use super::{coulomb_friction, spin_rate, tile_overlap, DemParticles, DemWall, NormalForce};
 use sph::pair;
 
-/// Friction between grains under the linear law. The contact point moves at
-/// v_a - v_b - (R_a W_a + R_b W_b) n, n from b to a.
+/// Friction between grains. The contact point moves at v_a - v_b - (R_a W_a + R_b W_b) n,
+/// n from b to a.
 #[pair]
-pub fn linear_friction(a: &mut DemParticles, b: &DemParticles, k: &Pair) {
-    let overlap = a.radius + b.radius - k.r;
-    if overlap > 0.0 && k.r > 0.0 {
-        let n = k.r_ab / k.r;
-        let m_eff = a.m * b.m / (a.m + b.m);
-        let f_n = linear_normal_force(overlap, 0.0 - dot(k.v_ab, n), m_eff, a.stiffness, a.zeta);
-        let slip = k.v_ab - (a.radius * a.spin + b.radius * b.spin) * n;
-        let f_t = coulomb_friction(slip - dot(slip, n) * n, f_n, m_eff, a.eta_t, a.mu);
-        a.d_v += f_t / a.m;
-        a.d_spin += spin_rate((0.0 - a.radius) * n, f_t, a.inertia);
-    }
-}
-
-/// Friction of a grain on a wall under the linear law.
-#[pair]
-pub fn linear_wall_friction(a: &mut DemParticles, b: &DemWall, k: &Pair) {
-    let overlap = tile_overlap(k.r_ab, b.normal, b.t1, b.t2, b.half, a.radius);
-    if overlap > 0.0 {
-        let n = b.normal;
-        let f_n = linear_normal_force(overlap, 0.0 - dot(a.v, n), a.m, a.stiffness, a.zeta);
-        let slip = a.v - a.radius * (a.spin * n);
-        let f_t = coulomb_friction(slip - dot(slip, n) * n, f_n, a.m, a.eta_t, a.mu);
-        a.d_v += f_t / a.m;
-        a.d_spin += spin_rate((0.0 - a.radius) * n, f_t, a.inertia);
-    }
-}
-
-/// Friction between grains under the Hertz law.
-#[pair]
-pub fn hertz_friction(a: &mut DemParticles, b: &DemParticles, k: &Pair) {
+pub fn friction<L: NormalForce>(a: &mut DemParticles, b: &DemParticles, k: &Pair) {
     let overlap = a.radius + b.radius - k.r;
     if overlap > 0.0 && k.r > 0.0 {
         let n = k.r_ab / k.r;
         let m_eff = a.m * b.m / (a.m + b.m);
         let r_eff = a.radius * b.radius / (a.radius + b.radius);
         let rate = 0.0 - dot(k.v_ab, n);
-        let f_n = hertz_normal_force(overlap, rate, m_eff, r_eff, a.e_star, a.zeta);
+        let f_n = L(overlap, rate, m_eff, r_eff, a.stiffness, a.e_star, a.zeta);
         let slip = k.v_ab - (a.radius * a.spin + b.radius * b.spin) * n;
         let f_t = coulomb_friction(slip - dot(slip, n) * n, f_n, m_eff, a.eta_t, a.mu);
         a.d_v += f_t / a.m;
@@ -54,14 +22,22 @@ pub fn hertz_friction(a: &mut DemParticles, b: &DemParticles, k: &Pair) {
     }
 }
 
-/// Friction of a grain on a wall under the Hertz law.
+/// Friction of a grain on a wall tile.
 #[pair]
-pub fn hertz_wall_friction(a: &mut DemParticles, b: &DemWall, k: &Pair) {
+pub fn wall_friction<L: NormalForce>(a: &mut DemParticles, b: &DemWall, k: &Pair) {
     let overlap = tile_overlap(k.r_ab, b.normal, b.t1, b.t2, b.half, a.radius);
     if overlap > 0.0 {
         let n = b.normal;
         let rate = 0.0 - dot(a.v, n);
-        let f_n = hertz_normal_force(overlap, rate, a.m, a.radius, 2.0 * a.e_star, a.zeta);
+        let f_n = L(
+            overlap,
+            rate,
+            a.m,
+            a.radius,
+            a.stiffness,
+            2.0 * a.e_star,
+            a.zeta,
+        );
         let slip = a.v - a.radius * (a.spin * n);
         let f_t = coulomb_friction(slip - dot(slip, n) * n, f_n, a.m, a.eta_t, a.mu);
         a.d_v += f_t / a.m;

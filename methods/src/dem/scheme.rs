@@ -266,40 +266,13 @@ pub fn add_dem_terms<T: Real, const D: usize, K: Kernel>(
     walls: Option<Handle<DemWall<T, D>>>,
     terms: &DemTerms,
 ) {
-    let g = grains;
-    let linear = matches!(terms.law, ContactLaw::Linear { .. });
-    // One pass per neighbour system, with the terms the material names.
-    macro_rules! contact_pass {
-        ($b:expr, $normal:ident, $friction:ident, $rolling:ident) => {
-            match (terms.friction, terms.rolling) {
-                (false, _) => scene.pairs(g, $b, ($normal,)),
-                (true, false) => scene.pairs(g, $b, ($normal, $friction)),
-                (true, true) => scene.pairs(g, $b, ($normal, $friction, $rolling)),
-            }
-        };
-    }
-    if linear {
-        contact_pass!(g, LinearContact, LinearFriction, LinearRollingResistance);
-    } else {
-        contact_pass!(g, HertzContact, HertzFriction, HertzRollingResistance);
-    }
-    if let Some(w) = walls {
-        if linear {
-            contact_pass!(
-                w,
-                LinearWallContact,
-                LinearWallFriction,
-                LinearWallRollingResistance
-            );
-        } else {
-            contact_pass!(
-                w,
-                HertzWallContact,
-                HertzWallFriction,
-                HertzWallRollingResistance
-            );
+    match terms.law {
+        ContactLaw::Linear { .. } => {
+            add_contacts::<T, D, K, LinearLaw>(scene, grains, walls, terms)
         }
+        ContactLaw::Hertz { .. } => add_contacts::<T, D, K, HertzLaw>(scene, grains, walls, terms),
     }
+    let g = grains;
     scene.step_limit(g, GrainTravel);
     if terms.gravity {
         scene.update(g, (Gravity,));
@@ -309,6 +282,43 @@ pub fn add_dem_terms<T: Real, const D: usize, K: Kernel>(
         if terms.friction {
             scene.update(g, (SpinDamping,));
         }
+    }
+}
+
+/// The contact terms under the law `L`: one pass per neighbour system, with the effects
+/// the material names.
+fn add_contacts<T: Real, const D: usize, K: Kernel, L: NormalForce>(
+    scene: &mut Scene<T, D, K>,
+    g: Handle<DemParticles<T, D>>,
+    walls: Option<Handle<DemWall<T, D>>>,
+    terms: &DemTerms,
+) {
+    match (terms.friction, terms.rolling) {
+        (false, _) => scene.pairs(g, g, (Contact::<L>::new(),)),
+        (true, false) => scene.pairs(g, g, (Contact::<L>::new(), Friction::<L>::new())),
+        (true, true) => scene.pairs(
+            g,
+            g,
+            (
+                Contact::<L>::new(),
+                Friction::<L>::new(),
+                RollingResistance::<L>::new(),
+            ),
+        ),
+    }
+    let Some(w) = walls else { return };
+    match (terms.friction, terms.rolling) {
+        (false, _) => scene.pairs(g, w, (WallContact::<L>::new(),)),
+        (true, false) => scene.pairs(g, w, (WallContact::<L>::new(), WallFriction::<L>::new())),
+        (true, true) => scene.pairs(
+            g,
+            w,
+            (
+                WallContact::<L>::new(),
+                WallFriction::<L>::new(),
+                WallRollingResistance::<L>::new(),
+            ),
+        ),
     }
 }
 

@@ -1,7 +1,7 @@
-// pair grains <- grains: hertz_contact, hertz_friction, hertz_rolling_resistance
+// pair grains <- grains: contact, friction, rolling_resistance
 alias Real = f32;
-alias VecN = vec3<f32>;
-alias MatN = mat3x3<f32>;
+alias VecN = vec2<f32>;
+alias MatN = mat2x2<f32>;
 fn dsl_is_nan(x: Real) -> bool { return (bitcast<u32>(x) & 0x7fffffffu) > 0x7f800000u; }
 fn norm2(v: VecN) -> Real { return dot(v, v); }
 fn dsl_min(a: Real, b: Real) -> Real { return select(a, b, b < a); }
@@ -31,20 +31,15 @@ fn powi(x: Real, n: i32) -> Real {
     if (n < 0) { return 1.0 / r; }
     return r;
 }
-fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y, a * b.z); }
+fn outer(a: VecN, b: VecN) -> MatN { return MatN(a * b.x, a * b.y); }
 fn inverse_or_identity(m: MatN) -> MatN {
     let d = dsl_det(m);
     if (!(abs(d) > 1e-12)) { return identity(); }
-    let adj = transpose(MatN(cross(m[1], m[2]), cross(m[2], m[0]), cross(m[0], m[1])));
-    return adj * (1.0 / d);
+    return MatN(m[1][1], -m[0][1], -m[1][0], m[0][0]) * (1.0 / d);
 }
-fn trace(m: MatN) -> Real { return m[0][0] + m[1][1] + m[2][2]; }
-fn dsl_det(m: MatN) -> Real {
-    return m[0][0] * (m[1][1] * m[2][2] - m[2][1] * m[1][2])
-        - m[1][0] * (m[0][1] * m[2][2] - m[2][1] * m[0][2])
-        + m[2][0] * (m[0][1] * m[1][2] - m[1][1] * m[0][2]);
-}
-fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0); }
+fn trace(m: MatN) -> Real { return m[0][0] + m[1][1]; }
+fn dsl_det(m: MatN) -> Real { return m[0][0] * m[1][1] - m[1][0] * m[0][1]; }
+fn identity() -> MatN { return MatN(1.0, 0.0, 0.0, 1.0); }
 fn zero_vector() -> VecN { return VecN(); }
 fn zero_matrix() -> MatN { return MatN(); }
 struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
@@ -54,18 +49,18 @@ struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real, inv_cell: Re
 @group(0) @binding(4) var<uniform> kernel: Kernel;
 @group(0) @binding(5) var<storage, read> B_cell_start: array<u32>;
 @group(0) @binding(6) var<storage, read> B_sorted: array<u32>;
-fn grid_cell(x: VecN, inv_cell: f32) -> vec3<i32> { return vec3<i32>(floor(x * inv_cell)); }
-fn grid_hash(c: vec3<i32>, mask: u32) -> u32 {
-    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u) ^ (bitcast<u32>(c.z) * 83492791u)) & mask;
+fn grid_cell(x: VecN, inv_cell: f32) -> vec2<i32> { return vec2<i32>(floor(x * inv_cell)); }
+fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {
+    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u)) & mask;
 }
-fn grid_offset(c: u32) -> vec3<i32> { return vec3<i32>(i32(c % 3u) - 1, i32((c / 3u) % 3u) - 1, i32(c / 9u) - 1); }
-const GRID_NEIGHBOR_CELLS: u32 = 27u;
-fn A_x(i: u32) -> VecN { let o = A_meta[1u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_x(i: u32, v: VecN) { let o = A_meta[1u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_v(i: u32) -> VecN { let o = A_meta[2u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_v(i: u32, v: VecN) { let o = A_meta[2u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_spin(i: u32) -> MatN { let o = A_meta[3u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
-fn A_set_spin(i: u32, v: MatN) { let o = A_meta[3u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn grid_offset(c: u32) -> vec2<i32> { return vec2<i32>(i32(c % 3u) - 1, i32(c / 3u) - 1); }
+const GRID_NEIGHBOR_CELLS: u32 = 9u;
+fn A_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_x(i: u32, v: VecN) { let o = A_meta[1u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_v(i: u32, v: VecN) { let o = A_meta[2u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spin(i: u32) -> MatN { let o = A_meta[3u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_spin(i: u32, v: MatN) { let o = A_meta[3u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
 fn A_radius(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_radius(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
 fn A_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
@@ -78,15 +73,15 @@ fn A_zeta(i: u32) -> Real { let o = A_meta[9u]; return Real(A_data[o + 0u]); }
 fn A_mu(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
 fn A_mu_r(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
 fn A_eta_t(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
-fn A_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_damping(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[15u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[15u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
-fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[16u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
-fn B_x(i: u32) -> VecN { let o = A_meta[1u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn B_v(i: u32) -> VecN { let o = A_meta[2u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn B_spin(i: u32) -> MatN { let o = A_meta[3u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[15u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[15u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[16u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn B_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_spin(i: u32) -> MatN { let o = A_meta[3u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
 fn B_radius(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
 fn B_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
 fn B_inertia(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
@@ -96,10 +91,10 @@ fn B_zeta(i: u32) -> Real { let o = A_meta[9u]; return Real(A_data[o + 0u]); }
 fn B_mu(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
 fn B_mu_r(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
 fn B_eta_t(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
-fn B_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_damping(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
-fn B_d_v(i: u32) -> VecN { let o = A_meta[15u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn B_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn B_d_v(i: u32) -> VecN { let o = A_meta[15u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
 struct AccA { d_v: VecN, d_spin: MatN }
 fn wendland_c2_shape(l_q: Real) -> Real {
     return (powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 4) * (((2.0 * l_q) + 1.0)));
@@ -107,9 +102,11 @@ fn wendland_c2_shape(l_q: Real) -> Real {
 fn wendland_c2_derivative(l_q: Real) -> Real {
     return (((-5.0) * l_q) * powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 3));
 }
-fn hertz_normal_force(l_overlap: Real, l_rate: Real, l_m_eff: Real, l_r_eff: Real, l_e_star: Real, l_zeta: Real) -> Real {
-    let l_root = sqrt((l_r_eff * l_overlap));
-    return (((((4.0 / 3.0) * l_e_star) * l_root) * l_overlap) + (((1.8257418583505538 * l_zeta) * sqrt((((2.0 * l_m_eff) * l_e_star) * l_root))) * l_rate));
+fn linear_normal_force(l_overlap: Real, l_rate: Real, l_m_eff: Real, l_r_eff: Real, l_stiffness: Real, l_e_star: Real, l_zeta: Real) -> Real {
+    return ((l_stiffness * l_overlap) + (((2.0 * l_zeta) * sqrt((l_m_eff * l_stiffness))) * l_rate));
+}
+fn law_NormalForce(l_overlap: Real, l_rate: Real, l_m_eff: Real, l_r_eff: Real, l_stiffness: Real, l_e_star: Real, l_zeta: Real) -> Real {
+    return linear_normal_force(l_overlap, l_rate, l_m_eff, l_r_eff, l_stiffness, l_e_star, l_zeta);
 }
 fn coulomb_friction(l_v_t: VecN, l_normal_force: Real, l_m_eff: Real, l_eta_t: Real, l_mu: Real) -> VecN {
     let l_slip = length(l_v_t);
@@ -124,38 +121,38 @@ fn rolling_rate(l_w_rel: MatN, l_normal_force: Real, l_r_eff: Real, l_inertia: R
     let l_torque = dsl_min(((l_inertia * l_eta_t) * l_omega), ((l_mu_r * l_r_eff) * dsl_max(l_normal_force, 0.0)));
     return (((0.0 - (l_torque / ((l_inertia * dsl_max(l_omega, 1e-30)))))) * l_w_rel);
 }
-fn pair_hertz_contact(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
+fn pair_contact(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_overlap = ((A_radius(i) + B_radius(j)) - k.r);
     if (((l_overlap > 0.0) && (k.r > 0.0))) {
         let l_n = (k.r_ab / k.r);
         let l_m_eff = ((A_m(i) * B_m(j)) / ((A_m(i) + B_m(j))));
         let l_r_eff = ((A_radius(i) * B_radius(j)) / ((A_radius(i) + B_radius(j))));
         let l_rate = (0.0 - dot((A_v(i) - B_v(j)), l_n));
-        let l_f = hertz_normal_force(l_overlap, l_rate, l_m_eff, l_r_eff, A_e_star(i), A_zeta(i));
+        let l_f = law_NormalForce(l_overlap, l_rate, l_m_eff, l_r_eff, A_stiffness(i), A_e_star(i), A_zeta(i));
         (*acc).d_v += (((l_f / A_m(i))) * l_n);
     }
 }
-fn pair_hertz_friction(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
+fn pair_friction(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_overlap = ((A_radius(i) + B_radius(j)) - k.r);
     if (((l_overlap > 0.0) && (k.r > 0.0))) {
         let l_n = (k.r_ab / k.r);
         let l_m_eff = ((A_m(i) * B_m(j)) / ((A_m(i) + B_m(j))));
         let l_r_eff = ((A_radius(i) * B_radius(j)) / ((A_radius(i) + B_radius(j))));
         let l_rate = (0.0 - dot((A_v(i) - B_v(j)), l_n));
-        let l_f_n = hertz_normal_force(l_overlap, l_rate, l_m_eff, l_r_eff, A_e_star(i), A_zeta(i));
+        let l_f_n = law_NormalForce(l_overlap, l_rate, l_m_eff, l_r_eff, A_stiffness(i), A_e_star(i), A_zeta(i));
         let l_slip = ((A_v(i) - B_v(j)) - ((((A_radius(i) * A_spin(i)) + (B_radius(j) * B_spin(j)))) * l_n));
         let l_f_t = coulomb_friction((l_slip - (dot(l_slip, l_n) * l_n)), l_f_n, l_m_eff, A_eta_t(i), A_mu(i));
         (*acc).d_v += (l_f_t / A_m(i));
         (*acc).d_spin += spin_rate((((0.0 - A_radius(i))) * l_n), l_f_t, A_inertia(i));
     }
 }
-fn pair_hertz_rolling_resistance(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
+fn pair_rolling_resistance(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_overlap = ((A_radius(i) + B_radius(j)) - k.r);
     if (((l_overlap > 0.0) && (k.r > 0.0))) {
         let l_rate = (0.0 - dot((A_v(i) - B_v(j)), (k.r_ab / k.r)));
         let l_m_eff = ((A_m(i) * B_m(j)) / ((A_m(i) + B_m(j))));
         let l_r_eff = ((A_radius(i) * B_radius(j)) / ((A_radius(i) + B_radius(j))));
-        let l_f_n = hertz_normal_force(l_overlap, l_rate, l_m_eff, l_r_eff, A_e_star(i), A_zeta(i));
+        let l_f_n = law_NormalForce(l_overlap, l_rate, l_m_eff, l_r_eff, A_stiffness(i), A_e_star(i), A_zeta(i));
         (*acc).d_spin += rolling_rate((A_spin(i) - B_spin(j)), l_f_n, l_r_eff, A_inertia(i), A_eta_t(i), A_mu_r(i));
     }
 }
@@ -186,9 +183,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             k.w = kernel.norm_w * wendland_c2_shape(k.r / kernel.h);
             k.dw = kernel.norm_dw * wendland_c2_derivative(k.r / kernel.h);
             k.grad_w = select(VecN(), r_ab * (k.dw / k.r), k.r > 1e-9 * kernel.h);
-            pair_hertz_contact(i, j, k, &acc);
-            pair_hertz_friction(i, j, k, &acc);
-            pair_hertz_rolling_resistance(i, j, k, &acc);
+            pair_contact(i, j, k, &acc);
+            pair_friction(i, j, k, &acc);
+            pair_rolling_resistance(i, j, k, &acc);
         }
     }
     A_set_d_spin(i, A_d_spin(i) + acc.d_spin);
