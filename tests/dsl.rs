@@ -610,3 +610,52 @@ fn built_in_terms_serve_a_users_fluid<T: sph::Real>(backend: sph::integrators::B
 }
 
 on_both_backends!(built_in_terms_serve_a_users_fluid);
+
+/// The catalogue of terms (`docs/terms.md`) holds every term the methods declare and is
+/// what the code generates (`SPH_UPDATE_SNAPSHOTS=1` rewrites it).
+#[test]
+fn the_catalogue_of_terms_is_current() {
+    use sph::methods::catalogue::{catalogue, markdown};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut declared = Vec::new();
+    let mut dirs = vec![root.join("methods/src")];
+    while let Some(dir) = dirs.pop() {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let mut lines = text.lines();
+            while let Some(line) = lines.next() {
+                if ["#[pair]", "#[update]", "#[step_limit]"].contains(&line.trim()) {
+                    let next = lines.next().unwrap_or_default();
+                    let name = next
+                        .trim_start_matches("pub fn ")
+                        .split(['(', '<'])
+                        .next()
+                        .unwrap();
+                    declared.push(name.to_string());
+                }
+            }
+        }
+    }
+    let mut listed: Vec<String> = catalogue()
+        .into_iter()
+        .flat_map(|(_, terms)| terms.into_iter().map(|t| t.name.to_string()))
+        .collect();
+    declared.sort();
+    listed.sort();
+    assert_eq!(declared, listed, "every declared term is in the catalogue");
+    let path = root.join("docs/terms.md");
+    let text = markdown();
+    if std::env::var_os("SPH_UPDATE_SNAPSHOTS").is_some() {
+        std::fs::write(&path, &text).unwrap();
+    }
+    let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        on_disk == text,
+        "docs/terms.md is stale: SPH_UPDATE_SNAPSHOTS=1 cargo test --test dsl catalogue"
+    );
+}

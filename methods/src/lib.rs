@@ -9,6 +9,7 @@
 extern crate sph_runtime as sph;
 
 pub mod boundary;
+pub mod catalogue;
 pub mod dem;
 pub mod edac;
 pub mod fluid;

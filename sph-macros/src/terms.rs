@@ -31,8 +31,34 @@ fn arg(f: &FnArg) -> syn::Result<(String, &Type)> {
     }
 }
 
-/// `&mut Sys`, `&Sys` or `&(SysA, SysB)`: the system types, each with `<T, D>` appended.
-fn system_types(ty: &Type, mutable: bool, what: &str) -> syn::Result<Vec<TokenStream>> {
+/// A system type a term lists: its path as written, which stands for `Path<T, D>` in the
+/// generated code.
+pub struct SystemType {
+    path: syn::Path,
+}
+
+impl SystemType {
+    /// The type at a given precision and dimension (`Path<f64, 3>`).
+    fn at(&self, precision: TokenStream, dim: TokenStream) -> TokenStream {
+        let mut p = self.path.clone();
+        let last = p.segments.last_mut().unwrap();
+        last.arguments = syn::PathArguments::AngleBracketed(syn::parse_quote!(<#precision, #dim>));
+        quote!(#p)
+    }
+
+    fn name(&self) -> String {
+        self.path.segments.last().unwrap().ident.to_string()
+    }
+}
+
+impl quote::ToTokens for SystemType {
+    fn to_tokens(&self, tokens: &mut TokenStream) {
+        tokens.extend(self.at(quote!(T), quote!(D)));
+    }
+}
+
+/// `&mut Sys`, `&Sys` or `&(SysA, SysB)`: the system types.
+fn system_types(ty: &Type, mutable: bool, what: &str) -> syn::Result<Vec<SystemType>> {
     let Type::Reference(r) = ty else {
         let m = if mutable { "&mut " } else { "&" };
         return Err(syn::Error::new(
@@ -55,16 +81,16 @@ fn system_types(ty: &Type, mutable: bool, what: &str) -> syn::Result<Vec<TokenSt
         .into_iter()
         .map(|t| match t {
             Type::Path(p) if p.qself.is_none() => {
-                let mut p = p.path.clone();
-                let last = p.segments.last_mut().unwrap();
+                let last = p.path.segments.last().unwrap();
                 if !last.arguments.is_empty() {
                     return Err(syn::Error::new(
                         last.arguments.span(),
                         "write the system type without generics",
                     ));
                 }
-                last.arguments = syn::PathArguments::AngleBracketed(syn::parse_quote!(<T, D>));
-                Ok(quote!(#p))
+                Ok(SystemType {
+                    path: p.path.clone(),
+                })
             }
             other => Err(syn::Error::new(
                 other.span(),
@@ -145,8 +171,8 @@ fn check_signature(f: &ItemFn) -> syn::Result<()> {
 /// unknown field is an error at the user's token.
 fn field_bounds(
     accesses: &[Access],
-    src_a: &TokenStream,
-    src_b: Option<&TokenStream>,
+    src_a: &SystemType,
+    src_b: Option<&SystemType>,
 ) -> Vec<TokenStream> {
     accesses
         .iter()
@@ -157,11 +183,12 @@ fn field_bounds(
                 Side::B => (quote!(__B), src_b.expect("a neighbour in a pair term")),
             };
             let key = name_type(&x.name, span);
+            let src = quote!(#src);
             let view =
                 |s: &TokenStream| quote_spanned!(span=> <#s as ::sph::ParticleSystem<T, D>>::Ptrs);
             let sums =
                 |s: &TokenStream| quote_spanned!(span=> <#s as ::sph::ParticleSystem<T, D>>::Acc);
-            let (own, given) = (view(&sys), view(src));
+            let (own, given) = (view(&sys), view(&src));
             let bound = match x.reach {
                 Reach::Read => quote_spanned! {span=>
                     #own: ::sph::Field<#key, Value = <#given as ::sph::Field<#key>>::Value>,
@@ -170,7 +197,7 @@ fn field_bounds(
                     #own: ::sph::FieldPlace<#key, Place = <#given as ::sph::FieldPlace<#key>>::Place>,
                 },
                 Reach::Accumulate => {
-                    let (own, given) = (sums(&sys), sums(src));
+                    let (own, given) = (sums(&sys), sums(&src));
                     quote_spanned! {span=>
                         #own: ::sph::Accumulates<#key, Value = <#given as ::sph::Accumulates<#key>>::Value>,
                     }
@@ -210,8 +237,8 @@ fn respan(tokens: TokenStream, span: proc_macro2::Span) -> TokenStream {
 /// term's reference positions on every listed system, at the user's tokens.
 fn declaration_checks(
     accesses: &[Access],
-    a_types: &[TokenStream],
-    b_types: &[TokenStream],
+    a_types: &[SystemType],
+    b_types: &[SystemType],
     reference: Option<proc_macro2::Span>,
     laws: TokenStream,
     serves: TokenStream,
@@ -255,6 +282,90 @@ fn declaration_checks(
                 #(#references)*
             }
         };
+    }
+}
+
+/// What a term lists, reads and writes.
+struct TermShape<'a> {
+    declaration: &'a str,
+    laws: &'a [LawParam],
+    a_types: &'a [SystemType],
+    b_types: &'a [SystemType],
+    reads_a: &'a TokenStream,
+    reads_b: TokenStream,
+    writes: TokenStream,
+}
+
+/// `Term::info()`, for the catalogue of terms (`docs/terms.md`): the fields' kinds and
+/// roles are those of the first system of each side.
+fn info_fn(f: &ItemFn, sname: &syn::Ident, shape: TermShape) -> TokenStream {
+    let name = f.sig.ident.to_string();
+    let type_name = sname.to_string();
+    // The docs' first paragraph.
+    let lines: Vec<String> = f
+        .attrs
+        .iter()
+        .filter_map(|a| match &a.meta {
+            syn::Meta::NameValue(nv) if nv.path.is_ident("doc") => match &nv.value {
+                syn::Expr::Lit(syn::ExprLit {
+                    lit: syn::Lit::Str(s),
+                    ..
+                }) => Some(s.value().trim().to_string()),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect();
+    let summary = lines
+        .iter()
+        .take_while(|l| !l.is_empty())
+        .cloned()
+        .collect::<Vec<_>>()
+        .join(" ");
+    let names = |types: &[SystemType]| {
+        let n = types.iter().map(SystemType::name);
+        quote!(&[#(#n),*])
+    };
+    let fields = |types: &[SystemType]| match types.first() {
+        Some(t) => {
+            let t = t.at(quote!(f64), quote!(3));
+            quote!(<#t as ::sph::ParticleSystem<f64, 3>>::FIELDS)
+        }
+        None => quote!(&[]),
+    };
+    let (lists_a, lists_b) = (names(shape.a_types), names(shape.b_types));
+    let (fields_a, fields_b) = (fields(shape.a_types), fields(shape.b_types));
+    let families = shape.laws.iter().map(|l| {
+        let fam = &l.family;
+        quote!(#fam).to_string().replace(' ', "")
+    });
+    let idents: Vec<&syn::Ident> = shape.laws.iter().map(|l| &l.ident).collect();
+    let (declaration, reads_a, reads_b, writes) = (
+        shape.declaration,
+        shape.reads_a,
+        &shape.reads_b,
+        &shape.writes,
+    );
+    quote! {
+        impl<#(#idents),*> #sname<#(#idents),*> {
+            /// What the term lists, reads and writes (the catalogue of terms).
+            pub fn info() -> ::sph::TermInfo {
+                ::sph::TermInfo {
+                    name: #name,
+                    type_name: #type_name,
+                    declaration: #declaration,
+                    laws: &[#(#families),*],
+                    lists_a: #lists_a,
+                    lists_b: #lists_b,
+                    fields_a: #fields_a,
+                    fields_b: #fields_b,
+                    reads_a: #reads_a,
+                    reads_b: #reads_b,
+                    writes: #writes,
+                    summary: #summary,
+                }
+            }
+        }
     }
 }
 
@@ -454,7 +565,26 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
         quote!(#(#law_bounds),*),
         serves,
     );
-    Ok(term_item(&f, &sname, &law_names, imp, checks))
+    let info = info_fn(
+        &f,
+        &sname,
+        TermShape {
+            declaration: "pair",
+            laws: &laws,
+            a_types: &a_types,
+            b_types: &b_types,
+            reads_a: &reads_a,
+            reads_b: reads_b.clone(),
+            writes: writes.clone(),
+        },
+    );
+    Ok(term_item(
+        &f,
+        &sname,
+        &law_names,
+        imp,
+        quote!(#checks #info),
+    ))
 }
 
 /// `&Pair` (current configuration) or `&InitialPair` (reference configuration).
@@ -520,7 +650,7 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
             }
         }
     };
-    let others = a_types.iter().skip(1).cloned();
+    let others = a_types.iter().skip(1).map(|a| quote!(#a));
     let serves = serves(
         &quote!(#sname),
         quote!(A: ::sph::ParticleSystem<T, D>),
@@ -529,7 +659,20 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
         at.span(),
     );
     let checks = declaration_checks(&u.accesses, &a_types, &[], None, quote!(), serves);
-    Ok(term_item(&f, &sname, &[], imp, checks))
+    let info = info_fn(
+        &f,
+        &sname,
+        TermShape {
+            declaration: "update",
+            laws: &[],
+            a_types: &a_types,
+            b_types: &[],
+            reads_a: &reads,
+            reads_b: quote!(&[]),
+            writes: writes.clone(),
+        },
+    );
+    Ok(term_item(&f, &sname, &[], imp, quote!(#checks #info)))
 }
 
 /// `fn name(a: &System, k: &Step) -> Real`: a bound on the step size at one particle; the
@@ -602,7 +745,7 @@ pub fn step_limit(f: ItemFn) -> syn::Result<TokenStream> {
             }
         }
     };
-    let others = a_types.iter().skip(1).cloned();
+    let others = a_types.iter().skip(1).map(|a| quote!(#a));
     let serves = serves(
         &quote!(#sname),
         quote!(A: ::sph::ParticleSystem<T, D>),
@@ -611,7 +754,20 @@ pub fn step_limit(f: ItemFn) -> syn::Result<TokenStream> {
         at.span(),
     );
     let checks = declaration_checks(&tr.usage.accesses, &a_types, &[], None, quote!(), serves);
-    Ok(term_item(&f, &sname, &[], imp, checks))
+    let info = info_fn(
+        &f,
+        &sname,
+        TermShape {
+            declaration: "step limit",
+            laws: &[],
+            a_types: &a_types,
+            b_types: &[],
+            reads_a: &reads,
+            reads_b: quote!(&[]),
+            writes: quote!(&[]),
+        },
+    );
+    Ok(term_item(&f, &sname, &[], imp, quote!(#checks #info)))
 }
 
 pub fn function(f: ItemFn, law: Option<syn::Path>) -> syn::Result<TokenStream> {

@@ -278,6 +278,29 @@ pub trait WgslFunction {
     fn collect(out: &mut Vec<&'static str>);
 }
 
+/// What a term is and needs, for the catalogue of terms (`docs/terms.md`): the systems
+/// it lists (the first of each side gives the fields' kinds, `fields_a` and `fields_b`),
+/// and the fields it reads and writes. Made by the term macros (`Term::info()`).
+#[derive(Clone, Copy, Debug)]
+pub struct TermInfo {
+    /// The formula's name (`pressure_gradient`) and its type's (`PressureGradient`).
+    pub name: &'static str,
+    pub type_name: &'static str,
+    /// "pair", "update" or "step limit".
+    pub declaration: &'static str,
+    /// The law families a term generic over laws takes (`L: NormalForce`).
+    pub laws: &'static [&'static str],
+    pub lists_a: &'static [&'static str],
+    pub lists_b: &'static [&'static str],
+    pub fields_a: &'static [FieldInfo],
+    pub fields_b: &'static [FieldInfo],
+    pub reads_a: &'static [&'static str],
+    pub reads_b: &'static [&'static str],
+    pub writes: &'static [&'static str],
+    /// The first line of the formula's docs.
+    pub summary: &'static str,
+}
+
 /// A DSL function that is a law of a family declared with `sph::law!` (`#[sph::function(law
 /// = Family)]`): a term generic over the family (`fn contact<L: NormalForce>(...)`) calls
 /// it in WGSL by the family's name, `law_<Family>`, which `ALIAS` defines. One pass holds

@@ -6,12 +6,14 @@ use super::EdacFluid;
 use crate::boundary::WallBoundary;
 use sph::{pair, update};
 
+/// The sum of the neighbours' pressures and their count.
 #[pair]
 pub fn average_pressure_sums(a: &mut EdacFluid, b: &(EdacFluid, WallBoundary), k: &Pair) {
     a.p_sum += b.p;
     a.neighbors += 1.0;
 }
 
+/// p_avg = the neighbours' mean pressure.
 #[update]
 pub fn average_pressure(a: &mut EdacFluid) {
     a.p_avg = a.p_sum / max(a.neighbors, 1.0);
