@@ -8,6 +8,8 @@
 // The DSL's generated code names `::sph`; inside the workspace that is the runtime itself.
 extern crate sph_runtime as sph;
 
+// `boundary` declares the field group `AdamiWallPressure` that `tlsph` includes.
+#[macro_use]
 pub mod boundary;
 pub mod catalogue;
 pub mod dem;

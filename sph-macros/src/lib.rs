@@ -98,6 +98,13 @@ pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
 
 /// Declares a pairwise interaction between particle `a` and neighbour `b`.
 #[proc_macro_attribute]
+pub fn field_group(attr: TokenStream, item: TokenStream) -> TokenStream {
+    run(attr, "field_group", || {
+        system::field_group(syn::parse(item)?)
+    })
+}
+
+#[proc_macro_attribute]
 pub fn pair(attr: TokenStream, item: TokenStream) -> TokenStream {
     run(attr, "pair", || terms::pair(syn::parse(item)?))
 }

@@ -53,6 +53,15 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             "a particle system is a struct with named fields",
         ));
     };
+    // A group of fields (`#[include] wall: AdamiWallPressure`): the group's macro adds
+    // its fields to the struct and declares the system again, with the next group if any.
+    if let Some(at) = named
+        .named
+        .iter()
+        .position(|f| f.attrs.iter().any(|a| a.path().is_ident("include")))
+    {
+        return include_group(&item, &named.named, at);
+    }
     let mut fields = Vec::new();
     for f in &named.named {
         let name = f.ident.clone().unwrap();
@@ -613,5 +622,90 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         #has_reference
         #pair_velocity
         #(#named_fields)*
+    })
+}
+
+/// The system with field `at` (`#[include] name: Group`) replaced by the group's fields:
+/// a call of the group's macro (`#[sph::field_group]`) on the rest of the struct.
+fn include_group(
+    item: &ItemStruct,
+    fields: &syn::punctuated::Punctuated<syn::Field, syn::Token![,]>,
+    at: usize,
+) -> syn::Result<TokenStream> {
+    let marker = &fields[at];
+    let include = marker
+        .attrs
+        .iter()
+        .find(|a| a.path().is_ident("include"))
+        .unwrap();
+    if !matches!(include.meta, syn::Meta::Path(_)) || marker.attrs.len() > 1 + docs(marker) {
+        return Err(syn::Error::new(
+            include.span(),
+            "a group of fields is included as `#[include] name: Group` (the group declared with #[sph::field_group]), without other roles",
+        ));
+    }
+    let group = match &marker.ty {
+        syn::Type::Path(p) if p.qself.is_none() && p.path.segments.iter().all(|s| s.arguments.is_empty()) => &p.path,
+        other => {
+            return Err(syn::Error::new(
+                other.span(),
+                "an included group is named by its path, without generics: `#[include] name: AdamiWallPressure`",
+            ))
+        }
+    };
+    // The group's fields take the marker's place.
+    let before = fields.iter().take(at).map(|f| quote!(#f,));
+    let after = fields.iter().skip(at + 1).map(|f| quote!(#f,));
+    let (attrs, vis, name) = (&item.attrs, &item.vis, &item.ident);
+    Ok(quote! {
+        #group! {
+            #[::sph::system]
+            #(#attrs)*
+            #vis struct #name { #(#before)* } { #(#after)* }
+        }
+    })
+}
+
+fn docs(f: &syn::Field) -> usize {
+    f.attrs.iter().filter(|a| a.path().is_ident("doc")).count()
+}
+
+/// `#[sph::field_group]`: fields declared once that systems include with
+/// `#[include] name: Group`. The group is a macro (exported at the crate's root) that adds
+/// its fields to a system's struct.
+pub fn field_group(item: ItemStruct) -> syn::Result<TokenStream> {
+    if !item.generics.params.is_empty() {
+        return Err(syn::Error::new(
+            item.generics.span(),
+            "a group of fields takes no generics",
+        ));
+    }
+    let syn::Fields::Named(named) = &item.fields else {
+        return Err(syn::Error::new(
+            item.span(),
+            "a group of fields is a struct with named fields",
+        ));
+    };
+    for f in &named.named {
+        if f.attrs.len() == docs(f) {
+            return Err(syn::Error::new(
+                f.ident.span(),
+                format!(
+                    "field `{}` needs a role: {ROLES}",
+                    f.ident.as_ref().unwrap()
+                ),
+            ));
+        }
+    }
+    let fields = named.named.iter().map(|f| quote!(#f,));
+    let (attrs, name) = (&item.attrs, &item.ident);
+    Ok(quote! {
+        #(#attrs)*
+        #[macro_export]
+        macro_rules! #name {
+            ($(#[$m:meta])* $v:vis struct $n:ident { $($before:tt)* } { $($after:tt)* }) => {
+                $(#[$m])* $v struct $n { $($before)* #(#fields)* $($after)* }
+            };
+        }
     })
 }

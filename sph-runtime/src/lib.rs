@@ -29,7 +29,7 @@ pub use error::{input, Error, Result};
 pub use field_names::{Accumulates, Ch, Field, FieldPlace};
 pub use kernel::Kernel;
 pub use scene::{Handle, Scene};
-pub use sph_macros::{function, law, pair, step_limit, system, update};
+pub use sph_macros::{field_group, function, law, pair, step_limit, system, update};
 pub use system::{
     FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Law, Pair, PairTerm,
     ParticleSystem, Role, Step, StepLimitTerm, TermInfo, UpdateTerm, WgslFunction,

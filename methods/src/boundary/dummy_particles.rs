@@ -11,27 +11,19 @@
 use crate::edac::EdacFluid;
 use crate::tlsph::TlsphSolid;
 use crate::wcsph::WcsphFluid;
-use sph::{function, pair, system, update};
+use sph::{field_group, function, pair, system, update};
 
-#[system]
-pub struct WallBoundary {
-    #[position]
-    pub x: Vector,
-    #[constant]
-    pub m: Real,
+/// What a wall particle needs for Adami's pressure extrapolation from a fluid: the fluid
+/// sums, the pressure and density they give, and the fluid's equation of state. Dummy
+/// walls and elastic solids (the moving walls a fluid sees) include it.
+#[field_group]
+pub struct AdamiWallPressure {
+    /// Density and pressure of the wall particle, as the fluid sees it.
     #[aux]
     pub rho: Real,
     #[aux]
     pub p: Real,
-    /// The wall velocity the fluid sees: zero for fixed free-slip walls, the no-slip
-    /// velocity where the scene names `NoSlipWallVelocity`.
-    #[aux(or_zero)]
-    pub v: Vector,
-    /// The wall's own (prescribed) velocity, for no-slip walls.
-    #[constant]
-    pub v_wall: Vector,
-    #[aux]
-    pub sum_vw: Vector,
+    /// The fluid sums: of the kernel, of the pressure and of the hydrostatic part.
     #[aux]
     pub sum_w: Real,
     #[aux]
@@ -47,6 +39,26 @@ pub struct WallBoundary {
     pub gamma: Real,
     #[param(default = 0.0)]
     pub p_bg: Real,
+}
+
+#[system]
+pub struct WallBoundary {
+    #[position]
+    pub x: Vector,
+    #[constant]
+    pub m: Real,
+    /// Density and pressure, the fluid sums and the fluid's equation of state.
+    #[include]
+    pub pressure: AdamiWallPressure,
+    /// The wall velocity the fluid sees: zero for fixed free-slip walls, the no-slip
+    /// velocity where the scene names `NoSlipWallVelocity`.
+    #[aux(or_zero)]
+    pub v: Vector,
+    /// The wall's own (prescribed) velocity, for no-slip walls.
+    #[constant]
+    pub v_wall: Vector,
+    #[aux]
+    pub sum_vw: Vector,
     /// Body force per unit mass minus the wall's acceleration.
     #[param(default = 0.0)]
     pub g: Vector,

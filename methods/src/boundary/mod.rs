@@ -1,5 +1,6 @@
 //! Wall boundaries.
 
+#[macro_use]
 mod dummy_particles;
 mod scheme;
 

@@ -1,3 +1,4 @@
+// `AdamiWallPressure` (the group of fields of `boundary`) is a macro, in textual scope.
 use sph::system;
 
 /// An elastic solid discretised in its initial configuration. The fields below the
@@ -30,17 +31,9 @@ pub struct TlsphSolid {
     /// The mass a fluid sees: the fluid's reference density times `vol`.
     #[constant]
     pub m: Real,
-    /// Density and pressure of the moving wall (Adami's extrapolation).
-    #[aux]
-    pub rho: Real,
-    #[aux]
-    pub p: Real,
-    #[aux]
-    pub sum_w: Real,
-    #[aux]
-    pub sum_pw: Real,
-    #[aux]
-    pub sum_rho_r_w: Vector,
+    /// The moving wall's pressure and density (Adami's extrapolation), as a dummy wall's.
+    #[include]
+    pub pressure: AdamiWallPressure,
     /// The acceleration of the last evaluation, for the moving-wall pressure extrapolation
     /// (read before this evaluation's is known: zero at the start).
     #[aux(or_zero)]
@@ -65,13 +58,4 @@ pub struct TlsphSolid {
     /// Body force per unit mass.
     #[param(default = 0.0)]
     pub g: Vector,
-    /// The fluid's equation of state, for the wall density (as `WallBoundary`'s).
-    #[param]
-    pub rho0: Real,
-    #[param]
-    pub c0: Real,
-    #[param]
-    pub gamma: Real,
-    #[param(default = 0.0)]
-    pub p_bg: Real,
 }

@@ -63,22 +63,22 @@ fn A_rho(i: u32) -> Real { let o = A_meta[3u] + 1u * i; return Real(A_data[o + 0
 fn A_set_rho(i: u32, v: Real) { let o = A_meta[3u] + 1u * i; A_data[o + 0u] = v; }
 fn A_p(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_p(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
-fn A_v(i: u32) -> VecN { let o = A_meta[5u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_v(i: u32, v: VecN) { let o = A_meta[5u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_v_wall(i: u32) -> VecN { let o = A_meta[6u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_v_wall(i: u32, v: VecN) { let o = A_meta[6u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_sum_vw(i: u32) -> VecN { let o = A_meta[7u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_sum_vw(i: u32, v: VecN) { let o = A_meta[7u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_sum_w(i: u32) -> Real { let o = A_meta[8u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_sum_w(i: u32, v: Real) { let o = A_meta[8u] + 1u * i; A_data[o + 0u] = v; }
-fn A_sum_pw(i: u32) -> Real { let o = A_meta[9u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_sum_pw(i: u32, v: Real) { let o = A_meta[9u] + 1u * i; A_data[o + 0u] = v; }
-fn A_sum_rho_r_w(i: u32) -> VecN { let o = A_meta[10u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_sum_rho_r_w(i: u32, v: VecN) { let o = A_meta[10u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_rho0(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
-fn A_c0(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
-fn A_gamma(i: u32) -> Real { let o = A_meta[13u]; return Real(A_data[o + 0u]); }
-fn A_p_bg(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
+fn A_sum_w(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_sum_w(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
+fn A_sum_pw(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_sum_pw(i: u32, v: Real) { let o = A_meta[6u] + 1u * i; A_data[o + 0u] = v; }
+fn A_sum_rho_r_w(i: u32) -> VecN { let o = A_meta[7u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_sum_rho_r_w(i: u32, v: VecN) { let o = A_meta[7u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_rho0(i: u32) -> Real { let o = A_meta[8u]; return Real(A_data[o + 0u]); }
+fn A_c0(i: u32) -> Real { let o = A_meta[9u]; return Real(A_data[o + 0u]); }
+fn A_gamma(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
+fn A_p_bg(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
+fn A_v(i: u32) -> VecN { let o = A_meta[12u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_v(i: u32, v: VecN) { let o = A_meta[12u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_v_wall(i: u32) -> VecN { let o = A_meta[13u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_v_wall(i: u32, v: VecN) { let o = A_meta[13u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_sum_vw(i: u32) -> VecN { let o = A_meta[14u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_sum_vw(i: u32, v: VecN) { let o = A_meta[14u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
 fn A_g(i: u32) -> VecN { let o = A_meta[15u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 @group(0) @binding(2) var<storage, read> B_data: array<f32>;
 @group(0) @binding(3) var<storage, read> B_meta: array<u32>;
@@ -106,7 +106,7 @@ fn B_tv_time(i: u32) -> Real { let o = B_meta[21u]; return Real(B_data[o + 0u]);
 fn B_g(i: u32) -> VecN { let o = B_meta[22u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_d_v(i: u32) -> VecN { let o = B_meta[23u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_d_rho(i: u32) -> Real { let o = B_meta[24u] + 1u * i; return Real(B_data[o + 0u]); }
-struct AccA { rho: Real, p: Real, v: VecN, sum_vw: VecN, sum_w: Real, sum_pw: Real, sum_rho_r_w: VecN }
+struct AccA { rho: Real, p: Real, sum_w: Real, sum_pw: Real, sum_rho_r_w: VecN, v: VecN, sum_vw: VecN }
 fn quintic_spline_shape(l_q: Real) -> Real {
     return ((powi(dsl_max((3.0 - l_q), 0.0), 5) - (6.0 * powi(dsl_max((2.0 - l_q), 0.0), 5))) + (15.0 * powi(dsl_max((1.0 - l_q), 0.0), 5)));
 }

@@ -98,16 +98,16 @@ fn B_x(i: u32) -> VecN { let o = B_meta[1u] + 2u * i; return VecN(B_data[o + 0u]
 fn B_m(i: u32) -> Real { let o = B_meta[2u] + 1u * i; return Real(B_data[o + 0u]); }
 fn B_rho(i: u32) -> Real { let o = B_meta[3u] + 1u * i; return Real(B_data[o + 0u]); }
 fn B_p(i: u32) -> Real { let o = B_meta[4u] + 1u * i; return Real(B_data[o + 0u]); }
-fn B_v(i: u32) -> VecN { let o = B_meta[5u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_v_wall(i: u32) -> VecN { let o = B_meta[6u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_sum_vw(i: u32) -> VecN { let o = B_meta[7u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_sum_w(i: u32) -> Real { let o = B_meta[8u] + 1u * i; return Real(B_data[o + 0u]); }
-fn B_sum_pw(i: u32) -> Real { let o = B_meta[9u] + 1u * i; return Real(B_data[o + 0u]); }
-fn B_sum_rho_r_w(i: u32) -> VecN { let o = B_meta[10u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_rho0(i: u32) -> Real { let o = B_meta[11u]; return Real(B_data[o + 0u]); }
-fn B_c0(i: u32) -> Real { let o = B_meta[12u]; return Real(B_data[o + 0u]); }
-fn B_gamma(i: u32) -> Real { let o = B_meta[13u]; return Real(B_data[o + 0u]); }
-fn B_p_bg(i: u32) -> Real { let o = B_meta[14u]; return Real(B_data[o + 0u]); }
+fn B_sum_w(i: u32) -> Real { let o = B_meta[5u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_sum_pw(i: u32) -> Real { let o = B_meta[6u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_sum_rho_r_w(i: u32) -> VecN { let o = B_meta[7u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_rho0(i: u32) -> Real { let o = B_meta[8u]; return Real(B_data[o + 0u]); }
+fn B_c0(i: u32) -> Real { let o = B_meta[9u]; return Real(B_data[o + 0u]); }
+fn B_gamma(i: u32) -> Real { let o = B_meta[10u]; return Real(B_data[o + 0u]); }
+fn B_p_bg(i: u32) -> Real { let o = B_meta[11u]; return Real(B_data[o + 0u]); }
+fn B_v(i: u32) -> VecN { let o = B_meta[12u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_v_wall(i: u32) -> VecN { let o = B_meta[13u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_sum_vw(i: u32) -> VecN { let o = B_meta[14u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_g(i: u32) -> VecN { let o = B_meta[15u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, d_v: VecN, d_rho: Real }
 fn quintic_spline_shape(l_q: Real) -> Real {
