@@ -1,11 +1,13 @@
 //! A new SPH variant written outside the sph crates, through its public API only: WCSPH
-//! with XSPH, Morris viscosity and a linear equation of state (`variant.rs`, 40 lines of
-//! DSL), on DualSPHysics' dynamic boundary (walls are fluid particles that do not move),
+//! with XSPH, Morris viscosity and a linear equation of state (`variant.rs`, 30 lines of
+//! DSL, and three built-in terms), on DualSPHysics' dynamic boundary (walls are fluid particles that do not move),
 //! run on the dam break of TrixiParticles (H = 0.6 m, W = 2H, tank 5.366 H).
 
 pub mod variant;
 
+use sph::methods::fluid::{MorrisViscosity, PressureGradient};
 use sph::methods::kernels::WendlandC2;
+use sph::methods::wcsph::Continuity;
 use sph::{Real, Scene, Vector};
 use variant::*;
 
@@ -55,8 +57,8 @@ pub fn dam_break<T: Real>(particles_per_height: usize) -> sph::Result<DamBreak<T
     let w = scene.add("walls", particles(walls_x, dp, c0, nu));
     scene.update(f, (LinearEos,));
     scene.update(w, (LinearEos,));
-    scene.pairs(f, f, (Continuity, Momentum, Xsph));
-    scene.pairs(f, w, (Continuity, Momentum));
+    scene.pairs(f, f, (Continuity, PressureGradient, MorrisViscosity, Xsph));
+    scene.pairs(f, w, (Continuity, PressureGradient, MorrisViscosity));
     scene.pairs(w, f, (Continuity,));
     scene.update(f, (AdvectAndFall,));
     scene.step_limit(f, StepBound);

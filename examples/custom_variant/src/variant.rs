@@ -1,4 +1,6 @@
 //! The variant, in the sph DSL: the only code here that the CPU and the GPU both run.
+//! Its continuity, pressure gradient and Morris viscosity are the built-in terms
+//! (`sph::methods`), which serve this system because it has the fields they read.
 use sph::{pair, step_limit, system, update};
 
 /// The fluid, and (the same type, never moved) its walls: DualSPHysics' dynamic boundary.
@@ -23,20 +25,6 @@ pub struct Fluid {
 #[update]
 pub fn linear_eos(a: &mut Fluid) {
     a.p = a.c0 * a.c0 * (a.rho - a.rho0);
-}
-
-#[pair]
-pub fn continuity(a: &mut Fluid, b: &Fluid, k: &Pair) {
-    a.d_rho += b.m * dot(k.v_ab, k.grad_w);
-}
-
-/// Pressure gradient and Morris et al.'s (1997) laminar viscosity.
-#[pair]
-pub fn momentum(a: &mut Fluid, b: &Fluid, k: &Pair) {
-    let pressure = a.p / (a.rho * a.rho) + b.p / (b.rho * b.rho);
-    let visc = (a.rho + b.rho) * a.nu * dot(k.r_ab, k.grad_w)
-        / (a.rho * b.rho * (k.r * k.r + 0.01 * k.h * k.h));
-    a.d_v += b.m * (visc * k.v_ab - pressure * k.grad_w);
 }
 
 #[pair]
