@@ -313,43 +313,6 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         let n = &f.name;
         quote! { #n: self.#n, }
     });
-    let ptr_methods = per_particle.iter().map(|f| {
-        let (n, t) = (&f.name, ty(f.kind));
-        let m = format_ident!("{}_mut", n);
-        // A field given once is written through `GivenOnce`, which formulas cannot store
-        // into: the compiler says so at the user's field.
-        let setter = if f.role.is_given() {
-            quote! {
-                pub unsafe fn #m(&self, i: usize) -> &mut ::sph::dsl::GivenOnce<#t> {
-                    &mut *(self.#n.add(i) as *mut ::sph::dsl::GivenOnce<#t>)
-                }
-            }
-        } else {
-            quote! { pub unsafe fn #m(&self, i: usize) -> &mut #t { &mut *self.#n.add(i) } }
-        };
-        quote! {
-            #[inline(always)]
-            pub unsafe fn #n(&self, i: usize) -> #t { *self.#n.add(i) }
-            #[inline(always)]
-            #[allow(clippy::mut_from_ref)]
-            #setter
-        }
-    });
-    let ptr_param_methods = params.iter().map(|f| {
-        let (n, t) = (&f.name, ty(f.kind));
-        let m = format_ident!("{}_mut", n);
-        // There so that a formula writing a parameter gets `Writable`'s message rather
-        // than a missing method; such a formula does not compile, so this never runs.
-        quote! {
-            #[inline(always)]
-            pub fn #n(&self, _i: usize) -> #t { self.#n }
-            #[doc(hidden)]
-            #[allow(clippy::mut_from_ref)]
-            pub unsafe fn #m(&self, _i: usize) -> &mut ::sph::dsl::SystemParameter<#t> {
-                unreachable!("a formula cannot write a parameter")
-            }
-        }
-    });
     let acc_fields = accumulated.iter().map(|f| {
         let (n, t) = (&f.name, ty(f.kind));
         quote! { pub #n: #t, }
@@ -477,6 +440,9 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 }
             }
         } else {
+            // A field given once is written through `GivenOnce`, which formulas cannot
+            // store into: the compiler says so at the user's field (a parameter likewise,
+            // through `SystemParameter`; such a formula does not compile, so it never runs).
             let place = if f.role.is_given() {
                 quote!(::sph::dsl::GivenOnce<#t>)
             } else {
@@ -554,11 +520,6 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         }
         unsafe impl<T: ::sph::Real, const D: usize> Send for #ptrs<T, D> {}
         unsafe impl<T: ::sph::Real, const D: usize> Sync for #ptrs<T, D> {}
-        #[allow(clippy::missing_safety_doc, non_snake_case)]
-        impl<T: ::sph::Real, const D: usize> #ptrs<T, D> {
-            #(#ptr_methods)*
-            #(#ptr_param_methods)*
-        }
 
         /// What one particle accumulates over its neighbours in a pair pass.
         #[doc(hidden)]
