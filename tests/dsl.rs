@@ -534,6 +534,16 @@ fn column<T: sph::Real>(users: bool, viscous: bool) -> (Scene<T, 2, WendlandC2>,
     );
     let mut scene = Scene::<T, 2, WendlandC2>::new(1.3 * dp).unwrap();
     let w = scene.add("walls", walls);
+    // The same built-in passes for either fluid.
+    macro_rules! built_in_passes {
+        ($f:expr) => {
+            scene.update($f, (TaitEquationOfState,));
+            add_wall(&mut scene, w, $f, false);
+            scene.pairs($f, $f, (Continuity, PressureGradient));
+            scene.pairs($f, w, (Continuity, PressureGradient));
+            scene.update($f, (Gravity,));
+        };
+    }
     if users {
         let mut own = PowerLawFluid::<T, 2>::new(fluid.x.clone());
         own.rho = fluid.rho.clone();
@@ -542,23 +552,15 @@ fn column<T: sph::Real>(users: bool, viscous: bool) -> (Scene<T, 2, WendlandC2>,
         own.consistency = T::of(if viscous { 0.2 } else { 0.0 });
         own.flow_index = T::of(0.5);
         let f = scene.add("fluid", own);
-        scene.update(f, (TaitEquationOfState,));
-        add_wall(&mut scene, w, f, false);
-        scene.pairs(f, f, (Continuity, PressureGradient));
+        built_in_passes!(f);
         if viscous {
             scene.pairs(f, f, (PowerLawViscosity,));
         }
-        scene.pairs(f, w, (Continuity, PressureGradient));
-        scene.update(f, (Gravity,));
     } else {
         let mut fluid = fluid;
         fluid.g = g;
         let f = scene.add("fluid", fluid);
-        scene.update(f, (TaitEquationOfState,));
-        add_wall(&mut scene, w, f, false);
-        scene.pairs(f, f, (Continuity, PressureGradient));
-        scene.pairs(f, w, (Continuity, PressureGradient));
-        scene.update(f, (Gravity,));
+        built_in_passes!(f);
     }
     (scene, dp)
 }

@@ -110,6 +110,13 @@ pub struct Translator {
 
 type R<T> = syn::Result<T>;
 
+/// The WGSL name of a law family's alias (`law_NormalForce`): what a term generic over
+/// the family calls, and what each law of it defines.
+pub fn law_alias(family: &syn::Path) -> String {
+    let last = family.segments.last().map(|s| s.ident.to_string());
+    format!("law_{}", last.unwrap_or_default())
+}
+
 /// A field's name as a type, `(Ch<'r'>, Ch<'h'>, Ch<'o'>)` for `rho`: the key of the
 /// runtime's `Field`, `FieldPlace` and `Accumulates` traits, by which terms reach fields.
 pub fn name_type(name: &str, span: Span) -> TokenStream {
@@ -769,11 +776,10 @@ impl Translator {
         if let Some(law) = self.laws.iter().find(|l| l.ident == name) {
             // The law's Rust through its family's trait; in WGSL the alias the law defines.
             let family = &law.family;
-            let last = family.segments.last().map(|s| s.ident.to_string());
             let span = ident.span();
             return Ok((
                 quote_spanned!(span=> <#ident as #family>::eval::<T, D>(#(#rs),*)),
-                format!("law_{}({})", last.unwrap_or_default(), ws.join(", ")),
+                format!("{}({})", law_alias(family), ws.join(", ")),
             ));
         }
         if let Some(lib) = crate::maths::find(&name) {

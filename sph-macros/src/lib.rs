@@ -96,7 +96,7 @@ pub fn system(attr: TokenStream, item: TokenStream) -> TokenStream {
     run(attr, "system", || system::expand(syn::parse(item)?))
 }
 
-/// Declares a pairwise interaction between particle `a` and neighbour `b`.
+/// Declares fields once, for systems to include with `#[include] name: Group`.
 #[proc_macro_attribute]
 pub fn field_group(attr: TokenStream, item: TokenStream) -> TokenStream {
     run(attr, "field_group", || {
@@ -104,6 +104,7 @@ pub fn field_group(attr: TokenStream, item: TokenStream) -> TokenStream {
     })
 }
 
+/// Declares a pairwise interaction between particle `a` and neighbour `b`.
 #[proc_macro_attribute]
 pub fn pair(attr: TokenStream, item: TokenStream) -> TokenStream {
     run(attr, "pair", || terms::pair(syn::parse(item)?))

@@ -425,42 +425,39 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     let named_fields = fields.iter().map(|f| {
         let (n, t) = (&f.name, ty(f.kind));
         let key = crate::formula::name_type(&n.to_string(), proc_macro2::Span::call_site());
-        let access = if f.role == Role::Param {
-            quote! {
-                impl<T: ::sph::Real, const D: usize> ::sph::Field<#key> for #ptrs<T, D> {
-                    type Value = #t;
-                    #[inline(always)]
-                    unsafe fn get(&self, _i: usize) -> #t { self.#n }
-                }
-                impl<T: ::sph::Real, const D: usize> ::sph::FieldPlace<#key> for #ptrs<T, D> {
-                    type Place = ::sph::dsl::SystemParameter<#t>;
-                    unsafe fn place(&self, _i: usize) -> &mut Self::Place {
-                        unreachable!("a formula cannot write a parameter")
-                    }
-                }
+        // A field given once is written through `GivenOnce`, a parameter through
+        // `SystemParameter`: formulas cannot store into either, so the compiler says so at
+        // the user's field (and a parameter's place, which no formula compiles to, never
+        // runs).
+        let (value, place, at) = match f.role {
+            Role::Param => (
+                quote!(self.#n),
+                quote!(::sph::dsl::SystemParameter<#t>),
+                quote!(unreachable!("a formula cannot write a parameter")),
+            ),
+            r if r.is_given() => (
+                quote!(*self.#n.add(i)),
+                quote!(::sph::dsl::GivenOnce<#t>),
+                quote!(&mut *(self.#n.add(i) as *mut Self::Place)),
+            ),
+            _ => (
+                quote!(*self.#n.add(i)),
+                quote!(#t),
+                quote!(&mut *self.#n.add(i)),
+            ),
+        };
+        let access = quote! {
+            impl<T: ::sph::Real, const D: usize> ::sph::Field<#key> for #ptrs<T, D> {
+                type Value = #t;
+                #[inline(always)]
+                #[allow(unused_variables)]
+                unsafe fn get(&self, i: usize) -> #t { #value }
             }
-        } else {
-            // A field given once is written through `GivenOnce`, which formulas cannot
-            // store into: the compiler says so at the user's field (a parameter likewise,
-            // through `SystemParameter`; such a formula does not compile, so it never runs).
-            let place = if f.role.is_given() {
-                quote!(::sph::dsl::GivenOnce<#t>)
-            } else {
-                quote!(#t)
-            };
-            quote! {
-                impl<T: ::sph::Real, const D: usize> ::sph::Field<#key> for #ptrs<T, D> {
-                    type Value = #t;
-                    #[inline(always)]
-                    unsafe fn get(&self, i: usize) -> #t { *self.#n.add(i) }
-                }
-                impl<T: ::sph::Real, const D: usize> ::sph::FieldPlace<#key> for #ptrs<T, D> {
-                    type Place = #place;
-                    #[inline(always)]
-                    unsafe fn place(&self, i: usize) -> &mut Self::Place {
-                        &mut *(self.#n.add(i) as *mut Self::Place)
-                    }
-                }
+            impl<T: ::sph::Real, const D: usize> ::sph::FieldPlace<#key> for #ptrs<T, D> {
+                type Place = #place;
+                #[inline(always)]
+                #[allow(unused_variables)]
+                unsafe fn place(&self, i: usize) -> &mut Self::Place { #at }
             }
         };
         let accumulates = accumulated.iter().any(|a| a.name == f.name).then(|| {

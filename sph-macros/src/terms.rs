@@ -2,11 +2,11 @@
 //! formulas as terms.
 
 use crate::formula::{
-    kind_of, name_type, rust_type, wgsl_type, Access, Context, Kind, LawParam, Names, Reach, Side,
-    Translator,
+    kind_of, law_alias, name_type, rust_type, wgsl_type, Access, Context, Kind, LawParam, Names,
+    Reach, Side, Translator,
 };
 use proc_macro2::TokenStream;
-use quote::{format_ident, quote, quote_spanned};
+use quote::{format_ident, quote};
 use syn::{spanned::Spanned, FnArg, ItemFn, Pat, Type};
 
 fn camel(name: &str) -> String {
@@ -184,28 +184,25 @@ fn field_bounds(
             };
             let key = name_type(&x.name, span);
             let src = quote!(#src);
-            let view =
-                |s: &TokenStream| quote_spanned!(span=> <#s as ::sph::ParticleSystem<T, D>>::Ptrs);
-            let sums =
-                |s: &TokenStream| quote_spanned!(span=> <#s as ::sph::ParticleSystem<T, D>>::Acc);
+            let view = |s: &TokenStream| quote!(<#s as ::sph::ParticleSystem<T, D>>::Ptrs);
+            let sums = |s: &TokenStream| quote!(<#s as ::sph::ParticleSystem<T, D>>::Acc);
             let (own, given) = (view(&sys), view(&src));
             let bound = match x.reach {
-                Reach::Read => quote_spanned! {span=>
+                Reach::Read => quote! {
                     #own: ::sph::Field<#key, Value = <#given as ::sph::Field<#key>>::Value>,
                 },
-                Reach::Write => quote_spanned! {span=>
+                Reach::Write => quote! {
                     #own: ::sph::FieldPlace<#key, Place = <#given as ::sph::FieldPlace<#key>>::Place>,
                 },
                 Reach::Accumulate => {
                     let (own, given) = (sums(&sys), sums(&src));
-                    quote_spanned! {span=>
+                    quote! {
                         #own: ::sph::Accumulates<#key, Value = <#given as ::sph::Accumulates<#key>>::Value>,
                     }
                 }
-                Reach::PairVelocity => quote_spanned! {span=>
-                    #own: ::sph::dsl::PairVelocity<T, D>,
-                },
+                Reach::PairVelocity => quote! { #own: ::sph::dsl::PairVelocity<T, D>, },
             };
+            // Every token at the field's: a bound that fails is reported there.
             respan(bound, span)
         })
         .collect()
@@ -292,8 +289,8 @@ struct TermShape<'a> {
     a_types: &'a [SystemType],
     b_types: &'a [SystemType],
     reads_a: &'a TokenStream,
-    reads_b: TokenStream,
-    writes: TokenStream,
+    reads_b: &'a TokenStream,
+    writes: &'a TokenStream,
 }
 
 /// `Term::info()`, for the catalogue of terms (`docs/terms.md`): the fields' kinds and
@@ -343,8 +340,8 @@ fn info_fn(f: &ItemFn, sname: &syn::Ident, shape: TermShape) -> TokenStream {
     let (declaration, reads_a, reads_b, writes) = (
         shape.declaration,
         shape.reads_a,
-        &shape.reads_b,
-        &shape.writes,
+        shape.reads_b,
+        shape.writes,
     );
     quote! {
         impl<#(#idents),*> #sname<#(#idents),*> {
@@ -574,8 +571,8 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
             a_types: &a_types,
             b_types: &b_types,
             reads_a: &reads_a,
-            reads_b: reads_b.clone(),
-            writes: writes.clone(),
+            reads_b: &reads_b,
+            writes: &writes,
         },
     );
     Ok(term_item(
@@ -585,6 +582,42 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
         imp,
         quote!(#checks #info),
     ))
+}
+
+/// An update's or a step limit's type, impl, checks and `info()`: a term of one system
+/// (`bound` its trait, of the system `A`), listing `systems` at the user's type `at`.
+fn one_system_term(
+    f: &ItemFn,
+    sname: &syn::Ident,
+    imp: TokenStream,
+    bound: TokenStream,
+    accesses: &[Access],
+    (systems, at): (&[SystemType], proc_macro2::Span),
+    (declaration, reads, writes): (&str, &TokenStream, &TokenStream),
+) -> TokenStream {
+    let others = systems.iter().skip(1).map(|a| quote!(#a));
+    let serves = serves(
+        &quote!(#sname),
+        quote!(A: ::sph::ParticleSystem<T, D>),
+        bound,
+        others,
+        at,
+    );
+    let checks = declaration_checks(accesses, systems, &[], None, quote!(), serves);
+    let info = info_fn(
+        f,
+        sname,
+        TermShape {
+            declaration,
+            laws: &[],
+            a_types: systems,
+            b_types: &[],
+            reads_a: reads,
+            reads_b: &quote!(&[]),
+            writes,
+        },
+    );
+    term_item(f, sname, &[], imp, quote!(#checks #info))
 }
 
 /// `&Pair` (current configuration) or `&InitialPair` (reference configuration).
@@ -650,29 +683,15 @@ pub fn update(f: ItemFn) -> syn::Result<TokenStream> {
             }
         }
     };
-    let others = a_types.iter().skip(1).map(|a| quote!(#a));
-    let serves = serves(
-        &quote!(#sname),
-        quote!(A: ::sph::ParticleSystem<T, D>),
-        quote!(::sph::UpdateTerm<T, D, A>),
-        others,
-        at.span(),
-    );
-    let checks = declaration_checks(&u.accesses, &a_types, &[], None, quote!(), serves);
-    let info = info_fn(
+    Ok(one_system_term(
         &f,
         &sname,
-        TermShape {
-            declaration: "update",
-            laws: &[],
-            a_types: &a_types,
-            b_types: &[],
-            reads_a: &reads,
-            reads_b: quote!(&[]),
-            writes: writes.clone(),
-        },
-    );
-    Ok(term_item(&f, &sname, &[], imp, quote!(#checks #info)))
+        imp,
+        quote!(::sph::UpdateTerm<T, D, A>),
+        &u.accesses,
+        (&a_types, at.span()),
+        ("update", &reads, &writes),
+    ))
 }
 
 /// `fn name(a: &System, k: &Step) -> Real`: a bound on the step size at one particle; the
@@ -745,29 +764,15 @@ pub fn step_limit(f: ItemFn) -> syn::Result<TokenStream> {
             }
         }
     };
-    let others = a_types.iter().skip(1).map(|a| quote!(#a));
-    let serves = serves(
-        &quote!(#sname),
-        quote!(A: ::sph::ParticleSystem<T, D>),
-        quote!(::sph::StepLimitTerm<T, D, A>),
-        others,
-        at.span(),
-    );
-    let checks = declaration_checks(&tr.usage.accesses, &a_types, &[], None, quote!(), serves);
-    let info = info_fn(
+    Ok(one_system_term(
         &f,
         &sname,
-        TermShape {
-            declaration: "step limit",
-            laws: &[],
-            a_types: &a_types,
-            b_types: &[],
-            reads_a: &reads,
-            reads_b: quote!(&[]),
-            writes: quote!(&[]),
-        },
-    );
-    Ok(term_item(&f, &sname, &[], imp, quote!(#checks #info)))
+        imp,
+        quote!(::sph::StepLimitTerm<T, D, A>),
+        &tr.usage.accesses,
+        (&a_types, at.span()),
+        ("step limit", &reads, &quote!(&[])),
+    ))
 }
 
 pub fn function(f: ItemFn, law: Option<syn::Path>) -> syn::Result<TokenStream> {
@@ -820,41 +825,39 @@ pub fn function(f: ItemFn, law: Option<syn::Path>) -> syn::Result<TokenStream> {
     } else {
         quote!(<T: ::sph::Real>)
     };
-    let rust_params = params.iter().zip(&kinds).map(|(p, k)| {
-        let id = format_ident!("{}", p);
-        let t = rust_type(*k, proc_macro2::Span::call_site());
-        quote!(#id: #t)
-    });
+    let rust_params: Vec<TokenStream> = params
+        .iter()
+        .zip(&kinds)
+        .map(|(p, k)| {
+            let id = format_ident!("{}", p);
+            let t = rust_type(*k, proc_macro2::Span::call_site());
+            quote!(#id: #t)
+        })
+        .collect();
     let rt = rust_type(ret_kind, ret.span());
     let deps = function_deps(&tr.usage.functions);
     let vis = &f.vis;
     let attrs = &f.attrs;
     // A law of a family: the family's trait calls it, and in WGSL its alias `law_<Family>`.
     let law_impl = law.map(|family| {
-        let family_name = family.segments.last().map(|s| s.ident.to_string());
         let args = params
             .iter()
             .map(|p| format!("l_{p}"))
             .collect::<Vec<_>>()
             .join(", ");
         let alias = format!(
-            "fn law_{}({wgsl_params}) -> {} {{\n    return {fname}({args});\n}}\n",
-            family_name.unwrap_or_default(),
+            "fn {}({wgsl_params}) -> {} {{\n    return {fname}({args});\n}}\n",
+            law_alias(&family),
             wgsl_type(ret_kind)
         );
         let idents = params.iter().map(|p| format_ident!("{}", p));
-        let eval_params = params.iter().zip(&kinds).map(|(p, k)| {
-            let id = format_ident!("{}", p);
-            let t = rust_type(*k, proc_macro2::Span::call_site());
-            quote!(#id: #t)
-        });
         quote! {
             impl ::sph::Law for #fname {
                 const ALIAS: &'static str = #alias;
             }
             impl #family for #fname {
                 #[inline(always)]
-                fn eval<T: ::sph::Real, const D: usize>(#(#eval_params),*) -> #rt {
+                fn eval<T: ::sph::Real, const D: usize>(#(#rust_params),*) -> #rt {
                     #fname(#(#idents),*)
                 }
             }
@@ -939,7 +942,7 @@ pub fn law(family: LawFamily) -> syn::Result<TokenStream> {
     let (attrs, vis, name) = (&family.attrs, &family.vis, &family.name);
     Ok(quote! {
         #(#attrs)*
-        #vis trait #name: ::sph::Law + 'static {
+        #vis trait #name: ::sph::Law {
             #[allow(clippy::too_many_arguments)]
             fn eval<T: ::sph::Real, const D: usize>(#(#params),*) -> #ret;
         }

@@ -293,32 +293,26 @@ fn add_contacts<T: Real, const D: usize, K: Kernel, L: NormalForce>(
     walls: Option<Handle<DemWall<T, D>>>,
     terms: &DemTerms,
 ) {
-    match (terms.friction, terms.rolling) {
-        (false, _) => scene.pairs(g, g, (Contact::<L>::new(),)),
-        (true, false) => scene.pairs(g, g, (Contact::<L>::new(), Friction::<L>::new())),
-        (true, true) => scene.pairs(
-            g,
-            g,
-            (
-                Contact::<L>::new(),
-                Friction::<L>::new(),
-                RollingResistance::<L>::new(),
-            ),
-        ),
+    macro_rules! contact_pass {
+        ($b:expr, $normal:ident, $friction:ident, $rolling:ident) => {
+            match (terms.friction, terms.rolling) {
+                (false, _) => scene.pairs(g, $b, ($normal::<L>::new(),)),
+                (true, false) => scene.pairs(g, $b, ($normal::<L>::new(), $friction::<L>::new())),
+                (true, true) => scene.pairs(
+                    g,
+                    $b,
+                    (
+                        $normal::<L>::new(),
+                        $friction::<L>::new(),
+                        $rolling::<L>::new(),
+                    ),
+                ),
+            }
+        };
     }
-    let Some(w) = walls else { return };
-    match (terms.friction, terms.rolling) {
-        (false, _) => scene.pairs(g, w, (WallContact::<L>::new(),)),
-        (true, false) => scene.pairs(g, w, (WallContact::<L>::new(), WallFriction::<L>::new())),
-        (true, true) => scene.pairs(
-            g,
-            w,
-            (
-                WallContact::<L>::new(),
-                WallFriction::<L>::new(),
-                WallRollingResistance::<L>::new(),
-            ),
-        ),
+    contact_pass!(g, Contact, Friction, RollingResistance);
+    if let Some(w) = walls {
+        contact_pass!(w, WallContact, WallFriction, WallRollingResistance);
     }
 }
 
