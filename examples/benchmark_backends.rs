@@ -98,15 +98,14 @@ fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Resu
 fn gpu_row(setup: &TankSetup, pph: usize, steps: usize) -> sph::Result<Row> {
     let device = gpu()?;
     let mut tank = setup.build::<f32, WendlandC2>()?;
-    let h = tank.scene.kernel().h as f64;
     let rule = step_size();
     let mut dev = DeviceScene::new(device, &mut tank.scene, Integrator::CarpenterKennedy2N54)?;
-    dev.run_steps(&rule, h, 1)?;
+    dev.run_steps(&rule, 1)?;
     let start = Instant::now();
-    dev.run_steps(&rule, h, steps)?;
+    dev.run_steps(&rule, steps)?;
     let seconds = start.elapsed().as_secs_f64();
     // The breakdown waits after every phase, so it comes from separate steps.
-    let phases = dev.profile(&rule, h, steps.clamp(1, 5));
+    let phases = dev.profile(&rule, steps.clamp(1, 5));
     Ok(Row {
         backend: format!("gpu {}", device.info.name),
         pph,

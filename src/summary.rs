@@ -30,6 +30,9 @@ pub struct RunSummary<'a> {
     pub passes: Vec<String>,
     pub kernel: &'static str,
     pub smoothing_length: f64,
+    /// Per system, where the systems' smoothing lengths differ (`Scene::set_smoothing_length`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub smoothing_lengths: Option<std::collections::BTreeMap<String, f64>>,
     pub integrator: Option<&'a String>,
     pub settings: &'a Settings,
     pub simulated_time: f64,
@@ -99,6 +102,13 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
         passes: scene.describe(),
         kernel: K::NAME,
         smoothing_length: scene.kernel().h.f64(),
+        smoothing_lengths: {
+            let h: std::collections::BTreeMap<String, f64> = (0..scene.system_count())
+                .map(|i| (scene.name(i).to_string(), scene.smoothing_length(i)))
+                .collect();
+            let default = scene.kernel().h.f64();
+            h.values().any(|&v| v != default).then_some(h)
+        },
         integrator: settings.get("integrator"),
         settings,
         simulated_time: stats.t,

@@ -151,3 +151,93 @@ fn lid_driven_cavity_matches_ghia_on_the_centre_line() {
     assert!(max < 0.1, "centre-line u differs from Ghia by {max} U");
     assert!(mean < 0.05, "mean difference {mean} U");
 }
+
+/// Two fluids of different spacings, each with its own smoothing length (1.3 dp), meet
+/// head on, without walls or gravity. A pass between the two takes the larger smoothing
+/// length (`Scene::set_smoothing_length`), so each pair's forces are equal and opposite
+/// and the total momentum stays zero to rounding; the step is the finer fluid's CFL bound,
+/// at its own h. Measured here: |P| / (M u) = 2.2e-16 (CPU, f64) and 9.9e-9 (lavapipe,
+/// f32); with each side at its own h instead, 2.1e-3 on both. The bounds are rounding's,
+/// 1e-12 and 1e-5.
+fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
+    use sph::integrators::{run_on, StepSize};
+    use sph::methods::fluid::{FluidStep, PressureGradient};
+    use sph::methods::wcsph::{Continuity, TaitEquationOfState, TaitFluid};
+    use sph::setups::lattice;
+    use sph::{Scene, Vector};
+    let (coarse, fine, u, cfl) = (0.02, 0.01, 0.5, 0.5);
+    let tait = TaitFluid {
+        rho0: 1000.0,
+        c0: 10.0,
+        gamma: 7.0,
+    };
+    // Equal masses (16 x 16 at 0.02 m, 32 x 32 at 0.01 m) moving towards each other.
+    let block = |dp: f64, n: usize, x0: f64, v: f64| {
+        let x = lattice::<T, 2>(dp, [x0 + 0.5 * dp, 0.5 * dp], [n, n]).unwrap();
+        let mut f = tait.fluid(x, dp * dp, |_| 0.0);
+        f.v = vec![Vector::<T, 2>::new(T::of(v), T::zero()); f.x.len()];
+        f.g = Vector::zeros();
+        (f.nu, f.alpha) = (T::zero(), T::zero());
+        f
+    };
+    let mut scene = Scene::<T, 2, WendlandC2>::new(1.3 * coarse).unwrap();
+    let a = scene.add("coarse", block(coarse, 16, 0.0, u));
+    let b = scene.add("fine", block(fine, 32, 16.0 * coarse, -u));
+    let refused = scene
+        .set_smoothing_length(b, -fine)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        refused.contains("`fine`") && refused.contains("positive"),
+        "{refused}"
+    );
+    scene.set_smoothing_length(b, 1.3 * fine).unwrap();
+    assert_eq!(scene.smoothing_length(b.index), 1.3 * fine);
+    for s in [a, b] {
+        scene.step_limit(s, FluidStep);
+        scene.update(s, (TaitEquationOfState,));
+    }
+    for (p, q) in [(a, a), (a, b), (b, b), (b, a)] {
+        scene.pairs(p, q, (Continuity, PressureGradient));
+    }
+    // The finer fluid bounds the step, at its own h.
+    let first = StepSize::cfl(cfl).dt(&mut scene);
+    let expected = cfl * 1.3 * fine / (tait.c0 + u);
+    assert!(
+        (first - expected).abs() <= 1e-6 * expected,
+        "{first} {expected}"
+    );
+    let stats = run_on(
+        backend,
+        &mut scene,
+        Integrator::CarpenterKennedy2N54,
+        StepSize::cfl(cfl),
+        0.02,
+        &mut [],
+    )
+    .unwrap();
+    assert!(stats.time_steps > 20, "{}", stats.time_steps);
+    let (mut momentum, mut scale) = ([0.0; 2], 0.0);
+    for s in [a, b] {
+        let f = scene.get(s);
+        for (m, v) in f.m.iter().zip(&f.v) {
+            for (k, p) in momentum.iter_mut().enumerate() {
+                *p += m.f64() * v[k].f64();
+            }
+            scale += m.f64() * u;
+        }
+    }
+    let error = (momentum[0].powi(2) + momentum[1].powi(2)).sqrt() / scale;
+    let bound = if backend == Backend::Cpu { 1e-12 } else { 1e-5 };
+    assert!(error <= bound, "|P| / (M u) = {error:e} (bound {bound:e})");
+    // They have met: the fine fluid's leading column has been slowed.
+    let slowed = scene
+        .get(b)
+        .v
+        .iter()
+        .map(|v| v[0].f64())
+        .fold(f64::MIN, f64::max);
+    assert!(slowed > -0.9 * u, "{slowed}");
+}
+
+on_both_backends!(fluids_of_two_spacings_conserve_momentum);

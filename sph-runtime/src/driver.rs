@@ -148,10 +148,9 @@ pub fn time_steps<T: Real, const D: usize, K: Kernel>(
             #[cfg(feature = "gpu")]
             {
                 let mut dev = crate::gpu::DeviceScene::new(crate::gpu::gpu()?, scene, integrator)?;
-                let h = scene.kernel().h.f64();
-                dev.run_steps(rule, h, 1)?;
+                dev.run_steps(rule, 1)?;
                 let start = Instant::now();
-                dev.run_steps(rule, h, steps)?;
+                dev.run_steps(rule, steps)?;
                 Ok(start.elapsed().as_secs_f64())
             }
             #[cfg(not(feature = "gpu"))]

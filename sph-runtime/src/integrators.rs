@@ -5,7 +5,6 @@
 use crate::adaptive::Tolerances;
 
 use crate::scene::Scene;
-use crate::system::Step;
 use crate::{Kernel, Named, Real};
 
 pub use crate::driver::{
@@ -148,11 +147,7 @@ impl StepSize {
         if !self.limits {
             return self.max;
         }
-        let k = Step {
-            h: scene.kernel.h,
-            cfl: T::of(cfl),
-        };
-        scene.step_limit_at(k).min(self.max)
+        scene.step_limit_at(T::of(cfl)).min(self.max)
     }
 }
 

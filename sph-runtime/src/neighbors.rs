@@ -115,6 +115,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
     fn for_each_neighbor_periodic<F: FnMut(usize, Vector<T, D>, T)>(
         &self,
         x: &Vector<T, D>,
+        radius2: T,
         mut f: F,
     ) {
         let mut cells = [[0usize; 3]; D];
@@ -151,7 +152,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
             for s in start..end {
                 let r = self.periodic.nearest(x - self.sorted_x[s]);
                 let r2 = r.norm_squared();
-                if r2 < self.radius2 {
+                if r2 < radius2 {
                     f(self.sorted[s] as usize, r, r2);
                 }
             }
@@ -245,9 +246,23 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
     }
 
     #[inline]
-    fn for_each_neighbor<F: FnMut(usize, Vector<T, D>, T)>(&self, x: &Vector<T, D>, mut f: F) {
+    fn for_each_neighbor<F: FnMut(usize, Vector<T, D>, T)>(&self, x: &Vector<T, D>, f: F) {
+        self.for_each_neighbor_within(x, self.radius2, f)
+    }
+}
+
+impl<T: Real, const D: usize> CellGrid<T, D> {
+    /// `for_each_neighbor` within a smaller radius than the grid's (`radius2`, squared): a
+    /// pass whose support is smaller than the largest one searching this grid.
+    #[inline]
+    pub fn for_each_neighbor_within<F: FnMut(usize, Vector<T, D>, T)>(
+        &self,
+        x: &Vector<T, D>,
+        radius2: T,
+        mut f: F,
+    ) {
         if !self.periodic.is_empty() {
-            return self.for_each_neighbor_periodic(x, f);
+            return self.for_each_neighbor_periodic(x, radius2, f);
         }
         let mut lo = [0usize; D];
         let mut hi = [0usize; D];
@@ -275,7 +290,7 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
             for s in start..end {
                 let r = x - self.sorted_x[s];
                 let r2 = r.norm_squared();
-                if r2 < self.radius2 {
+                if r2 < radius2 {
                     f(self.sorted[s] as usize, r, r2);
                 }
             }

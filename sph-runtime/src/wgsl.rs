@@ -336,10 +336,12 @@ pub fn step_limit_module(
     s.push_str(STEP_CONTROL);
     s.push_str(
         "struct Step { h: Real, cfl: Real }\n\
+         struct Smoothing { h: Real, pad0: Real, pad1: Real, pad2: Real }\n\
          @group(0) @binding(0) var<storage, read> A_data: array<f32>;\n\
          @group(0) @binding(1) var<storage, read> A_meta: array<u32>;\n\
          @group(0) @binding(2) var<storage, read> control: StepControl;\n\
          @group(0) @binding(3) var<storage, read_write> least: array<atomic<u32>>;\n\
+         @group(0) @binding(4) var<uniform> smoothing: Smoothing;\n\
          var<workgroup> red: array<f32, 64>;\n",
     );
     s.push_str(&accessors("A", "A", a, dim, false));
@@ -351,7 +353,7 @@ pub fn step_limit_module(
          \x20   let i = {PARTICLE_INDEX};\n\
          \x20   var s = bitcast<f32>({NO_BOUND_BITS}u);\n\
          \x20   if (i < A_meta[0]) {{\n\
-         \x20       let b = step_limit_{name}(i, Step(control.h, control.cfl));\n\
+         \x20       let b = step_limit_{name}(i, Step(smoothing.h, control.cfl));\n\
          \x20       s = select(b, 0.0, dsl_is_nan(b) || b <= 0.0);\n\
          \x20   }}\n\
          \x20   red[l] = s;\n\
@@ -538,7 +540,7 @@ pub fn integrate_module(
 }
 
 /// The step control the device keeps between steps (its step-size kernel is in `gpu::machinery`).
-pub const STEP_CONTROL: &str = "struct StepControl {\n    dt: f32, remaining: f32, step: u32, landed: u32,\n    cfl: f32, h: f32, dt_limit: f32, systems: u32,\n    steps_taken: u32, failed: u32, pad0: u32, pad1: u32,\n}\n";
+pub const STEP_CONTROL: &str = "struct StepControl {\n    dt: f32, remaining: f32, step: u32, landed: u32,\n    cfl: f32, pad2: f32, dt_limit: f32, systems: u32,\n    steps_taken: u32, failed: u32, pad0: u32, pad1: u32,\n}\n";
 
 /// The watchdog for one system: after every step, the first non-finite value of each
 /// allocated per-particle field, as `field * n + particle`, so the smallest key is the

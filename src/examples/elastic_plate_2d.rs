@@ -25,10 +25,15 @@ use std::path::Path;
     args_override_self = true
 )]
 pub struct Cli {
-    /// Particles across the plate's thickness (the fluid has the same spacing); several
-    /// (comma-separated) run one after the other and are plotted together.
+    /// Particles across the plate's thickness; several (comma-separated) run one after
+    /// the other and are plotted together.
     #[arg(long, value_delimiter = ',', default_value = "3")]
     pub particles_thick: Vec<usize>,
+    /// The water's particle spacing over the plate's (2: a plate twice as fine as the
+    /// water); each system has its own smoothing length, --smoothing-length times its
+    /// spacing. It must divide the span and the water height into whole cells.
+    #[arg(long, default_value_t = 1.0)]
+    pub fluid_spacing_ratio: f64,
     /// Height of the water column (m); 0: the plate alone under its own weight.
     #[arg(long, default_value_t = 2.0)]
     pub water_height: f64,
@@ -70,6 +75,7 @@ fn run_one<T: Real, K: Kernel>(
     setup.water_height = cli.water_height;
     setup.damping = cli.damping;
     setup.moving_wall = cli.moving_wall;
+    setup.fluid_spacing_ratio = cli.fluid_spacing_ratio;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     if !(cli.periods > 0.0 && cli.periods.is_finite()) {
         return input(format!("--periods must be positive, got {}", cli.periods));
@@ -87,6 +93,12 @@ fn run_one<T: Real, K: Kernel>(
     settings.insert("water_height".into(), number(setup.water_height));
     settings.insert("damping".into(), number(setup.damping()));
     settings.insert("moving_wall".into(), cli.moving_wall.name().into());
+    if setup.fluid_spacing_ratio != 1.0 {
+        settings.insert(
+            "fluid_spacing_ratio".into(),
+            number(setup.fluid_spacing_ratio),
+        );
+    }
     crate::study::expect("elastic_plate_2d", &settings, a.quiet);
     let opts = a.options(t_end, integrator, cfl, Some((out, t_end / 20.0)));
     let threads = a.threads()?;
@@ -112,6 +124,10 @@ fn run_one<T: Real, K: Kernel>(
     let mut s = crate::summary::summary(&r.plate.scene, &r.stats, threads, &settings, opts.backend);
     s.insert("particles_thick".into(), json!(thick));
     s.insert("particle_spacing".into(), json!(setup.spacing()));
+    s.insert(
+        "fluid_particle_spacing".into(),
+        json!(setup.fluid_spacing()),
+    );
     s.insert("damping".into(), json!(setup.damping()));
     s.insert("moving_wall".into(), json!(setup.moving_wall));
     s.insert(

@@ -175,7 +175,8 @@ pub fn interpolate_velocity<T: Real, K: Kernel>(
     let v = scene.field(fluid, "v").expect("a fluid has a velocity");
     let m = scene.field(fluid, "m").expect("a fluid has a mass");
     let rho = scene.field(fluid, "rho").expect("a fluid has a density");
-    let radius = scene.kernel().radius.f64();
+    let kernel = scene.kernel_of(fluid);
+    let radius = kernel.radius.f64();
     points
         .iter()
         .map(|p| {
@@ -185,7 +186,7 @@ pub fn interpolate_velocity<T: Real, K: Kernel>(
                 if r >= radius {
                     continue;
                 }
-                let w = scene.kernel().w(T::of(r)).f64() * m.get(b, 0).f64() / rho.get(b, 0).f64();
+                let w = kernel.w(T::of(r)).f64() * m.get(b, 0).f64() / rho.get(b, 0).f64();
                 sum[0] += w * v.get(b, 0).f64();
                 sum[1] += w * v.get(b, 1).f64();
                 weight += w;

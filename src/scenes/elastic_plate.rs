@@ -30,6 +30,10 @@ pub struct ElasticPlateSetup {
     /// Artificial sound speed over sqrt(g H).
     pub sound_speed_factor: f64,
     pub smoothing_factor: f64,
+    /// The fluid's particle spacing over the plate's: 1, the same; 2, a plate twice as
+    /// fine as the water on it. Each system has its own smoothing length,
+    /// `smoothing_factor` times its own spacing.
+    pub fluid_spacing_ratio: f64,
     pub alpha: f64,
     pub delta: f64,
     /// Columns of clamped plate particles beyond each end, and layers of the side walls.
@@ -58,6 +62,7 @@ impl ElasticPlateSetup {
             gravity: 9.81,
             sound_speed_factor: 20.0,
             smoothing_factor: std::f64::consts::SQRT_2,
+            fluid_spacing_ratio: 1.0,
             alpha: 0.02,
             delta: 0.1,
             wall_layers: 3,
@@ -66,8 +71,14 @@ impl ElasticPlateSetup {
         }
     }
 
+    /// The plate's particle spacing.
     pub fn spacing(&self) -> f64 {
         self.thickness / self.particles_thick as f64
+    }
+
+    /// The water's (and the side walls') particle spacing.
+    pub fn fluid_spacing(&self) -> f64 {
+        self.fluid_spacing_ratio * self.spacing()
     }
 
     pub fn sound_speed(&self) -> f64 {
@@ -122,6 +133,7 @@ impl ElasticPlateSetup {
             ("reference density", self.rho0),
             ("sound speed factor", self.sound_speed_factor),
             ("smoothing length factor", self.smoothing_factor),
+            ("fluid spacing ratio", self.fluid_spacing_ratio),
         ] {
             if !(v > 0.0 && v.is_finite()) {
                 return input(format!("the {name} must be positive, got {v}"));
@@ -140,9 +152,24 @@ impl ElasticPlateSetup {
                 ));
             }
         }
-        let dp = self.spacing();
+        let (dp, dp_fluid) = (self.spacing(), self.fluid_spacing());
+        let water = self.water_height > 0.0;
+        for (name, len) in [("span", self.span), ("water height", self.water_height)] {
+            let n = len / dp_fluid;
+            if !water {
+                break;
+            }
+            if (n - n.round()).abs() > 1e-6 * n.max(1.0) {
+                return input(format!(
+                    "the {name} ({len} m) is not a whole number of fluid spacings ({dp_fluid} m): \
+                     choose a fluid spacing ratio that divides it"
+                ));
+            }
+        }
         let cells = |len: f64| (len / dp).round() as usize;
-        let (nx, l) = (cells(self.span), self.wall_layers);
+        // The clamped columns run on under the side walls, whose layers are the fluid's.
+        let l = (self.wall_layers as f64 * self.fluid_spacing_ratio - 1e-9).ceil() as usize;
+        let nx = cells(self.span);
         // Cell centres throughout: the plate's cells below y = 0 running on under the side
         // walls, where they are clamped; the water above (`add_water`).
         let plate_x = lattice::<T, 2>(
@@ -154,7 +181,7 @@ impl ElasticPlateSetup {
             .iter()
             .map(|p| p[0].f64() < 0.0 || p[0].f64() > self.span)
             .collect();
-        let mut scene = Scene::<T, 2, K>::new(self.smoothing_factor * dp)?;
+        let mut scene = Scene::<T, 2, K>::new(self.smoothing_factor * dp_fluid)?;
         let f = if self.water_height > 0.0 {
             Some(self.add_water(&mut scene)?)
         } else {
@@ -173,6 +200,7 @@ impl ElasticPlateSetup {
                 hourglass: 0.0,
             },
         )?;
+        scene.set_smoothing_length(s, self.smoothing_factor * dp)?;
         scene.get_mut(s).damping = T::of(self.damping());
         if self.damping() > 0.0 {
             scene.update(s, (StructureDamping,));
@@ -197,7 +225,7 @@ impl ElasticPlateSetup {
         &self,
         scene: &mut Scene<T, 2, K>,
     ) -> Result<Handle<WcsphFluid<T, 2>>> {
-        let dp = self.spacing();
+        let dp = self.fluid_spacing();
         let cells = |len: f64| (len / dp).round() as usize;
         let (nx, l) = (cells(self.span), self.wall_layers);
         let fluid_x = lattice::<T, 2>(dp, [0.5 * dp, 0.5 * dp], [nx, cells(self.water_height)])?;

@@ -2,10 +2,9 @@
 //! parallel (rayon), each particle writing only its own slots, so the result does not
 //! depend on the thread count; an update pass maps over the particles.
 
-use crate::kernel::KernelAt;
 use crate::neighbors::NeighborSearch;
 use crate::scene::{
-    downcast, PairPass, PairTerms, Scene, Slot, StepLimitOf, UpdatePass, UpdateTerms,
+    downcast, pair_kernel, PairPass, PairTerms, Scene, Slot, StepLimitOf, UpdatePass, UpdateTerms,
 };
 use crate::system::{FieldDataMut, Pair, ParticleSystem, Role, Step, StepLimitTerm};
 use crate::{Kernel, Real, Result, Vector};
@@ -14,7 +13,7 @@ use std::any::Any;
 
 /// How the CPU runs a pass over the scene's systems.
 pub trait CpuPass<T: Real, const D: usize, K: Kernel> {
-    fn run(&self, slots: &mut [Slot<T, D>], kernel: &KernelAt<K, T>);
+    fn run(&self, slots: &mut [Slot<T, D>]);
 }
 
 impl<T, const D: usize, K, A, B, P> CpuPass<T, D, K> for PairPass<A, B, P>
@@ -25,7 +24,10 @@ where
     B: ParticleSystem<T, D>,
     P: PairTerms<T, D, A, B>,
 {
-    fn run(&self, slots: &mut [Slot<T, D>], kernel: &KernelAt<K, T>) {
+    fn run(&self, slots: &mut [Slot<T, D>]) {
+        // At the larger of the two systems' smoothing lengths (`scene::smoothing`).
+        let kernel = pair_kernel::<K, T, D>(slots, self.a, self.b);
+        let radius2 = kernel.radius * kernel.radius;
         let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
         let pb: B::Ptrs = if self.a == self.b {
             *(&pa as &dyn Any)
@@ -81,7 +83,7 @@ where
                             pair(j as usize, r_ab, r_ab.norm_squared());
                         }
                     }
-                    None => grid.for_each_neighbor(&A::position(&pa, i), pair),
+                    None => grid.for_each_neighbor_within(&A::position(&pa, i), radius2, pair),
                 }
                 A::acc_add(&pa, i, &acc, mask);
             });
@@ -95,7 +97,7 @@ where
     A: ParticleSystem<T, D>,
     U: UpdateTerms<T, D, A>,
 {
-    fn run(&self, slots: &mut [Slot<T, D>], _kernel: &KernelAt<K, T>) {
+    fn run(&self, slots: &mut [Slot<T, D>]) {
         let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
         let n = slots[self.a].system.len();
         (0..n)
@@ -150,7 +152,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         }
         let searched = std::time::Instant::now();
         for (i, p) in self.passes.iter().enumerate() {
-            p.run(&mut self.slots, &self.kernel);
+            p.run(&mut self.slots);
             self.note_non_finite(i);
         }
         self.times.neighbor_search += (searched - start).as_secs_f64();

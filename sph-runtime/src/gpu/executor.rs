@@ -3,7 +3,7 @@
 //! the callbacks need to see the particles.
 
 use super::layout::SystemLayout;
-use super::machinery::{ControlInit, DeviceGrid, StepMachinery, MAX_BATCH};
+use super::machinery::{ControlInit, DeviceGrid, LimitedSystem, StepMachinery, MAX_BATCH};
 use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Binding, Kernels};
 use super::Gpu;
 use crate::driver::{Advance, Executor, Leg};
@@ -133,8 +133,6 @@ impl DeviceScene {
         let needs_grid: Vec<bool> = (0..scene.slots.len())
             .map(|s| scene.slots[s].searched())
             .collect();
-        let h = scene.kernel.h.f64();
-        let radius = scene.kernel.radius.f64();
         let lsrk: Vec<(f64, f64)> = CK_A.iter().copied().zip(CK_B.iter().copied()).collect();
         let step_dummy = zeroed(dev, "unbound", 1);
         let mut systems = Vec::new();
@@ -178,7 +176,7 @@ impl DeviceScene {
                     &data,
                     layout.n,
                     layout.offsets[x].unwrap_or(0),
-                    radius as f32,
+                    slot.grid.radius().f64() as f32,
                     scene.periodic.as_ref(),
                 )?)
             } else {
@@ -260,12 +258,14 @@ impl DeviceScene {
                 gpu,
                 &label,
                 &l.wgsl_module(),
-                &a.data,
-                &metas[l.system()],
-                a.layout.n,
+                LimitedSystem {
+                    data: &a.data,
+                    meta: &metas[l.system()],
+                    n: a.layout.n,
+                    h: scene.slots[l.system()].smoothing_length(),
+                },
             )?;
         }
-        let (norm_w, norm_dw) = scene.kernel.norms();
         let mut passes = Vec::new();
         // The fixed neighbours of initial-configuration passes, uploaded once per (a, b).
         let mut lists: Vec<((usize, usize), wgpu::Buffer, wgpu::Buffer)> = Vec::new();
@@ -293,12 +293,16 @@ impl DeviceScene {
                     (None, Some(g)) => (g.table, &g.cell_start, &g.sorted),
                     (None, None) => unreachable!("a searched system has a grid"),
                 };
+                // The pass's kernel, at the larger of the two smoothing lengths
+                // (`scene::smoothing`), and the cells of b's grid.
+                let kernel = scene.pair_kernel(u.a, b);
+                let (norm_w, norm_dw) = kernel.norms();
                 let mut k = floats(&[
-                    h as f32,
-                    radius as f32,
+                    kernel.h.f64() as f32,
+                    kernel.radius.f64() as f32,
                     norm_w.f64() as f32,
                     norm_dw.f64() as f32,
-                    1.0 / radius as f32,
+                    1.0 / scene.slots[b].grid.radius().f64() as f32,
                 ]);
                 k.extend(words(&[table - 1, 0, 0]));
                 let kernel = uniform(dev, "kernel", &k);
@@ -428,11 +432,10 @@ impl DeviceScene {
     }
 
     /// Sets the control for a batch of steps of the rule `step`.
-    fn start_batch(&self, step: &StepSize, h: f64, remaining: f64) {
+    fn start_batch(&self, step: &StepSize, remaining: f64) {
         let control = ControlInit {
             remaining: remaining as f32,
             cfl: step.cfl.min(f32::MAX as f64) as f32,
-            h: h as f32,
             dt_limit: step.max.min(f32::MAX as f64) as f32,
             systems: self.systems.len() as u32,
         };
@@ -440,15 +443,9 @@ impl DeviceScene {
     }
 
     /// Up to `steps` steps towards a stop `remaining` seconds away.
-    fn run_batch(
-        &mut self,
-        step: &StepSize,
-        h: f64,
-        remaining: f64,
-        steps: usize,
-    ) -> Result<BatchReport> {
+    fn run_batch(&mut self, step: &StepSize, remaining: f64, steps: usize) -> Result<BatchReport> {
         let gpu = self.gpu;
-        self.start_batch(step, h, remaining);
+        self.start_batch(step, remaining);
         let mut rec = Recorder::new(gpu, false);
         for _ in 0..steps.clamp(1, MAX_BATCH) {
             self.encode_step(&mut rec, step.limits);
@@ -544,9 +541,9 @@ impl DeviceScene {
 
     /// Runs `steps` steps of size set by `step`, waiting at each change of phase, and
     /// returns where the time went. Slower than a batch: for the benchmark's breakdown.
-    pub fn profile(&mut self, step: &StepSize, h: f64, steps: usize) -> PhaseTimes {
+    pub fn profile(&mut self, step: &StepSize, steps: usize) -> PhaseTimes {
         let gpu = self.gpu;
-        self.start_batch(step, h, f64::MAX / 4.0);
+        self.start_batch(step, f64::MAX / 4.0);
         let mut rec = Recorder::new(gpu, true);
         rec.flush();
         if let Some(p) = &mut rec.profile {
@@ -569,12 +566,12 @@ impl DeviceScene {
 
     /// Runs `steps` steps with no stop in sight (for benchmarks), in batches, and returns
     /// the simulated time they covered.
-    pub fn run_steps(&mut self, step: &StepSize, h: f64, steps: usize) -> Result<f64> {
+    pub fn run_steps(&mut self, step: &StepSize, steps: usize) -> Result<f64> {
         let mut left = steps;
         let mut t = 0.0;
         while left > 0 {
             let n = left.min(MAX_BATCH);
-            let report = self.run_batch(step, h, f64::MAX / 4.0, n)?;
+            let report = self.run_batch(step, f64::MAX / 4.0, n)?;
             if let Some((s, field, particle, _)) = report.bad {
                 let s = &self.systems[s];
                 return input(format!(
@@ -654,7 +651,6 @@ pub(super) fn read(gpu: &Gpu, buffer: &wgpu::Buffer) -> Result<Vec<u8>> {
 /// zero), so the particles come back only when a callback needs them.
 pub struct GpuExecutor {
     dev: DeviceScene,
-    h: f64,
     /// The last step's size, to size the next batch.
     dt_estimate: f64,
     /// The watchdog's find in the last batch: (system, field, particle, step).
@@ -673,7 +669,6 @@ impl GpuExecutor {
         let dev = DeviceScene::new(gpu, scene, integrator)?;
         Ok(GpuExecutor {
             dev,
-            h: scene.kernel.h.f64(),
             dt_estimate: f64::NAN,
             bad: None,
             steps: 0,
@@ -698,7 +693,7 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for GpuExecutor {
             .min(MAX_BATCH as f64) as usize
             + 1;
         self.dev.snapshot();
-        let report = self.dev.run_batch(rule, self.h, leg.remaining, steps)?;
+        let report = self.dev.run_batch(rule, leg.remaining, steps)?;
         self.bad = report.bad;
         // The crawl guard, on the steps the rule chose (a landing step may be short).
         let ruled = report.dts.len().saturating_sub(usize::from(report.landed));

@@ -2,7 +2,7 @@
 //! counting sort and prefix sum, and the step size (the least of the step limits the
 //! methods declare, whose kernels `wgsl::step_limit_module` generates).
 
-use super::pipelines::{groups64, storage, uniform, words, zeroed, Binding, Kernels};
+use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Binding, Kernels};
 use super::Gpu;
 use crate::error::Result;
 use crate::periodic::Periodic;
@@ -261,9 +261,17 @@ pub struct StepMachinery {
 pub struct ControlInit {
     pub remaining: f32,
     pub cfl: f32,
-    pub h: f32,
     pub dt_limit: f32,
     pub systems: u32,
+}
+
+/// The system a step limit reduces over: its data and layout, its particle count and its
+/// smoothing length.
+pub struct LimitedSystem<'a> {
+    pub data: &'a wgpu::Buffer,
+    pub meta: &'a wgpu::Buffer,
+    pub n: usize,
+    pub h: f64,
 }
 
 pub const MAX_BATCH: usize = 256;
@@ -297,16 +305,21 @@ impl StepMachinery {
         })
     }
 
-    /// A step limit's kernel (`wgsl::step_limit_module`) over a system's `n` particles.
+    /// A step limit's kernel (`wgsl::step_limit_module`) over the particles of `system`.
     pub fn add_limit(
         &mut self,
         gpu: &Gpu,
         label: &str,
         source: &str,
-        data: &wgpu::Buffer,
-        meta: &wgpu::Buffer,
-        n: usize,
+        system: LimitedSystem<'_>,
     ) -> Result<()> {
+        let LimitedSystem { data, meta, n, h } = system;
+        // The system's smoothing length (`k.h` of the limit), padded to a uniform's 16 bytes.
+        let smoothing = uniform(
+            &gpu.device,
+            "smoothing length",
+            &floats(&[h as f32, 0.0, 0.0, 0.0]),
+        );
         let k = Kernels::new(
             &gpu.device,
             label,
@@ -317,6 +330,7 @@ impl StepMachinery {
                 (Binding::Read, meta),
                 (Binding::Read, &self.control),
                 (Binding::ReadWrite, &self.least),
+                (Binding::Uniform, &smoothing),
             ],
         )?;
         self.limits.push((k, n));
@@ -330,7 +344,7 @@ impl StepMachinery {
         b.extend(c.remaining.to_le_bytes());
         b.extend(words(&[0, 0])); // step, landed
         b.extend(c.cfl.to_le_bytes());
-        b.extend(c.h.to_le_bytes());
+        b.extend(0f32.to_le_bytes()); // pad (each step limit binds its h)
         b.extend(c.dt_limit.to_le_bytes());
         b.extend(words(&[c.systems, 0, 0, 0, 0])); // systems, steps_taken, failed, pad
         gpu.queue.write_buffer(&self.control, 0, &b);

@@ -1,16 +1,18 @@
 //! A scene: the particle systems, the ordered passes of one right-hand-side evaluation,
-//! the kernel and its smoothing length. Only the fields the named terms use are allocated,
-//! and only the named terms are compiled into the fused pair loops.
+//! the kernel and the systems' smoothing lengths. Only the fields the named terms use are
+//! allocated, and only the named terms are compiled into the fused pair loops.
 //!
 //! Here: the builder and the accessors. `terms`: the term tuples a pass fuses; `passes`:
 //! the passes as the plan sees them (what they read and write, their WGSL); `plan`: the
-//! analysis at `prepare` (allocation, checks, set-up); `watchdog`: the first non-finite
-//! value. The loops that run a pass are the CPU executor's (`crate::cpu`); the GPU's
-//! kernels are in `crate::gpu`.
+//! analysis at `prepare` (allocation, checks, set-up); `smoothing`: the smoothing length
+//! of each system and of each pass; `watchdog`: the first non-finite value. The loops
+//! that run a pass are the CPU executor's (`crate::cpu`); the GPU's kernels are in
+//! `crate::gpu`.
 
 mod passes;
 mod plan;
 mod slot;
+mod smoothing;
 mod step_limits;
 mod terms;
 mod watchdog;
@@ -18,6 +20,7 @@ mod watchdog;
 pub(crate) use passes::{downcast, mask_of};
 pub use passes::{PairPass, Pass, PassUsage, UpdatePass};
 pub use slot::{DynSystem, Handle, Slot};
+pub(crate) use smoothing::pair_kernel;
 pub(crate) use step_limits::least;
 pub use step_limits::{StepLimitOf, StepLimitPass};
 pub use terms::{PairTerms, UpdateTerms};
@@ -60,8 +63,12 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub(crate) rhs_evaluations: u64,
     /// Where the CPU's time went (the GPU measures its own, see `gpu::DeviceScene::profile`).
     pub(crate) times: PhaseTimes,
-    /// The periodic axes, if any (`Scene::set_periodic`).
+    /// The periodic axes, if any (`Scene::set_periodic`), their cells at least the largest
+    /// support wide.
     pub(crate) periodic: Option<Periodic>,
+    /// The periodic box as `set_periodic` was given it (lo, hi, axes): the cells are
+    /// recomputed when a smoothing length changes.
+    pub(crate) periodic_box: Option<(Vec<f64>, Vec<f64>, Vec<usize>)>,
     /// The crawl guard: a run stops once its step size falls below this fraction of its
     /// first step (0 turns the guard off). See `DEFAULT_STEP_FLOOR`.
     pub(crate) step_floor: f64,
@@ -84,7 +91,8 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
 pub const DEFAULT_STEP_FLOOR: f64 = 0.1;
 
 impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
-    /// A scene with kernel `K` at smoothing length `h`.
+    /// A scene with kernel `K` at smoothing length `h`: every system's, unless
+    /// `set_smoothing_length` gives one its own.
     pub fn new(h: f64) -> Result<Self> {
         if !(h > 0.0 && h.is_finite()) {
             return input(format!(
@@ -100,6 +108,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             rhs_evaluations: 0,
             times: PhaseTimes::default(),
             periodic: None,
+            periodic_box: None,
             step_floor: DEFAULT_STEP_FLOOR,
             born: std::sync::Mutex::new(None),
             pass_fields: Vec::new(),
@@ -112,16 +121,18 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// through a face re-enter through the opposite one, and interact across it. Every
     /// particle must start inside the box along those axes.
     pub fn set_periodic(&mut self, lo: [f64; D], hi: [f64; D], axes: &[usize]) -> Result<()> {
-        let p = Periodic::new(&lo, &hi, axes, self.kernel.radius.f64())?;
-        for s in &mut self.slots {
-            s.grid.set_periodic(p.clone());
-            s.grid_built = false;
+        let previous = self
+            .periodic_box
+            .replace((lo.to_vec(), hi.to_vec(), axes.to_vec()));
+        let made = self.make_periodic();
+        if made.is_err() {
+            self.periodic_box = previous;
         }
-        self.periodic = Some(p).filter(|p| !p.is_empty());
-        self.prepared = false;
-        Ok(())
+        made
     }
 
+    /// Adds a system at the scene's smoothing length (`set_smoothing_length` gives it its
+    /// own).
     pub fn add<S: ParticleSystem<T, D>>(&mut self, name: &str, system: S) -> Handle<S> {
         let mut grid = CellGrid::new(self.kernel.radius);
         if let Some(p) = &self.periodic {
@@ -131,6 +142,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             name: name.to_string(),
             system: Box::new(system),
             grid,
+            h: self.kernel.h.f64(),
             used: 0,
             cleared: 0,
             grid_built: false,
@@ -314,7 +326,8 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             .is_some_and(|i| s.cleared() & (1 << i) != 0)
     }
 
-    /// The kernel at the scene's smoothing length (`h`, `radius`, `w`, `dw`).
+    /// The kernel at the scene's smoothing length (`h`, `radius`, `w`, `dw`): that of every
+    /// system not given its own (`kernel_of`, `set_smoothing_length`).
     pub fn kernel(&self) -> &KernelAt<K, T> {
         &self.kernel
     }

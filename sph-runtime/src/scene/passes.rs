@@ -76,10 +76,17 @@ where
     P: PairTerms<T, D, A, B>,
 {
     fn describe(&self, slots: &[Slot<T, D>]) -> String {
+        let (a, b) = (&slots[self.a], &slots[self.b]);
+        // Systems of two smoothing lengths: the pass's, the larger (`scene::smoothing`).
+        let h = if a.h != b.h {
+            format!(" (h = {:e})", a.h.max(b.h))
+        } else {
+            String::new()
+        };
         format!(
-            "pair {} <- {}: {}",
-            slots[self.a].name,
-            slots[self.b].name,
+            "pair {} <- {}{h}: {}",
+            a.name,
+            b.name,
             P::names().join(", ")
         )
     }

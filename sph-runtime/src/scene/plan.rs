@@ -29,6 +29,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             s.cleared = 0;
             s.searched = false;
         }
+        self.size_grids();
         let setup = self.setup_passes.len();
         for (index, p) in self.setup_passes.iter().chain(&self.passes).enumerate() {
             let u = p.usage();
@@ -232,24 +233,25 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             if !slot.moves() || slot.system.is_empty() {
                 continue;
             }
-            let mut current: Vec<usize> = Vec::new();
+            // (b, the pass's squared support radius).
+            let mut current: Vec<(usize, T)> = Vec::new();
             let mut initial: Vec<usize> = Vec::new();
             for p in self.passes.iter().chain(&self.setup_passes) {
                 let u = p.usage();
                 if let (true, true, Some(b)) = (u.a == a, u.uses_kernel, u.b) {
-                    let list = if u.initial {
-                        &mut initial
-                    } else {
-                        &mut current
-                    };
-                    if !list.contains(&b) {
-                        list.push(b);
+                    if u.initial {
+                        if !initial.contains(&b) {
+                            initial.push(b);
+                        }
+                    } else if !current.iter().any(|c| c.0 == b) {
+                        let r = super::pair_kernel::<K, T, D>(&self.slots, a, b).radius;
+                        current.push((b, r * r));
                     }
                 }
             }
             // Only a system that sums over its own kind (a fluid, a solid): a wall that
             // sums over the fluid beside it sees half a neighbourhood at best.
-            if !current.contains(&a) && !initial.contains(&a) {
+            if !current.iter().any(|c| c.0 == a) && !initial.contains(&a) {
                 continue;
             }
             let x = slot.system.positions();
@@ -258,10 +260,10 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 .into_par_iter()
                 .map(|i| {
                     let mut n = 0;
-                    for &b in &current {
+                    for &(b, radius2) in &current {
                         self.slots[b]
                             .grid
-                            .for_each_neighbor(&x[i], |_, _, _| n += 1);
+                            .for_each_neighbor_within(&x[i], radius2, |_, _, _| n += 1);
                     }
                     if reference.is_some() {
                         for &b in &initial {
@@ -276,15 +278,16 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 .unwrap_or(0);
             if best < need {
                 let kernel = K::NAME;
+                let own = self.kernel_of(a);
                 return input(format!(
                     "system `{}`: the particle with the most neighbours has {best} within the kernel's support \
                      (radius {:.4e} = {} h, h = {:.4e}), but an SPH sum with {kernel} in {D}D needs at least {need} \
                      (a square lattice has them from h / dp = {need_h}): raise the smoothing length to at least \
                      {need_h} times the particle spacing",
                     slot.name,
-                    self.kernel.radius.f64(),
+                    own.radius.f64(),
                     K::SUPPORT,
-                    self.kernel.h.f64()
+                    own.h.f64()
                 ));
             }
         }
@@ -312,7 +315,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             let list = NeighborList::build(
                 reference(&self.slots[u.a]),
                 reference(&self.slots[b]),
-                self.kernel.radius,
+                super::pair_kernel::<K, T, D>(&self.slots, u.a, b).radius,
             );
             self.slots[u.a].initial_neighbors.push((b, list));
         }
@@ -337,7 +340,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             }
         }
         for p in &self.setup_passes {
-            p.run(&mut self.slots, &self.kernel);
+            p.run(&mut self.slots);
         }
     }
 }

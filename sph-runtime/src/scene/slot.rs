@@ -93,6 +93,9 @@ pub struct Slot<T: Real, const D: usize> {
     pub name: String,
     pub system: Box<dyn DynSystem<T, D>>,
     pub grid: CellGrid<T, D>,
+    /// The system's smoothing length (`Scene::set_smoothing_length`; the scene's own
+    /// unless given).
+    pub(crate) h: f64,
     /// Fields some term reads or writes.
     pub(crate) used: u64,
     /// Fields cleared before every right-hand side: derivatives and pair accumulators.
@@ -133,6 +136,10 @@ impl<T: Real, const D: usize> Slot<T, D> {
             FieldData::Vector(x) if x.len() == self.system.len() => Some(x),
             _ => None,
         }
+    }
+    /// The system's smoothing length.
+    pub fn smoothing_length(&self) -> f64 {
+        self.h
     }
     pub fn moves(&self) -> bool {
         self.system

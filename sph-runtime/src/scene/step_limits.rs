@@ -53,8 +53,8 @@ pub(crate) fn least<T: Real>(a: T, b: T) -> T {
 
 impl<T: Real, const D: usize, K: crate::Kernel> super::Scene<T, D, K> {
     /// The least step limit over every system's particles (infinite where the scene names
-    /// none), at step parameters `k`.
-    pub fn step_limit_at(&mut self, k: crate::system::Step<T>) -> f64 {
+    /// none), at CFL number `cfl`, each at its system's smoothing length.
+    pub fn step_limit_at(&mut self, cfl: T) -> f64 {
         // The limits read fields the plan allocates; a scene it refuses has no step.
         if self.prepare().is_err() {
             return f64::NAN;
@@ -62,7 +62,10 @@ impl<T: Real, const D: usize, K: crate::Kernel> super::Scene<T, D, K> {
         let slots = &mut self.slots;
         self.step_limits
             .iter()
-            .map(|l| l.least(slots, &k))
+            .map(|l| {
+                let h = T::of(slots[l.system()].h);
+                l.least(slots, &crate::system::Step { h, cfl })
+            })
             .fold(T::of(f64::INFINITY), least)
             .f64()
     }

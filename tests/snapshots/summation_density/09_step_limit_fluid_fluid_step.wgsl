@@ -45,14 +45,16 @@ fn zero_matrix() -> MatN { return MatN(); }
 struct Pair { r_ab: VecN, r: Real, w: Real, dw: Real, grad_w: VecN, h: Real }
 struct StepControl {
     dt: f32, remaining: f32, step: u32, landed: u32,
-    cfl: f32, h: f32, dt_limit: f32, systems: u32,
+    cfl: f32, pad2: f32, dt_limit: f32, systems: u32,
     steps_taken: u32, failed: u32, pad0: u32, pad1: u32,
 }
 struct Step { h: Real, cfl: Real }
+struct Smoothing { h: Real, pad0: Real, pad1: Real, pad2: Real }
 @group(0) @binding(0) var<storage, read> A_data: array<f32>;
 @group(0) @binding(1) var<storage, read> A_meta: array<u32>;
 @group(0) @binding(2) var<storage, read> control: StepControl;
 @group(0) @binding(3) var<storage, read_write> least: array<atomic<u32>>;
+@group(0) @binding(4) var<uniform> smoothing: Smoothing;
 var<workgroup> red: array<f32, 64>;
 fn A_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
@@ -94,7 +96,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let i = gid.x + gid.y * nwg.x * 64u;
     var s = bitcast<f32>(2139095039u);
     if (i < A_meta[0]) {
-        let b = step_limit_fluid_step(i, Step(control.h, control.cfl));
+        let b = step_limit_fluid_step(i, Step(smoothing.h, control.cfl));
         s = select(b, 0.0, dsl_is_nan(b) || b <= 0.0);
     }
     red[l] = s;
