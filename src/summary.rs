@@ -33,6 +33,9 @@ pub struct RunSummary<'a> {
     /// Per system, where the systems' smoothing lengths differ (`Scene::set_smoothing_length`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub smoothing_lengths: Option<std::collections::BTreeMap<String, f64>>,
+    /// Per system, where the systems' kernels differ (`Scene::set_kernel`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kernels: Option<std::collections::BTreeMap<String, &'static str>>,
     pub integrator: Option<&'a String>,
     pub settings: &'a Settings,
     pub simulated_time: f64,
@@ -108,6 +111,12 @@ pub fn summary<T: Real, const D: usize, K: Kernel>(
                 .collect();
             let default = scene.kernel().h.f64();
             h.values().any(|&v| v != default).then_some(h)
+        },
+        kernels: {
+            let k: std::collections::BTreeMap<String, &'static str> = (0..scene.system_count())
+                .map(|i| (scene.name(i).to_string(), scene.kernel_of(i).name))
+                .collect();
+            k.values().any(|&n| n != K::NAME).then_some(k)
         },
         integrator: settings.get("integrator"),
         settings,

@@ -152,14 +152,14 @@ fn lid_driven_cavity_matches_ghia_on_the_centre_line() {
     assert!(mean < 0.05, "mean difference {mean} U");
 }
 
-/// Two fluids of different spacings, each with its own smoothing length (1.3 dp), meet
-/// head on, without walls or gravity. A pass between the two takes the larger smoothing
-/// length (`Scene::set_smoothing_length`), so each pair's forces are equal and opposite
-/// and the total momentum stays zero to rounding; the step is the finer fluid's CFL bound,
-/// at its own h. Measured here: |P| / (M u) = 2.2e-16 (CPU, f64) and 9.9e-9 (lavapipe,
-/// f32); with each side at its own h instead, 2.1e-3 on both. The bounds are rounding's,
-/// 1e-12 and 1e-5.
-fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
+/// Two fluids of different spacings (0.02 and 0.01 m, equal masses: 16 x 16 and 32 x 32),
+/// each with its own smoothing length (1.3 dp), meet head on at 0.5 m/s, without walls or
+/// gravity, for 0.02 s; `kernels` may give the coarse one a kernel of its own. Returns the
+/// scene and |P| / (M u), the total momentum over its scale.
+fn head_on<T: Real, K: sph::Kernel>(
+    backend: Backend,
+    kernels: impl FnOnce(&mut sph::Scene<T, 2, K>, sph::Handle<sph::methods::wcsph::WcsphFluid<T, 2>>),
+) -> (sph::Scene<T, 2, K>, f64) {
     use sph::integrators::{run_on, StepSize};
     use sph::methods::fluid::{FluidStep, PressureGradient};
     use sph::methods::wcsph::{Continuity, TaitEquationOfState, TaitFluid};
@@ -171,7 +171,6 @@ fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
         c0: 10.0,
         gamma: 7.0,
     };
-    // Equal masses (16 x 16 at 0.02 m, 32 x 32 at 0.01 m) moving towards each other.
     let block = |dp: f64, n: usize, x0: f64, v: f64| {
         let x = lattice::<T, 2>(dp, [x0 + 0.5 * dp, 0.5 * dp], [n, n]).unwrap();
         let mut f = tait.fluid(x, dp * dp, |_| 0.0);
@@ -180,7 +179,7 @@ fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
         (f.nu, f.alpha) = (T::zero(), T::zero());
         f
     };
-    let mut scene = Scene::<T, 2, WendlandC2>::new(1.3 * coarse).unwrap();
+    let mut scene = Scene::<T, 2, K>::new(1.3 * coarse).unwrap();
     let a = scene.add("coarse", block(coarse, 16, 0.0, u));
     let b = scene.add("fine", block(fine, 32, 16.0 * coarse, -u));
     let refused = scene
@@ -193,6 +192,7 @@ fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
     );
     scene.set_smoothing_length(b, 1.3 * fine).unwrap();
     assert_eq!(scene.smoothing_length(b.index), 1.3 * fine);
+    kernels(&mut scene, a);
     for s in [a, b] {
         scene.step_limit(s, FluidStep);
         scene.update(s, (TaitEquationOfState,));
@@ -227,9 +227,6 @@ fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
             scale += m.f64() * u;
         }
     }
-    let error = (momentum[0].powi(2) + momentum[1].powi(2)).sqrt() / scale;
-    let bound = if backend == Backend::Cpu { 1e-12 } else { 1e-5 };
-    assert!(error <= bound, "|P| / (M u) = {error:e} (bound {bound:e})");
     // They have met: the fine fluid's leading column has been slowed.
     let slowed = scene
         .get(b)
@@ -238,6 +235,80 @@ fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
         .map(|v| v[0].f64())
         .fold(f64::MIN, f64::max);
     assert!(slowed > -0.9 * u, "{slowed}");
+    let error = (momentum[0].powi(2) + momentum[1].powi(2)).sqrt() / scale;
+    (scene, error)
 }
 
-on_both_backends!(fluids_of_two_spacings_conserve_momentum);
+/// The rounding bound on |P| / (M u) in `head_on`.
+fn momentum_bound(backend: Backend) -> f64 {
+    if backend == Backend::Cpu {
+        1e-12
+    } else {
+        1e-5
+    }
+}
+
+/// A pass between two systems of different smoothing lengths takes the larger
+/// (`Scene::set_smoothing_length`), so each pair's forces are equal and opposite and the
+/// total momentum stays zero to rounding; the step is the finer fluid's CFL bound, at its
+/// own h. Measured here: |P| / (M u) = 2.2e-16 (CPU, f64) and 9.9e-9 (lavapipe, f32);
+/// with each side at its own h instead, 2.1e-3 on both. The bounds are rounding's.
+fn fluids_of_two_spacings_conserve_momentum<T: Real>(backend: Backend) {
+    let (_, error) = head_on::<T, WendlandC2>(backend, |_, _| {});
+    let bound = momentum_bound(backend);
+    assert!(error <= bound, "|P| / (M u) = {error:e} (bound {bound:e})");
+}
+
+/// Systems of different kernels (`Scene<T, D, Mixed<A, B>>`, `Scene::set_kernel`): the
+/// coarse fluid on the quintic spline (support 3 h), the fine one on Wendland C2. A pass
+/// between them takes the kernel and h of the larger support (the coarse one's quintic),
+/// the fine fluid's own pass its Wendland; momentum is kept as with one kernel. The mixed
+/// scene with no system given the second kernel moves bit for bit as the plain Wendland
+/// scene (CPU; lavapipe too, here), so the choice costs nothing numerically. Measured
+/// here: |P| / (M u) = 1.5e-16 (CPU) and 2.1e-9 (lavapipe); the quintic spline moves the
+/// particles up to 6.4e-3 m from where the all-Wendland run leaves them.
+fn fluids_of_two_kernels_conserve_momentum<T: Real>(backend: Backend) {
+    use sph::{Kernel, Mixed};
+    type Both = Mixed<WendlandC2, QuinticSpline>;
+    let (scene, error) = head_on::<T, Both>(backend, |scene, coarse| {
+        let refused = scene
+            .set_kernel::<sph::methods::kernels::CubicSpline, _>(coarse)
+            .unwrap_err()
+            .to_string();
+        assert!(refused.contains("Mixed<"), "{refused}");
+        scene.set_kernel::<QuinticSpline, _>(coarse).unwrap();
+    });
+    let bound = momentum_bound(backend);
+    assert!(error <= bound, "|P| / (M u) = {error:e} (bound {bound:e})");
+    let (coarse, fine) = (
+        scene.index_of("coarse").unwrap(),
+        scene.index_of("fine").unwrap(),
+    );
+    assert_eq!(scene.kernel_of(coarse).name, QuinticSpline::NAME);
+    assert_eq!(scene.kernel_of(fine).name, WendlandC2::NAME);
+    assert_eq!(scene.pair_kernel(fine, coarse).name, QuinticSpline::NAME);
+    let plain = head_on::<T, WendlandC2>(backend, |_, _| {}).0;
+    let unused = head_on::<T, Both>(backend, |_, _| {}).0;
+    let largest = |s: &sph::Scene<T, 2, _>| -> f64 {
+        (0..2)
+            .flat_map(|i| {
+                let x = plain.positions(i);
+                s.positions(i)
+                    .iter()
+                    .zip(x)
+                    .map(|(a, b)| (a - b).norm().f64())
+            })
+            .fold(0.0, f64::max)
+    };
+    if backend == Backend::Cpu {
+        assert_eq!(largest(&unused), 0.0);
+    }
+    // The quintic spline did take the coarse fluid's passes.
+    let mixed = largest(&scene);
+    assert!(mixed > 1e-6, "{mixed}");
+}
+
+on_both_backends!(
+    fluids_of_two_spacings_conserve_momentum,
+    fluids_of_two_kernels_conserve_momentum
+);

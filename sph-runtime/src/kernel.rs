@@ -1,5 +1,6 @@
 //! Smoothing kernels. A kernel's shape f(q) and derivative f'(q) are DSL functions (so the
-//! GPU gets the same formulas); W(r, h) = sigma_D / h^D f(r / h).
+//! GPU gets the same formulas); W(r, h) = sigma_D / h^D f(r / h). A scene's kernel type
+//! is one kernel or several (`Mixed`), from which each system takes its own.
 
 use crate::Real;
 
@@ -15,6 +16,151 @@ pub trait Kernel: Copy + Send + Sync + Default + 'static {
     fn shape_derivative<T: Real>(q: T) -> T;
     /// The WGSL of the shape functions.
     fn wgsl(out: &mut Vec<&'static str>);
+
+    /// The kernels a scene of this kernel type offers its systems (`Mixed` offers two or
+    /// more; a kernel offers itself), numbered from 0, the scene's own.
+    fn members() -> usize {
+        1
+    }
+    /// The number of kernel type `id` among the members.
+    fn member_index(id: std::any::TypeId) -> Option<usize> {
+        (id == std::any::TypeId::of::<Self>()).then_some(0)
+    }
+    /// Calls `v.visit::<M>()` with member `member` as `M`: a loop written once, generic
+    /// over the kernel, runs with the one a pass takes, chosen outside the loop.
+    fn visit<V: KernelVisitor>(member: usize, v: V) -> V::Output {
+        debug_assert_eq!(member, 0, "a kernel is its only member");
+        v.visit::<Self>()
+    }
+}
+
+/// Code generic over a kernel, run with one chosen at run time (`Kernel::visit`).
+pub trait KernelVisitor {
+    type Output;
+    fn visit<K: Kernel>(self) -> Self::Output;
+}
+
+/// The kernels of a scene whose systems do not all share one (`Scene<T, D, Mixed<A, B>>`,
+/// `Scene::set_kernel`): `A` is the scene's own, every system's unless given `B`.
+/// `Mixed<A, Mixed<B, C>>` offers three. Its own constants (`NAME`, `SUPPORT`, `shape`)
+/// are `A`'s.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Mixed<A, B>(std::marker::PhantomData<(A, B)>);
+
+impl<A: Kernel, B: Kernel> Kernel for Mixed<A, B> {
+    const NAME: &'static str = A::NAME;
+    const SUPPORT: f64 = A::SUPPORT;
+    const SHAPE_FN: &'static str = A::SHAPE_FN;
+    const DERIVATIVE_FN: &'static str = A::DERIVATIVE_FN;
+    fn sigma(dim: usize) -> f64 {
+        A::sigma(dim)
+    }
+    #[inline(always)]
+    fn shape<T: Real>(q: T) -> T {
+        A::shape(q)
+    }
+    #[inline(always)]
+    fn shape_derivative<T: Real>(q: T) -> T {
+        A::shape_derivative(q)
+    }
+    fn wgsl(out: &mut Vec<&'static str>) {
+        A::wgsl(out)
+    }
+    fn members() -> usize {
+        A::members() + B::members()
+    }
+    fn member_index(id: std::any::TypeId) -> Option<usize> {
+        A::member_index(id).or_else(|| B::member_index(id).map(|i| i + A::members()))
+    }
+    fn visit<V: KernelVisitor>(member: usize, v: V) -> V::Output {
+        if member < A::members() {
+            A::visit(member, v)
+        } else {
+            B::visit(member - A::members(), v)
+        }
+    }
+}
+
+/// What the passes and the GPU need of a member kernel at a smoothing length, without its
+/// type: its name, h, support radius and the factors of W and dW/dr.
+#[derive(Clone, Copy, Debug)]
+pub struct KernelNumbers {
+    pub member: usize,
+    pub name: &'static str,
+    pub h: f64,
+    pub radius: f64,
+    pub norm_w: f64,
+    pub norm_dw: f64,
+    shape: fn(f64) -> f64,
+    shape_derivative: fn(f64) -> f64,
+}
+
+impl KernelNumbers {
+    /// Member `member` of `K` at smoothing length `h`, in precision `T` (the radius as the
+    /// CPU's loops compare it).
+    pub fn of<K: Kernel, T: Real>(member: usize, h: f64, dim: usize) -> Self {
+        struct Numbers<T>(usize, f64, usize, std::marker::PhantomData<T>);
+        impl<T: Real> KernelVisitor for Numbers<T> {
+            type Output = KernelNumbers;
+            fn visit<M: Kernel>(self) -> KernelNumbers {
+                let k = KernelAt::<M, T>::new(self.1, self.2);
+                let (w, dw) = k.norms();
+                KernelNumbers {
+                    member: self.0,
+                    name: M::NAME,
+                    h: self.1,
+                    radius: k.radius.f64(),
+                    norm_w: w.f64(),
+                    norm_dw: dw.f64(),
+                    shape: M::shape::<f64>,
+                    shape_derivative: M::shape_derivative::<f64>,
+                }
+            }
+        }
+        K::visit(
+            member,
+            Numbers::<T>(member, h, dim, std::marker::PhantomData),
+        )
+    }
+
+    /// The support radius in precision `T`, as the CPU's loops compare it.
+    pub fn radius_in<T: Real>(&self) -> T {
+        T::of(self.radius)
+    }
+
+    /// W(r), in f64 (for probes and diagnostics; the loops use `KernelAt`).
+    pub fn w(&self, r: f64) -> f64 {
+        self.norm_w * (self.shape)(r * (1.0 / self.h))
+    }
+
+    /// dW/dr, in f64.
+    pub fn dw(&self, r: f64) -> f64 {
+        self.norm_dw * (self.shape_derivative)(r * (1.0 / self.h))
+    }
+}
+
+/// `lattice_requirement` of member `member` of `K`.
+pub fn member_lattice_requirement<K: Kernel>(member: usize, dim: usize) -> (f64, usize) {
+    struct Requirement(usize);
+    impl KernelVisitor for Requirement {
+        type Output = (f64, usize);
+        fn visit<M: Kernel>(self) -> (f64, usize) {
+            lattice_requirement::<M>(self.0)
+        }
+    }
+    K::visit(member, Requirement(dim))
+}
+
+/// The support radius of member `member` of `K`, in units of h.
+pub fn member_support<K: Kernel>(member: usize) -> f64 {
+    struct Support;
+    impl KernelVisitor for Support {
+        type Output = f64;
+        fn visit<M: Kernel>(self) -> f64 {
+            M::SUPPORT
+        }
+    }
+    K::visit(member, Support)
 }
 
 /// Declares a kernel from two `#[sph::function]`s (see `sph-methods/src/kernels`).

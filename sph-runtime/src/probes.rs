@@ -63,7 +63,7 @@ impl<const D: usize> PressureSensors<D> {
         let (p, m, rho) = (scalar("p")?, scalar("m")?, scalar("rho")?);
         let x = slot.system.positions();
         let kernel = scene.kernel_of(self.system);
-        let mut grid = CellGrid::new(kernel.radius);
+        let mut grid = CellGrid::new(kernel.radius_in::<T>());
         grid.update(x);
         let mut row = vec![t];
         for s in &self.sensors {
@@ -74,7 +74,7 @@ impl<const D: usize> PressureSensors<D> {
                     Vector::<T, D>::from_fn(|c, _| T::of(s.from[c] + f * (s.to[c] - s.from[c])));
                 let (mut pw, mut w) = (0.0, 0.0);
                 grid.for_each_neighbor(&at, |j, _, r2| {
-                    let wv = kernel.w(r2.sqrt()).f64() * m[j].f64() / rho[j].f64();
+                    let wv = kernel.w(r2.sqrt().f64()) * m[j].f64() / rho[j].f64();
                     pw += p[j].f64() * wv;
                     w += wv;
                 });

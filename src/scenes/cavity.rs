@@ -176,7 +176,7 @@ pub fn interpolate_velocity<T: Real, K: Kernel>(
     let m = scene.field(fluid, "m").expect("a fluid has a mass");
     let rho = scene.field(fluid, "rho").expect("a fluid has a density");
     let kernel = scene.kernel_of(fluid);
-    let radius = kernel.radius.f64();
+    let radius = kernel.radius;
     points
         .iter()
         .map(|p| {
@@ -186,7 +186,7 @@ pub fn interpolate_velocity<T: Real, K: Kernel>(
                 if r >= radius {
                     continue;
                 }
-                let w = kernel.w(T::of(r)).f64() * m.get(b, 0).f64() / rho.get(b, 0).f64();
+                let w = kernel.w(r) * m.get(b, 0).f64() / rho.get(b, 0).f64();
                 sum[0] += w * v.get(b, 0).f64();
                 sum[1] += w * v.get(b, 1).f64();
                 weight += w;

@@ -237,7 +237,7 @@ pub fn run_plate<T: Real, K: Kernel>(
     let mut plate = setup.build::<T, K>()?;
     let step = StepSize::cfl(opts.cfl);
     let (solid, tip) = (plate.solid, plate.tip);
-    let support = plate.scene.kernel_of(solid).radius.f64();
+    let support = plate.scene.kernel_of(solid).radius;
     let mut samples = Vec::new();
     let interval = setup.theory().0 / samples_per_period.max(1) as f64;
     let mut probe = Every::new(interval, |scene: &Scene<T, 2, K>, state: &RunState| {

@@ -2,9 +2,11 @@
 //! parallel (rayon), each particle writing only its own slots, so the result does not
 //! depend on the thread count; an update pass maps over the particles.
 
+use crate::kernel::{KernelAt, KernelVisitor};
 use crate::neighbors::NeighborSearch;
 use crate::scene::{
-    downcast, pair_kernel, PairPass, PairTerms, Scene, Slot, StepLimitOf, UpdatePass, UpdateTerms,
+    downcast, pair_smoothing, PairPass, PairTerms, Scene, Slot, StepLimitOf, UpdatePass,
+    UpdateTerms,
 };
 use crate::system::{FieldDataMut, Pair, ParticleSystem, Role, Step, StepLimitTerm};
 use crate::{Kernel, Real, Result, Vector};
@@ -25,69 +27,98 @@ where
     P: PairTerms<T, D, A, B>,
 {
     fn run(&self, slots: &mut [Slot<T, D>]) {
-        // At the larger of the two systems' smoothing lengths (`scene::smoothing`).
-        let kernel = pair_kernel::<K, T, D>(slots, self.a, self.b);
-        let radius2 = kernel.radius * kernel.radius;
-        let pa = downcast::<A, T, D>(&mut slots[self.a]).ptrs();
-        let pb: B::Ptrs = if self.a == self.b {
-            *(&pa as &dyn Any)
-                .downcast_ref::<B::Ptrs>()
-                .expect("same system, same type")
-        } else {
-            downcast::<B, T, D>(&mut slots[self.b]).ptrs()
-        };
-        let n = slots[self.a].system.len();
-        let grid = &slots[self.b].grid;
-        let list = P::INITIAL.then(|| {
-            slots[self.a]
-                .initial_neighbors(self.b)
-                .expect("Scene::prepare builds the neighbours of every initial pass")
-        });
-        let mask = self.mask;
-        let h = kernel.h;
-        let tiny = kernel.h * T::of(1e-9);
-        (0..n)
-            .into_par_iter()
-            .with_min_len(128)
-            .for_each(|i| unsafe {
-                let mut acc = A::acc_zero();
-                let mut pair = |j: usize, r_ab: Vector<T, D>, r2: T| {
-                    let r = r2.sqrt();
-                    let w = if P::USES_W { kernel.w(r) } else { T::zero() };
-                    let (dw, grad_w) = if P::USES_DW {
-                        let dw = kernel.dw(r);
-                        let g = if r > tiny {
-                            r_ab * (dw / r)
-                        } else {
-                            Vector::zeros()
-                        };
-                        (dw, g)
-                    } else {
-                        (T::zero(), Vector::zeros())
-                    };
-                    let k = Pair {
-                        r_ab,
-                        r,
-                        w,
-                        dw,
-                        grad_w,
-                        h,
-                    };
-                    P::eval(&pa, i, &pb, j, &k, &mut acc);
-                };
-                match list {
-                    Some(list) => {
-                        let xi = A::reference(&pa, i);
-                        for &j in list.neighbors(i) {
-                            let r_ab = xi - B::reference(&pb, j as usize);
-                            pair(j as usize, r_ab, r_ab.norm_squared());
-                        }
-                    }
-                    None => grid.for_each_neighbor_within(&A::position(&pa, i), radius2, pair),
-                }
-                A::acc_add(&pa, i, &acc, mask);
-            });
+        // With the kernel and h of the system with the larger support (`scene::smoothing`),
+        // the loop monomorphised for that kernel.
+        struct Loop<'a, P, T: Real, const D: usize>(&'a P, &'a mut [Slot<T, D>], f64);
+        impl<A, B, P, T, const D: usize> KernelVisitor for Loop<'_, PairPass<A, B, P>, T, D>
+        where
+            T: Real,
+            A: ParticleSystem<T, D>,
+            B: ParticleSystem<T, D>,
+            P: PairTerms<T, D, A, B>,
+        {
+            type Output = ();
+            fn visit<M: Kernel>(self) {
+                pair_loop(self.0, self.1, KernelAt::<M, T>::new(self.2, D));
+            }
+        }
+        let (member, h) = pair_smoothing::<K, T, D>(slots, self.a, self.b);
+        K::visit(member, Loop(self, slots, h));
     }
+}
+
+/// A pair pass's loop with kernel `kernel`.
+fn pair_loop<T, const D: usize, M, A, B, P>(
+    pass: &PairPass<A, B, P>,
+    slots: &mut [Slot<T, D>],
+    kernel: KernelAt<M, T>,
+) where
+    T: Real,
+    M: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    let radius2 = kernel.radius * kernel.radius;
+    let pa = downcast::<A, T, D>(&mut slots[pass.a]).ptrs();
+    let pb: B::Ptrs = if pass.a == pass.b {
+        *(&pa as &dyn Any)
+            .downcast_ref::<B::Ptrs>()
+            .expect("same system, same type")
+    } else {
+        downcast::<B, T, D>(&mut slots[pass.b]).ptrs()
+    };
+    let n = slots[pass.a].system.len();
+    let grid = &slots[pass.b].grid;
+    let list = P::INITIAL.then(|| {
+        slots[pass.a]
+            .initial_neighbors(pass.b)
+            .expect("Scene::prepare builds the neighbours of every initial pass")
+    });
+    let mask = pass.mask;
+    let h = kernel.h;
+    let tiny = kernel.h * T::of(1e-9);
+    (0..n)
+        .into_par_iter()
+        .with_min_len(128)
+        .for_each(|i| unsafe {
+            let mut acc = A::acc_zero();
+            let mut pair = |j: usize, r_ab: Vector<T, D>, r2: T| {
+                let r = r2.sqrt();
+                let w = if P::USES_W { kernel.w(r) } else { T::zero() };
+                let (dw, grad_w) = if P::USES_DW {
+                    let dw = kernel.dw(r);
+                    let g = if r > tiny {
+                        r_ab * (dw / r)
+                    } else {
+                        Vector::zeros()
+                    };
+                    (dw, g)
+                } else {
+                    (T::zero(), Vector::zeros())
+                };
+                let k = Pair {
+                    r_ab,
+                    r,
+                    w,
+                    dw,
+                    grad_w,
+                    h,
+                };
+                P::eval(&pa, i, &pb, j, &k, &mut acc);
+            };
+            match list {
+                Some(list) => {
+                    let xi = A::reference(&pa, i);
+                    for &j in list.neighbors(i) {
+                        let r_ab = xi - B::reference(&pb, j as usize);
+                        pair(j as usize, r_ab, r_ab.norm_squared());
+                    }
+                }
+                None => grid.for_each_neighbor_within(&A::position(&pa, i), radius2, pair),
+            }
+            A::acc_add(&pa, i, &acc, mask);
+        });
 }
 
 impl<T, const D: usize, K, A, U> CpuPass<T, D, K> for UpdatePass<A, U>

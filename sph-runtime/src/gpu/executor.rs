@@ -271,7 +271,7 @@ impl DeviceScene {
         let mut lists: Vec<((usize, usize), wgpu::Buffer, wgpu::Buffer)> = Vec::new();
         for (p, u) in scene.passes.iter().zip(&usages) {
             let label = p.describe(&scene.slots);
-            let source = p.wgsl_module(scene.periodic.as_ref());
+            let source = p.wgsl_module(&scene.slots, scene.periodic.as_ref());
             let a = &systems[u.a];
             let kernels = if u.is_pair {
                 let b = u.b.unwrap();
@@ -296,12 +296,11 @@ impl DeviceScene {
                 // The pass's kernel, at the larger of the two smoothing lengths
                 // (`scene::smoothing`), and the cells of b's grid.
                 let kernel = scene.pair_kernel(u.a, b);
-                let (norm_w, norm_dw) = kernel.norms();
                 let mut k = floats(&[
-                    kernel.h.f64() as f32,
-                    kernel.radius.f64() as f32,
-                    norm_w.f64() as f32,
-                    norm_dw.f64() as f32,
+                    kernel.h as f32,
+                    kernel.radius as f32,
+                    kernel.norm_w as f32,
+                    kernel.norm_dw as f32,
                     1.0 / scene.slots[b].grid.radius().f64() as f32,
                 ]);
                 k.extend(words(&[table - 1, 0, 0]));

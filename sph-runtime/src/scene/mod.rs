@@ -20,7 +20,7 @@ mod watchdog;
 pub(crate) use passes::{downcast, mask_of};
 pub use passes::{PairPass, Pass, PassUsage, UpdatePass};
 pub use slot::{DynSystem, Handle, Slot};
-pub(crate) use smoothing::pair_kernel;
+pub(crate) use smoothing::{pair_kernel, pair_smoothing};
 pub(crate) use step_limits::least;
 pub use step_limits::{StepLimitOf, StepLimitPass};
 pub use terms::{PairTerms, UpdateTerms};
@@ -143,6 +143,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             system: Box::new(system),
             grid,
             h: self.kernel.h.f64(),
+            kernel: 0,
             used: 0,
             cleared: 0,
             grid_built: false,
@@ -327,7 +328,8 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     }
 
     /// The kernel at the scene's smoothing length (`h`, `radius`, `w`, `dw`): that of every
-    /// system not given its own (`kernel_of`, `set_smoothing_length`).
+    /// system not given its own (`kernel_of`, `set_smoothing_length`, `set_kernel`; of a
+    /// `Mixed` kernel type, its first).
     pub fn kernel(&self) -> &KernelAt<K, T> {
         &self.kernel
     }
@@ -385,7 +387,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         let passes = self.passes.iter().map(|p| {
             (
                 p.describe(&self.slots),
-                p.wgsl_module(self.periodic.as_ref()),
+                p.wgsl_module(&self.slots, self.periodic.as_ref()),
             )
         });
         let limits = self.step_limits.iter().map(|l| {

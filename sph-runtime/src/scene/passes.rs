@@ -3,6 +3,7 @@
 
 use super::{PairTerms, Slot, UpdateTerms};
 use crate::cpu::CpuPass;
+use crate::kernel::KernelVisitor;
 use crate::periodic::Periodic;
 use crate::system::{FieldInfo, ParticleSystem};
 use crate::{Kernel, Real};
@@ -16,9 +17,10 @@ pub trait Pass<T: Real, const D: usize, K: Kernel>: CpuPass<T, D, K> + Send + Sy
     /// Human-readable: `pair fluid <- wall: continuity, momentum`.
     fn describe(&self, slots: &[Slot<T, D>]) -> String;
     fn term_names(&self) -> Vec<&'static str>;
-    /// The WGSL compute module of this pass: only its terms, the functions they call and
-    /// the layout of the systems they touch (and the periodic box of a periodic scene).
-    fn wgsl_module(&self, periodic: Option<&Periodic>) -> String;
+    /// The WGSL compute module of this pass: only its terms, the functions they call, its
+    /// kernel's shape and the layout of the systems they touch (and the periodic box of a
+    /// periodic scene).
+    fn wgsl_module(&self, slots: &[Slot<T, D>], periodic: Option<&Periodic>) -> String;
     /// (system, fields) pairs this pass reads and writes.
     fn usage(&self) -> PassUsage;
     fn as_any(&self) -> &dyn Any;
@@ -77,9 +79,10 @@ where
 {
     fn describe(&self, slots: &[Slot<T, D>]) -> String {
         let (a, b) = (&slots[self.a], &slots[self.b]);
-        // Systems of two smoothing lengths: the pass's, the larger (`scene::smoothing`).
-        let h = if a.h != b.h {
-            format!(" (h = {:e})", a.h.max(b.h))
+        // Systems of two smoothing lengths or kernels: the pass's (`scene::smoothing`).
+        let h = if a.h != b.h || a.kernel != b.kernel {
+            let k = super::pair_kernel::<K, T, D>(slots, self.a, self.b);
+            format!(" ({}, h = {:e})", k.name, k.h)
         } else {
             String::new()
         };
@@ -93,21 +96,36 @@ where
     fn term_names(&self) -> Vec<&'static str> {
         P::names()
     }
-    fn wgsl_module(&self, periodic: Option<&Periodic>) -> String {
-        let (mut terms, mut functions) = (Vec::new(), Vec::new());
-        P::wgsl(&mut terms, &mut functions);
-        crate::wgsl::pair_module::<K>(
-            D,
-            A::FIELDS,
-            B::FIELDS,
-            self.a == self.b,
-            P::INITIAL,
-            &P::names(),
-            &terms,
-            &functions,
-            &P::writes(),
-            periodic,
-        )
+    fn wgsl_module(&self, slots: &[Slot<T, D>], periodic: Option<&Periodic>) -> String {
+        // The module of the pass's kernel (`scene::smoothing`).
+        struct Module<'a, P, T, const D: usize>(&'a P, Option<&'a Periodic>, PhantomData<[T; D]>);
+        impl<A, B, P, T, const D: usize> KernelVisitor for Module<'_, PairPass<A, B, P>, T, D>
+        where
+            T: Real,
+            A: ParticleSystem<T, D>,
+            B: ParticleSystem<T, D>,
+            P: PairTerms<T, D, A, B>,
+        {
+            type Output = String;
+            fn visit<M: Kernel>(self) -> String {
+                let (mut terms, mut functions) = (Vec::new(), Vec::new());
+                P::wgsl(&mut terms, &mut functions);
+                crate::wgsl::pair_module::<M>(
+                    D,
+                    A::FIELDS,
+                    B::FIELDS,
+                    self.0.a == self.0.b,
+                    P::INITIAL,
+                    &P::names(),
+                    &terms,
+                    &functions,
+                    &P::writes(),
+                    self.1,
+                )
+            }
+        }
+        let (member, _) = super::pair_smoothing::<K, T, D>(slots, self.a, self.b);
+        K::visit(member, Module(self, periodic, PhantomData))
     }
     fn usage(&self) -> PassUsage {
         PassUsage {
@@ -139,7 +157,7 @@ where
     fn term_names(&self) -> Vec<&'static str> {
         U::names()
     }
-    fn wgsl_module(&self, _periodic: Option<&Periodic>) -> String {
+    fn wgsl_module(&self, _slots: &[Slot<T, D>], _periodic: Option<&Periodic>) -> String {
         let (mut terms, mut functions) = (Vec::new(), Vec::new());
         U::wgsl(&mut terms, &mut functions);
         crate::wgsl::update_module(D, A::FIELDS, &U::names(), &terms, &functions)

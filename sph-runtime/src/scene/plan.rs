@@ -228,7 +228,6 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// count a square lattice gives at the kernel's smallest working h / dp
     /// (`kernel::lattice_requirement`). The best one, because surface particles see fewer.
     fn check_neighbor_counts(&self) -> Result<()> {
-        let (need_h, need) = crate::kernel::lattice_requirement::<K>(D);
         for (a, slot) in self.slots.iter().enumerate() {
             if !slot.moves() || slot.system.is_empty() {
                 continue;
@@ -244,7 +243,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                             initial.push(b);
                         }
                     } else if !current.iter().any(|c| c.0 == b) {
-                        let r = super::pair_kernel::<K, T, D>(&self.slots, a, b).radius;
+                        let r = super::pair_kernel::<K, T, D>(&self.slots, a, b).radius_in::<T>();
                         current.push((b, r * r));
                     }
                 }
@@ -254,6 +253,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             if !current.iter().any(|c| c.0 == a) && !initial.contains(&a) {
                 continue;
             }
+            let (need_h, need) = crate::kernel::member_lattice_requirement::<K>(slot.kernel, D);
             let x = slot.system.positions();
             let reference = slot.reference_positions();
             let best = (0..slot.system.len())
@@ -277,17 +277,17 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 .max()
                 .unwrap_or(0);
             if best < need {
-                let kernel = K::NAME;
                 let own = self.kernel_of(a);
+                let kernel = own.name;
                 return input(format!(
                     "system `{}`: the particle with the most neighbours has {best} within the kernel's support \
                      (radius {:.4e} = {} h, h = {:.4e}), but an SPH sum with {kernel} in {D}D needs at least {need} \
                      (a square lattice has them from h / dp = {need_h}): raise the smoothing length to at least \
                      {need_h} times the particle spacing",
                     slot.name,
-                    own.radius.f64(),
-                    K::SUPPORT,
-                    own.h.f64()
+                    own.radius,
+                    crate::kernel::member_support::<K>(slot.kernel),
+                    own.h
                 ));
             }
         }
@@ -315,7 +315,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             let list = NeighborList::build(
                 reference(&self.slots[u.a]),
                 reference(&self.slots[b]),
-                super::pair_kernel::<K, T, D>(&self.slots, u.a, b).radius,
+                super::pair_kernel::<K, T, D>(&self.slots, u.a, b).radius_in::<T>(),
             );
             self.slots[u.a].initial_neighbors.push((b, list));
         }

@@ -96,6 +96,9 @@ pub struct Slot<T: Real, const D: usize> {
     /// The system's smoothing length (`Scene::set_smoothing_length`; the scene's own
     /// unless given).
     pub(crate) h: f64,
+    /// The system's kernel: its number among the scene's (`Kernel::members`; 0, the
+    /// scene's own, unless `Scene::set_kernel` gives another).
+    pub(crate) kernel: usize,
     /// Fields some term reads or writes.
     pub(crate) used: u64,
     /// Fields cleared before every right-hand side: derivatives and pair accumulators.

@@ -1,38 +1,49 @@
-//! Smoothing lengths per system. A scene has one kernel; each system has its own smoothing
-//! length, the scene's unless `set_smoothing_length` gives it another (a structure finer
-//! than the fluid around it). A pass between two systems uses the larger of their two, the
-//! larger support: the rule is symmetric, so W_ab = W_ba and the forces two systems exert
-//! on each other stay equal and opposite, and a particle of the coarser system sees the
-//! finer one over the whole of its own support.
+//! Smoothing lengths and kernels per system. Each system has its own smoothing length,
+//! the scene's unless `set_smoothing_length` gives it another (a structure finer than the
+//! fluid around it), and its own kernel among those the scene's kernel type offers (one,
+//! or several with `Mixed`; `set_kernel`). A pass between two systems uses the kernel and
+//! smoothing length of the one with the larger support: the rule is symmetric, so
+//! W_ab = W_ba and the forces two systems exert on each other stay equal and opposite, and
+//! a particle of either sees the other over the whole of its own support.
 
 use super::{Handle, Scene, Slot};
 use crate::error::{input, Result};
-use crate::kernel::KernelAt;
+use crate::kernel::{member_support, KernelNumbers};
 use crate::neighbors::CellGrid;
 use crate::periodic::Periodic;
 use crate::{Kernel, Real};
 
-/// The smoothing length of a pass of system `a` over system `b`: the larger of theirs.
-pub(crate) fn pair_smoothing_length<T: Real, const D: usize>(
+/// The kernel (its member number) and smoothing length of a pass of system `a` over
+/// system `b`: those of the system with the larger support; on a tie, of the lower member.
+pub(crate) fn pair_smoothing<K: Kernel, T: Real, const D: usize>(
     slots: &[Slot<T, D>],
     a: usize,
     b: usize,
-) -> f64 {
-    slots[a].h.max(slots[b].h)
+) -> (usize, f64) {
+    let support = |s: &Slot<T, D>| member_support::<K>(s.kernel) * s.h;
+    let (sa, sb) = (&slots[a], &slots[b]);
+    let pick = match support(sa).partial_cmp(&support(sb)) {
+        Some(std::cmp::Ordering::Greater) => sa,
+        Some(std::cmp::Ordering::Less) => sb,
+        _ if sa.kernel <= sb.kernel => sa,
+        _ => sb,
+    };
+    (pick.kernel, pick.h)
 }
 
-/// The kernel of a pass of system `a` over system `b` (`pair_smoothing_length`).
+/// The kernel of a pass of system `a` over system `b` (`pair_smoothing`).
 pub(crate) fn pair_kernel<K: Kernel, T: Real, const D: usize>(
     slots: &[Slot<T, D>],
     a: usize,
     b: usize,
-) -> KernelAt<K, T> {
-    KernelAt::new(pair_smoothing_length(slots, a, b), D)
+) -> KernelNumbers {
+    let (member, h) = pair_smoothing::<K, T, D>(slots, a, b);
+    KernelNumbers::of::<K, T>(member, h, D)
 }
 
 impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
-    /// Gives `system` its own smoothing length (it has the scene's until then). Passes
-    /// between two systems use the larger of theirs.
+    /// Gives `system` its own smoothing length (it has the scene's until then). A pass
+    /// between two systems uses the kernel and h of the one with the larger support.
     pub fn set_smoothing_length<S>(&mut self, system: Handle<S>, h: f64) -> Result<()> {
         if !(h > 0.0 && h.is_finite()) {
             return input(format!(
@@ -40,13 +51,50 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 self.slots[system.index].name
             ));
         }
-        let previous = std::mem::replace(&mut self.slots[system.index].h, h);
+        self.change_smoothing(system.index, |s| s.h = h)
+    }
+
+    /// Gives `system` kernel `M`, one of those the scene's kernel type offers: a scene
+    /// `Scene<T, D, Mixed<WendlandC2, CubicSpline>>` has Wendland C2 for every system and
+    /// the cubic spline for those given it.
+    pub fn set_kernel<M: Kernel, S>(&mut self, system: Handle<S>) -> Result<()> {
+        let Some(member) = K::member_index(std::any::TypeId::of::<M>()) else {
+            return input(format!(
+                "system `{}` cannot have the kernel {}: the scene's kernels are {} \
+                 (Scene<T, D, {}>); build it as Scene<T, D, Mixed<{}, {}>> to offer it too",
+                self.slots[system.index].name,
+                M::NAME,
+                self.kernel_names().join(", "),
+                short_type_name::<K>(),
+                short_type_name::<K>(),
+                short_type_name::<M>()
+            ));
+        };
+        self.change_smoothing(system.index, |s| s.kernel = member)
+    }
+
+    /// Changes system `index`'s smoothing length or kernel, and the periodic cells with
+    /// them; where the box is then too small for the support, nothing changes.
+    fn change_smoothing(
+        &mut self,
+        index: usize,
+        change: impl FnOnce(&mut Slot<T, D>),
+    ) -> Result<()> {
+        let before = (self.slots[index].h, self.slots[index].kernel);
+        change(&mut self.slots[index]);
         if let Err(e) = self.make_periodic() {
-            self.slots[system.index].h = previous;
+            (self.slots[index].h, self.slots[index].kernel) = before;
             return Err(e);
         }
         self.prepared = false;
         Ok(())
+    }
+
+    /// The names of the kernels the scene offers its systems, the scene's own first.
+    pub fn kernel_names(&self) -> Vec<&'static str> {
+        (0..K::members())
+            .map(|m| KernelNumbers::of::<K, T>(m, 1.0, D).name)
+            .collect()
     }
 
     /// The smoothing length of system `index`.
@@ -54,15 +102,16 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         self.slots[index].h
     }
 
-    /// The kernel at the smoothing length of system `index`.
-    pub fn kernel_of(&self, index: usize) -> KernelAt<K, T> {
-        KernelAt::new(self.slots[index].h, D)
+    /// The kernel of system `index`, at its smoothing length.
+    pub fn kernel_of(&self, index: usize) -> KernelNumbers {
+        let s = &self.slots[index];
+        KernelNumbers::of::<K, T>(s.kernel, s.h, D)
     }
 
-    /// The kernel of a pass of system `a` over system `b`: at the larger of their
-    /// smoothing lengths.
-    pub fn pair_kernel(&self, a: usize, b: usize) -> KernelAt<K, T> {
-        pair_kernel(&self.slots, a, b)
+    /// The kernel of a pass of system `a` over system `b`: the kernel and smoothing length
+    /// of the one with the larger support.
+    pub fn pair_kernel(&self, a: usize, b: usize) -> KernelNumbers {
+        pair_kernel::<K, T, D>(&self.slots, a, b)
     }
 
     /// The largest smoothing length of the scene's systems (the scene's own if larger).
@@ -73,14 +122,23 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             .fold(self.kernel.h.f64(), f64::max)
     }
 
+    /// The largest support radius of the scene's kernels at their systems' smoothing
+    /// lengths (the scene's own kernel and h included).
+    fn largest_support(&self) -> f64 {
+        let own = KernelNumbers::of::<K, T>(0, self.kernel.h.f64(), D).radius;
+        self.slots
+            .iter()
+            .map(|s| KernelNumbers::of::<K, T>(s.kernel, s.h, D).radius)
+            .fold(own, f64::max)
+    }
+
     /// The periodic axes from the box `set_periodic` was given, in cells at least the
     /// largest support wide, on every system's grid.
     pub(crate) fn make_periodic(&mut self) -> Result<()> {
         let Some((lo, hi, axes)) = &self.periodic_box else {
             return Ok(());
         };
-        let radius = KernelAt::<K, T>::new(self.largest_smoothing_length(), D).radius;
-        let p = Periodic::new(lo, hi, axes, radius.f64())?;
+        let p = Periodic::new(lo, hi, axes, self.largest_support())?;
         for s in &mut self.slots {
             s.grid.set_periodic(p.clone());
             s.grid_built = false;
@@ -99,7 +157,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             let Some(b) = u.b.filter(|_| u.is_pair && !u.initial) else {
                 continue;
             };
-            let r = pair_kernel::<K, T, D>(&self.slots, u.a, b).radius;
+            let r = pair_kernel::<K, T, D>(&self.slots, u.a, b).radius_in::<T>();
             radius[b] = Some(radius[b].map_or(r, |q: T| if r > q { r } else { q }));
         }
         for (s, r) in self.slots.iter_mut().zip(radius) {
@@ -113,4 +171,24 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             s.grid_built = false;
         }
     }
+}
+
+/// A type's name without its module paths (`Mixed<WendlandC2, CubicSpline>`), as a user
+/// writes it.
+fn short_type_name<X>() -> String {
+    let (mut out, mut ident) = (String::new(), String::new());
+    let mut chars = std::any::type_name::<X>().chars().peekable();
+    while let Some(c) = chars.next() {
+        if c.is_alphanumeric() || c == '_' {
+            ident.push(c);
+        } else if c == ':' && chars.peek() == Some(&':') {
+            chars.next();
+            ident.clear();
+        } else {
+            out.push_str(&ident);
+            ident.clear();
+            out.push(c);
+        }
+    }
+    out + &ident
 }
