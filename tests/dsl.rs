@@ -631,13 +631,27 @@ fn the_catalogue_of_terms_is_current() {
             let text = std::fs::read_to_string(&path).unwrap();
             let mut lines = text.lines();
             while let Some(line) = lines.next() {
-                if ["#[pair]", "#[update]", "#[step_limit]"].contains(&line.trim()) {
-                    let next = lines.next().unwrap_or_default();
-                    let name = next
-                        .trim_start_matches("pub fn ")
-                        .split(['(', '<'])
-                        .next()
-                        .unwrap();
+                let line = line.trim();
+                // A term: its attribute, or a macro that declares one (DEM's contact
+                // terms), then the line with its name.
+                let term = ["#[pair]", "#[update]", "#[step_limit]"].contains(&line)
+                    || line.ends_with("_contact_term! {");
+                if !term {
+                    continue;
+                }
+                let next = lines
+                    .by_ref()
+                    .map(str::trim)
+                    .find(|l| !l.starts_with("///"));
+                let name = next
+                    .unwrap_or_default()
+                    .trim_start_matches("pub ")
+                    .trim_start_matches("fn ")
+                    .split(['(', '<'])
+                    .next()
+                    .unwrap();
+                // The macros' own templates (`fn $name<L: ...>`) are not terms.
+                if !name.starts_with('$') {
                     declared.push(name.to_string());
                 }
             }

@@ -110,6 +110,25 @@ pub struct Translator {
 
 type R<T> = syn::Result<T>;
 
+/// The term's hidden parameters, spanned where the macro was invoked (they are declared
+/// there) whatever span the code around them takes: a field's token may come from a
+/// `macro_rules!` that wrote part of the body, which would hide them otherwise.
+struct Hidden(&'static str);
+const A: Hidden = Hidden("__a");
+const I: Hidden = Hidden("__i");
+const B: Hidden = Hidden("__b");
+const J: Hidden = Hidden("__j");
+const K: Hidden = Hidden("__k");
+const ACC: Hidden = Hidden("__acc");
+
+impl quote::ToTokens for Hidden {
+    fn to_tokens(&self, tokens: &mut TokenStream) {
+        tokens.extend(std::iter::once(proc_macro2::TokenTree::Ident(
+            proc_macro2::Ident::new(self.0, Span::call_site()),
+        )));
+    }
+}
+
 /// The WGSL name of a law family's alias (`law_NormalForce`): what a term generic over
 /// the family calls, and what each law of it defines.
 pub fn law_alias(family: &syn::Path) -> String {
@@ -424,7 +443,7 @@ impl Translator {
                         let key = name_type(&fname, field.span());
                         self.usage
                             .reach(Side::A, Reach::Accumulate, &fname, field.span());
-                        let acc = quote_spanned!(field.span()=> ::sph::Accumulates::<#key>::slot(__acc));
+                        let acc = quote_spanned!(field.span()=> ::sph::Accumulates::<#key>::slot(#ACC));
                         wgsl.push_str(&format!("{}(*acc).{fname} {op_text} {w};\n", self.pad()));
                         Ok(quote! { #dsl_op(#acc, #r); })
                     }
@@ -432,7 +451,7 @@ impl Translator {
                         let key = name_type(&fname, field.span());
                         self.usage
                             .reach(Side::A, Reach::Write, &fname, field.span());
-                        let place = quote_spanned!(field.span()=> ::sph::FieldPlace::<#key>::place(__a, __i));
+                        let place = quote_spanned!(field.span()=> ::sph::FieldPlace::<#key>::place(#A, #I));
                         if op.is_none() {
                             wgsl.push_str(&format!("{}A_set_{fname}(i, {w});\n", self.pad()));
                             let store = quote_spanned!(field.span()=> ::sph::dsl::store);
@@ -652,23 +671,23 @@ impl Translator {
                 self.usage.reach(Side::B, Reach::PairVelocity, "v", span);
                 return Ok((
                     quote_spanned!(span=> ::sph::dsl::sub(
-                        ::sph::dsl::PairVelocity::pair_velocity(__a, __i),
-                        ::sph::dsl::PairVelocity::pair_velocity(__b, __j)
+                        ::sph::dsl::PairVelocity::pair_velocity(#A, #I),
+                        ::sph::dsl::PairVelocity::pair_velocity(#B, #J)
                     )),
                     "(A_v(i) - B_v(j))".into(),
                 ));
             }
-            let r = quote_spanned!(field.span()=> __k.#field);
+            let r = quote_spanned!(field.span()=> #K.#field);
             return Ok((r, format!("k.{name}")));
         }
         let (ptr, idx, side) = if Some(owner.as_str()) == self.names.a.as_deref() {
             self.usage.reads_a.insert(name.clone());
             self.usage.reach(Side::A, Reach::Read, &name, field.span());
-            (quote!(__a), quote!(__i), "A")
+            (quote!(#A), quote!(#I), "A")
         } else if Some(owner.as_str()) == self.names.b.as_deref() {
             self.usage.reads_b.insert(name.clone());
             self.usage.reach(Side::B, Reach::Read, &name, field.span());
-            (quote!(__b), quote!(__j), "B")
+            (quote!(#B), quote!(#J), "B")
         } else if self.local(&owner).is_some() {
             return err(
                 f,

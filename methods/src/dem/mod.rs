@@ -5,6 +5,8 @@
 //! friction (which also turns the grains), rolling resistance; and the background
 //! damping of a settling pile.
 
+#[macro_use]
+mod contact_terms;
 mod contact;
 mod contact_laws;
 mod damping;

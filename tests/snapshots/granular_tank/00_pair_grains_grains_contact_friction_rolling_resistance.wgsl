@@ -128,8 +128,8 @@ fn pair_contact(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
         let l_m_eff = ((A_m(i) * B_m(j)) / ((A_m(i) + B_m(j))));
         let l_r_eff = ((A_radius(i) * B_radius(j)) / ((A_radius(i) + B_radius(j))));
         let l_rate = (0.0 - dot((A_v(i) - B_v(j)), l_n));
-        let l_f = law_NormalForce(l_overlap, l_rate, l_m_eff, l_r_eff, A_stiffness(i), A_e_star(i), A_zeta(i));
-        (*acc).d_v += (((l_f / A_m(i))) * l_n);
+        let l_f_n = law_NormalForce(l_overlap, l_rate, l_m_eff, l_r_eff, A_stiffness(i), A_e_star(i), A_zeta(i));
+        (*acc).d_v += (((l_f_n / A_m(i))) * l_n);
     }
 }
 fn pair_friction(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
@@ -149,9 +149,10 @@ fn pair_friction(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
 fn pair_rolling_resistance(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_overlap = ((A_radius(i) + B_radius(j)) - k.r);
     if (((l_overlap > 0.0) && (k.r > 0.0))) {
-        let l_rate = (0.0 - dot((A_v(i) - B_v(j)), (k.r_ab / k.r)));
+        let l_n = (k.r_ab / k.r);
         let l_m_eff = ((A_m(i) * B_m(j)) / ((A_m(i) + B_m(j))));
         let l_r_eff = ((A_radius(i) * B_radius(j)) / ((A_radius(i) + B_radius(j))));
+        let l_rate = (0.0 - dot((A_v(i) - B_v(j)), l_n));
         let l_f_n = law_NormalForce(l_overlap, l_rate, l_m_eff, l_r_eff, A_stiffness(i), A_e_star(i), A_zeta(i));
         (*acc).d_spin += rolling_rate((A_spin(i) - B_spin(j)), l_f_n, l_r_eff, A_inertia(i), A_eta_t(i), A_mu_r(i));
     }

@@ -124,9 +124,11 @@ fn rolling_rate(l_w_rel: MatN, l_normal_force: Real, l_r_eff: Real, l_inertia: R
 fn pair_wall_contact(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_overlap = tile_overlap(k.r_ab, B_normal(j), B_t1(j), B_t2(j), B_half(j), A_radius(i));
     if ((l_overlap > 0.0)) {
-        let l_rate = (0.0 - dot(A_v(i), B_normal(j)));
-        let l_f = law_NormalForce(l_overlap, l_rate, A_m(i), A_radius(i), A_stiffness(i), (2.0 * A_e_star(i)), A_zeta(i));
-        (*acc).d_v += (((l_f / A_m(i))) * B_normal(j));
+        let l_n = B_normal(j);
+        let l_rate = (0.0 - dot(A_v(i), l_n));
+        let l_e_star = (2.0 * A_e_star(i));
+        let l_f_n = law_NormalForce(l_overlap, l_rate, A_m(i), A_radius(i), A_stiffness(i), l_e_star, A_zeta(i));
+        (*acc).d_v += (((l_f_n / A_m(i))) * l_n);
     }
 }
 fn pair_wall_friction(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
@@ -134,7 +136,8 @@ fn pair_wall_friction(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     if ((l_overlap > 0.0)) {
         let l_n = B_normal(j);
         let l_rate = (0.0 - dot(A_v(i), l_n));
-        let l_f_n = law_NormalForce(l_overlap, l_rate, A_m(i), A_radius(i), A_stiffness(i), (2.0 * A_e_star(i)), A_zeta(i));
+        let l_e_star = (2.0 * A_e_star(i));
+        let l_f_n = law_NormalForce(l_overlap, l_rate, A_m(i), A_radius(i), A_stiffness(i), l_e_star, A_zeta(i));
         let l_slip = (A_v(i) - (A_radius(i) * ((A_spin(i) * l_n))));
         let l_f_t = coulomb_friction((l_slip - (dot(l_slip, l_n) * l_n)), l_f_n, A_m(i), A_eta_t(i), A_mu(i));
         (*acc).d_v += (l_f_t / A_m(i));
@@ -144,8 +147,10 @@ fn pair_wall_friction(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
 fn pair_wall_rolling_resistance(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_overlap = tile_overlap(k.r_ab, B_normal(j), B_t1(j), B_t2(j), B_half(j), A_radius(i));
     if ((l_overlap > 0.0)) {
-        let l_rate = (0.0 - dot(A_v(i), B_normal(j)));
-        let l_f_n = law_NormalForce(l_overlap, l_rate, A_m(i), A_radius(i), A_stiffness(i), (2.0 * A_e_star(i)), A_zeta(i));
+        let l_n = B_normal(j);
+        let l_rate = (0.0 - dot(A_v(i), l_n));
+        let l_e_star = (2.0 * A_e_star(i));
+        let l_f_n = law_NormalForce(l_overlap, l_rate, A_m(i), A_radius(i), A_stiffness(i), l_e_star, A_zeta(i));
         (*acc).d_spin += rolling_rate(A_spin(i), l_f_n, A_radius(i), A_inertia(i), A_eta_t(i), A_mu_r(i));
     }
 }
