@@ -650,10 +650,7 @@ fn the_catalogue_of_terms_is_current() {
                     .split(['(', '<'])
                     .next()
                     .unwrap();
-                // The macros' own templates (`fn $name<L: ...>`) are not terms.
-                if !name.starts_with('$') {
-                    declared.push(name.to_string());
-                }
+                declared.push(name.to_string());
             }
         }
     }

@@ -154,16 +154,16 @@ impl ElasticPlateSetup {
         }
         let (dp, dp_fluid) = (self.spacing(), self.fluid_spacing());
         let water = self.water_height > 0.0;
-        for (name, len) in [("span", self.span), ("water height", self.water_height)] {
-            let n = len / dp_fluid;
-            if !water {
-                break;
-            }
-            if (n - n.round()).abs() > 1e-6 * n.max(1.0) {
-                return input(format!(
-                    "the {name} ({len} m) is not a whole number of fluid spacings ({dp_fluid} m): \
-                     choose a fluid spacing ratio that divides it"
-                ));
+        // The water fills the span and its height in whole cells of its own spacing.
+        if water {
+            for (name, len) in [("span", self.span), ("water height", self.water_height)] {
+                let n = len / dp_fluid;
+                if (n - n.round()).abs() > 1e-6 * n.max(1.0) {
+                    return input(format!(
+                        "the {name} ({len} m) is not a whole number of fluid spacings \
+                         ({dp_fluid} m): choose a fluid spacing ratio that divides it"
+                    ));
+                }
             }
         }
         let cells = |len: f64| (len / dp).round() as usize;
@@ -182,7 +182,7 @@ impl ElasticPlateSetup {
             .map(|p| p[0].f64() < 0.0 || p[0].f64() > self.span)
             .collect();
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_factor * dp_fluid)?;
-        let f = if self.water_height > 0.0 {
+        let f = if water {
             Some(self.add_water(&mut scene)?)
         } else {
             None

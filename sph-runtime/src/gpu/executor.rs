@@ -262,7 +262,7 @@ impl DeviceScene {
                     data: &a.data,
                     meta: &metas[l.system()],
                     n: a.layout.n,
-                    h: scene.slots[l.system()].smoothing_length(),
+                    h: scene.smoothing_length(l.system()),
                 },
             )?;
         }

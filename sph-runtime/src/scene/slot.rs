@@ -140,10 +140,6 @@ impl<T: Real, const D: usize> Slot<T, D> {
             _ => None,
         }
     }
-    /// The system's smoothing length.
-    pub fn smoothing_length(&self) -> f64 {
-        self.h
-    }
     pub fn moves(&self) -> bool {
         self.system
             .fields()

@@ -114,14 +114,6 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         pair_kernel::<K, T, D>(&self.slots, a, b)
     }
 
-    /// The largest smoothing length of the scene's systems (the scene's own if larger).
-    pub fn largest_smoothing_length(&self) -> f64 {
-        self.slots
-            .iter()
-            .map(|s| s.h)
-            .fold(self.kernel.h.f64(), f64::max)
-    }
-
     /// The largest support radius of the scene's kernels at their systems' smoothing
     /// lengths (the scene's own kernel and h included).
     fn largest_support(&self) -> f64 {
