@@ -399,6 +399,13 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         }
         steps
     };
+    // The neighbour search's reorder (`Scene::set_cell_sort`): every per-particle vector,
+    // the integrator's registers included, gathered in the same order.
+    let permutes = per_particle
+        .iter()
+        .map(|f| &f.name)
+        .chain(reg_names.iter())
+        .map(|n| quote! { ::sph::storage::permute(&mut self.#n, order); });
     let max_speed = match &vel {
         Some(v) => quote! { ::sph::storage::max_norm(&self.#v) },
         None => quote! { ::sph::dsl::Zero::zero() },
@@ -575,6 +582,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             fn kick(&mut self, dt: T) { #(#kicks)* }
             fn drift(&mut self, dt: T) { #drift }
             fn lsrk_stage(&mut self, a: T, b: T, dt: T) { #(#lsrk)* }
+            fn permute(&mut self, order: &[u32]) { #(#permutes)* }
             fn max_speed(&self) -> T { #max_speed }
         }
         #has_reference

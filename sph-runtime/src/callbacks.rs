@@ -243,7 +243,12 @@ impl SaveSolution {
         self.series.resize(scene.slots.len(), Vec::new());
         for (s, slot) in scene.slots.iter().enumerate() {
             let file = format!("{}_{:04}.vtu", slot.name, self.count);
-            crate::vtk::write_vtu(&self.dir.join(&file), slot.system.as_ref(), t)?;
+            crate::vtk::write_vtu(
+                &self.dir.join(&file),
+                slot.system.as_ref(),
+                slot.creation_order(),
+                t,
+            )?;
             self.series[s].push((t, file));
             crate::vtk::write_pvd(
                 &self.dir.join(format!("{}.pvd", slot.name)),

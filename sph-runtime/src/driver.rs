@@ -130,6 +130,7 @@ pub fn time_steps<T: Real, const D: usize, K: Kernel>(
         Backend::Cpu => {
             let mut fresh = false;
             let mut step = |scene: &mut Scene<T, D, K>| {
+                scene.sort_if_due();
                 let dt = rule.dt(scene);
                 integrator.step(scene, dt, &mut fresh)
             };
@@ -141,6 +142,7 @@ pub fn time_steps<T: Real, const D: usize, K: Kernel>(
             }
             let seconds = start.elapsed().as_secs_f64();
             scene.check_finite(0.0, steps as u64)?;
+            scene.restore_creation_order();
             Ok(seconds)
         }
         Backend::Gpu => {
@@ -176,7 +178,26 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
 /// After every advance the watchdog looks for a non-finite value, the crawl guard for a
 /// collapsing step; callbacks see the state after each advance (on the GPU, those that
 /// read particles only when it landed on a time they asked for: `Callback::next_time`).
+/// The scene's storage is in creation order when it returns, whatever the outcome (see
+/// `Scene::set_cell_sort`).
 pub fn drive<T, const D: usize, K, E>(
+    scene: &mut Scene<T, D, K>,
+    rule: StepSize,
+    t_end: f64,
+    callbacks: &mut [&mut dyn Callback<T, D, K>],
+    start_executor: impl FnOnce(&mut Scene<T, D, K>) -> Result<E>,
+) -> Result<RunStats>
+where
+    T: Real,
+    K: Kernel,
+    E: Executor<T, D, K>,
+{
+    let driven = drive_in_order(scene, rule, t_end, callbacks, start_executor);
+    scene.restore_creation_order();
+    driven
+}
+
+fn drive_in_order<T, const D: usize, K, E>(
     scene: &mut Scene<T, D, K>,
     rule: StepSize,
     t_end: f64,
@@ -254,6 +275,7 @@ where
         }
     }
     executor.sync(scene)?;
+    scene.restore_creation_order();
     for c in callbacks.iter_mut() {
         c.finish(scene, &state)?;
     }

@@ -3,6 +3,10 @@
 
 use crate::periodic::Periodic;
 use crate::{Real, Vector};
+use rayon::prelude::*;
+
+/// Points per rayon task in the grid build (below it, splitting costs more than it gains).
+const GRID_CHUNK: usize = 4096;
 
 pub trait NeighborSearch<T: Real, const D: usize>: Send + Sync {
     /// Rebuilds the structure for these points (called whenever they have moved).
@@ -81,6 +85,12 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         self.radius
     }
 
+    /// The points in cell order as the last `update` sorted them: slot s of the sorted
+    /// arrays holds point `order()[s]`.
+    pub fn order(&self) -> &[u32] {
+        &self.sorted
+    }
+
     /// Wraps cells and distances across the faces of this box (see `Scene::set_periodic`).
     pub fn set_periodic(&mut self, periodic: Periodic) {
         self.periodic = periodic;
@@ -90,9 +100,14 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         self.dims.iter().product()
     }
 
+    /// The cell coordinate along axis k: the floor of (x - origin) / cell, written so
+    /// that it inlines (`f64::floor` is a libm call without SSE4.1); the same integer for
+    /// every finite quotient.
     #[inline(always)]
     fn coord(&self, x: &Vector<T, D>, k: usize) -> i64 {
-        ((x[k].f64() - self.origin[k]) / self.cell[k]).floor() as i64
+        let q = (x[k].f64() - self.origin[k]) / self.cell[k];
+        let t = q as i64;
+        t - ((t as f64) > q) as i64
     }
 
     /// The cell index along axis k: wrapped on periodic axes, clamped on the others.
@@ -175,15 +190,32 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
 impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
     fn update(&mut self, points: &[Vector<T, D>]) {
         let n = points.len();
-        let mut lo = [f64::INFINITY; D];
-        let mut hi = [f64::NEG_INFINITY; D];
-        for p in points {
-            for k in 0..D {
-                let v = p[k].f64();
-                lo[k] = lo[k].min(v);
-                hi[k] = hi[k].max(v);
-            }
-        }
+        // The bounding box and each point's cell in parallel; the counting sort after them
+        // is integer work over the points, once.
+        let (mut lo, mut hi) = points
+            .par_iter()
+            .with_min_len(GRID_CHUNK)
+            .fold(
+                || ([f64::INFINITY; D], [f64::NEG_INFINITY; D]),
+                |(mut lo, mut hi), p| {
+                    for k in 0..D {
+                        let v = p[k].f64();
+                        lo[k] = lo[k].min(v);
+                        hi[k] = hi[k].max(v);
+                    }
+                    (lo, hi)
+                },
+            )
+            .reduce(
+                || ([f64::INFINITY; D], [f64::NEG_INFINITY; D]),
+                |(mut lo, mut hi), (l, h)| {
+                    for k in 0..D {
+                        lo[k] = lo[k].min(l[k]);
+                        hi[k] = hi[k].max(h[k]);
+                    }
+                    (lo, hi)
+                },
+            );
         if n == 0 || lo.iter().chain(hi.iter()).any(|v| !v.is_finite()) {
             // Nothing to find (non-finite points are reported by the watchdog).
             lo = [0.0; D];
@@ -221,15 +253,24 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
         self.cell_start.clear();
         self.cell_start.resize(ncells + 1, 0);
         self.cell_of.resize(n, 0);
-        for (i, p) in points.iter().enumerate() {
-            let mut c = 0usize;
-            let mut stride = 1usize;
-            for k in 0..D {
-                c += self.cell_index(p, k) * stride;
-                stride *= self.dims[k];
-            }
-            self.cell_of[i] = c as u32;
-            self.cell_start[c + 1] += 1;
+        let mut cell_of = std::mem::take(&mut self.cell_of);
+        let grid = &*self;
+        cell_of
+            .par_iter_mut()
+            .zip(points.par_iter())
+            .with_min_len(GRID_CHUNK)
+            .for_each(|(c, p)| {
+                let mut cell = 0usize;
+                let mut stride = 1usize;
+                for k in 0..D {
+                    cell += grid.cell_index(p, k) * stride;
+                    stride *= grid.dims[k];
+                }
+                *c = cell as u32;
+            });
+        self.cell_of = cell_of;
+        for &c in &self.cell_of {
+            self.cell_start[c as usize + 1] += 1;
         }
         for c in 0..ncells {
             self.cell_start[c + 1] += self.cell_start[c];
@@ -308,6 +349,83 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
                 k += 1;
             }
         }
+    }
+}
+
+/// The candidates of one query, non-periodic grids only: up to 3^(D-1) runs of sorted
+/// slots (`CellGrid::rows`), each the cells of one row along axis 0, in the order
+/// `for_each_neighbor` visits them.
+#[derive(Clone, Copy, Debug)]
+pub struct Rows {
+    pub runs: [(u32, u32); 9],
+    pub count: usize,
+}
+
+impl Rows {
+    #[inline(always)]
+    pub fn runs(&self) -> &[(u32, u32)] {
+        &self.runs[..self.count]
+    }
+}
+
+impl<T: Real, const D: usize> CellGrid<T, D> {
+    /// Whether `rows` serves this grid (no periodic axis, at most three dimensions).
+    pub fn has_rows(&self) -> bool {
+        self.periodic.is_empty() && D <= 3
+    }
+
+    /// The candidate runs of sorted slots for a query at x (see `Rows`); the caller
+    /// tests `sorted_positions()[s]` against its radius and takes `order()[s]`. The
+    /// same candidates, in the same order, as `for_each_neighbor_within`.
+    #[inline(always)]
+    pub fn rows(&self, x: &Vector<T, D>) -> Rows {
+        let mut out = Rows {
+            runs: [(0, 0); 9],
+            count: 0,
+        };
+        let mut lo = [0usize; D];
+        let mut hi = [0usize; D];
+        for k in 0..D {
+            let c = self.coord(x, k);
+            let l = (c - 1).max(0);
+            let h = (c + 1).min(self.dims[k] as i64 - 1);
+            if l > h {
+                return out;
+            }
+            lo[k] = l as usize;
+            hi[k] = h as usize;
+        }
+        let mut idx = lo;
+        loop {
+            let mut row = 0usize;
+            let mut stride = 1usize;
+            for (k, &i) in idx.iter().enumerate() {
+                row += if k == 0 { 0 } else { i * stride };
+                stride *= self.dims[k];
+            }
+            out.runs[out.count] = (
+                self.cell_start[row + lo[0]],
+                self.cell_start[row + hi[0] + 1],
+            );
+            out.count += 1;
+            let mut k = 1;
+            loop {
+                if k == D {
+                    return out;
+                }
+                if idx[k] < hi[k] {
+                    idx[k] += 1;
+                    break;
+                }
+                idx[k] = lo[k];
+                k += 1;
+            }
+        }
+    }
+
+    /// The positions in cell order (slot s holds point `order()[s]`).
+    pub fn sorted_positions(&self) -> &[Vector<T, D>] {
+        &self.sorted_x
     }
 }
 

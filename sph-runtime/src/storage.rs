@@ -24,6 +24,21 @@ pub fn fill_zero<X: Zero + Clone + Send>(v: &mut [X]) {
         .for_each(|x| *x = X::zero());
 }
 
+/// Slot `s` of `v` takes what slot `order[s]` held (a permutation); an unallocated field
+/// (of another length) is left as it is.
+pub fn permute<X: Copy + Send + Sync>(v: &mut Vec<X>, order: &[u32]) {
+    if v.len() != order.len() {
+        return;
+    }
+    let from: &[X] = v;
+    let gathered: Vec<X> = order
+        .par_iter()
+        .with_min_len(MIN_CHUNK)
+        .map(|&i| from[i as usize])
+        .collect();
+    *v = gathered;
+}
+
 /// `y += dt * dy`.
 pub fn axpy<T: Real, X>(y: &mut [X], dy: &[X], dt: T)
 where

@@ -80,6 +80,25 @@ pub enum FieldDataMut<'a, T: Real, const D: usize> {
     Missing,
 }
 
+impl<'a, T: Real, const D: usize> FieldData<'a, T, D> {
+    /// Every real of a per-particle field, particle after particle (empty for parameters
+    /// and missing fields).
+    pub fn as_reals(&self) -> &'a [T] {
+        // nalgebra's fixed-size vectors and matrices are arrays of T (repr(C)), so a slice of
+        // them is a slice of reals.
+        match *self {
+            FieldData::Scalar(v) => v,
+            FieldData::Vector(v) => unsafe {
+                std::slice::from_raw_parts(v.as_ptr() as *const T, v.len() * D)
+            },
+            FieldData::Matrix(v) => unsafe {
+                std::slice::from_raw_parts(v.as_ptr() as *const T, v.len() * D * D)
+            },
+            _ => &[],
+        }
+    }
+}
+
 impl<T: Real, const D: usize> FieldData<'_, T, D> {
     /// Number of reals per particle and the i-th particle's values (row-major for matrices).
     pub fn components(&self) -> usize {
@@ -113,9 +132,27 @@ impl<T: Real, const D: usize> FieldData<'_, T, D> {
             FieldData::Missing => T::zero(),
         }
     }
+    /// Whether every value is finite: the watchdog's test after every pass and step, a
+    /// branch-free scan over the reals that the compiler vectorises (the search for the
+    /// first bad value, `first_non_finite`, runs only when it fails).
+    pub fn all_finite(&self) -> bool {
+        use rayon::prelude::*;
+        match self {
+            FieldData::ParamScalar(x) => x.is_finite(),
+            FieldData::ParamVector(x) => x.iter().all(|c| c.is_finite()),
+            _ => self
+                .as_reals()
+                .par_chunks(1 << 14)
+                .all(|c| c.iter().fold(true, |ok, x| ok & x.is_finite())),
+        }
+    }
+
     /// The first particle with a non-finite component, if any.
     pub fn first_non_finite(&self) -> Option<(usize, T)> {
         use rayon::prelude::*;
+        if self.all_finite() {
+            return None;
+        }
         let c = self.components();
         (0..self.len())
             .into_par_iter()
@@ -176,6 +213,9 @@ pub trait ParticleSystem<T: Real, const D: usize>: Send + Sync + 'static {
     fn drift(&mut self, dt: T);
     /// A low-storage Runge-Kutta stage on every integrated field, the position included.
     fn lsrk_stage(&mut self, a: T, b: T, dt: T);
+    /// Reorders the particles: slot `s` takes what slot `order[s]` held, in every
+    /// allocated per-particle field and integrator register (`order` is a permutation).
+    fn permute(&mut self, order: &[u32]);
     fn max_speed(&self) -> T;
 
     fn field_index(name: &str) -> Option<usize> {

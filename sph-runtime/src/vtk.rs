@@ -32,13 +32,22 @@ fn vtk_type<T: Real>() -> &'static str {
 }
 
 /// One system at one time: points (z = 0 in 2D) and every allocated per-particle field;
-/// vectors have three components, matrices nine.
+/// vectors have three components, matrices nine. Particles are written in creation order:
+/// storage slot s holds particle `creation[s]` (empty: slot s holds particle s; see
+/// `Scene::set_cell_sort`).
 pub fn write_vtu<T: Real, const D: usize>(
     path: &Path,
     sys: &dyn DynSystem<T, D>,
+    creation: &[u32],
     time: f64,
 ) -> Result<()> {
     let n = sys.len();
+    let mut slot_of: Vec<usize> = (0..n).collect();
+    if creation.len() == n {
+        for (slot, &c) in creation.iter().enumerate() {
+            slot_of[c as usize] = slot;
+        }
+    }
     let ty = vtk_type::<T>();
     let mut s = String::with_capacity(n * 200 + 1024);
     let _ = write!(
@@ -47,7 +56,9 @@ pub fn write_vtu<T: Real, const D: usize>(
          <FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">{time:e}</DataArray></FieldData>\n\
          <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{n}\">\n<Points>\n<DataArray type=\"{ty}\" NumberOfComponents=\"3\" format=\"ascii\">\n"
     );
-    for p in sys.positions() {
+    let x = sys.positions();
+    for &slot in &slot_of {
+        let p = x[slot];
         for k in 0..3 {
             let v = if k < D { p[k] } else { T::zero() };
             let _ = write!(s, "{v:e} ");
@@ -71,7 +82,7 @@ pub fn write_vtu<T: Real, const D: usize>(
             "<DataArray type=\"{ty}\" Name=\"{}\" NumberOfComponents=\"{comps}\" format=\"ascii\">",
             f.name
         );
-        for p in 0..n {
+        for &p in &slot_of {
             match comps {
                 1 => {
                     let _ = write!(s, "{:e}", data.get(p, 0));

@@ -102,18 +102,7 @@ pub struct Adaptive<T> {
 }
 
 fn flat<T: Real, const D: usize>(data: FieldData<'_, T, D>) -> &[T] {
-    // nalgebra's fixed-size vectors and matrices are arrays of T (repr(C)), so a slice of
-    // them is a slice of reals.
-    match data {
-        FieldData::Scalar(v) => v,
-        FieldData::Vector(v) => unsafe {
-            std::slice::from_raw_parts(v.as_ptr() as *const T, v.len() * D)
-        },
-        FieldData::Matrix(v) => unsafe {
-            std::slice::from_raw_parts(v.as_ptr() as *const T, v.len() * D * D)
-        },
-        _ => &[],
-    }
+    data.as_reals()
 }
 
 fn flat_mut<T: Real, const D: usize>(data: FieldDataMut<'_, T, D>) -> &mut [T] {

@@ -17,7 +17,7 @@ impl Integrator {
         fresh: &mut bool,
     ) -> Result<()> {
         let dt_t = T::of(dt);
-        let before = scene.times.neighbor_search + scene.times.interactions;
+        let before = scene.times.rhs();
         let start = Instant::now();
         match self {
             Integrator::SymplecticEuler => {
@@ -60,7 +60,7 @@ impl Integrator {
                 unreachable!("the adaptive integrator chooses its own steps (`run`)")
             }
         }
-        let rhs = scene.times.neighbor_search + scene.times.interactions - before;
+        let rhs = scene.times.rhs() - before;
         scene.times.integration += start.elapsed().as_secs_f64() - rhs;
         Ok(())
     }

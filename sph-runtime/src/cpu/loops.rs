@@ -47,6 +47,9 @@ where
     }
 }
 
+/// The neighbours a pair loop gathers before it evaluates their terms.
+const BATCH: usize = 64;
+
 /// A pair pass's loop with kernel `kernel`.
 fn pair_loop<T, const D: usize, M, A, B, P>(
     pass: &PairPass<A, B, P>,
@@ -76,49 +79,104 @@ fn pair_loop<T, const D: usize, M, A, B, P>(
             .expect("Scene::prepare builds the neighbours of every initial pass")
     });
     let mask = pass.mask;
-    let h = kernel.h;
+    let rows = grid.has_rows();
     let tiny = kernel.h * T::of(1e-9);
     (0..n)
         .into_par_iter()
         .with_min_len(128)
         .for_each(|i| unsafe {
             let mut acc = A::acc_zero();
-            let mut pair = |j: usize, r_ab: Vector<T, D>, r2: T| {
-                let r = r2.sqrt();
-                let w = if P::USES_W { kernel.w(r) } else { T::zero() };
-                let (dw, grad_w) = if P::USES_DW {
-                    let dw = kernel.dw(r);
-                    let g = if r > tiny {
-                        r_ab * (dw / r)
-                    } else {
-                        Vector::zeros()
-                    };
-                    (dw, g)
-                } else {
-                    (T::zero(), Vector::zeros())
-                };
-                let k = Pair {
-                    r_ab,
-                    r,
-                    w,
-                    dw,
-                    grad_w,
-                    h,
-                };
-                P::eval(&pa, i, &pb, j, &k, &mut acc);
+            let pair = |j: usize, r_ab: Vector<T, D>, r2: T, acc: &mut A::Acc| {
+                eval_pair::<T, D, M, A, B, P>(&kernel, tiny, &pa, i, &pb, j, r_ab, r2, acc)
             };
             match list {
                 Some(list) => {
                     let xi = A::reference(&pa, i);
                     for &j in list.neighbors(i) {
                         let r_ab = xi - B::reference(&pb, j as usize);
-                        pair(j as usize, r_ab, r_ab.norm_squared());
+                        pair(j as usize, r_ab, r_ab.norm_squared(), &mut acc);
                     }
                 }
-                None => grid.for_each_neighbor_within(&A::position(&pa, i), radius2, pair),
+                // The candidates' runs of cells in this loop, so that the terms inline
+                // into it; those within the support gathered without a branch (whether a
+                // candidate is in is a coin toss the predictor loses), then the terms over
+                // them: the same pairs in the same order as the grid's own loop.
+                None if rows => {
+                    let xi = A::position(&pa, i);
+                    let (xs, order) = (grid.sorted_positions(), grid.order());
+                    let mut slots = [0u32; BATCH];
+                    let mut m = 0usize;
+                    let eval = |slots: &[u32], acc: &mut A::Acc| {
+                        for &s in slots {
+                            let r_ab = xi - *xs.get_unchecked(s as usize);
+                            let j = *order.get_unchecked(s as usize) as usize;
+                            pair(j, r_ab, r_ab.norm_squared(), acc);
+                        }
+                    };
+                    for &(start, end) in grid.rows(&xi).runs() {
+                        for s in start..end {
+                            let r_ab = xi - *xs.get_unchecked(s as usize);
+                            *slots.get_unchecked_mut(m) = s;
+                            m += (r_ab.norm_squared() < radius2) as usize;
+                            if m == BATCH {
+                                eval(&slots, &mut acc);
+                                m = 0;
+                            }
+                        }
+                    }
+                    eval(&slots[..m], &mut acc);
+                }
+                None => grid.for_each_neighbor_within(&A::position(&pa, i), radius2, |j, r, r2| {
+                    pair(j, r, r2, &mut acc)
+                }),
             }
             A::acc_add(&pa, i, &acc, mask);
         });
+}
+
+/// One pair of a pass: the kernel at its distance, then the fused terms. Always inlined,
+/// so that the terms' loads and arithmetic of particle a move out of the neighbour loop.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn eval_pair<T, const D: usize, M, A, B, P>(
+    kernel: &KernelAt<M, T>,
+    tiny: T,
+    pa: &A::Ptrs,
+    i: usize,
+    pb: &B::Ptrs,
+    j: usize,
+    r_ab: Vector<T, D>,
+    r2: T,
+    acc: &mut A::Acc,
+) where
+    T: Real,
+    M: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    let r = r2.sqrt();
+    let w = if P::USES_W { kernel.w(r) } else { T::zero() };
+    let (dw, grad_w) = if P::USES_DW {
+        let dw = kernel.dw(r);
+        let g = if r > tiny {
+            r_ab * (dw / r)
+        } else {
+            Vector::zeros()
+        };
+        (dw, g)
+    } else {
+        (T::zero(), Vector::zeros())
+    };
+    let k = Pair {
+        r_ab,
+        r,
+        w,
+        dw,
+        grad_w,
+        h: kernel.h,
+    };
+    P::eval(pa, i, pb, j, &k, acc);
 }
 
 impl<T, const D: usize, K, A, U> CpuPass<T, D, K> for UpdatePass<A, U>
@@ -173,6 +231,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 s.grid_built = true;
             }
         }
+        let searched = std::time::Instant::now();
         for s in &mut self.slots {
             let fields = s.system.fields().len();
             for i in 0..fields {
@@ -181,13 +240,19 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 }
             }
         }
-        let searched = std::time::Instant::now();
+        let cleared = std::time::Instant::now();
+        self.pass_seconds.resize(self.passes.len(), 0.0);
+        let mut pass_start = cleared;
         for (i, p) in self.passes.iter().enumerate() {
             p.run(&mut self.slots);
             self.note_non_finite(i);
+            let now = std::time::Instant::now();
+            self.pass_seconds[i] += (now - pass_start).as_secs_f64();
+            pass_start = now;
         }
         self.times.neighbor_search += (searched - start).as_secs_f64();
-        self.times.interactions += searched.elapsed().as_secs_f64();
+        self.times.clearing += (cleared - searched).as_secs_f64();
+        self.times.interactions += (pass_start - cleared).as_secs_f64();
         self.rhs_evaluations += 1;
         Ok(())
     }

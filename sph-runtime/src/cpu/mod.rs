@@ -48,12 +48,17 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
         leg: Leg,
         t: f64,
     ) -> Result<Advance> {
+        if self.adaptive.is_none() {
+            // Between steps: the adaptive integrator keeps per-particle registers of its
+            // own, so its scenes keep their order.
+            scene.sort_if_due();
+        }
         let start = Instant::now();
         if let Some(a) = self.adaptive.as_mut() {
-            let before = scene.times.neighbor_search + scene.times.interactions;
+            let before = scene.times.rhs();
             let max = leg.remaining.min(rule.ceiling(scene));
             let dt = a.step(scene, max, t)?;
-            let rhs = scene.times.neighbor_search + scene.times.interactions - before;
+            let rhs = scene.times.rhs() - before;
             scene.times.integration += start.elapsed().as_secs_f64() - rhs;
             let crawl = (dt < leg.remaining && dt < leg.floor).then_some((0, dt));
             return Ok(Advance {
@@ -96,6 +101,7 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
         let check = Instant::now();
         let checked = scene.check_finite(after.0, after.1);
         scene.times.integration += check.elapsed().as_secs_f64();
+        scene.times.watchdog += check.elapsed().as_secs_f64();
         checked
     }
 

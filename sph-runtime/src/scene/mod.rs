@@ -9,6 +9,7 @@
 //! that run a pass are the CPU executor's (`crate::cpu`); the GPU's kernels are in
 //! `crate::gpu`.
 
+mod cell_order;
 mod passes;
 mod plan;
 mod slot;
@@ -17,6 +18,7 @@ mod step_limits;
 mod terms;
 mod watchdog;
 
+pub use cell_order::DEFAULT_CELL_SORT;
 pub(crate) use passes::{downcast, mask_of};
 pub use passes::{PairPass, Pass, PassUsage, UpdatePass};
 pub use slot::{DynSystem, Handle, Slot};
@@ -37,14 +39,27 @@ use std::marker::PhantomData;
 /// (pair interactions and updates), and the integration (stages, step size, watchdog).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct PhaseTimes {
+    /// Building the cell grids.
     pub neighbor_search: f64,
+    /// Zeroing the derivatives and pair sums before each evaluation (CPU).
+    pub clearing: f64,
     pub interactions: f64,
     pub integration: f64,
+    /// Sorting the storage by cell at step boundaries (CPU, `Scene::set_cell_sort`).
+    pub sorting: f64,
+    /// The watchdog's look for non-finite values after each step (CPU; part of
+    /// `integration`).
+    pub watchdog: f64,
 }
 
 impl PhaseTimes {
     pub fn total(&self) -> f64 {
-        self.neighbor_search + self.interactions + self.integration
+        self.neighbor_search + self.clearing + self.interactions + self.integration + self.sorting
+    }
+    /// The part inside right-hand-side evaluations (what the integrators subtract from
+    /// their own time).
+    pub fn rhs(&self) -> f64 {
+        self.neighbor_search + self.clearing + self.interactions
     }
 }
 
@@ -63,6 +78,8 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub(crate) rhs_evaluations: u64,
     /// Where the CPU's time went (the GPU measures its own, see `gpu::DeviceScene::profile`).
     pub(crate) times: PhaseTimes,
+    /// The CPU's seconds in each pass of `passes` (same order), since `reset_times`.
+    pub(crate) pass_seconds: Vec<f64>,
     /// The periodic axes, if any (`Scene::set_periodic`), their cells at least the largest
     /// support wide.
     pub(crate) periodic: Option<Periodic>,
@@ -78,6 +95,10 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub(crate) pass_fields: Vec<plan::PassFields>,
     /// The forms of stored energy the methods define (`Scene::add_energy`).
     pub(crate) energy_forms: Vec<crate::energy::EnergyForm<T, D>>,
+    /// The CPU sorts the storage by cell every this many steps (0: never); see
+    /// `set_cell_sort`. `steps_unsorted` counts the steps since the last sort.
+    pub(crate) cell_sort_every: usize,
+    pub(crate) steps_unsorted: usize,
     pub(crate) prepared: bool,
 }
 
@@ -107,12 +128,15 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             kernel: KernelAt::new(h, D),
             rhs_evaluations: 0,
             times: PhaseTimes::default(),
+            pass_seconds: Vec::new(),
             periodic: None,
             periodic_box: None,
             step_floor: DEFAULT_STEP_FLOOR,
             born: std::sync::Mutex::new(None),
             pass_fields: Vec::new(),
             energy_forms: Vec::new(),
+            cell_sort_every: cell_order::DEFAULT_CELL_SORT,
+            steps_unsorted: 0,
             prepared: false,
         })
     }
@@ -149,6 +173,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             grid_built: false,
             searched: false,
             initial_neighbors: Vec::new(),
+            creation: Vec::new(),
         });
         self.prepared = false;
         Handle {
@@ -352,6 +377,20 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// Starts the CPU's phase times from zero.
     pub fn reset_times(&mut self) {
         self.times = PhaseTimes::default();
+        self.pass_seconds.iter_mut().for_each(|t| *t = 0.0);
+    }
+
+    /// Where the CPU's interactions went: each pass (as `describe` names it) with its
+    /// seconds since `reset_times`, in pass order.
+    pub fn pass_times(&self) -> Vec<(String, f64)> {
+        self.passes
+            .iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let t = self.pass_seconds.get(i).copied().unwrap_or(0.0);
+                (p.describe(&self.slots), t)
+            })
+            .collect()
     }
 
     /// The crawl guard's floor, as a fraction of the first step (see `DEFAULT_STEP_FLOOR`).
@@ -461,7 +500,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 );
                 if let Some((i, x)) = top {
                     if best[k].as_ref().is_none_or(|b| x > b.2) {
-                        best[k] = Some((s.name.clone(), i, x));
+                        best[k] = Some((s.name.clone(), s.creation_index(i), x));
                     }
                 }
             }

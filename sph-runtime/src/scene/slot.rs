@@ -26,6 +26,7 @@ pub trait DynSystem<T: Real, const D: usize>: Send + Sync {
     fn kick(&mut self, dt: T);
     fn drift(&mut self, dt: T);
     fn lsrk_stage(&mut self, a: T, b: T, dt: T);
+    fn permute(&mut self, order: &[u32]);
     fn max_speed(&self) -> T;
 }
 
@@ -72,6 +73,9 @@ impl<T: Real, const D: usize, S: ParticleSystem<T, D>> DynSystem<T, D> for S {
     fn lsrk_stage(&mut self, a: T, b: T, dt: T) {
         ParticleSystem::lsrk_stage(self, a, b, dt)
     }
+    fn permute(&mut self, order: &[u32]) {
+        ParticleSystem::permute(self, order)
+    }
     fn max_speed(&self) -> T {
         ParticleSystem::max_speed(self)
     }
@@ -109,6 +113,9 @@ pub struct Slot<T: Real, const D: usize> {
     /// (b, the neighbours in system b of the initial configuration), one per system that
     /// initial-configuration passes of this one visit, shared by all of them.
     pub(crate) initial_neighbors: Vec<(usize, NeighborList)>,
+    /// The particle each storage slot holds, by its index at creation (`add`), since the
+    /// CPU sorted the storage by cell (`Scene::set_cell_sort`); empty: creation order.
+    pub(crate) creation: Vec<u32>,
 }
 
 impl<T: Real, const D: usize> Slot<T, D> {
@@ -139,6 +146,16 @@ impl<T: Real, const D: usize> Slot<T, D> {
             FieldData::Vector(x) if x.len() == self.system.len() => Some(x),
             _ => None,
         }
+    }
+    /// The index at creation of the particle in storage slot `i` (the same unless the
+    /// storage is sorted by cell, see `Scene::set_cell_sort`).
+    pub fn creation_index(&self, i: usize) -> usize {
+        self.creation.get(i).map_or(i, |&c| c as usize)
+    }
+    /// The particles by index at creation: slot `s` of storage holds particle
+    /// `creation_order()[s]`; empty while the storage is in creation order.
+    pub fn creation_order(&self) -> &[u32] {
+        &self.creation
     }
     pub fn moves(&self) -> bool {
         self.system

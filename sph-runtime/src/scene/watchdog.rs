@@ -67,7 +67,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             return Err(Error::NonFinite {
                 system: s.name.clone(),
                 field: s.system.fields()[b.field].name.to_string(),
-                particle: b.particle,
+                particle: s.creation_index(b.particle),
                 value,
                 time,
                 step,
@@ -85,7 +85,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 return Err(Error::NonFinite {
                     system: s.name.clone(),
                     field: fields[i].name.to_string(),
-                    particle,
+                    particle: s.creation_index(particle),
                     value: value.f64(),
                     time,
                     step,
