@@ -312,6 +312,15 @@ fn ours_3d(cli: &Cli, threads: usize) -> sph::Result<(usize, usize, u64, u64, f6
         let integrator = Integrator::VerletKdk;
         let step = StepSize::cfl(integrator.default_cfl());
         let stats = sph::driver::run(&mut scene, integrator, step, cli.t_end, &mut [])?;
+        print_profile(&Ours {
+            precision: "f64",
+            threads,
+            particles: scene.particles(),
+            steps: stats.time_steps,
+            seconds: stats.wall_seconds,
+            phases: scene.times(),
+            passes: scene.pass_times(),
+        });
         Ok((
             scene.system(fluid).len(),
             scene.particles(),
