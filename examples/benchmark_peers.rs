@@ -157,15 +157,7 @@ fn prepare<T: Real, K: Kernel>(tank: &mut sph::scenes::tank::TankScene<T, K>, cl
     tank.scene.set_cell_sort(cli.cell_sort);
     if cli.shuffle {
         let n = tank.scene.system(tank.fluid).len();
-        // A fixed pseudo-random permutation (Fisher-Yates with a 64-bit LCG).
-        let mut order: Vec<u32> = (0..n as u32).collect();
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        for i in (1..n).rev() {
-            state = state
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            order.swap(i, (state >> 33) as usize % (i + 1));
-        }
+        let order = sph::setups::Random::new(1).permutation(n);
         tank.scene.permute(tank.fluid, &order);
     }
 }
@@ -188,17 +180,22 @@ fn print_profile(o: &Ours) {
     }
 }
 
-/// PySPH through the peers' script; its last line is
-/// `pysph particles=N steps=S seconds=T particle_steps_per_second=R`.
-fn peer(script: &PathBuf, dx: f64, t_end: f64, threads: usize) -> sph::Result<Peer> {
-    eprintln!("running PySPH ({threads} thread(s)); the first run installs it (about 3 minutes)");
+/// Runs one of the peers' scripts (`bash SCRIPT DX T_END THREADS`) and returns its last
+/// line that starts with `tag`, as `key=value` pairs.
+fn peer_line(
+    script: &PathBuf,
+    tag: &str,
+    dx: f64,
+    t_end: f64,
+    threads: usize,
+) -> sph::Result<Vec<(String, f64)>> {
     let out = Command::new("bash")
         .arg(script)
         .args([dx.to_string(), t_end.to_string(), threads.to_string()])
         .output()
         .map_err(|e| sph::Error::Io(script.display().to_string(), e))?;
     let text = String::from_utf8_lossy(&out.stdout);
-    let line = text.lines().rev().find(|l| l.starts_with("pysph "));
+    let line = text.lines().rev().find(|l| l.starts_with(tag));
     let Some(line) = line.filter(|_| out.status.success()) else {
         return sph::input(format!(
             "{} failed ({}): {}{}",
@@ -208,16 +205,33 @@ fn peer(script: &PathBuf, dx: f64, t_end: f64, threads: usize) -> sph::Result<Pe
             String::from_utf8_lossy(&out.stderr)
         ));
     };
-    let field = |key: &str| -> sph::Result<f64> {
-        line.split_whitespace()
-            .find_map(|kv| kv.strip_prefix(key)?.strip_prefix('=')?.parse().ok())
-            .ok_or_else(|| sph::Error::Input(format!("no {key}= in PySPH's line `{line}`")))
-    };
+    Ok(line
+        .split_whitespace()
+        .filter_map(|kv| {
+            let (k, v) = kv.split_once('=')?;
+            Some((k.to_string(), v.parse().ok()?))
+        })
+        .collect())
+}
+
+/// The value of `key` in a peer's line.
+fn value(line: &[(String, f64)], key: &str) -> sph::Result<f64> {
+    line.iter()
+        .find(|(k, _)| k == key)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| sph::Error::Input(format!("PySPH's script printed no {key}= ({line:?})")))
+}
+
+/// PySPH through the peers' script; its last line is
+/// `pysph particles=N steps=S seconds=T particle_steps_per_second=R`.
+fn peer(script: &PathBuf, dx: f64, t_end: f64, threads: usize) -> sph::Result<Peer> {
+    eprintln!("running PySPH ({threads} thread(s)); the first run installs it (about 3 minutes)");
+    let line = peer_line(script, "pysph ", dx, t_end, threads)?;
     Ok(Peer {
         threads,
-        particles: field("particles")? as usize,
-        steps: field("steps")? as u64,
-        seconds: field("seconds")?,
+        particles: value(&line, "particles")? as usize,
+        steps: value(&line, "steps")? as u64,
+        seconds: value(&line, "seconds")?,
     })
 }
 
@@ -340,37 +354,13 @@ fn peer_3d(
     threads: usize,
 ) -> sph::Result<(usize, usize, u64, u64, f64)> {
     eprintln!("running PySPH's 3D dam break ({threads} thread(s))");
-    let out = Command::new("bash")
-        .arg(script)
-        .args([dx.to_string(), t_end.to_string(), threads.to_string()])
-        .output()
-        .map_err(|e| sph::Error::Io(script.display().to_string(), e))?;
-    let text = String::from_utf8_lossy(&out.stdout);
-    let Some(line) = text
-        .lines()
-        .rev()
-        .find(|l| l.starts_with("pysph3d "))
-        .filter(|_| out.status.success())
-    else {
-        return sph::input(format!(
-            "{} failed ({}): {}{}",
-            script.display(),
-            out.status,
-            text,
-            String::from_utf8_lossy(&out.stderr)
-        ));
-    };
-    let field = |key: &str| -> sph::Result<f64> {
-        line.split_whitespace()
-            .find_map(|kv| kv.strip_prefix(key)?.strip_prefix('=')?.parse().ok())
-            .ok_or_else(|| sph::Error::Input(format!("no {key}= in PySPH's line `{line}`")))
-    };
+    let line = peer_line(script, "pysph3d ", dx, t_end, threads)?;
     Ok((
-        field("fluid")? as usize,
-        field("particles")? as usize,
-        field("steps")? as u64,
-        field("evaluations")? as u64,
-        field("seconds")?,
+        value(&line, "fluid")? as usize,
+        value(&line, "particles")? as usize,
+        value(&line, "steps")? as u64,
+        value(&line, "evaluations")? as u64,
+        value(&line, "seconds")?,
     ))
 }
 

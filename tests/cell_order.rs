@@ -33,19 +33,6 @@ fn run(tank: &mut Tank, callbacks: &mut [&mut dyn sph::callbacks::Callback<f64, 
     assert!(stats.time_steps > 50, "{} steps", stats.time_steps);
 }
 
-/// A fixed pseudo-random permutation of 0..n.
-fn shuffled(n: usize) -> Vec<u32> {
-    let mut order: Vec<u32> = (0..n as u32).collect();
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    for i in (1..n).rev() {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        order.swap(i, (state >> 33) as usize % (i + 1));
-    }
-    order
-}
-
 /// The largest distance between the particles of two runs, particle `map(i)` of `b`
 /// against particle i of `a`, in particle spacings.
 fn largest_gap(a: &Tank, b: &Tank, map: impl Fn(usize) -> usize) -> f64 {
@@ -82,7 +69,7 @@ fn results_do_not_depend_on_the_order_particles_were_created_in() {
     let mut plain = tank();
     let mut reordered = tank();
     let n = reordered.scene.system(reordered.fluid).len();
-    let order = shuffled(n);
+    let order = sph::setups::Random::new(17).permutation(n);
     reordered.scene.permute(reordered.fluid, &order);
     run(&mut plain, &mut []);
     run(&mut reordered, &mut []);

@@ -305,56 +305,21 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         if !self.periodic.is_empty() {
             return self.for_each_neighbor_periodic(x, radius2, f);
         }
-        let mut lo = [0usize; D];
-        let mut hi = [0usize; D];
-        for k in 0..D {
-            let c = self.coord(x, k);
-            let l = (c - 1).max(0);
-            let h = (c + 1).min(self.dims[k] as i64 - 1);
-            if l > h {
-                return; // the query is more than a cell away from every point
-            }
-            lo[k] = l as usize;
-            hi[k] = h as usize;
-        }
-        // Cells along axis 0 are contiguous: one range per row of cells.
-        let mut idx = lo;
-        loop {
-            let mut row = 0usize;
-            let mut stride = 1usize;
-            for (k, &i) in idx.iter().enumerate() {
-                row += if k == 0 { 0 } else { i * stride };
-                stride *= self.dims[k];
-            }
-            let start = self.cell_start[row + lo[0]] as usize;
-            let end = self.cell_start[row + hi[0] + 1] as usize;
-            for s in start..end {
+        for &(start, end) in self.rows(x).runs() {
+            for s in start as usize..end as usize {
                 let r = x - self.sorted_x[s];
                 let r2 = r.norm_squared();
                 if r2 < radius2 {
                     f(self.sorted[s] as usize, r, r2);
                 }
             }
-            // Odometer over axes 1..D.
-            let mut k = 1;
-            loop {
-                if k == D {
-                    return;
-                }
-                if idx[k] < hi[k] {
-                    idx[k] += 1;
-                    break;
-                }
-                idx[k] = lo[k];
-                k += 1;
-            }
         }
     }
 }
 
 /// The candidates of one query, non-periodic grids only: up to 3^(D-1) runs of sorted
-/// slots (`CellGrid::rows`), each the cells of one row along axis 0, in the order
-/// `for_each_neighbor` visits them.
+/// slots (`CellGrid::rows`), each the cells of one row along axis 0 (which are
+/// contiguous), in the order `for_each_neighbor` visits them.
 #[derive(Clone, Copy, Debug)]
 pub struct Rows {
     pub runs: [(u32, u32); 9],
@@ -369,9 +334,9 @@ impl Rows {
 }
 
 impl<T: Real, const D: usize> CellGrid<T, D> {
-    /// Whether `rows` serves this grid (no periodic axis, at most three dimensions).
+    /// Whether `rows` serves this grid (no periodic axis).
     pub fn has_rows(&self) -> bool {
-        self.periodic.is_empty() && D <= 3
+        self.periodic.is_empty()
     }
 
     /// The candidate runs of sorted slots for a query at x (see `Rows`); the caller
@@ -379,6 +344,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
     /// same candidates, in the same order, as `for_each_neighbor_within`.
     #[inline(always)]
     pub fn rows(&self, x: &Vector<T, D>) -> Rows {
+        const { assert!(D <= 3, "grids of up to three dimensions") };
         let mut out = Rows {
             runs: [(0, 0); 9],
             count: 0,

@@ -181,4 +181,13 @@ impl Random {
         self.0 ^= self.0 >> 27;
         (self.0.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
     }
+    /// A permutation of 0..n (Fisher-Yates): particles in another order of creation.
+    pub fn permutation(&mut self, n: usize) -> Vec<u32> {
+        let mut order: Vec<u32> = (0..n as u32).collect();
+        for i in (1..n).rev() {
+            let j = ((self.uniform() * (i + 1) as f64) as usize).min(i);
+            order.swap(i, j);
+        }
+        order
+    }
 }
