@@ -134,16 +134,21 @@ pub fn time_steps<T: Real, const D: usize, K: Kernel>(
                 let dt = rule.dt(scene);
                 integrator.step(scene, dt, &mut fresh)
             };
-            step(scene)?;
-            scene.reset_times();
-            let start = Instant::now();
-            for _ in 0..steps {
+            let mut timed = || -> Result<f64> {
                 step(scene)?;
-            }
-            let seconds = start.elapsed().as_secs_f64();
-            scene.check_finite(0.0, steps as u64)?;
+                scene.reset_times();
+                let start = Instant::now();
+                for _ in 0..steps {
+                    step(scene)?;
+                }
+                let seconds = start.elapsed().as_secs_f64();
+                scene.check_finite(0.0, steps as u64)?;
+                Ok(seconds)
+            };
+            let seconds = timed();
+            // In creation order whatever the outcome, as `drive` leaves it.
             scene.restore_creation_order();
-            Ok(seconds)
+            seconds
         }
         Backend::Gpu => {
             check_gpu::<T>()?;

@@ -39,6 +39,15 @@ pub fn permute<X: Copy + Send + Sync>(v: &mut Vec<X>, order: &[u32]) {
     *v = gathered;
 }
 
+/// The inverse of a permutation: `inverse(order)[order[s]] == s`.
+pub fn inverse(order: &[u32]) -> Vec<u32> {
+    let mut out = vec![0u32; order.len()];
+    for (s, &i) in order.iter().enumerate() {
+        out[i as usize] = s as u32;
+    }
+    out
+}
+
 /// `y += dt * dy`.
 pub fn axpy<T: Real, X>(y: &mut [X], dy: &[X], dt: T)
 where

@@ -42,12 +42,14 @@ pub fn write_vtu<T: Real, const D: usize>(
     time: f64,
 ) -> Result<()> {
     let n = sys.len();
-    let mut slot_of: Vec<usize> = (0..n).collect();
-    if creation.len() == n {
-        for (slot, &c) in creation.iter().enumerate() {
-            slot_of[c as usize] = slot;
-        }
-    }
+    let slot_of: Vec<usize> = if creation.len() == n {
+        crate::storage::inverse(creation)
+            .into_iter()
+            .map(|s| s as usize)
+            .collect()
+    } else {
+        (0..n).collect()
+    };
     let ty = vtk_type::<T>();
     let mut s = String::with_capacity(n * 200 + 1024);
     let _ = write!(

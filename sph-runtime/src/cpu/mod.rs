@@ -100,8 +100,9 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
     ) -> Result<()> {
         let check = Instant::now();
         let checked = scene.check_finite(after.0, after.1);
-        scene.times.integration += check.elapsed().as_secs_f64();
-        scene.times.watchdog += check.elapsed().as_secs_f64();
+        let seconds = check.elapsed().as_secs_f64();
+        scene.times.integration += seconds;
+        scene.times.watchdog += seconds;
         checked
     }
 

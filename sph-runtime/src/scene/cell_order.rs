@@ -16,8 +16,9 @@ pub const DEFAULT_CELL_SORT: usize = 10;
 
 impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// Sorts the CPU's storage by cell on the first step of a run and then every `every`
-    /// steps (0: never; `DEFAULT_CELL_SORT`). While a run goes, storage slot i of a sorted system need not hold the
-    /// particle created i-th: `Slot::creation_index` says which it holds; the watchdog,
+    /// steps (0: never; `DEFAULT_CELL_SORT`). While a run goes, storage slot i of a sorted
+    /// system need not hold the particle created i-th: `Slot::creation_index` says which
+    /// it holds; the watchdog,
     /// the crawl guard and the VTK output name and write particles by their index at
     /// creation, and a run ends with the storage back in creation order. Systems with
     /// fixed neighbours (initial-configuration passes) keep their order.
@@ -97,11 +98,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             if s.creation.is_empty() {
                 continue;
             }
-            let mut slot_of = vec![0u32; s.creation.len()];
-            for (slot, &c) in s.creation.iter().enumerate() {
-                slot_of[c as usize] = slot as u32;
-            }
-            s.system.permute(&slot_of);
+            s.system.permute(&crate::storage::inverse(&s.creation));
             s.creation.clear();
             s.grid_built = false;
         }
