@@ -328,6 +328,54 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             if mask & (1u64 << #bit) != 0 { *p.#n.add(i) += acc.#n; }
         }
     });
+    let batch = format_ident!("{}AccBatch", name);
+    let batch_fields = accumulated.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        quote! { pub #n: [#t; ::sph::PAIR_BATCH], }
+    });
+    let acc_store = accumulated.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        let bit = index_of(n) as u32;
+        quote! {
+            if mask & (1u64 << #bit) != 0 {
+                ::core::ptr::addr_of_mut!((*batch).#n).cast::<#t>().add(k).write(c.#n);
+            }
+        }
+    });
+    let acc_merge = accumulated.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        let bit = index_of(n) as u32;
+        quote! {
+            if mask & (1u64 << #bit) != 0 {
+                let p = ::core::ptr::addr_of!((*batch).#n).cast::<#t>();
+                for k in 0..m { acc.#n += *p.add(k); }
+            }
+        }
+    });
+    // A batch of neighbours' fields, copied from the storage (`ParticleSystem::Stage`).
+    let stage = format_ident!("{}Stage", name);
+    let stage_fields = per_particle.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        quote! { pub #n: [::core::mem::MaybeUninit<#t>; ::sph::PAIR_BATCH], }
+    });
+    let stage_copy = per_particle.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        let bit = index_of(n) as u32;
+        quote! {
+            if mask & (1u64 << #bit) != 0 {
+                let to = ::core::ptr::addr_of_mut!((*stage).#n).cast::<#t>();
+                for k in 0..m { to.add(k).write(*p.#n.add(*js.add(k) as usize)); }
+            }
+        }
+    });
+    let staged_init = per_particle.iter().map(|f| {
+        let (n, t) = (&f.name, ty(f.kind));
+        quote! { #n: ::core::ptr::addr_of_mut!((*stage).#n).cast::<#t>(), }
+    });
+    let staged_param_init = params.iter().map(|f| {
+        let n = &f.name;
+        quote! { #n: p.#n, }
+    });
     let alloc_arms = per_particle.iter().map(|f| {
         let n = &f.name;
         let i = index_of(n);
@@ -535,12 +583,30 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             pub __dim: ::core::marker::PhantomData<[T; D]>,
         }
 
+        /// A batch of pairs' contributions, a field per array (`ParticleSystem::AccBatch`).
+        #[doc(hidden)]
+        #[allow(non_snake_case)]
+        pub struct #batch<T: ::sph::Real, const D: usize> {
+            #(#batch_fields)*
+            pub __dim: ::core::marker::PhantomData<[T; D]>,
+        }
+
+        /// A batch of neighbours' fields, a field per array (`ParticleSystem::Stage`).
+        #[doc(hidden)]
+        #[allow(non_snake_case)]
+        pub struct #stage<T: ::sph::Real, const D: usize> {
+            #(#stage_fields)*
+            pub __dim: ::core::marker::PhantomData<[T; D]>,
+        }
+
         #[allow(non_snake_case)]
         impl<T: ::sph::Real, const D: usize> ::sph::ParticleSystem<T, D> for #name<T, D> {
             const TYPE_NAME: &'static str = #type_name;
             const FIELDS: &'static [::sph::FieldInfo] = &[#(#field_infos)*];
             type Ptrs = #ptrs<T, D>;
             type Acc = #acc<T, D>;
+            type AccBatch = #batch<T, D>;
+            type Stage = #stage<T, D>;
 
             fn len(&self) -> usize { self.#pos.len() }
             fn positions(&self) -> &[::sph::Vector<T, D>] { &self.#pos }
@@ -562,6 +628,22 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             #[inline(always)]
             unsafe fn acc_add(p: &Self::Ptrs, i: usize, acc: &Self::Acc, mask: u64) {
                 #(#acc_add)*
+            }
+            #[inline(always)]
+            unsafe fn acc_store(batch: *mut Self::AccBatch, k: usize, c: &Self::Acc, mask: u64) {
+                #(#acc_store)*
+            }
+            #[inline(always)]
+            unsafe fn acc_merge(acc: &mut Self::Acc, batch: *const Self::AccBatch, m: usize, mask: u64) {
+                #(#acc_merge)*
+            }
+            #[inline(always)]
+            unsafe fn stage(p: &Self::Ptrs, stage: *mut Self::Stage, js: *const u32, m: usize, mask: u64) {
+                #(#stage_copy)*
+            }
+            #[inline(always)]
+            unsafe fn staged(p: &Self::Ptrs, stage: *mut Self::Stage) -> Self::Ptrs {
+                #ptrs { #(#staged_init)* #(#staged_param_init)* }
             }
             fn allocate(&mut self, field: usize) {
                 let n = self.#pos.len();

@@ -178,6 +178,10 @@ pub trait ParticleSystem<T: Real, const D: usize>: Send + Sync + 'static {
     const FIELDS: &'static [FieldInfo];
     type Ptrs: Copy + Send + Sync;
     type Acc: Copy;
+    /// `PAIR_BATCH` pairs' contributions, a field per array.
+    type AccBatch;
+    /// `PAIR_BATCH` neighbours' fields, copied out of the storage, a field per array.
+    type Stage;
 
     fn len(&self) -> usize;
     fn is_empty(&self) -> bool {
@@ -202,6 +206,27 @@ pub trait ParticleSystem<T: Real, const D: usize>: Send + Sync + 'static {
     /// `i` is in range, the fields in `mask` are allocated, and no other thread writes
     /// particle `i` at the same time.
     unsafe fn acc_add(p: &Self::Ptrs, i: usize, acc: &Self::Acc, mask: u64);
+    /// Stores one pair's contributions `c` in slot `k` of a batch, for the fields in
+    /// `mask`: a field per array, so that a loop over pairs stores each field's values
+    /// side by side and vectorises.
+    /// # Safety
+    /// `batch` is valid for writes and `k < PAIR_BATCH`.
+    unsafe fn acc_store(batch: *mut Self::AccBatch, k: usize, c: &Self::Acc, mask: u64);
+    /// Adds the first `m` slots of a batch to `acc`, in order, for the fields in `mask`.
+    /// # Safety
+    /// Those slots of those fields were stored.
+    unsafe fn acc_merge(acc: &mut Self::Acc, batch: *const Self::AccBatch, m: usize, mask: u64);
+    /// Copies the fields in `mask` of particles `js[..m]` into a stage's first `m` slots,
+    /// so that a loop over a batch of pairs reads its neighbours' fields at consecutive
+    /// addresses of its own (which it vectorises) rather than through their indices.
+    /// # Safety
+    /// `stage` is valid for writes, `js[..m]` are particles of `p`, `m <= PAIR_BATCH`.
+    unsafe fn stage(p: &Self::Ptrs, stage: *mut Self::Stage, js: *const u32, m: usize, mask: u64);
+    /// A view of a stage, slot `k` standing for the `k`-th staged particle (the
+    /// parameters those of `p`).
+    /// # Safety
+    /// Only the staged fields' staged slots are read through it, while `stage` lives.
+    unsafe fn staged(p: &Self::Ptrs, stage: *mut Self::Stage) -> Self::Ptrs;
     fn allocate(&mut self, field: usize);
     fn is_allocated(&self, field: usize) -> bool;
     fn zero_field(&mut self, field: usize);
@@ -222,6 +247,9 @@ pub trait ParticleSystem<T: Real, const D: usize>: Send + Sync + 'static {
         Self::FIELDS.iter().position(|f| f.name == name)
     }
 }
+
+/// The neighbours a CPU pair loop evaluates together (`ParticleSystem::AccBatch`).
+pub const PAIR_BATCH: usize = 64;
 
 /// The geometry of one pair, shared by every term of a fused pass.
 #[derive(Clone, Copy, Debug)]

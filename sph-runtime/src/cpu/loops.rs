@@ -12,6 +12,7 @@ use crate::system::{FieldDataMut, Pair, ParticleSystem, Role, Step, StepLimitTer
 use crate::{Kernel, Real, Result, Vector};
 use rayon::prelude::*;
 use std::any::Any;
+use std::mem::MaybeUninit;
 
 /// How the CPU runs a pass over the scene's systems.
 pub trait CpuPass<T: Real, const D: usize, K: Kernel> {
@@ -48,7 +49,36 @@ where
 }
 
 /// The neighbours a pair loop gathers before it evaluates their terms.
-const BATCH: usize = 64;
+const BATCH: usize = crate::system::PAIR_BATCH;
+
+/// The storage of a `Batch`, as locals of the caller.
+macro_rules! batch {
+    ($b:ident) => {
+        let mut js = [const { MaybeUninit::uninit() }; BATCH];
+        let mut rs = [[const { MaybeUninit::uninit() }; BATCH]; D];
+        let mut contrib = MaybeUninit::uninit();
+        let mut stage = MaybeUninit::uninit();
+        let mut $b = Batch::<T, D, A, B> {
+            js: &mut js,
+            rs: &mut rs,
+            contrib: &mut contrib,
+            stage: &mut stage,
+        };
+    };
+}
+
+/// What one particle's sum over its neighbours reads: the pass, its kernel and views.
+struct PairLoop<'a, T: Real, const D: usize, M, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>> {
+    kernel: KernelAt<M, T>,
+    tiny: T,
+    radius2: T,
+    pa: A::Ptrs,
+    pb: B::Ptrs,
+    grid: &'a crate::neighbors::CellGrid<T, D>,
+    list: Option<&'a crate::neighbors::NeighborList>,
+    rows: bool,
+    mask: u64,
+}
 
 /// A pair pass's loop with kernel `kernel`.
 fn pair_loop<T, const D: usize, M, A, B, P>(
@@ -62,7 +92,6 @@ fn pair_loop<T, const D: usize, M, A, B, P>(
     B: ParticleSystem<T, D>,
     P: PairTerms<T, D, A, B>,
 {
-    let radius2 = kernel.radius * kernel.radius;
     let pa = downcast::<A, T, D>(&mut slots[pass.a]).ptrs();
     let pb: B::Ptrs = if pass.a == pass.b {
         *(&pa as &dyn Any)
@@ -78,60 +107,248 @@ fn pair_loop<T, const D: usize, M, A, B, P>(
             .initial_neighbors(pass.b)
             .expect("Scene::prepare builds the neighbours of every initial pass")
     });
-    let mask = pass.mask;
-    let rows = grid.has_rows();
-    let tiny = kernel.h * T::of(1e-9);
+    let c = PairLoop::<T, D, M, A, B> {
+        radius2: kernel.radius * kernel.radius,
+        tiny: kernel.h * T::of(1e-9),
+        kernel,
+        pa,
+        pb,
+        grid,
+        list,
+        rows: grid.has_rows(),
+        mask: pass.mask,
+    };
+    let wide = wide_lanes();
     (0..n)
         .into_par_iter()
         .with_min_len(128)
         .for_each(|i| unsafe {
-            let mut acc = A::acc_zero();
-            let pair = |j: usize, r_ab: Vector<T, D>, r2: T, acc: &mut A::Acc| {
-                eval_pair::<T, D, M, A, B, P>(&kernel, tiny, &pa, i, &pb, j, r_ab, r2, acc)
-            };
-            match list {
-                Some(list) => {
-                    let xi = A::reference(&pa, i);
-                    for &j in list.neighbors(i) {
-                        let r_ab = xi - B::reference(&pb, j as usize);
-                        pair(j as usize, r_ab, r_ab.norm_squared(), &mut acc);
-                    }
-                }
-                // The candidates' runs of cells in this loop, so that the terms inline
-                // into it; those within the support gathered without a branch (whether a
-                // candidate is in is a coin toss the predictor loses), then the terms over
-                // them: the same pairs in the same order as the grid's own loop.
-                None if rows => {
-                    let xi = A::position(&pa, i);
-                    let (xs, order) = (grid.sorted_positions(), grid.order());
-                    let mut slots = [0u32; BATCH];
-                    let mut m = 0usize;
-                    let eval = |slots: &[u32], acc: &mut A::Acc| {
-                        for &s in slots {
-                            let r_ab = xi - *xs.get_unchecked(s as usize);
-                            let j = *order.get_unchecked(s as usize) as usize;
-                            pair(j, r_ab, r_ab.norm_squared(), acc);
-                        }
-                    };
-                    for &(start, end) in grid.rows(&xi).runs() {
-                        for s in start..end {
-                            let r_ab = xi - *xs.get_unchecked(s as usize);
-                            *slots.get_unchecked_mut(m) = s;
-                            m += (r_ab.norm_squared() < radius2) as usize;
-                            if m == BATCH {
-                                eval(&slots, &mut acc);
-                                m = 0;
-                            }
-                        }
-                    }
-                    eval(&slots[..m], &mut acc);
-                }
-                None => grid.for_each_neighbor_within(&A::position(&pa, i), radius2, |j, r, r2| {
-                    pair(j, r, r2, &mut acc)
-                }),
+            #[cfg(target_arch = "x86_64")]
+            if wide {
+                return particle_avx2::<T, D, M, A, B, P>(&c, i);
             }
-            A::acc_add(&pa, i, &acc, mask);
+            let _ = wide;
+            particle::<T, D, M, A, B, P>(&c, i)
         });
+}
+
+/// Whether the pair loop runs its AVX2 compilation: where the CPU has AVX2 and FMA (the
+/// build targets the baseline x86-64, so the wider code is chosen at run time), unless
+/// `SPH_PAIR_LANES=narrow` asks for the baseline one (`wide` forces the wide one). Both
+/// compilations do the same arithmetic in the same order (no contraction into fused
+/// multiply-adds), so the choice does not change a result, only the speed.
+fn wide_lanes() -> bool {
+    static WIDE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *WIDE.get_or_init(|| {
+        let has = {
+            #[cfg(target_arch = "x86_64")]
+            {
+                std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma")
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            {
+                false
+            }
+        };
+        match std::env::var("SPH_PAIR_LANES").as_deref() {
+            Ok("narrow") => false,
+            _ => has,
+        }
+    })
+}
+
+/// `particle` compiled for AVX2: in f32 the batch loop's pairs run eight at a time.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn particle_avx2<T, const D: usize, M, A, B, P>(c: &PairLoop<'_, T, D, M, A, B>, i: usize)
+where
+    T: Real,
+    M: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    particle::<T, D, M, A, B, P>(c, i)
+}
+
+/// Particle `i`'s sums over its neighbours: the neighbours within the support gathered
+/// into a batch without a branch (whether a candidate is in is a coin toss the predictor
+/// loses), then each batch's pairs evaluated in a loop of their own, every pair's
+/// contributions into a slot of its own, so that the compiler runs several pairs in the
+/// lanes of one instruction; the contributions are then summed in the pairs' order, so
+/// the result does not depend on the lanes' width.
+#[inline(always)]
+unsafe fn particle<T, const D: usize, M, A, B, P>(c: &PairLoop<'_, T, D, M, A, B>, i: usize)
+where
+    T: Real,
+    M: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    let mut acc = A::acc_zero();
+    batch!(b);
+    let mut m = 0usize;
+    match c.list {
+        Some(list) => {
+            let xi = A::reference(&c.pa, i);
+            for &j in list.neighbors(i) {
+                b.set(m, j, xi - B::reference(&c.pb, j as usize));
+                m += 1;
+                if m == BATCH {
+                    b.eval::<M, P>(c, i, m, &mut acc);
+                    m = 0;
+                }
+            }
+        }
+        // The candidates' runs of cells, in the grid's order: the same pairs in the same
+        // order as the grid's own loop.
+        None if c.rows => {
+            let xi = A::position(&c.pa, i);
+            let (xs, order) = (c.grid.sorted_positions(), c.grid.order());
+            for &(start, end) in c.grid.rows(&xi).runs() {
+                for s in start as usize..end as usize {
+                    let r_ab = xi - *xs.get_unchecked(s);
+                    b.set(m, *order.get_unchecked(s), r_ab);
+                    m += (r_ab.norm_squared() < c.radius2) as usize;
+                    if m == BATCH {
+                        b.eval::<M, P>(c, i, m, &mut acc);
+                        m = 0;
+                    }
+                }
+            }
+        }
+        // (A batch of its own: the closure takes its address, and a batch whose address
+        // escapes could alias the fields the terms read, which stops the vectoriser.)
+        None => {
+            batch!(b);
+            let mut m = 0usize;
+            c.grid
+                .for_each_neighbor_within(&A::position(&c.pa, i), c.radius2, |j, r_ab, _| {
+                    b.set(m, j as u32, r_ab);
+                    m += 1;
+                    if m == BATCH {
+                        b.eval::<M, P>(c, i, m, &mut acc);
+                        m = 0;
+                    }
+                });
+            b.eval::<M, P>(c, i, m, &mut acc);
+        }
+    }
+    if m > 0 {
+        b.eval::<M, P>(c, i, m, &mut acc);
+    }
+    A::acc_add(&c.pa, i, &acc, c.mask);
+}
+
+/// A batch of one particle's neighbours: each one's index and `x_a - x_b`, and the slots
+/// of their contributions. Left uninitialised: a slot is read only after it is written.
+/// Three arrays of their own (not one struct): accesses to one object at different
+/// strides keep the vectoriser's dependence analysis from proving the loop safe.
+struct Batch<'x, T: Real, const D: usize, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>> {
+    js: &'x mut [MaybeUninit<u32>; BATCH],
+    /// `x_a - x_b` a component per array: the loop over pairs loads reals, never small
+    /// vectors (a vector-typed load in a loop keeps the vectoriser out).
+    rs: &'x mut [[MaybeUninit<T>; BATCH]; D],
+    contrib: &'x mut MaybeUninit<A::AccBatch>,
+    /// The neighbours' fields the terms read, copied in the pairs' order.
+    stage: &'x mut MaybeUninit<B::Stage>,
+}
+
+impl<T: Real, const D: usize, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>>
+    Batch<'_, T, D, A, B>
+{
+    /// Writes slot `m` (`m < BATCH`).
+    #[inline(always)]
+    unsafe fn set(&mut self, m: usize, j: u32, r_ab: Vector<T, D>) {
+        self.js.get_unchecked_mut(m).write(j);
+        for d in 0..D {
+            self.rs
+                .get_unchecked_mut(d)
+                .get_unchecked_mut(m)
+                .write(r_ab[d]);
+        }
+    }
+
+    /// The first `m` slots' pairs into `acc` (`eval_batch`).
+    #[inline(always)]
+    unsafe fn eval<M, P>(
+        &mut self,
+        c: &PairLoop<'_, T, D, M, A, B>,
+        i: usize,
+        m: usize,
+        acc: &mut A::Acc,
+    ) where
+        M: Kernel,
+        B: ParticleSystem<T, D>,
+        P: PairTerms<T, D, A, B>,
+    {
+        eval_batch::<T, D, M, A, B, P>(c, i, m, self.js, self.rs, self.contrib, self.stage, acc);
+    }
+}
+
+/// A batch's pairs, each into its own contribution slot (a loop without a dependence from
+/// one pair to the next, which the compiler vectorises; the slices, as references, tell it
+/// that the contributions' stores do not alias the fields the terms read), then their sum
+/// into `acc` in the pairs' order.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+unsafe fn eval_batch<T, const D: usize, M, A, B, P>(
+    c: &PairLoop<'_, T, D, M, A, B>,
+    i: usize,
+    m: usize,
+    js: &[MaybeUninit<u32>; BATCH],
+    rs: &[[MaybeUninit<T>; BATCH]; D],
+    contrib: &mut MaybeUninit<A::AccBatch>,
+    stage: &mut MaybeUninit<B::Stage>,
+    acc: &mut A::Acc,
+) where
+    T: Real,
+    M: Kernel,
+    A: ParticleSystem<T, D>,
+    B: ParticleSystem<T, D>,
+    P: PairTerms<T, D, A, B>,
+{
+    let out = contrib.as_mut_ptr();
+    // The views and the kernel as locals: loop-invariant values, not loads from `c`
+    // inside the loop, so the vectoriser sees each field's base pointer as fixed.
+    let (kernel, tiny, pa) = (c.kernel, c.tiny, c.pa);
+    // The neighbours' fields copied to consecutive slots (`ParticleSystem::stage`): with
+    // them the loop vectorises, and in f32 (eight lanes) that pays for the copy twice
+    // over; in f64 (four lanes, slow vector divisions and roots) it did not, measured, so
+    // f64 reads the fields where they are.
+    let staged = std::mem::size_of::<T>() == 4;
+    let pb = if staged {
+        let stage = stage.as_mut_ptr();
+        B::stage(&c.pb, stage, js.as_ptr().cast(), m, P::READS_B_MASK);
+        B::staged(&c.pb, stage)
+    } else {
+        c.pb
+    };
+    for k in 0..m {
+        let r_ab =
+            Vector::<T, D>::from_fn(|d, _| rs.get_unchecked(d).get_unchecked(k).assume_init());
+        let j = if staged {
+            k
+        } else {
+            js.get_unchecked(k).assume_init() as usize
+        };
+        let mut one = A::acc_zero();
+        eval_pair::<T, D, M, A, B, P>(
+            &kernel,
+            tiny,
+            &pa,
+            i,
+            &pb,
+            j,
+            r_ab,
+            r_ab.norm_squared(),
+            &mut one,
+        );
+        A::acc_store(out, k, &one, P::WRITES_MASK);
+    }
+    A::acc_merge(acc, out, m, P::WRITES_MASK & c.mask);
 }
 
 /// One pair of a pass: the kernel at its distance, then the fused terms. Always inlined,

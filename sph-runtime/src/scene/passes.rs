@@ -55,11 +55,36 @@ pub struct UpdatePass<A, U> {
     pub(crate) _p: PhantomData<fn() -> (A, U)>,
 }
 
-pub(crate) fn mask_of(fields: &[FieldInfo], names: &[&str]) -> u64 {
-    names
-        .iter()
-        .filter_map(|n| fields.iter().position(|f| f.name == *n))
-        .fold(0, |m, i| m | (1u64 << i))
+/// The bits of the fields named (a name no field has sets none); `const`, so that a pair
+/// loop knows at compile time which fields its terms write.
+pub(crate) const fn mask_of(fields: &[FieldInfo], names: &[&str]) -> u64 {
+    let mut mask = 0;
+    let mut n = 0;
+    while n < names.len() {
+        let mut f = 0;
+        while f < fields.len() {
+            if same(fields[f].name.as_bytes(), names[n].as_bytes()) {
+                mask |= 1u64 << f;
+            }
+            f += 1;
+        }
+        n += 1;
+    }
+    mask
+}
+
+const fn same(a: &[u8], b: &[u8]) -> bool {
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut k = 0;
+    while k < a.len() {
+        if a[k] != b[k] {
+            return false;
+        }
+        k += 1;
+    }
+    true
 }
 
 pub(crate) fn downcast<S: 'static, T: Real, const D: usize>(slot: &mut Slot<T, D>) -> &mut S {
