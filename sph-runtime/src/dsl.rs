@@ -352,32 +352,9 @@ pub fn clamp<T: Real>(x: T, lo: T, hi: T) -> T {
 pub fn powf<T: Real>(x: T, y: T) -> T {
     x.powf(y)
 }
-/// By squaring, the multiplications in the order LLVM expands `powi` into (so the same
-/// bits as `f64::powi` with a literal exponent), written out so that a loop over pairs
-/// that calls it vectorises: the vectoriser prices a vector `powi` as one call per lane.
 #[inline(always)]
 pub fn powi<T: Real>(x: T, n: i32) -> T {
-    let mut e = n.unsigned_abs();
-    let mut square = x;
-    let mut result: Option<T> = None;
-    while e != 0 {
-        if e & 1 != 0 {
-            result = Some(match result {
-                Some(r) => r * square,
-                None => square,
-            });
-        }
-        e >>= 1;
-        if e != 0 {
-            square = square * square;
-        }
-    }
-    let r = result.unwrap_or_else(T::one);
-    if n < 0 {
-        T::one() / r
-    } else {
-        r
-    }
+    x.powi(n)
 }
 #[inline(always)]
 pub fn dot<T: Real, const D: usize>(a: Vector<T, D>, b: Vector<T, D>) -> T {

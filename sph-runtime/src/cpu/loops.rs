@@ -134,7 +134,7 @@ fn pair_loop<T, const D: usize, M, A, B, P>(
 
 /// Whether the pair loop runs its AVX2 compilation: where the CPU has AVX2 and FMA (the
 /// build targets the baseline x86-64, so the wider code is chosen at run time), unless
-/// `SPH_PAIR_LANES=narrow` asks for the baseline one (`wide` forces the wide one). Both
+/// `SPH_PAIR_LANES=narrow` asks for the baseline one. Both
 /// compilations do the same arithmetic in the same order (no contraction into fused
 /// multiply-adds), so the choice does not change a result, only the speed.
 fn wide_lanes() -> bool {
@@ -281,7 +281,6 @@ impl<T: Real, const D: usize, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>>
         acc: &mut A::Acc,
     ) where
         M: Kernel,
-        B: ParticleSystem<T, D>,
         P: PairTerms<T, D, A, B>,
     {
         eval_batch::<T, D, M, A, B, P>(c, i, m, self.js, self.rs, self.contrib, self.stage, acc);
@@ -289,9 +288,8 @@ impl<T: Real, const D: usize, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>>
 }
 
 /// A batch's pairs, each into its own contribution slot (a loop without a dependence from
-/// one pair to the next, which the compiler vectorises; the slices, as references, tell it
-/// that the contributions' stores do not alias the fields the terms read), then their sum
-/// into `acc` in the pairs' order.
+/// one pair to the next, which the compiler vectorises once the neighbours' fields are
+/// staged), then their sum into `acc` in the pairs' order.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 unsafe fn eval_batch<T, const D: usize, M, A, B, P>(
