@@ -54,7 +54,9 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for AllPairs<T, D> {
 pub struct CellGrid<T: Real, const D: usize> {
     radius: T,
     radius2: T,
-    cell: [f64; D],
+    /// 1 / the cells' width along each axis (`coord` multiplies: every query of every
+    /// pair pass takes D cell coordinates).
+    inv_cell: [f64; D],
     periodic: Periodic,
     origin: [f64; D],
     dims: [usize; D],
@@ -63,6 +65,9 @@ pub struct CellGrid<T: Real, const D: usize> {
     sorted: Vec<u32>,
     sorted_x: Vec<Vector<T, D>>,
     cell_of: Vec<u32>,
+    /// How many cells away a neighbour may be: 2 (cells of half the support) without
+    /// periodic axes, 1 with them (the periodic loop wraps three cells an axis).
+    reach: i64,
 }
 
 impl<T: Real, const D: usize> CellGrid<T, D> {
@@ -70,7 +75,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
         CellGrid {
             radius,
             radius2: radius * radius,
-            cell: [radius.f64(); D],
+            inv_cell: [1.0 / radius.f64(); D],
             periodic: Periodic::default(),
             origin: [0.0; D],
             dims: [1; D],
@@ -78,6 +83,7 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
             sorted: Vec::new(),
             sorted_x: Vec::new(),
             cell_of: Vec::new(),
+            reach: 1,
         }
     }
 
@@ -102,10 +108,11 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
 
     /// The cell coordinate along axis k: the floor of (x - origin) / cell, written so
     /// that it inlines (`f64::floor` is a libm call without SSE4.1); the same integer for
-    /// every finite quotient.
+    /// every finite quotient. The grid's build and its queries both take it, so a point
+    /// on a cell's face is in one cell for both.
     #[inline(always)]
     fn coord(&self, x: &Vector<T, D>, k: usize) -> i64 {
-        let q = (x[k].f64() - self.origin[k]) / self.cell[k];
+        let q = (x[k].f64() - self.origin[k]) * self.inv_cell[k];
         let t = q as i64;
         t - ((t as f64) > q) as i64
     }
@@ -221,10 +228,14 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
             lo = [0.0; D];
             hi = [0.0; D];
         }
-        // A margin keeps every pair within `radius` at most one cell apart even after
-        // rounding; a cap on the cell count keeps sparse clouds from exhausting memory
-        // (larger cells stay correct, only slower).
-        let mut cell = self.radius.f64() * (1.0 + 1e-6);
+        // Without periodic axes, cells of half the support: the 5^D cells around a point
+        // hold 2.0 (2D) to 3.7 (3D) times the particles inside its support, where 3^D
+        // cells of the support would hold 2.9 to 6.4 times. A margin keeps every pair
+        // within `radius` at most `reach` cells apart even after rounding; a cap on the
+        // cell count keeps sparse clouds from exhausting memory (larger cells stay
+        // correct, only slower).
+        self.reach = if self.periodic.is_empty() { 2 } else { 1 };
+        let mut cell = self.radius.f64() / self.reach as f64 * (1.0 + 1e-6);
         let limit = (8 * n).max(1 << 16) as f64;
         let periodic_cells: f64 = self.periodic.axes.iter().map(|a| a.cells as f64).product();
         loop {
@@ -239,7 +250,7 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
             cell *= (cells / limit).powf(1.0 / D as f64).max(1.01);
         }
         for k in 0..D {
-            self.cell[k] = cell;
+            self.inv_cell[k] = 1.0 / cell;
             self.origin[k] = lo[k];
             self.dims[k] = ((hi[k] - lo[k]) / cell).floor() as usize + 1;
         }
@@ -247,7 +258,7 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for CellGrid<T, D> {
         for a in &self.periodic.axes {
             self.origin[a.axis] = a.lo;
             self.dims[a.axis] = a.cells;
-            self.cell[a.axis] = a.length / a.cells as f64;
+            self.inv_cell[a.axis] = a.cells as f64 / a.length;
         }
         let ncells = self.cells();
         self.cell_start.clear();
@@ -317,12 +328,12 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
     }
 }
 
-/// The candidates of one query, non-periodic grids only: up to 3^(D-1) runs of sorted
+/// The candidates of one query, non-periodic grids only: up to 5^(D-1) runs of sorted
 /// slots (`CellGrid::rows`), each the cells of one row along axis 0 (which are
 /// contiguous), in the order `for_each_neighbor` visits them.
 #[derive(Clone, Copy, Debug)]
 pub struct Rows {
-    pub runs: [(u32, u32); 9],
+    pub runs: [(u32, u32); 25],
     pub count: usize,
 }
 
@@ -346,15 +357,15 @@ impl<T: Real, const D: usize> CellGrid<T, D> {
     pub fn rows(&self, x: &Vector<T, D>) -> Rows {
         const { assert!(D <= 3, "grids of up to three dimensions") };
         let mut out = Rows {
-            runs: [(0, 0); 9],
+            runs: [(0, 0); 25],
             count: 0,
         };
         let mut lo = [0usize; D];
         let mut hi = [0usize; D];
         for k in 0..D {
             let c = self.coord(x, k);
-            let l = (c - 1).max(0);
-            let h = (c + 1).min(self.dims[k] as i64 - 1);
+            let l = (c - self.reach).max(0);
+            let h = (c + self.reach).min(self.dims[k] as i64 - 1);
             if l > h {
                 return out;
             }

@@ -6,8 +6,10 @@ use sph::{pair, update};
 /// Molteni & Colagrossi (2009): psi_ab = 2 (rho_a - rho_b) r_ab / (|r_ab|^2 + 0.01 h^2).
 #[pair]
 pub fn density_diffusion_molteni_colagrossi(a: &mut WcsphFluid, b: &WcsphFluid, k: &Pair) {
-    let psi = 2.0 * (a.rho - b.rho) / (k.r * k.r + 0.01 * k.h * k.h) * k.r_ab;
-    a.d_rho += a.delta * k.h * a.c0 * dot(psi, k.grad_w) * b.m / b.rho;
+    // psi_ab's denominator and V_b's in one division (divisions bound the pair loop).
+    let psi = 2.0 * (a.rho - b.rho) * k.r_ab;
+    let d = b.rho * (k.r * k.r + 0.01 * k.h * k.h);
+    a.d_rho += a.delta * k.h * a.c0 * dot(psi, k.grad_w) * b.m / d;
 }
 
 /// The sums behind the renormalised density gradient (a pass before the diffusion).
@@ -31,6 +33,7 @@ pub fn renormalised_density_gradient(a: &mut WcsphFluid) {
 #[pair]
 pub fn density_diffusion_antuono(a: &mut WcsphFluid, b: &WcsphFluid, k: &Pair) {
     let drho = a.rho - b.rho - 0.5 * dot(a.grad_rho + b.grad_rho, k.r_ab);
-    let psi = 2.0 * drho / (k.r * k.r + 0.01 * k.h * k.h) * k.r_ab;
-    a.d_rho += a.delta * k.h * a.c0 * dot(psi, k.grad_w) * b.m / b.rho;
+    let psi = 2.0 * drho * k.r_ab;
+    let d = b.rho * (k.r * k.r + 0.01 * k.h * k.h);
+    a.d_rho += a.delta * k.h * a.c0 * dot(psi, k.grad_w) * b.m / d;
 }
