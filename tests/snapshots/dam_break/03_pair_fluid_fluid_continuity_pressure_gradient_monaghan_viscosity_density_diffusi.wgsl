@@ -138,8 +138,9 @@ fn pair_monaghan_viscosity(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     }
 }
 fn pair_density_diffusion_molteni_colagrossi(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
-    let l_psi = (((2.0 * ((A_rho(i) - B_rho(j)))) / (((k.r * k.r) + ((0.01 * k.h) * k.h)))) * k.r_ab);
-    (*acc).d_rho += (((((A_delta(i) * k.h) * A_c0(i)) * dot(l_psi, k.grad_w)) * B_m(j)) / B_rho(j));
+    let l_psi = ((2.0 * ((A_rho(i) - B_rho(j)))) * k.r_ab);
+    let l_d = (B_rho(j) * (((k.r * k.r) + ((0.01 * k.h) * k.h))));
+    (*acc).d_rho += (((((A_delta(i) * k.h) * A_c0(i)) * dot(l_psi, k.grad_w)) * B_m(j)) / l_d);
 }
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {

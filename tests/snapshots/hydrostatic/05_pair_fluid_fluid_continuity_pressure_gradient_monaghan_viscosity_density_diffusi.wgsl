@@ -139,8 +139,9 @@ fn pair_monaghan_viscosity(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
 }
 fn pair_density_diffusion_antuono(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {
     let l_drho = ((A_rho(i) - B_rho(j)) - (0.5 * dot((A_grad_rho(i) + B_grad_rho(j)), k.r_ab)));
-    let l_psi = (((2.0 * l_drho) / (((k.r * k.r) + ((0.01 * k.h) * k.h)))) * k.r_ab);
-    (*acc).d_rho += (((((A_delta(i) * k.h) * A_c0(i)) * dot(l_psi, k.grad_w)) * B_m(j)) / B_rho(j));
+    let l_psi = ((2.0 * l_drho) * k.r_ab);
+    let l_d = (B_rho(j) * (((k.r * k.r) + ((0.01 * k.h) * k.h))));
+    (*acc).d_rho += (((((A_delta(i) * k.h) * A_c0(i)) * dot(l_psi, k.grad_w)) * B_m(j)) / l_d);
 }
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
