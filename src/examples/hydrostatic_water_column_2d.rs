@@ -31,7 +31,8 @@ entry_points!("hydrostatic_water_column_2d");
 /// The quintic spline (support 3 dp at h = dp) by default: the accuracy-cost study found
 /// it the cheapest way to 1 % at every resolution (0.43 % at 10 particles per height in
 /// 0.5 s), where Wendland C2 at h = dp, the dam break's kernel, was at 2 to 4.5 % up to
-/// 20 particles per height (docs/accuracy_cost/report.md).
+/// 20 particles per height (the first study, 2026-12-16; docs/accuracy_cost/report.md
+/// holds the rerun).
 pub fn run(cli: &Cli) -> Result<Summary> {
     crate::dispatch!(cli.tank.run, QuinticSpline, run_with(cli))
 }
