@@ -77,7 +77,6 @@ struct PairLoop<'a, T: Real, const D: usize, M, A: ParticleSystem<T, D>, B: Part
     grid: &'a crate::neighbors::CellGrid<T, D>,
     list: Option<&'a crate::neighbors::NeighborList>,
     rows: bool,
-    mask: u64,
 }
 
 /// A pair pass's loop with kernel `kernel`.
@@ -116,7 +115,6 @@ fn pair_loop<T, const D: usize, M, A, B, P>(
         grid,
         list,
         rows: grid.has_rows(),
-        mask: pass.mask,
     };
     let wide = wide_lanes();
     (0..n)
@@ -239,7 +237,7 @@ where
     if m > 0 {
         b.eval::<M, P>(c, i, m, &mut acc);
     }
-    A::acc_add(&c.pa, i, &acc, c.mask);
+    A::acc_add(&c.pa, i, &acc, P::WRITES_MASK);
 }
 
 /// A batch of one particle's neighbours: each one's index and `x_a - x_b`, and the slots
@@ -346,7 +344,7 @@ unsafe fn eval_batch<T, const D: usize, M, A, B, P>(
         );
         A::acc_store(out, k, &one, P::WRITES_MASK);
     }
-    A::acc_merge(acc, out, m, P::WRITES_MASK & c.mask);
+    A::acc_merge(acc, out, m, P::WRITES_MASK);
 }
 
 /// One pair of a pass: the kernel at its distance, then the fused terms. Always inlined,

@@ -261,7 +261,6 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         Box::new(PairPass::<A, B, P> {
             a: a.index,
             b: b.index,
-            mask: mask_of(A::FIELDS, &P::writes()),
             _p: PhantomData,
         })
     }

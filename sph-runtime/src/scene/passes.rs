@@ -46,7 +46,6 @@ type PairTypes<A, B, P> = PhantomData<fn() -> (A, B, P)>;
 pub struct PairPass<A, B, P> {
     pub a: usize,
     pub b: usize,
-    pub(crate) mask: u64,
     pub(crate) _p: PairTypes<A, B, P>,
 }
 
