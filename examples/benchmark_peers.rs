@@ -156,9 +156,7 @@ fn ours<T: Real, K: Kernel>(cli: &Cli, threads: usize) -> sph::Result<Ours> {
 fn prepare<T: Real, K: Kernel>(tank: &mut sph::scenes::tank::TankScene<T, K>, cli: &Cli) {
     tank.scene.set_cell_sort(cli.cell_sort);
     if cli.shuffle {
-        let n = tank.scene.system(tank.fluid).len();
-        let order = sph::setups::Random::new(1).permutation(n);
-        tank.scene.permute(tank.fluid, &order);
+        tank.shuffle_fluid(1);
     }
 }
 

@@ -9,11 +9,26 @@ use sph::scenes::tank::{TankScene, TankSetup};
 
 mod common;
 
+/// Two f32 runs that sum neighbours in different orders: 1e-3 dp is far above that
+/// rounding after 300 steps (a few 1e-6 dp here) and far below a real difference of
+/// method (a term or a sign wrong moves particles by a good part of dp).
+const ROUNDING: f64 = 1e-3;
+
 /// The Martin & Moyce dam break at 16 particles per height, `steps` steps of a fixed size
 /// (half the initial CFL step, so both backends take exactly the same steps).
 fn fixed_steps(backend: Backend, steps: usize) -> TankScene<f32, WendlandC2> {
+    fixed_steps_with(backend, steps, |_| {})
+}
+
+/// `fixed_steps` on the tank as `prepare` leaves it.
+fn fixed_steps_with(
+    backend: Backend,
+    steps: usize,
+    prepare: impl FnOnce(&mut TankScene<f32, WendlandC2>),
+) -> TankScene<f32, WendlandC2> {
     let setup = TankSetup::martin_moyce(16);
     let mut tank = setup.build::<f32, WendlandC2>().unwrap();
+    prepare(&mut tank);
     let mut rule = StepSize::cfl(0.9);
     // A step size that is a power of two lands exactly in f32 and f64 alike.
     let dt = 2f64.powi((0.5 * rule.dt(&mut tank.scene)).log2().floor() as i32);
@@ -54,10 +69,7 @@ fn positions_agree_after_the_same_steps() {
         .fold(0.0, f64::max);
     println!("after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
     assert!(moved > 0.5, "the test needs motion: {moved} dp");
-    // Both round in f32, but sum neighbours in different orders; 1e-3 dp is far above
-    // that rounding after 300 steps (a few 1e-6 dp here) and far below a real difference
-    // of method (a term or a sign wrong moves particles by a good part of dp).
-    assert!(worst < 1e-3, "positions differ by {worst} dp");
+    assert!(worst < ROUNDING, "positions differ by {worst} dp");
 }
 
 #[test]
@@ -112,4 +124,46 @@ fn the_gpu_repeats_itself_bit_for_bit() {
         )
     };
     assert!(bits(&a) == bits(&b), "two GPU runs differ");
+}
+
+/// The GPU keeps its storage in cell order as the CPU does (`Scene::set_cell_sort`):
+/// sorting reorders its sums over neighbours, so results move by rounding only, whether
+/// the particles were created in lattice order or shuffled, and every particle comes back
+/// in the slot it was created in.
+#[test]
+fn the_gpu_cell_sort_changes_results_by_rounding_only_whatever_the_creation_order() {
+    if !common::gpu_available() {
+        return;
+    }
+    let steps = 300;
+    let unsorted = fixed_steps_with(Backend::Gpu, steps, |t| t.scene.set_cell_sort(0));
+    let sorted = fixed_steps_with(Backend::Gpu, steps, |t| t.scene.set_cell_sort(1));
+    let mut order = Vec::new();
+    let shuffled = fixed_steps_with(Backend::Gpu, steps, |t| {
+        let n = t.scene.system(t.fluid).len();
+        order = sph::setups::Random::new(17).permutation(n);
+        t.scene.permute(t.fluid, &order);
+    });
+    let dp = unsorted.setup.spacing;
+    let x = unsorted.positions();
+    let gap = |y: &[sph::Vector<f32, 2>], map: &dyn Fn(usize) -> usize| {
+        (0..y.len())
+            .map(|s| ((y[s] - x[map(s)]).norm() as f64) / dp)
+            .fold(0.0, f64::max)
+    };
+    let sorting = gap(sorted.positions(), &|s| s);
+    let shuffling = gap(shuffled.positions(), &|s| order[s] as usize);
+    let moved = gap(fixed_steps(Backend::Gpu, 0).positions(), &|s| s);
+    println!(
+        "after {steps} GPU steps (particles moved up to {moved:.2} dp): sorted every step vs never {sorting:.2e} dp, created shuffled {shuffling:.2e} dp"
+    );
+    assert!(moved > 0.5, "the test needs motion: {moved} dp");
+    assert!(
+        sorting < ROUNDING,
+        "sorting moved particles by {sorting} dp"
+    );
+    assert!(
+        shuffling < ROUNDING,
+        "shuffling moved particles by {shuffling} dp"
+    );
 }

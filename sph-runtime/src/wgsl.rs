@@ -135,13 +135,19 @@ fn position_name(fields: &[FieldInfo]) -> &'static str {
 /// keeps the table a fixed size wherever particles go). Along periodic axes the box holds
 /// a whole number of cells and cell indices wrap (see `Periodic::wgsl`).
 pub fn grid_functions(dim: usize, periodic: Option<&Periodic>) -> String {
+    // The bucket of a cell is its Morton code modulo the table: neighbouring cells get
+    // nearby buckets, so a system sorted by bucket (`gpu::cell_order`) has its neighbour
+    // cells close in memory too. Cells a table's period apart share a bucket, which only
+    // adds candidates (a pair loop takes each from its own cell).
     let mut s: String = if dim == 2 {
-        "fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u)) & mask;\n}\n\
+        "fn morton_spread(v: u32) -> u32 {\n    var x = v & 0x0000ffffu;\n    x = (x | (x << 8u)) & 0x00ff00ffu;\n    x = (x | (x << 4u)) & 0x0f0f0f0fu;\n    x = (x | (x << 2u)) & 0x33333333u;\n    return (x | (x << 1u)) & 0x55555555u;\n}\n\
+         fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {\n    return (morton_spread(bitcast<u32>(c.x)) | (morton_spread(bitcast<u32>(c.y)) << 1u)) & mask;\n}\n\
          fn grid_offset(c: u32) -> vec2<i32> { return vec2<i32>(i32(c % 3u) - 1, i32(c / 3u) - 1); }\n\
          const GRID_NEIGHBOR_CELLS: u32 = 9u;\n"
             .into()
     } else {
-        "fn grid_hash(c: vec3<i32>, mask: u32) -> u32 {\n    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u) ^ (bitcast<u32>(c.z) * 83492791u)) & mask;\n}\n\
+        "fn morton_spread(v: u32) -> u32 {\n    var x = v & 0x000003ffu;\n    x = (x | (x << 16u)) & 0x030000ffu;\n    x = (x | (x << 8u)) & 0x0300f00fu;\n    x = (x | (x << 4u)) & 0x030c30c3u;\n    return (x | (x << 2u)) & 0x09249249u;\n}\n\
+         fn grid_hash(c: vec3<i32>, mask: u32) -> u32 {\n    return (morton_spread(bitcast<u32>(c.x)) | (morton_spread(bitcast<u32>(c.y)) << 1u) | (morton_spread(bitcast<u32>(c.z)) << 2u)) & mask;\n}\n\
          fn grid_offset(c: u32) -> vec3<i32> { return vec3<i32>(i32(c % 3u) - 1, i32((c / 3u) % 3u) - 1, i32(c / 9u) - 1); }\n\
          const GRID_NEIGHBOR_CELLS: u32 = 27u;\n"
             .into()
@@ -545,7 +551,13 @@ pub const STEP_CONTROL: &str = "struct StepControl {\n    dt: f32, remaining: f3
 /// The watchdog for one system: after every step, the first non-finite value of each
 /// allocated per-particle field, as `field * n + particle`, so the smallest key is the
 /// first field in declaration order and its first particle, as on the CPU.
-pub fn check_module(dim: usize, fields: &[FieldInfo], allocated: &[bool], system: usize) -> String {
+pub fn check_module(
+    dim: usize,
+    fields: &[FieldInfo],
+    allocated: &[bool],
+    system: usize,
+    sorted: bool,
+) -> String {
     let mut s = String::from(STEP_CONTROL);
     s.push_str(
         "@group(0) @binding(0) var<storage, read> A_data: array<f32>;\n\
@@ -554,6 +566,13 @@ pub fn check_module(dim: usize, fields: &[FieldInfo], allocated: &[bool], system
          @group(0) @binding(3) var<storage, read_write> status: array<atomic<u32>>;\n\
          fn finite(x: f32) -> bool { return (bitcast<u32>(x) & 0x7f800000u) != 0x7f800000u; }\n",
     );
+    // A system the device keeps in cell order reports the particle by its slot at upload.
+    let particle = if sorted {
+        s.push_str("@group(0) @binding(4) var<storage, read> upload: array<u32>;\n");
+        "upload[i]"
+    } else {
+        "i"
+    };
     let _ = write!(
         s,
         "@compute @workgroup_size(64)\nfn main({ENTRY_ARGS}) {{\n    let i = {PARTICLE_INDEX};\n    let n = A_meta[0];\n    if (i >= n) {{ return; }}\n    var key = 0xffffffffu;\n"
@@ -565,7 +584,7 @@ pub fn check_module(dim: usize, fields: &[FieldInfo], allocated: &[bool], system
         let c = info.kind.components(dim);
         let _ = writeln!(
             s,
-            "    for (var k = 0u; k < {c}u; k++) {{ if (!finite(A_data[A_meta[{}u] + {c}u * i + k])) {{ key = {f}u * n + i; }} }}",
+            "    for (var k = 0u; k < {c}u; k++) {{ if (!finite(A_data[A_meta[{}u] + {c}u * i + k])) {{ key = {f}u * n + {particle}; }} }}",
             f + 1
         );
     }

@@ -230,6 +230,14 @@ impl<T: Real, K: Kernel> TankScene<T, K> {
     }
 
     /// The largest fluid x: the surge front, measured from the wall behind the column.
+    /// Puts the fluid's particles in a random order (`seed`), what a long run's mixing
+    /// does to their memory order: for benchmarks of what the cell sort recovers.
+    pub fn shuffle_fluid(&mut self, seed: u64) {
+        let n = self.scene.system(self.fluid).len();
+        let order = crate::setups::Random::new(seed).permutation(n);
+        self.scene.permute(self.fluid, &order);
+    }
+
     pub fn front(&self) -> f64 {
         front(self.positions())
     }

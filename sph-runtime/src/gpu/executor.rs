@@ -2,6 +2,7 @@
 //! pipelines, and the run loop that advances it in batches of steps between the times
 //! the callbacks need to see the particles.
 
+use super::cell_order::DeviceOrder;
 use super::layout::SystemLayout;
 use super::machinery::{ControlInit, DeviceGrid, LimitedSystem, StepMachinery, MAX_BATCH};
 use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Binding, Kernels};
@@ -25,6 +26,8 @@ struct DeviceSystem {
     /// The particle data at the start of the current batch, for the watchdog's replay.
     snapshot: wgpu::Buffer,
     grid: Option<DeviceGrid>,
+    /// The gather into the grid's order, for a system the device keeps in cell order.
+    order: Option<DeviceOrder>,
     moves: bool,
     integrate: Option<Kernels>,
     check: Kernels,
@@ -40,6 +43,7 @@ struct DevicePass {
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Phase {
     Search,
+    Sorting,
     Interactions,
     Integration,
 }
@@ -83,6 +87,7 @@ impl<'g> Recorder<'g> {
             let dt = since.elapsed().as_secs_f64();
             match phase {
                 Phase::Search => times.neighbor_search += dt,
+                Phase::Sorting => times.sorting += dt,
                 Phase::Interactions => times.interactions += dt,
                 Phase::Integration => times.integration += dt,
             }
@@ -101,6 +106,11 @@ pub struct DeviceScene {
     integrator: Integrator,
     fresh: bool,
     grids_built: bool,
+    /// The cell sort's interval in steps (`Scene::set_cell_sort`), the steps since the
+    /// last, and whether the step being encoded sorts (after its first grid build).
+    sort_every: usize,
+    steps_unsorted: usize,
+    sort_now: bool,
 }
 
 /// What the device reports after a batch.
@@ -133,6 +143,7 @@ impl DeviceScene {
         let needs_grid: Vec<bool> = (0..scene.slots.len())
             .map(|s| scene.slots[s].searched())
             .collect();
+        let sortable = scene.sortable();
         let lsrk: Vec<(f64, f64)> = CK_A.iter().copied().zip(CK_B.iter().copied()).collect();
         let step_dummy = zeroed(dev, "unbound", 1);
         let mut systems = Vec::new();
@@ -182,6 +193,18 @@ impl DeviceScene {
             } else {
                 None
             };
+            let order = match &grid {
+                Some(g) if sortable[s] => Some(DeviceOrder::new(
+                    gpu,
+                    &slot.name,
+                    &data,
+                    g,
+                    layout.particle_ranges(fields, D),
+                    layout.n,
+                    slot.moves(),
+                )?),
+                _ => None,
+            };
             let integrate = if layout.integrated.is_empty() {
                 None
             } else {
@@ -206,17 +229,21 @@ impl DeviceScene {
                     ],
                 )?)
             };
+            let mut bindings = vec![
+                (Binding::Read, &data),
+                (Binding::Read, &meta),
+                (Binding::Read, &step.control),
+                (Binding::ReadWrite, &step.status),
+            ];
+            if let Some(o) = &order {
+                bindings.push((Binding::Read, &o.upload));
+            }
             let check = Kernels::new(
                 dev,
                 &format!("watchdog {}", slot.name),
-                &check_module(D, fields, &layout.allocated, s),
+                &check_module(D, fields, &layout.allocated, s, order.is_some()),
                 &["main"],
-                &[
-                    (Binding::Read, &data),
-                    (Binding::Read, &meta),
-                    (Binding::Read, &step.control),
-                    (Binding::ReadWrite, &step.status),
-                ],
+                &bindings,
             )?;
             let cleared = (0..fields.len())
                 .filter(|&f| slot.cleared() & (1 << f) != 0)
@@ -246,6 +273,7 @@ impl DeviceScene {
                 staging,
                 snapshot,
                 grid,
+                order,
                 integrate,
                 check,
                 cleared,
@@ -353,6 +381,9 @@ impl DeviceScene {
             integrator,
             fresh: false,
             grids_built: false,
+            sort_every: scene.cell_sort_every,
+            steps_unsorted: 0,
+            sort_now: false,
         })
     }
 
@@ -366,6 +397,14 @@ impl DeviceScene {
             }
         }
         self.grids_built = true;
+        if std::mem::take(&mut self.sort_now) {
+            rec.phase(Phase::Sorting);
+            for s in &mut self.systems {
+                if let Some(o) = &mut s.order {
+                    o.encode(&mut rec.encoder, &s.data);
+                }
+            }
+        }
         rec.phase(Phase::Interactions);
         for s in &self.systems {
             for &(o, n) in &s.cleared {
@@ -394,6 +433,11 @@ impl DeviceScene {
     /// One step: its size from the current state (`limits`: whether the rule applies the
     /// step limits), the integrator's stages, the watchdog.
     fn encode_step(&mut self, rec: &mut Recorder<'_>, limits: bool) {
+        // As on the CPU: the first step sorts, then every `sort_every`-th.
+        if self.sort_every > 0 {
+            self.sort_now = self.steps_unsorted == 0;
+            self.steps_unsorted = (self.steps_unsorted + 1) % self.sort_every;
+        }
         rec.phase(Phase::Integration);
         {
             let mut pass = rec.encoder.begin_compute_pass(&Default::default());
@@ -504,6 +548,9 @@ impl DeviceScene {
         let mut enc = self.gpu.device.create_command_encoder(&Default::default());
         for s in &self.systems {
             enc.copy_buffer_to_buffer(&s.data, 0, &s.snapshot, 0, s.data.size());
+            if let Some(o) = &s.order {
+                o.snapshot(&mut enc);
+            }
         }
         self.gpu.queue.submit([enc.finish()]);
     }
@@ -529,10 +576,14 @@ impl DeviceScene {
         self.gpu.queue.submit([enc.finish()]);
         for (s, slot) in self.systems.iter().zip(&mut scene.slots) {
             let bytes = read(self.gpu, &s.staging)?;
-            let data: Vec<f32> = bytes
+            let mut data: Vec<f32> = bytes
                 .chunks_exact(4)
                 .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
                 .collect();
+            if let Some(o) = &s.order {
+                let upload = o.upload_slots(self.gpu, snapshot)?;
+                data = s.layout.to_upload_order(&data, &upload, &o.ranges);
+            }
             s.layout.unpack(slot.system.as_mut(), &data);
         }
         Ok(())

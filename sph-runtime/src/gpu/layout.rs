@@ -120,6 +120,42 @@ impl SystemLayout {
         }
     }
 
+    /// Where every per-particle quantity lies: (offset, components) in f32 of each
+    /// allocated per-particle field and each register, what the cell sort moves.
+    pub fn particle_ranges(
+        &self,
+        fields: &[crate::system::FieldInfo],
+        d: usize,
+    ) -> Vec<(u32, u32)> {
+        let mut r: Vec<(u32, u32)> = fields
+            .iter()
+            .zip(&self.offsets)
+            .filter(|(info, _)| info.per_particle())
+            .filter_map(|(info, o)| o.map(|o| (o, info.kind.components(d) as u32)))
+            .collect();
+        let registers = self.meta[1 + fields.len()..].iter();
+        r.extend(
+            registers
+                .zip(&self.integrated)
+                .map(|(&o, &(f, _))| (o, fields[f].kind.components(d) as u32)),
+        );
+        r
+    }
+
+    /// Device data in the order of the upload: slot s of `data` holds the particle
+    /// uploaded in slot `upload[s]` (the cell sort's record), for every range.
+    pub fn to_upload_order(&self, data: &[f32], upload: &[u32], ranges: &[(u32, u32)]) -> Vec<f32> {
+        let mut out = data.to_vec();
+        for &(o, c) in ranges {
+            let (o, c) = (o as usize, c as usize);
+            for (s, &u) in upload.iter().enumerate() {
+                let u = u as usize;
+                out[o + c * u..o + c * u + c].copy_from_slice(&data[o + c * s..o + c * s + c]);
+            }
+        }
+        out
+    }
+
     /// Offset and length (in f32) of a per-particle field on the device.
     pub fn range(&self, field: usize, kind: FieldKind, d: usize) -> Option<(u64, u64)> {
         self.offsets[field].map(|o| (o as u64, (kind.components(d) * self.n) as u64))

@@ -8,6 +8,7 @@
 //! (`Scene::wgsl_modules`); what is written here by hand is machinery only: sort, scan,
 //! reductions, the step control.
 
+mod cell_order;
 mod executor;
 mod layout;
 mod machinery;

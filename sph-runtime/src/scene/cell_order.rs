@@ -65,15 +65,10 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             return;
         }
         let start = std::time::Instant::now();
-        let fixed: Vec<usize> = self
-            .slots
-            .iter()
-            .flat_map(|s| s.initial_neighbors.iter().map(|(b, _)| *b))
-            .collect();
-        for (index, s) in self.slots.iter_mut().enumerate() {
-            let keeps_order = !s.initial_neighbors.is_empty() || fixed.contains(&index);
+        let sortable = self.sortable();
+        for (s, sortable) in self.slots.iter_mut().zip(sortable) {
             let sorted_for_good = !s.moves() && !s.creation.is_empty();
-            if !s.searched || !s.grid_built || keeps_order || sorted_for_good {
+            if !sortable || !s.grid_built || sorted_for_good {
                 continue;
             }
             let order = s.grid.order();
@@ -90,6 +85,24 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             s.grid_built = false;
         }
         self.times.sorting += start.elapsed().as_secs_f64();
+    }
+
+    /// Which systems may be stored in cell order (on either backend): the searched ones
+    /// whose indices no fixed neighbour list of an initial-configuration pass holds,
+    /// neither as the list's owner nor as its neighbours.
+    pub(crate) fn sortable(&self) -> Vec<bool> {
+        let fixed: Vec<usize> = self
+            .slots
+            .iter()
+            .flat_map(|s| s.initial_neighbors.iter().map(|(b, _)| *b))
+            .collect();
+        let sort = self.cell_sort_every > 0;
+        (0..self.slots.len())
+            .map(|i| {
+                let s = &self.slots[i];
+                sort && s.searched && s.initial_neighbors.is_empty() && !fixed.contains(&i)
+            })
+            .collect()
     }
 
     /// Puts every sorted system's storage back in creation order (the end of a run).

@@ -55,8 +55,15 @@ struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real, inv_cell: Re
 @group(0) @binding(5) var<storage, read> B_cell_start: array<u32>;
 @group(0) @binding(6) var<storage, read> B_sorted: array<u32>;
 fn grid_cell(x: VecN, inv_cell: f32) -> vec3<i32> { return vec3<i32>(floor(x * inv_cell)); }
+fn morton_spread(v: u32) -> u32 {
+    var x = v & 0x000003ffu;
+    x = (x | (x << 16u)) & 0x030000ffu;
+    x = (x | (x << 8u)) & 0x0300f00fu;
+    x = (x | (x << 4u)) & 0x030c30c3u;
+    return (x | (x << 2u)) & 0x09249249u;
+}
 fn grid_hash(c: vec3<i32>, mask: u32) -> u32 {
-    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u) ^ (bitcast<u32>(c.z) * 83492791u)) & mask;
+    return (morton_spread(bitcast<u32>(c.x)) | (morton_spread(bitcast<u32>(c.y)) << 1u) | (morton_spread(bitcast<u32>(c.z)) << 2u)) & mask;
 }
 fn grid_offset(c: u32) -> vec3<i32> { return vec3<i32>(i32(c % 3u) - 1, i32((c / 3u) % 3u) - 1, i32(c / 9u) - 1); }
 const GRID_NEIGHBOR_CELLS: u32 = 27u;

@@ -50,8 +50,15 @@ struct Kernel { h: Real, radius: Real, norm_w: Real, norm_dw: Real, inv_cell: Re
 @group(0) @binding(5) var<storage, read> B_cell_start: array<u32>;
 @group(0) @binding(6) var<storage, read> B_sorted: array<u32>;
 fn grid_cell(x: VecN, inv_cell: f32) -> vec2<i32> { return vec2<i32>(floor(x * inv_cell)); }
+fn morton_spread(v: u32) -> u32 {
+    var x = v & 0x0000ffffu;
+    x = (x | (x << 8u)) & 0x00ff00ffu;
+    x = (x | (x << 4u)) & 0x0f0f0f0fu;
+    x = (x | (x << 2u)) & 0x33333333u;
+    return (x | (x << 1u)) & 0x55555555u;
+}
 fn grid_hash(c: vec2<i32>, mask: u32) -> u32 {
-    return ((bitcast<u32>(c.x) * 73856093u) ^ (bitcast<u32>(c.y) * 19349663u)) & mask;
+    return (morton_spread(bitcast<u32>(c.x)) | (morton_spread(bitcast<u32>(c.y)) << 1u)) & mask;
 }
 fn grid_offset(c: u32) -> vec2<i32> { return vec2<i32>(i32(c % 3u) - 1, i32(c / 3u) - 1); }
 const GRID_NEIGHBOR_CELLS: u32 = 9u;
