@@ -11,7 +11,7 @@ use sph::gpu::{gpu, DeviceScene};
 use sph::integrators::{Backend, Integrator, StepSize};
 use sph::methods::kernels::WendlandC2;
 use sph::scene::PhaseTimes;
-use sph::scenes::tank::TankSetup;
+use sph::scenes::tank::{TankScene, TankSetup};
 use std::time::Instant;
 
 #[derive(Parser, Debug)]
@@ -29,6 +29,14 @@ struct Cli {
     /// Leave the GPU out.
     #[arg(long)]
     no_gpu: bool,
+    /// Sort the storage by cell every this many steps, on both backends (0: never;
+    /// `Scene::set_cell_sort`).
+    #[arg(long, default_value_t = sph::scene::DEFAULT_CELL_SORT)]
+    cell_sort: usize,
+    /// Create the fluid's particles in a random order (what a long run's mixing does to
+    /// memory order): shows what the cell sort recovers.
+    #[arg(long)]
+    shuffle: bool,
     /// Also write the figures as JSON here.
     #[arg(long)]
     out: Option<std::path::PathBuf>,
@@ -51,7 +59,7 @@ impl Row {
         let p = &self.phases;
         let total = p.total().max(1e-300);
         println!(
-            "{:>5} pph {:>8} particles  {:<28} {:>7.3} M particle-steps/s   search {:>4.1} %  interactions {:>4.1} %  integration {:>4.1} %",
+            "{:>5} pph {:>8} particles  {:<28} {:>7.3} M particle-steps/s   search {:>4.1} %  interactions {:>4.1} %  integration {:>4.1} %  cell sort {:>4.1} %",
             self.pph,
             self.particles,
             self.backend,
@@ -59,6 +67,7 @@ impl Row {
             100.0 * p.neighbor_search / total,
             100.0 * p.interactions / total,
             100.0 * p.integration / total,
+            100.0 * p.sorting / total,
         );
     }
 }
@@ -67,13 +76,24 @@ fn step_size() -> StepSize {
     StepSize::cfl(Integrator::CarpenterKennedy2N54.default_cfl())
 }
 
-fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Result<Row> {
+/// The dam break as the command line asks: its cell-sort interval, its fluid shuffled.
+fn tank(setup: &TankSetup, cli: &Cli) -> sph::Result<TankScene<f32, WendlandC2>> {
+    let mut tank = setup.build::<f32, WendlandC2>()?;
+    tank.scene.set_cell_sort(cli.cell_sort);
+    if cli.shuffle {
+        tank.shuffle_fluid(1);
+    }
+    Ok(tank)
+}
+
+fn cpu(setup: &TankSetup, cli: &Cli, pph: usize, threads: usize) -> sph::Result<Row> {
+    let steps = cli.steps;
     let pool = sph::rayon_pool::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| sph::Error::Input(format!("cannot start {threads} threads: {e}")))?;
     pool.install(|| {
-        let mut tank = setup.build::<f32, WendlandC2>()?;
+        let mut tank = tank(setup, cli)?;
         let seconds = sph::driver::time_steps(
             Backend::Cpu,
             &mut tank.scene,
@@ -95,9 +115,10 @@ fn cpu(setup: &TankSetup, pph: usize, threads: usize, steps: usize) -> sph::Resu
     })
 }
 
-fn gpu_row(setup: &TankSetup, pph: usize, steps: usize) -> sph::Result<Row> {
+fn gpu_row(setup: &TankSetup, cli: &Cli, pph: usize) -> sph::Result<Row> {
+    let steps = cli.steps;
     let device = gpu()?;
-    let mut tank = setup.build::<f32, WendlandC2>()?;
+    let mut tank = tank(setup, cli)?;
     let rule = step_size();
     let mut dev = DeviceScene::new(device, &mut tank.scene, Integrator::CarpenterKennedy2N54)?;
     dev.run_steps(&rule, 1)?;
@@ -129,12 +150,12 @@ fn run(cli: &Cli) -> sph::Result<()> {
         }
         let setup = TankSetup::dam_break(pph);
         for &t in &cli.threads {
-            let row = cpu(&setup, pph, t, cli.steps)?;
+            let row = cpu(&setup, cli, pph, t)?;
             row.print();
             rows.push(row);
         }
         if !cli.no_gpu {
-            let row = gpu_row(&setup, pph, cli.steps)?;
+            let row = gpu_row(&setup, cli, pph)?;
             row.print();
             rows.push(row);
         }
@@ -149,6 +170,7 @@ fn run(cli: &Cli) -> sph::Result<()> {
                     "neighbor_search_seconds": r.phases.neighbor_search,
                     "interactions_seconds": r.phases.interactions,
                     "integration_seconds": r.phases.integration,
+                    "cell_sort_seconds": r.phases.sorting,
                 })
             })
             .collect();
