@@ -130,6 +130,16 @@ fn check<K: Kernel>() {
                     k.dw(r)
                 );
             }
+            // grad W's factor, with or without a division of its own.
+            for s in 1..40 {
+                let r = radius * s as f64 / 40.0;
+                let (a, b) = (k.dw_over_r(r), k.dw(r) / r);
+                assert!(
+                    (a - b).abs() <= 1e-12 * (k.w(0.0) / (h * h)),
+                    "{} in {dim}D: dW/dr / r at r = {r}: {a} vs {b}",
+                    K::NAME
+                );
+            }
             assert_eq!(
                 k.w(radius * 1.0001),
                 0.0,

@@ -14,6 +14,15 @@ pub trait Kernel: Copy + Send + Sync + Default + 'static {
     fn sigma(dim: usize) -> f64;
     fn shape<T: Real>(q: T) -> T;
     fn shape_derivative<T: Real>(q: T) -> T;
+    /// Whether `shape_derivative_over_q` is a formula of its own, without a division.
+    const DERIVATIVE_OVER_Q: bool = false;
+    /// f'(q) / q, the factor of r_ab in grad W (with norm_dw / h): a kernel whose f' has a
+    /// factor q gives it without the division by r per pair that bounds the pair loop
+    /// (`kernel!`'s `derivative_over_q`); otherwise it divides.
+    #[inline(always)]
+    fn shape_derivative_over_q<T: Real>(q: T) -> T {
+        Self::shape_derivative(q) / q
+    }
     /// The WGSL of the shape functions.
     fn wgsl(out: &mut Vec<&'static str>);
 
@@ -62,6 +71,11 @@ impl<A: Kernel, B: Kernel> Kernel for Mixed<A, B> {
     #[inline(always)]
     fn shape_derivative<T: Real>(q: T) -> T {
         A::shape_derivative(q)
+    }
+    const DERIVATIVE_OVER_Q: bool = A::DERIVATIVE_OVER_Q;
+    #[inline(always)]
+    fn shape_derivative_over_q<T: Real>(q: T) -> T {
+        A::shape_derivative_over_q(q)
     }
     fn wgsl(out: &mut Vec<&'static str>) {
         A::wgsl(out)
@@ -163,12 +177,13 @@ pub fn member_support<K: Kernel>(member: usize) -> f64 {
     K::visit(member, Support)
 }
 
-/// Declares a kernel from two `#[sph::function]`s (see `sph-methods/src/kernels`).
+/// Declares a kernel from two `#[sph::function]`s (see `sph-methods/src/kernels`), and
+/// optionally a third, f'(q) / q written without a division (`Kernel::shape_derivative_over_q`).
 #[macro_export]
 macro_rules! kernel {
     ($(#[$m:meta])* $vis:vis struct $name:ident {
         name: $n:literal, support: $s:expr, sigma_2d: $s2:expr, sigma_3d: $s3:expr,
-        shape: $f:ident, derivative: $df:ident $(,)?
+        shape: $f:ident, derivative: $df:ident $(, derivative_over_q: $dq:ident)? $(,)?
     }) => {
         $(#[$m])*
         #[derive(Clone, Copy, Debug, Default)]
@@ -185,6 +200,11 @@ macro_rules! kernel {
             fn shape<T: $crate::Real>(q: T) -> T { $f(q) }
             #[inline(always)]
             fn shape_derivative<T: $crate::Real>(q: T) -> T { $df(q) }
+            $(
+                const DERIVATIVE_OVER_Q: bool = true;
+                #[inline(always)]
+                fn shape_derivative_over_q<T: $crate::Real>(q: T) -> T { $dq(q) }
+            )?
             fn wgsl(out: &mut Vec<&'static str>) {
                 <$f as $crate::WgslFunction>::collect(out);
                 <$df as $crate::WgslFunction>::collect(out);
@@ -201,6 +221,7 @@ pub struct KernelAt<K, T> {
     inv_h: T,
     norm_w: T,
     norm_dw: T,
+    norm_dw_over_h: T,
     _k: std::marker::PhantomData<K>,
 }
 
@@ -213,6 +234,7 @@ impl<K: Kernel, T: Real> KernelAt<K, T> {
             inv_h: T::of(1.0 / h),
             norm_w: T::of(norm),
             norm_dw: T::of(norm / h),
+            norm_dw_over_h: T::of(norm / (h * h)),
             _k: std::marker::PhantomData,
         }
     }
@@ -224,6 +246,16 @@ impl<K: Kernel, T: Real> KernelAt<K, T> {
     #[inline(always)]
     pub fn dw(&self, r: T) -> T {
         self.norm_dw * K::shape_derivative(r * self.inv_h)
+    }
+    /// dW/dr / r, the factor of r_ab in grad W (r > 0): without a division where the
+    /// kernel has f'(q) / q of its own.
+    #[inline(always)]
+    pub fn dw_over_r(&self, r: T) -> T {
+        if K::DERIVATIVE_OVER_Q {
+            self.norm_dw_over_h * K::shape_derivative_over_q(r * self.inv_h)
+        } else {
+            self.dw(r) / r
+        }
     }
     /// The factors of W = norm_w f(r / h) and dW/dr = norm_dw f'(r / h), for the GPU.
     pub fn norms(&self) -> (T, T) {

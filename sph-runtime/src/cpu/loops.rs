@@ -373,7 +373,7 @@ unsafe fn eval_pair<T, const D: usize, M, A, B, P>(
     let (dw, grad_w) = if P::USES_DW {
         let dw = kernel.dw(r);
         let g = if r > tiny {
-            r_ab * (dw / r)
+            r_ab * kernel.dw_over_r(r)
         } else {
             Vector::zeros()
         };
