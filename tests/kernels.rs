@@ -129,10 +129,7 @@ fn check<K: Kernel>() {
                     K::NAME,
                     k.dw(r)
                 );
-            }
-            // grad W's factor, with or without a division of its own.
-            for s in 1..40 {
-                let r = radius * s as f64 / 40.0;
+                // grad W's factor, with or without a division of its own.
                 let (a, b) = (k.dw_over_r(r), k.dw(r) / r);
                 assert!(
                     (a - b).abs() <= 1e-12 * (k.w(0.0) / (h * h)),

@@ -14,14 +14,13 @@ pub trait Kernel: Copy + Send + Sync + Default + 'static {
     fn sigma(dim: usize) -> f64;
     fn shape<T: Real>(q: T) -> T;
     fn shape_derivative<T: Real>(q: T) -> T;
-    /// Whether `shape_derivative_over_q` is a formula of its own, without a division.
-    const DERIVATIVE_OVER_Q: bool = false;
-    /// f'(q) / q, the factor of r_ab in grad W (with norm_dw / h): a kernel whose f' has a
-    /// factor q gives it without the division by r per pair that bounds the pair loop
-    /// (`kernel!`'s `derivative_over_q`); otherwise it divides.
+    /// f'(q) / q, the factor of r_ab in grad W (with norm_dw / h), where the kernel has it
+    /// as a formula of its own (`kernel!`'s `derivative_over_q`): a kernel whose f' has a
+    /// factor q saves the division by r per pair that bounds the pair loop. `None`: the
+    /// pair loop divides.
     #[inline(always)]
-    fn shape_derivative_over_q<T: Real>(q: T) -> T {
-        Self::shape_derivative(q) / q
+    fn shape_derivative_over_q<T: Real>(_q: T) -> Option<T> {
+        None
     }
     /// The WGSL of the shape functions.
     fn wgsl(out: &mut Vec<&'static str>);
@@ -72,9 +71,8 @@ impl<A: Kernel, B: Kernel> Kernel for Mixed<A, B> {
     fn shape_derivative<T: Real>(q: T) -> T {
         A::shape_derivative(q)
     }
-    const DERIVATIVE_OVER_Q: bool = A::DERIVATIVE_OVER_Q;
     #[inline(always)]
-    fn shape_derivative_over_q<T: Real>(q: T) -> T {
+    fn shape_derivative_over_q<T: Real>(q: T) -> Option<T> {
         A::shape_derivative_over_q(q)
     }
     fn wgsl(out: &mut Vec<&'static str>) {
@@ -201,9 +199,8 @@ macro_rules! kernel {
             #[inline(always)]
             fn shape_derivative<T: $crate::Real>(q: T) -> T { $df(q) }
             $(
-                const DERIVATIVE_OVER_Q: bool = true;
                 #[inline(always)]
-                fn shape_derivative_over_q<T: $crate::Real>(q: T) -> T { $dq(q) }
+                fn shape_derivative_over_q<T: $crate::Real>(q: T) -> Option<T> { Some($dq(q)) }
             )?
             fn wgsl(out: &mut Vec<&'static str>) {
                 <$f as $crate::WgslFunction>::collect(out);
@@ -251,10 +248,9 @@ impl<K: Kernel, T: Real> KernelAt<K, T> {
     /// kernel has f'(q) / q of its own.
     #[inline(always)]
     pub fn dw_over_r(&self, r: T) -> T {
-        if K::DERIVATIVE_OVER_Q {
-            self.norm_dw_over_h * K::shape_derivative_over_q(r * self.inv_h)
-        } else {
-            self.dw(r) / r
+        match K::shape_derivative_over_q(r * self.inv_h) {
+            Some(g) => self.norm_dw_over_h * g,
+            None => self.dw(r) / r,
         }
     }
     /// The factors of W = norm_w f(r / h) and dW/dr = norm_dw f'(r / h), for the GPU.

@@ -132,16 +132,19 @@ impl DeviceOrder {
         encoder.copy_buffer_to_buffer(&self.upload, 0, &self.snapshot, 0, self.upload.size());
     }
 
-    /// The slot at upload of each slot, now or at the last snapshot.
-    pub fn upload_slots(&self, gpu: &Gpu, snapshot: bool) -> Result<Vec<u32>> {
-        let mut enc = gpu.device.create_command_encoder(&Default::default());
+    /// Copies the slot at upload of each slot, now or at the last snapshot, for
+    /// `upload_slots` (in the encoder that copies the data down).
+    pub fn encode_download(&self, encoder: &mut wgpu::CommandEncoder, snapshot: bool) {
         let from = if snapshot {
             &self.snapshot
         } else {
             &self.upload
         };
-        enc.copy_buffer_to_buffer(from, 0, &self.staging, 0, self.staging.size());
-        gpu.queue.submit([enc.finish()]);
+        encoder.copy_buffer_to_buffer(from, 0, &self.staging, 0, self.staging.size());
+    }
+
+    /// The slots `encode_download` copied, once its encoder is submitted.
+    pub fn upload_slots(&self, gpu: &Gpu) -> Result<Vec<u32>> {
         let bytes = read(gpu, &self.staging)?;
         Ok(bytes
             .chunks_exact(4)

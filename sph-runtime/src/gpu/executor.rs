@@ -433,11 +433,7 @@ impl DeviceScene {
     /// One step: its size from the current state (`limits`: whether the rule applies the
     /// step limits), the integrator's stages, the watchdog.
     fn encode_step(&mut self, rec: &mut Recorder<'_>, limits: bool) {
-        // As on the CPU: the first step sorts, then every `sort_every`-th.
-        if self.sort_every > 0 {
-            self.sort_now = self.steps_unsorted == 0;
-            self.steps_unsorted = (self.steps_unsorted + 1) % self.sort_every;
-        }
+        self.sort_now = crate::scene::sort_due(&mut self.steps_unsorted, self.sort_every);
         rec.phase(Phase::Integration);
         {
             let mut pass = rec.encoder.begin_compute_pass(&Default::default());
@@ -572,6 +568,9 @@ impl DeviceScene {
         for s in &self.systems {
             let from = if snapshot { &s.snapshot } else { &s.data };
             enc.copy_buffer_to_buffer(from, 0, &s.staging, 0, s.data.size());
+            if let Some(o) = &s.order {
+                o.encode_download(&mut enc, snapshot);
+            }
         }
         self.gpu.queue.submit([enc.finish()]);
         for (s, slot) in self.systems.iter().zip(&mut scene.slots) {
@@ -581,7 +580,7 @@ impl DeviceScene {
                 .map(|c| f32::from_le_bytes(c.try_into().unwrap()))
                 .collect();
             if let Some(o) = &s.order {
-                let upload = o.upload_slots(self.gpu, snapshot)?;
+                let upload = o.upload_slots(self.gpu)?;
                 data = s.layout.to_upload_order(&data, &upload, &o.ranges);
             }
             s.layout.unpack(slot.system.as_mut(), &data);

@@ -14,6 +14,17 @@ use crate::{Kernel, Real};
 /// sorted (as fast as the lattice's own order, 6.6 M).
 pub const DEFAULT_CELL_SORT: usize = 10;
 
+/// Whether the step about to be taken sorts, counting it in `steps_unsorted`: the first
+/// step of a run, then every `every`-th (0: never). The rhythm of both backends.
+pub(crate) fn sort_due(steps_unsorted: &mut usize, every: usize) -> bool {
+    if every == 0 {
+        return false;
+    }
+    let due = *steps_unsorted == 0;
+    *steps_unsorted = (*steps_unsorted + 1) % every;
+    due
+}
+
 impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// Sorts the CPU's storage by cell on the first step of a run and then every `every`
     /// steps (0: never; `DEFAULT_CELL_SORT`). While a run goes, storage slot i of a sorted
@@ -55,13 +66,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// At a step boundary: sorts the searched systems by the cells of their last grid if
     /// a sort is due. A system that does not move is sorted once.
     pub(crate) fn sort_if_due(&mut self) {
-        if self.cell_sort_every == 0 {
-            return;
-        }
-        // The first step of a run sorts, then every `cell_sort_every`-th.
-        let due = self.steps_unsorted == 0;
-        self.steps_unsorted = (self.steps_unsorted + 1) % self.cell_sort_every;
-        if !due {
+        if !sort_due(&mut self.steps_unsorted, self.cell_sort_every) {
             return;
         }
         let start = std::time::Instant::now();

@@ -18,6 +18,7 @@ mod step_limits;
 mod terms;
 mod watchdog;
 
+pub(crate) use cell_order::sort_due;
 pub use cell_order::DEFAULT_CELL_SORT;
 pub(crate) use passes::{downcast, mask_of};
 pub use passes::{PairPass, Pass, PassUsage, UpdatePass};
