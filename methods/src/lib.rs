@@ -11,6 +11,9 @@ extern crate sph_runtime as sph;
 // `boundary` declares the field group `AdamiWallPressure` that `tlsph` includes.
 #[macro_use]
 pub mod boundary;
+// `open_boundary` declares the field group `Characteristics` that both fluids include.
+#[macro_use]
+pub mod open_boundary;
 pub mod catalogue;
 pub mod dem;
 pub mod edac;

@@ -447,13 +447,21 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         }
         steps
     };
-    // The neighbour search's reorder (`Scene::set_cell_sort`): every per-particle vector,
-    // the integrator's registers included, gathered in the same order.
-    let permutes = per_particle
+    // The neighbour search's reorder (`Scene::set_cell_sort`) and the particles that come
+    // and go (open boundaries): every per-particle vector, the integrator's registers
+    // included, gathered in the same order.
+    let gathers = per_particle
         .iter()
-        .map(|f| &f.name)
-        .chain(reg_names.iter())
-        .map(|n| quote! { ::sph::storage::permute(&mut self.#n, order); });
+        .map(|f| {
+            let n = &f.name;
+            let bit = index_of(n) as u32;
+            quote! { ::sph::storage::gather(&mut self.#n, order, n, keep & (1u64 << #bit) != 0); }
+        })
+        .chain(
+            reg_names
+                .iter()
+                .map(|n| quote! { ::sph::storage::gather(&mut self.#n, order, n, false); }),
+        );
     let max_speed = match &vel {
         Some(v) => quote! { ::sph::storage::max_norm(&self.#v) },
         None => quote! { ::sph::dsl::Zero::zero() },
@@ -664,7 +672,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             fn kick(&mut self, dt: T) { #(#kicks)* }
             fn drift(&mut self, dt: T) { #drift }
             fn lsrk_stage(&mut self, a: T, b: T, dt: T) { #(#lsrk)* }
-            fn permute(&mut self, order: &[u32]) { #(#permutes)* }
+            fn gather(&mut self, order: &[u32], keep: u64) { let n = self.#pos.len(); #(#gathers)* }
             fn max_speed(&self) -> T { #max_speed }
         }
         #has_reference

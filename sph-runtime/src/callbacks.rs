@@ -247,6 +247,7 @@ impl SaveSolution {
                 &self.dir.join(&file),
                 slot.system.as_ref(),
                 slot.creation_order(),
+                slot.dynamic(),
                 t,
             )?;
             self.series[s].push((t, file));

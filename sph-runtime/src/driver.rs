@@ -131,6 +131,9 @@ pub fn time_steps<T: Real, const D: usize, K: Kernel>(
             let mut fresh = false;
             let mut step = |scene: &mut Scene<T, D, K>| {
                 scene.sort_if_due();
+                if scene.exchange_particles(0.0)? {
+                    fresh = false;
+                }
                 let dt = rule.dt(scene);
                 integrator.step(scene, dt, &mut fresh)
             };

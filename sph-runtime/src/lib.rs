@@ -16,6 +16,7 @@ pub mod integrators;
 pub mod kernel;
 pub mod maths;
 pub mod neighbors;
+pub mod open_boundary;
 pub mod periodic;
 pub mod probes;
 pub mod scene;

@@ -24,17 +24,28 @@ pub fn fill_zero<X: Zero + Clone + Send>(v: &mut [X]) {
         .for_each(|x| *x = X::zero());
 }
 
-/// Slot `s` of `v` takes what slot `order[s]` held (a permutation); an unallocated field
-/// (of another length) is left as it is.
-pub fn permute<X: Copy + Send + Sync>(v: &mut Vec<X>, order: &[u32]) {
-    if v.len() != order.len() {
+/// The index that stands for a new particle in `gather`'s order: its values start at zero.
+pub const NEW: u32 = u32::MAX;
+
+/// Slot `s` of `v` takes what slot `order[s]` held (zero where `order[s]` is `NEW`), so `v`
+/// gets `order.len()` slots: a permutation reorders, a shorter list removes, `NEW` adds. A
+/// field of another length than the system's `n` particles (unallocated) is left as it
+/// is, and so is every field of an empty system unless `keep` (the plan allocates it).
+pub fn gather<X: Zero + Copy + Send + Sync>(v: &mut Vec<X>, order: &[u32], n: usize, keep: bool) {
+    if v.len() != n || (n == 0 && !keep) {
         return;
     }
     let from: &[X] = v;
     let gathered: Vec<X> = order
         .par_iter()
         .with_min_len(MIN_CHUNK)
-        .map(|&i| from[i as usize])
+        .map(|&i| {
+            if i == NEW {
+                X::zero()
+            } else {
+                from[i as usize]
+            }
+        })
         .collect();
     *v = gathered;
 }

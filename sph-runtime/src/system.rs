@@ -238,9 +238,10 @@ pub trait ParticleSystem<T: Real, const D: usize>: Send + Sync + 'static {
     fn drift(&mut self, dt: T);
     /// A low-storage Runge-Kutta stage on every integrated field, the position included.
     fn lsrk_stage(&mut self, a: T, b: T, dt: T);
-    /// Reorders the particles: slot `s` takes what slot `order[s]` held, in every
-    /// allocated per-particle field and integrator register (`order` is a permutation).
-    fn permute(&mut self, order: &[u32]);
+    /// Reorders, removes and adds particles: slot `s` takes what slot `order[s]` held (zero
+    /// where it is `storage::NEW`), in every allocated per-particle field and integrator
+    /// register; of an empty system, the fields in the mask `keep` get the new slots.
+    fn gather(&mut self, order: &[u32], keep: u64);
     fn max_speed(&self) -> T;
 
     fn field_index(name: &str) -> Option<usize> {

@@ -33,17 +33,20 @@ fn vtk_type<T: Real>() -> &'static str {
 
 /// One system at one time: points (z = 0 in 2D) and every allocated per-particle field;
 /// vectors have three components, matrices nine. Particles are written in creation order:
-/// storage slot s holds particle `creation[s]` (empty: slot s holds particle s; see
-/// `Scene::set_cell_sort`).
+/// storage slot s holds the particle of id `creation[s]` (empty: slot s holds particle s;
+/// see `Scene::set_cell_sort`), written by id; with `write_ids` (a system whose particles
+/// come and go) the ids are a point field `id`, so ParaView can follow a particle between
+/// frames of different counts.
 pub fn write_vtu<T: Real, const D: usize>(
     path: &Path,
     sys: &dyn DynSystem<T, D>,
     creation: &[u32],
+    write_ids: bool,
     time: f64,
 ) -> Result<()> {
     let n = sys.len();
     let slot_of: Vec<usize> = if creation.len() == n {
-        crate::storage::inverse(creation)
+        crate::scene::by_id(creation)
             .into_iter()
             .map(|s| s as usize)
             .collect()
@@ -68,6 +71,16 @@ pub fn write_vtu<T: Real, const D: usize>(
         s.push('\n');
     }
     s.push_str("</DataArray>\n</Points>\n<PointData>\n");
+    if write_ids {
+        s.push_str(
+            "<DataArray type=\"UInt32\" Name=\"id\" NumberOfComponents=\"1\" format=\"ascii\">\n",
+        );
+        for &slot in &slot_of {
+            let id = creation.get(slot).map_or(slot as u32, |&c| c);
+            let _ = write!(s, "{id} ");
+        }
+        s.push_str("\n</DataArray>\n");
+    }
     for (i, f) in sys.fields().iter().enumerate() {
         if !f.per_particle() || !sys.is_allocated(i) || f.role == crate::Role::Position {
             continue;

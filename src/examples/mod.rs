@@ -28,8 +28,10 @@ pub mod elastic_plate_2d;
 pub mod elliptic_drop_2d;
 pub mod hydrostatic_water_column_2d;
 pub mod lid_driven_cavity_2d;
+pub mod open_channel_2d;
 pub mod oscillating_beam_2d;
 pub mod oscillating_plate_2d;
+pub use open_channel_2d::{pipe_flow_2d, poiseuille_flow_2d};
 pub mod taylor_green_vortex_2d;
 
 use crate::Result;

@@ -10,6 +10,7 @@ pub mod falling_sphere;
 pub mod fluid;
 pub mod granular;
 pub mod granular_cases;
+pub mod open_channel;
 pub mod plate;
 pub mod structure;
 pub mod tank;

@@ -55,4 +55,8 @@ pub struct EdacFluid {
     /// Body force per unit mass.
     #[param(default = 0.0)]
     pub g: Vector,
+    /// An open boundary's references and characteristic sums, in a system of zone
+    /// particles (`open_boundary`); unallocated in the fluid itself.
+    #[include]
+    pub open: Characteristics,
 }

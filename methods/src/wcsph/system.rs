@@ -64,4 +64,8 @@ pub struct WcsphFluid {
     /// Body force per unit mass.
     #[param(default = 0.0)]
     pub g: Vector,
+    /// An open boundary's references and characteristic sums, in a system of zone
+    /// particles (`open_boundary`); unallocated in the fluid itself.
+    #[include]
+    pub open: Characteristics,
 }

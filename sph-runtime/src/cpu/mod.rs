@@ -50,8 +50,16 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
     ) -> Result<Advance> {
         if self.adaptive.is_none() {
             // Between steps: the adaptive integrator keeps per-particle registers of its
-            // own, so its scenes keep their order.
+            // own, so its scenes keep their order and their particles.
             scene.sort_if_due();
+            if scene.exchange_particles(t)? {
+                // The new particles have no derivatives yet (Verlet reuses the last ones).
+                self.fresh = false;
+            }
+        } else if scene.open_boundary_count() > 0 {
+            return crate::error::input(
+                "the adaptive integrator keeps per-particle registers across steps, so it cannot                  run open boundaries (their particles come and go): choose another integrator",
+            );
         }
         let start = Instant::now();
         if let Some(a) = self.adaptive.as_mut() {

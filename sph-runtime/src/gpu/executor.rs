@@ -136,6 +136,11 @@ impl DeviceScene {
                 "the adaptive integrator (dp54) runs on the CPU only: use --integrator ck2n54 on the GPU, or --backend cpu",
             );
         }
+        if scene.open_boundary_count() > 0 {
+            return input(
+                "open boundaries (particles that come and go) run on the CPU only so far: use --backend cpu",
+            );
+        }
         scene.prepare()?;
         let dev = &gpu.device;
         let max_binding = gpu.limits.max_storage_buffer_binding_size as usize;

@@ -52,7 +52,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             "Scene::permute takes a permutation of the {n} particles of `{}`",
             s.name
         );
-        s.system.permute(order);
+        s.system.gather(order, u64::MAX);
         s.creation.clear();
         s.grid_built = false;
         self.prepared = false;
@@ -81,7 +81,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 continue;
             }
             let order = order.to_vec();
-            s.system.permute(&order);
+            s.system.gather(&order, u64::MAX);
             s.creation = if s.creation.is_empty() {
                 order
             } else {
@@ -110,14 +110,23 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             .collect()
     }
 
-    /// Puts every sorted system's storage back in creation order (the end of a run).
+    /// Puts every sorted system's storage back in creation order (the end of a run): by
+    /// id, which for a system whose particles came and went keeps the ids it has.
     pub fn restore_creation_order(&mut self) {
         for s in &mut self.slots {
             if s.creation.is_empty() {
                 continue;
             }
-            s.system.permute(&crate::storage::inverse(&s.creation));
-            s.creation.clear();
+            let order = super::by_id(&s.creation);
+            s.system.gather(&order, u64::MAX);
+            s.creation = order.iter().map(|&i| s.creation[i as usize]).collect();
+            if s.creation
+                .iter()
+                .enumerate()
+                .all(|(i, &id)| id as usize == i)
+            {
+                s.creation.clear();
+            }
             s.grid_built = false;
         }
         self.steps_unsorted = 0;

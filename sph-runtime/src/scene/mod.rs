@@ -12,6 +12,7 @@
 mod cell_order;
 mod passes;
 mod plan;
+pub(crate) mod population;
 mod slot;
 mod smoothing;
 mod step_limits;
@@ -22,6 +23,7 @@ pub(crate) use cell_order::sort_due;
 pub use cell_order::DEFAULT_CELL_SORT;
 pub(crate) use passes::{downcast, mask_of};
 pub use passes::{PairPass, Pass, PassUsage, UpdatePass};
+pub use population::{by_id, MIN_CAPACITY};
 pub use slot::{DynSystem, Handle, Slot};
 pub(crate) use smoothing::{pair_kernel, pair_smoothing};
 pub(crate) use step_limits::least;
@@ -100,6 +102,8 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     /// `set_cell_sort`. `steps_unsorted` counts the steps since the last sort.
     pub(crate) cell_sort_every: usize,
     pub(crate) steps_unsorted: usize,
+    /// The open boundaries' zones (`Scene::add_open_boundary`).
+    pub(crate) open_boundaries: Vec<crate::open_boundary::OpenBoundary<D>>,
     pub(crate) prepared: bool,
 }
 
@@ -138,6 +142,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             energy_forms: Vec::new(),
             cell_sort_every: cell_order::DEFAULT_CELL_SORT,
             steps_unsorted: 0,
+            open_boundaries: Vec::new(),
             prepared: false,
         })
     }
@@ -159,6 +164,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
     /// Adds a system at the scene's smoothing length (`set_smoothing_length` gives it its
     /// own).
     pub fn add<S: ParticleSystem<T, D>>(&mut self, name: &str, system: S) -> Handle<S> {
+        let count = system.len();
         let mut grid = CellGrid::new(self.kernel.radius);
         if let Some(p) = &self.periodic {
             grid.set_periodic(p.clone());
@@ -175,6 +181,11 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             searched: false,
             initial_neighbors: Vec::new(),
             creation: Vec::new(),
+            next_id: count as u32,
+            initial_count: count,
+            capacity: None,
+            allocated: 0,
+            dynamic: false,
         });
         self.prepared = false;
         Handle {

@@ -27,6 +27,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         for s in &mut self.slots {
             s.used = 0;
             s.cleared = 0;
+            s.allocated = 0;
             s.searched = false;
         }
         self.size_grids();
@@ -106,6 +107,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 if !f.per_particle() || !(moves || state_used || s.used & (1 << i) != 0) {
                     continue;
                 }
+                s.allocated |= 1 << i;
                 if s.system.is_allocated(i) {
                     continue;
                 }
@@ -126,6 +128,8 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 s.system.allocate(i);
             }
         }
+        // The zones' references, as the first evaluation needs them.
+        self.write_references(0.0);
         self.pass_fields = self
             .passes
             .iter()

@@ -26,7 +26,7 @@ pub trait DynSystem<T: Real, const D: usize>: Send + Sync {
     fn kick(&mut self, dt: T);
     fn drift(&mut self, dt: T);
     fn lsrk_stage(&mut self, a: T, b: T, dt: T);
-    fn permute(&mut self, order: &[u32]);
+    fn gather(&mut self, order: &[u32], keep: u64);
     fn max_speed(&self) -> T;
 }
 
@@ -73,8 +73,8 @@ impl<T: Real, const D: usize, S: ParticleSystem<T, D>> DynSystem<T, D> for S {
     fn lsrk_stage(&mut self, a: T, b: T, dt: T) {
         ParticleSystem::lsrk_stage(self, a, b, dt)
     }
-    fn permute(&mut self, order: &[u32]) {
-        ParticleSystem::permute(self, order)
+    fn gather(&mut self, order: &[u32], keep: u64) {
+        ParticleSystem::gather(self, order, keep)
     }
     fn max_speed(&self) -> T {
         ParticleSystem::max_speed(self)
@@ -116,6 +116,16 @@ pub struct Slot<T: Real, const D: usize> {
     /// The particle each storage slot holds, by its index at creation (`add`), since the
     /// CPU sorted the storage by cell (`Scene::set_cell_sort`); empty: creation order.
     pub(crate) creation: Vec<u32>,
+    /// The id the next particle added to the system gets (`Scene::regather`).
+    pub(crate) next_id: u32,
+    /// The particle count at `add`, and the most the system may hold once its count
+    /// changes (`Scene::set_capacity`; `None`: the default).
+    pub(crate) initial_count: usize,
+    pub(crate) capacity: Option<usize>,
+    /// The per-particle fields the plan allocates (what new slots of an empty system get).
+    pub(crate) allocated: u64,
+    /// Particles have come or gone (open boundaries): ids are written with the output.
+    pub(crate) dynamic: bool,
 }
 
 impl<T: Real, const D: usize> Slot<T, D> {
@@ -147,15 +157,20 @@ impl<T: Real, const D: usize> Slot<T, D> {
             _ => None,
         }
     }
-    /// The index at creation of the particle in storage slot `i` (the same unless the
-    /// storage is sorted by cell, see `Scene::set_cell_sort`).
+    /// The id of the particle in storage slot `i`: its index at creation (the same as `i`
+    /// unless the storage is sorted by cell, see `Scene::set_cell_sort`, or particles came
+    /// and went, see `Scene::regather`).
     pub fn creation_index(&self, i: usize) -> usize {
         self.creation.get(i).map_or(i, |&c| c as usize)
     }
-    /// The particles by index at creation: slot `s` of storage holds particle
-    /// `creation_order()[s]`; empty while the storage is in creation order.
+    /// The particles by id: slot `s` of storage holds particle `creation_order()[s]`;
+    /// empty while the storage is in creation order.
     pub fn creation_order(&self) -> &[u32] {
         &self.creation
+    }
+    /// Whether particles of this system have come or gone during the run.
+    pub fn dynamic(&self) -> bool {
+        self.dynamic
     }
     pub fn moves(&self) -> bool {
         self.system

@@ -1,0 +1,6 @@
+//! See `sph::examples::open_channel_2d`: a 2D channel with an inflow and an outflow zone
+//! (the method of characteristics), no-slip walls; `--help` lists the flags.
+
+fn main() {
+    sph::examples::pipe_flow_2d::main();
+}

@@ -1,0 +1,387 @@
+//! A 2D channel with open ends: fluid between no-slip dummy-particle walls from x = 0 to
+//! x = L, an inflow zone behind x = 0 and an outflow zone beyond x = L (WCSPH, the method
+//! of characteristics). Two inflows:
+//!
+//! - `Inflow::Parabolic` (Poiseuille): the steady profile u(y) = 4 U y (W - y) / W^2 comes
+//!   in, against the pressure drop G = 8 nu U / W^2 per unit length that drives it (the
+//!   inflow's pressure reference G L, the outflow's 0); fluid starts on that steady state,
+//!   so what the run shows is whether the open ends keep it;
+//! - `Inflow::Uniform` (pipe flow): a uniform velocity U comes in; the fluid starts at U,
+//!   the walls slow it, and the profile develops towards the parabola of the same flow rate
+//!   (peak 1.5 U) while the mass in the channel settles.
+//!
+//! W = 1, rho0 = 1, c0 = 10 times the peak speed, the quintic spline at h = dp.
+
+use super::cases::{run_scene, RunOptions};
+use crate::callbacks::{Every, RunState};
+use crate::integrators::{RunStats, StepSize};
+use crate::methods::boundary::WallBoundary;
+use crate::methods::fluid::{
+    DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
+};
+use crate::methods::open_boundary::add_wcsph_with_open_boundaries;
+use crate::methods::wcsph::WcsphFluid;
+use crate::open_boundary::{BoundaryZone, Reference, ZoneKind};
+use crate::{input, Kernel, Real, Result, Scene, Vector};
+
+pub const WIDTH: f64 = 1.0;
+pub const RHO0: f64 = 1.0;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Inflow {
+    /// The steady Poiseuille profile of peak U.
+    Parabolic,
+    /// A uniform velocity U.
+    Uniform,
+}
+
+#[derive(Clone, Debug)]
+pub struct OpenChannelSetup {
+    pub inflow: Inflow,
+    /// Fluid particles across the width (the resolution).
+    pub particles_across: usize,
+    /// The inflow's speed U (the peak of the parabola, or the uniform velocity).
+    pub speed: f64,
+    /// U W / nu.
+    pub reynolds: f64,
+    /// The channel's length L in widths.
+    pub length: f64,
+    pub smoothing_factor: f64,
+    /// Summation density (the default: the particles' crowding shows in the pressure) or
+    /// the continuity equation.
+    pub density: DensityModel,
+    /// Density diffusion coefficient (Molteni-Colagrossi; with the continuity equation).
+    pub delta: f64,
+    /// The most fluid particles the run may hold (0: twice the initial count).
+    pub capacity: usize,
+}
+
+impl OpenChannelSetup {
+    pub fn new(inflow: Inflow, particles_across: usize) -> Self {
+        OpenChannelSetup {
+            inflow,
+            particles_across,
+            speed: 1.0,
+            reynolds: 10.0,
+            length: 2.0,
+            smoothing_factor: 1.0,
+            density: DensityModel::Summation,
+            delta: 0.1,
+            capacity: 0,
+        }
+    }
+    pub fn spacing(&self) -> f64 {
+        WIDTH / self.particles_across as f64
+    }
+    pub fn nu(&self) -> f64 {
+        self.speed * WIDTH / self.reynolds
+    }
+    /// The peak speed: U, or 1.5 U once a uniform inflow has developed.
+    pub fn peak_speed(&self) -> f64 {
+        match self.inflow {
+            Inflow::Parabolic => self.speed,
+            Inflow::Uniform => 1.5 * self.speed,
+        }
+    }
+    pub fn sound_speed(&self) -> f64 {
+        10.0 * self.peak_speed()
+    }
+    /// The pressure gradient of the developed flow: G = 8 nu U_peak / W^2 (times rho0).
+    pub fn pressure_gradient(&self) -> f64 {
+        8.0 * self.nu() * self.peak_speed() / (WIDTH * WIDTH) * RHO0
+    }
+    /// The developed (Poiseuille) velocity at height y.
+    pub fn developed_velocity(&self, y: f64) -> f64 {
+        4.0 * self.peak_speed() * y * (WIDTH - y) / (WIDTH * WIDTH)
+    }
+    /// The inflow's velocity at height y.
+    pub fn inflow_velocity(&self, y: f64) -> f64 {
+        match self.inflow {
+            Inflow::Parabolic => self.developed_velocity(y),
+            Inflow::Uniform => self.speed,
+        }
+    }
+    /// The flow rate per unit depth the inflow brings: 2/3 U W, or U W.
+    pub fn flow_rate(&self) -> f64 {
+        match self.inflow {
+            Inflow::Parabolic => 2.0 / 3.0 * self.speed * WIDTH,
+            Inflow::Uniform => self.speed * WIDTH,
+        }
+    }
+    /// A flow-through time L / U_mean.
+    pub fn flow_through_time(&self) -> f64 {
+        self.length * WIDTH * WIDTH / self.flow_rate()
+    }
+    /// The end by default: three flow-through times (and at least nu t / W^2 = 0.5, the
+    /// viscous time a profile takes to settle).
+    pub fn default_end_time(&self) -> f64 {
+        (3.0 * self.flow_through_time()).max(0.5 * WIDTH * WIDTH / self.nu())
+    }
+
+    pub fn build<T: Real, K: Kernel>(&self) -> Result<OpenChannelScene<T, K>> {
+        if self.particles_across < 4 {
+            return input(format!(
+                "--particles-across must be at least 4, got {}",
+                self.particles_across
+            ));
+        }
+        for (name, v) in [
+            ("speed", self.speed),
+            ("Reynolds number", self.reynolds),
+            ("length", self.length),
+            ("smoothing length factor", self.smoothing_factor),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return input(format!("the {name} must be positive, got {v}"));
+            }
+        }
+        let dp = self.spacing();
+        let h = self.smoothing_factor * dp;
+        let radius = K::SUPPORT * h;
+        let ny = self.particles_across;
+        let nx = (self.length * WIDTH / dp).round() as usize;
+        let length = nx as f64 * dp;
+        // A zone at least one support deep, so the fluid at the face sees a full support.
+        let layers = (radius / dp).ceil() as usize + 1;
+        let depth = layers as f64 * dp;
+        let at = |i: i64, j: i64| {
+            Vector::<T, 2>::new(T::of((i as f64 + 0.5) * dp), T::of((j as f64 + 0.5) * dp))
+        };
+        let lattice = |i0: i64, i1: i64, j0: i64, j1: i64| -> Vec<Vector<T, 2>> {
+            (j0..j1)
+                .flat_map(|j| (i0..i1).map(move |i| at(i, j)))
+                .collect()
+        };
+        let (nx, ny_i, l) = (nx as i64, ny as i64, layers as i64);
+        let fluid_x = lattice(0, nx, 0, ny_i);
+        let inflow_x = lattice(-l, 0, 0, ny_i);
+        let outflow_x = lattice(nx, nx + l, 0, ny_i);
+        let mut wall_x = lattice(-l, nx + l, -l, 0);
+        wall_x.extend(lattice(-l, nx + l, ny_i, ny_i + l));
+
+        let c0 = self.sound_speed();
+        let g = self.pressure_gradient();
+        let mut scene = Scene::<T, 2, K>::new(h)?;
+        let mut wall = WallBoundary::<T, 2>::new(wall_x);
+        wall.m = vec![T::of(RHO0 * dp * dp); wall.x.len()];
+        wall.v_wall = vec![Vector::zeros(); wall.x.len()];
+        wall.rho0 = T::of(RHO0);
+        wall.c0 = T::of(c0);
+        wall.gamma = T::one();
+        let w = scene.add("wall", wall);
+
+        // The initial pressure and the inflow's reference: the developed flow's drop, G
+        // per unit length to 0 at the outflow (the pipe's entrance adds a little more).
+        let p_at = |x: f64| g * (length - x);
+        let fluid_like = |x: Vec<Vector<T, 2>>| {
+            let mut f = WcsphFluid::<T, 2>::new(x);
+            f.v = f
+                .x
+                .iter()
+                .map(|p| Vector::<T, 2>::new(T::of(self.inflow_velocity(p[1].f64())), T::zero()))
+                .collect();
+            f.rho =
+                f.x.iter()
+                    .map(|p| T::of(RHO0 + p_at(p[0].f64().clamp(0.0, length)) / (c0 * c0)))
+                    .collect();
+            f.m = vec![T::of(RHO0 * dp * dp); f.x.len()];
+            f.rho0 = T::of(RHO0);
+            f.c0 = T::of(c0);
+            f.gamma = T::one();
+            f.nu = T::of(self.nu());
+            f.delta = T::of(self.delta);
+            f.flow_direction = Vector::<T, 2>::new(T::one(), T::zero());
+            f
+        };
+        let terms = FluidTerms {
+            scheme: Scheme::Wcsph,
+            density: self.density,
+            diffusion: DensityDiffusion::MolteniColagrossi.unless_zero(self.delta),
+            artificial_viscosity: false,
+            viscosity: PhysicalViscosity::Adami,
+            transport_velocity: false,
+            average_pressure: false,
+            no_slip: true,
+            gravity: false,
+        };
+        let fluid = scene.add("fluid", fluid_like(fluid_x));
+        let inflow = scene.add("inflow", fluid_like(inflow_x));
+        let outflow = scene.add("outflow", fluid_like(outflow_x));
+        let zones = [(inflow, ZoneKind::Inflow), (outflow, ZoneKind::Outflow)];
+        add_wcsph_with_open_boundaries(&mut scene, fluid, Some(w), &zones, &terms);
+
+        let (p_in, p_out) = (p_at(0.0), 0.0);
+        let s = self.clone();
+        let velocity = move |x: &[f64; 2], _t: f64| [s.inflow_velocity(x[1]), 0.0];
+        let references = |p: f64| {
+            vec![
+                Reference::Vector("v_ref", Box::new(velocity.clone()) as _),
+                Reference::Scalar("p_ref", Box::new(move |_: &[f64; 2], _| p) as _),
+                Reference::Scalar(
+                    "rho_ref",
+                    Box::new(move |_: &[f64; 2], _| RHO0 + p / (c0 * c0)) as _,
+                ),
+            ]
+        };
+        let inflow_zone = BoundaryZone::new(
+            ZoneKind::Inflow,
+            [[0.0, 0.0], [0.0, WIDTH]],
+            [1.0, 0.0],
+            depth,
+        )?;
+        let outflow_zone = BoundaryZone::new(
+            ZoneKind::Outflow,
+            [[length, 0.0], [length, WIDTH]],
+            [-1.0, 0.0],
+            depth,
+        )?;
+        scene.add_open_boundary(
+            inflow_zone,
+            inflow.index,
+            fluid.index,
+            references(p_in),
+            "m",
+        )?;
+        scene.add_open_boundary(
+            outflow_zone,
+            outflow.index,
+            fluid.index,
+            references(p_out),
+            "m",
+        )?;
+        if self.capacity > 0 {
+            scene.set_capacity(fluid.index, self.capacity);
+        }
+        scene.prepare()?;
+        Ok(OpenChannelScene {
+            scene,
+            fluid: fluid.index,
+            length,
+            setup: self.clone(),
+        })
+    }
+}
+
+pub struct OpenChannelScene<T: Real, K: Kernel> {
+    pub scene: Scene<T, 2, K>,
+    pub fluid: usize,
+    /// The fluid's length along x (the lattice's: L rounded to whole spacings).
+    pub length: f64,
+    pub setup: OpenChannelSetup,
+}
+
+/// What the channel holds at one time.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ChannelSample {
+    pub t: f64,
+    pub fluid_particles: usize,
+    /// The mass in the channel (the fluid's), and what came in and went out so far.
+    pub mass: f64,
+    pub mass_in: f64,
+    pub mass_out: f64,
+    /// The mean u of the fluid in the middle half of the channel, and in its last quarter.
+    pub mean_u_middle: f64,
+    pub mean_u_outlet: f64,
+}
+
+impl<T: Real, K: Kernel> OpenChannelScene<T, K> {
+    /// (x, y, u) of every fluid particle.
+    pub fn particles(&self) -> Vec<(f64, f64, f64)> {
+        particles(&self.scene, self.fluid)
+    }
+
+    /// The relative L2 error of u against the developed profile, over the fluid in
+    /// x0 <= x < x1.
+    pub fn velocity_l2_error(&self, x0: f64, x1: f64) -> f64 {
+        let (mut num, mut den) = (0.0, 0.0);
+        for (x, y, u) in self.particles() {
+            if x < x0 || x >= x1 {
+                continue;
+            }
+            let e = self.setup.developed_velocity(y);
+            num += (u - e) * (u - e);
+            den += e * e;
+        }
+        (num / den).sqrt()
+    }
+
+    pub fn sample(&self, t: f64) -> ChannelSample {
+        sample(&self.scene, self.fluid, self.length, t)
+    }
+}
+
+fn particles<T: Real, K: Kernel>(scene: &Scene<T, 2, K>, fluid: usize) -> Vec<(f64, f64, f64)> {
+    let x = scene.positions(fluid);
+    let v = scene.field(fluid, "v").expect("a fluid has a velocity");
+    x.iter()
+        .enumerate()
+        .map(|(i, p)| (p[0].f64(), p[1].f64(), v.get(i, 0).f64()))
+        .collect()
+}
+
+fn sample<T: Real, K: Kernel>(
+    scene: &Scene<T, 2, K>,
+    fluid: usize,
+    length: f64,
+    t: f64,
+) -> ChannelSample {
+    let m = scene.field(fluid, "m").expect("a fluid has masses");
+    let mass = (0..m.len()).map(|i| m.get(i, 0).f64()).sum();
+    let (mut mass_in, mut mass_out) = (0.0, 0.0);
+    for b in 0..scene.open_boundary_count() {
+        let f = scene.flux(b);
+        mass_in += f.mass_in;
+        mass_out += f.mass_out;
+    }
+    let mean = |x0: f64, x1: f64| {
+        let u: Vec<f64> = particles(scene, fluid)
+            .into_iter()
+            .filter(|p| p.0 >= x0 && p.0 < x1)
+            .map(|p| p.2)
+            .collect();
+        u.iter().sum::<f64>() / u.len().max(1) as f64
+    };
+    ChannelSample {
+        t,
+        fluid_particles: m.len(),
+        mass,
+        mass_in,
+        mass_out,
+        mean_u_middle: mean(0.25 * length, 0.75 * length),
+        mean_u_outlet: mean(0.75 * length, length),
+    }
+}
+
+pub struct OpenChannelResult<T: Real, K: Kernel> {
+    pub channel: OpenChannelScene<T, K>,
+    pub stats: RunStats,
+    /// 100 samples over the run, the first at t = 0.
+    pub history: Vec<ChannelSample>,
+}
+
+pub fn run_open_channel<T: Real, K: Kernel>(
+    setup: &OpenChannelSetup,
+    opts: &RunOptions,
+) -> Result<OpenChannelResult<T, K>> {
+    let mut channel = setup.build::<T, K>()?;
+    let (fluid, length) = (channel.fluid, channel.length);
+    let mut history = vec![channel.sample(0.0)];
+    let mut probe = Every::new(
+        opts.t_end / 100.0,
+        |scene: &Scene<T, 2, K>, st: &RunState| {
+            history.push(sample(scene, fluid, length, st.t));
+            Ok(())
+        },
+    );
+    let stats = run_scene(
+        &mut channel.scene,
+        opts,
+        StepSize::cfl(opts.cfl),
+        &mut probe,
+    )?;
+    Ok(OpenChannelResult {
+        channel,
+        stats,
+        history,
+    })
+}

@@ -1,0 +1,211 @@
+//! Open boundaries (CPU): particles that cross the zones' faces move between the zones and
+//! the fluid without duplicates, the same for any thread count; the channel's mass
+//! balances; the Poiseuille profile holds at coarse resolution; a system that outgrows its
+//! capacity stops with an error that says what to give it; the GPU refuses the scene.
+
+mod common;
+
+use sph::integrators::{Backend, Integrator};
+use sph::methods::kernels::QuinticSpline;
+use sph::scenes::cases::RunOptions;
+use sph::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
+
+fn options(t_end: f64, vtk: Option<std::path::PathBuf>) -> RunOptions {
+    RunOptions {
+        t_end,
+        integrator: Integrator::CarpenterKennedy2N54,
+        cfl: Integrator::CarpenterKennedy2N54.default_cfl(),
+        vtk: vtk.map(|d| (d, t_end / 4.0)),
+        quiet: true,
+        backend: Backend::Cpu,
+        wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
+    }
+}
+
+fn pool(threads: usize) -> sph::rayon_pool::ThreadPool {
+    sph::rayon_pool::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap()
+}
+
+/// A pipe at 8 particles across run for 1.5 flow-through times: every particle that came in
+/// or went out is accounted for, no two fluid particles coincide, ids are unique, every
+/// zone particle is inside its zone, and the VTK output carries the ids.
+#[test]
+fn particles_cross_the_faces_once_and_are_counted() {
+    let dir = std::env::temp_dir().join(format!("sph-open-{}", std::process::id()));
+    let setup = OpenChannelSetup::new(Inflow::Uniform, 8);
+    let t_end = 1.5 * setup.flow_through_time();
+    let r =
+        run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, Some(dir.clone()))).unwrap();
+    let c = &r.channel;
+    let scene = &c.scene;
+    let initial = r.history[0].fluid_particles as i64;
+    let (inflow, outflow) = (scene.flux(0), scene.flux(1));
+    assert!(
+        inflow.particles_in > 100 && outflow.particles_out > 100,
+        "too few crossings to test: {inflow:?}, {outflow:?}"
+    );
+    let expected = initial + (inflow.particles_in + outflow.particles_in) as i64
+        - (inflow.particles_out + outflow.particles_out) as i64;
+    let fluid = scene.positions(c.fluid);
+    assert_eq!(
+        fluid.len() as i64,
+        expected,
+        "fluid count against the fluxes"
+    );
+    // The inflow zone refills: it keeps its count; the outflow zone's own changes only by
+    // what it took in and removed.
+    let zone_count = |name: &str| scene.positions(scene.index_of(name).unwrap()).len();
+    assert_eq!(
+        zone_count("inflow"),
+        8 * 4,
+        "the inflow zone keeps its layers"
+    );
+    // No duplicates: the closest two fluid particles stay apart.
+    let dp = setup.spacing();
+    let mut closest = f64::INFINITY;
+    for i in 0..fluid.len() {
+        for j in 0..i {
+            closest = closest.min((fluid[i] - fluid[j]).norm());
+        }
+    }
+    assert!(
+        closest > 0.3 * dp,
+        "two fluid particles {closest:.3e} apart (dp {dp})"
+    );
+    for name in ["fluid", "inflow", "outflow"] {
+        let ids = scene.ids(scene.index_of(name).unwrap());
+        let mut sorted = ids.clone();
+        sorted.sort_unstable();
+        sorted.dedup();
+        assert_eq!(sorted.len(), ids.len(), "ids of `{name}` repeat");
+        assert!(
+            ids.windows(2).all(|w| w[0] < w[1]),
+            "`{name}` ends in id order"
+        );
+    }
+    let fluid_file = std::fs::read_to_string(dir.join("fluid_0004.vtu")).unwrap();
+    assert!(
+        fluid_file.contains("Name=\"id\""),
+        "the VTK output has the ids"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+    // The particles in the channel are in it: the fluid between the faces (up to a step's
+    // travel), within the walls' layers.
+    for p in fluid {
+        assert!(
+            p[0] > -0.5 * dp && p[0] < c.length + 0.5 * dp,
+            "a fluid particle outside the channel at {p:?}"
+        );
+        assert!(
+            p[1] > -dp && p[1] < WIDTH + dp,
+            "a fluid particle in a wall at {p:?}"
+        );
+    }
+}
+
+/// The exchange runs in storage order: one thread and two give the same particles, bit for bit.
+#[test]
+fn open_boundaries_give_the_same_bits_for_any_thread_count() {
+    let setup = OpenChannelSetup::new(Inflow::Uniform, 8);
+    let t_end = 0.5 * setup.flow_through_time();
+    let run = |threads: usize| {
+        pool(threads).install(|| {
+            let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None)).unwrap();
+            let s = &r.channel.scene;
+            (
+                s.ids(r.channel.fluid),
+                s.positions(r.channel.fluid).to_vec(),
+            )
+        })
+    };
+    let (one, two) = (run(1), run(2));
+    assert!(one.1.len() > 8 * 16, "the fluid kept its particles");
+    assert_eq!(one.0, two.0, "the same particles");
+    assert_eq!(one.1, two.1, "the same positions");
+}
+
+/// Poiseuille flow at 10 particles across (f64, the quintic spline at h = dp): the steady
+/// parabola in, the pressure drop, the profile held across the middle half within 8 % (L2;
+/// measured 6.3 %, 3.5 % at 20 across), the flow rate within 7 % (measured -5.4 %) and the
+/// mass in and out over the last third equal within 2 % (measured 0.0 %).
+#[test]
+fn the_poiseuille_profile_and_the_mass_balance_hold() {
+    let setup = OpenChannelSetup::new(Inflow::Parabolic, 10);
+    let r =
+        run_open_channel::<f64, QuinticSpline>(&setup, &options(setup.default_end_time(), None))
+            .unwrap();
+    let c = &r.channel;
+    let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
+    assert!(l2 < 0.08, "velocity L2 error {:.2} %", l2 * 100.0);
+    let end = *r.history.last().unwrap();
+    let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
+    assert!(rate.abs() < 0.07, "flow rate off by {:.2} %", rate * 100.0);
+    let third = r.history[r.history.len() * 2 / 3];
+    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
+    assert!(
+        (came - went).abs() < 0.02 * came,
+        "over the last third {came} came in, {went} went out"
+    );
+}
+
+/// The pipe (uniform inflow) at 10 across, three flow-through times: the mass in the
+/// channel settles (in and out over the last third within 3 %; measured 0.0 %) and the
+/// inflow brings the flow rate it names within 8 % (measured 4 % low: the characteristic
+/// inflow lets pressure waves through, so its velocity is not imposed exactly).
+#[test]
+fn the_pipe_flow_mass_settles() {
+    let setup = OpenChannelSetup::new(Inflow::Uniform, 10);
+    let t_end = 3.0 * setup.flow_through_time();
+    let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None)).unwrap();
+    let end = *r.history.last().unwrap();
+    let third = r.history[r.history.len() * 2 / 3];
+    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
+    assert!(
+        (came - went).abs() < 0.03 * came,
+        "over the last third {came} came in, {went} went out"
+    );
+    let rate = came / (end.t - third.t) / (sph::scenes::open_channel::RHO0 * setup.flow_rate());
+    assert!(
+        (rate - 1.0).abs() < 0.08,
+        "the inflow brought {rate:.3} of its flow rate"
+    );
+}
+
+/// A fluid that may hold no more particles than it starts with stops at the first that
+/// comes in, naming the system and a capacity to give it.
+#[test]
+fn a_system_past_its_capacity_stops_with_its_error() {
+    let mut setup = OpenChannelSetup::new(Inflow::Uniform, 8);
+    let count = 8 * 16; // the fluid's particles at the start (L = 2 W)
+    setup.capacity = count;
+    let e = run_open_channel::<f64, QuinticSpline>(&setup, &options(0.5, None))
+        .err()
+        .expect("the fluid outgrows its capacity");
+    let m = e.to_string();
+    assert!(
+        m.contains("`fluid`")
+            && m.contains(&format!("capacity is {count}"))
+            && m.contains("set_capacity"),
+        "{m}"
+    );
+}
+
+/// The GPU runs no open boundaries yet, and says so.
+#[test]
+fn the_gpu_refuses_open_boundaries() {
+    if !common::gpu_available() {
+        return;
+    }
+    let setup = OpenChannelSetup::new(Inflow::Uniform, 8);
+    let mut opts = options(0.1, None);
+    opts.backend = Backend::Gpu;
+    let e = run_open_channel::<f32, QuinticSpline>(&setup, &opts)
+        .err()
+        .expect("the GPU refuses");
+    assert!(e.to_string().contains("--backend cpu"), "{e}");
+}
