@@ -6,6 +6,7 @@ use crate::boundary::*;
 use crate::dem::*;
 use crate::edac::*;
 use crate::fluid::*;
+use crate::open_boundary::*;
 use crate::tlsph::*;
 use crate::wcsph::*;
 use sph::TermInfo;
@@ -56,6 +57,14 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
                 AdamiPressureExtrapolation::info(),
                 AdamiVelocitySums::info(),
                 NoSlipWallVelocity::info(),
+            ],
+        ),
+        (
+            "open_boundary",
+            vec![
+                CharacteristicSums::info(),
+                InflowCharacteristics::info(),
+                OutflowCharacteristics::info(),
             ],
         ),
         (

@@ -78,10 +78,25 @@ fn A_nu(i: u32) -> Real { let o = A_meta[19u]; return Real(A_data[o + 0u]); }
 fn A_p_tv(i: u32) -> Real { let o = A_meta[20u]; return Real(A_data[o + 0u]); }
 fn A_tv_time(i: u32) -> Real { let o = A_meta[21u]; return Real(A_data[o + 0u]); }
 fn A_g(i: u32) -> VecN { let o = A_meta[22u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[23u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[23u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[24u] + 1u * i; A_data[o + 0u] = v; }
+fn A_rho_ref(i: u32) -> Real { let o = A_meta[23u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_rho_ref(i: u32, v: Real) { let o = A_meta[23u] + 1u * i; A_data[o + 0u] = v; }
+fn A_p_ref(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_p_ref(i: u32, v: Real) { let o = A_meta[24u] + 1u * i; A_data[o + 0u] = v; }
+fn A_v_ref(i: u32) -> VecN { let o = A_meta[25u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_v_ref(i: u32, v: VecN) { let o = A_meta[25u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_j1(i: u32) -> Real { let o = A_meta[26u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_j1(i: u32, v: Real) { let o = A_meta[26u] + 1u * i; A_data[o + 0u] = v; }
+fn A_j2(i: u32) -> Real { let o = A_meta[27u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_j2(i: u32, v: Real) { let o = A_meta[27u] + 1u * i; A_data[o + 0u] = v; }
+fn A_j3(i: u32) -> Real { let o = A_meta[28u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_j3(i: u32, v: Real) { let o = A_meta[28u] + 1u * i; A_data[o + 0u] = v; }
+fn A_j_w(i: u32) -> Real { let o = A_meta[29u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_j_w(i: u32, v: Real) { let o = A_meta[29u] + 1u * i; A_data[o + 0u] = v; }
+fn A_flow_direction(i: u32) -> VecN { let o = A_meta[30u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[31u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[31u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[32u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[32u] + 1u * i; A_data[o + 0u] = v; }
 fn update_renormalised_density_gradient(i: u32) {
     A_set_grad_rho(i, (inverse_or_identity(A_correction(i)) * A_grad_rho_raw(i)));
 }

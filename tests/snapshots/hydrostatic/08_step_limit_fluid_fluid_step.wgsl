@@ -78,8 +78,16 @@ fn A_nu(i: u32) -> Real { let o = A_meta[19u]; return Real(A_data[o + 0u]); }
 fn A_p_tv(i: u32) -> Real { let o = A_meta[20u]; return Real(A_data[o + 0u]); }
 fn A_tv_time(i: u32) -> Real { let o = A_meta[21u]; return Real(A_data[o + 0u]); }
 fn A_g(i: u32) -> VecN { let o = A_meta[22u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[23u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_rho_ref(i: u32) -> Real { let o = A_meta[23u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_p_ref(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_v_ref(i: u32) -> VecN { let o = A_meta[25u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_j1(i: u32) -> Real { let o = A_meta[26u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_j2(i: u32) -> Real { let o = A_meta[27u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_j3(i: u32) -> Real { let o = A_meta[28u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_j_w(i: u32) -> Real { let o = A_meta[29u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_flow_direction(i: u32) -> VecN { let o = A_meta[30u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[31u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[32u] + 1u * i; return Real(A_data[o + 0u]); }
 fn body_force_step(l_h: Real, l_g: VecN, l_otherwise: Real) -> Real {
     let l_magnitude = length(l_g);
     return select(l_otherwise, (0.25 * sqrt((l_h / l_magnitude))), (l_magnitude > 0.0));

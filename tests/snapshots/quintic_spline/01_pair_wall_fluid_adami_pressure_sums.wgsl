@@ -111,8 +111,16 @@ fn B_nu(i: u32) -> Real { let o = B_meta[19u]; return Real(B_data[o + 0u]); }
 fn B_p_tv(i: u32) -> Real { let o = B_meta[20u]; return Real(B_data[o + 0u]); }
 fn B_tv_time(i: u32) -> Real { let o = B_meta[21u]; return Real(B_data[o + 0u]); }
 fn B_g(i: u32) -> VecN { let o = B_meta[22u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_d_v(i: u32) -> VecN { let o = B_meta[23u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_d_rho(i: u32) -> Real { let o = B_meta[24u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_rho_ref(i: u32) -> Real { let o = B_meta[23u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_p_ref(i: u32) -> Real { let o = B_meta[24u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_v_ref(i: u32) -> VecN { let o = B_meta[25u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_j1(i: u32) -> Real { let o = B_meta[26u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_j2(i: u32) -> Real { let o = B_meta[27u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_j3(i: u32) -> Real { let o = B_meta[28u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_j_w(i: u32) -> Real { let o = B_meta[29u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_flow_direction(i: u32) -> VecN { let o = B_meta[30u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_d_v(i: u32) -> VecN { let o = B_meta[31u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_d_rho(i: u32) -> Real { let o = B_meta[32u] + 1u * i; return Real(B_data[o + 0u]); }
 struct AccA { rho: Real, p: Real, sum_w: Real, sum_pw: Real, sum_rho_r_w: VecN, v: VecN, sum_vw: VecN }
 fn quintic_spline_shape(l_q: Real) -> Real {
     return ((powi(dsl_max((3.0 - l_q), 0.0), 5) - (6.0 * powi(dsl_max((2.0 - l_q), 0.0), 5))) + (15.0 * powi(dsl_max((1.0 - l_q), 0.0), 5)));
