@@ -6,6 +6,7 @@
 mod common;
 
 use sph::integrators::{Backend, Integrator};
+use sph::methods::fluid::Scheme;
 use sph::methods::kernels::QuinticSpline;
 use sph::scenes::cases::RunOptions;
 use sph::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
@@ -130,27 +131,43 @@ fn open_boundaries_give_the_same_bits_for_any_thread_count() {
 }
 
 /// Poiseuille flow at 10 particles across (f64, the quintic spline at h = dp): the steady
-/// parabola in, the pressure drop, the profile held across the middle half within 8 % (L2;
-/// measured 6.3 %, 3.5 % at 20 across), the flow rate within 7 % (measured -5.4 %) and the
-/// mass in and out over the last third equal within 2 % (measured 0.0 %).
-#[test]
-fn the_poiseuille_profile_and_the_mass_balance_hold() {
-    let setup = OpenChannelSetup::new(Inflow::Parabolic, 10);
+/// parabola in, the pressure drop, over the last third of nu t / W^2 = 0.9: the profile held
+/// across the middle half (L2), the flow rate there, and the mass in and out equal.
+fn poiseuille(scheme: Scheme, l2_bound: f64, rate_bound: f64, balance_bound: f64) {
+    let mut setup = OpenChannelSetup::new(Inflow::Parabolic, 10);
+    setup.scheme = scheme;
     let r =
         run_open_channel::<f64, QuinticSpline>(&setup, &options(setup.default_end_time(), None))
             .unwrap();
     let c = &r.channel;
     let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
-    assert!(l2 < 0.08, "velocity L2 error {:.2} %", l2 * 100.0);
+    assert!(l2 < l2_bound, "velocity L2 error {:.2} %", l2 * 100.0);
     let end = *r.history.last().unwrap();
     let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
-    assert!(rate.abs() < 0.07, "flow rate off by {:.2} %", rate * 100.0);
+    assert!(
+        rate.abs() < rate_bound,
+        "flow rate off by {:.2} %",
+        rate * 100.0
+    );
     let third = r.history[r.history.len() * 2 / 3];
     let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
     assert!(
-        (came - went).abs() < 0.02 * came,
+        (came - went).abs() < balance_bound * came,
         "over the last third {came} came in, {went} went out"
     );
+}
+
+/// WCSPH (summation density): measured L2 6.3 % (3.5 % at 20 across), flow rate -5.4 %,
+/// mass in and out equal (0.0 %).
+#[test]
+fn the_poiseuille_profile_and_the_mass_balance_hold_in_wcsph() {
+    poiseuille(Scheme::Wcsph, 0.08, 0.07, 0.02);
+}
+
+/// EDAC: measured L2 6.6 %, flow rate -6.8 %, mass 3.1 % more out than in.
+#[test]
+fn the_poiseuille_profile_and_the_mass_balance_hold_in_edac() {
+    poiseuille(Scheme::Edac, 0.08, 0.08, 0.04);
 }
 
 /// The pipe (uniform inflow) at 10 across, three flow-through times: the mass in the

@@ -28,17 +28,14 @@ pub enum ZoneKind {
     Outflow,
 }
 
+/// A function of a zone particle's position and the time.
+pub type Of<const D: usize, V> = Box<dyn Fn(&[f64; D], f64) -> V + Send + Sync>;
+
 /// A reference of the boundary model, written into a field of every zone particle at each
 /// step boundary: a function of the particle's position and the time.
 pub enum Reference<const D: usize> {
-    Scalar(
-        &'static str,
-        Box<dyn Fn(&[f64; D], f64) -> f64 + Send + Sync>,
-    ),
-    Vector(
-        &'static str,
-        Box<dyn Fn(&[f64; D], f64) -> [f64; D] + Send + Sync>,
-    ),
+    Scalar(&'static str, Of<D, f64>),
+    Vector(&'static str, Of<D, [f64; D]>),
 }
 
 /// The geometry of a zone: its face, through `origin` and spanned by `edges` (D - 1 of
@@ -76,7 +73,7 @@ impl<const D: usize> BoundaryZone<D> {
         let normal = inward.map(|c| c / norm);
         for e in &edges {
             let length = dot(e, e).sqrt();
-            if !(length > 0.0) {
+            if length == 0.0 || length.is_nan() {
                 return input(format!(
                     "a boundary zone's face {face:?} has corners that coincide: give distinct corners"
                 ));

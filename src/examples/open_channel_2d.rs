@@ -7,7 +7,7 @@
 
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::RunArgs;
-use crate::methods::fluid::DensityModel;
+use crate::methods::fluid::{DensityModel, Scheme};
 use crate::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
 use crate::{Kernel, Real, Result};
 use clap::Parser;
@@ -24,7 +24,10 @@ pub struct ChannelArgs {
     /// The channel's length in widths.
     #[arg(long, default_value_t = 2.0)]
     pub length: f64,
-    /// The fluid's density: summation (the kernel sum) or continuity.
+    /// The fluid's scheme: WCSPH or EDAC.
+    #[arg(long, value_parser = crate::cli::named::<Scheme>(), default_value = "wcsph")]
+    pub scheme: Scheme,
+    /// WCSPH's density: summation (the kernel sum) or continuity.
     #[arg(long, value_parser = crate::cli::named::<DensityModel>(), default_value = "summation")]
     pub density: DensityModel,
     /// Density diffusion coefficient (Molteni-Colagrossi, with --density continuity; 0: none).
@@ -48,6 +51,7 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     setup.length = cli.length;
     setup.delta = cli.delta;
     setup.density = cli.density;
+    setup.scheme = cli.scheme;
     setup.capacity = cli.capacity.unwrap_or(0);
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let out = a.out_or(name);
@@ -65,6 +69,10 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
         setup.particles_across.to_string(),
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
+    settings.insert(
+        "scheme".into(),
+        format!("{:?}", setup.scheme).to_lowercase(),
+    );
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;
     let r = a

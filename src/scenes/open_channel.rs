@@ -10,22 +10,29 @@
 //!   the walls slow it, and the profile develops towards the parabola of the same flow rate
 //!   (peak 1.5 U) while the mass in the channel settles.
 //!
-//! W = 1, rho0 = 1, c0 = 10 times the peak speed, the quintic spline at h = dp.
+//! W = 1, rho0 = 1, c0 = 10 times the peak speed, the quintic spline at h = dp; WCSPH
+//! (summation density, by default) or EDAC, Adami's viscosity and no-slip walls.
 
 use super::cases::{run_scene, RunOptions};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::boundary::WallBoundary;
+use crate::methods::edac::EdacFluid;
+use crate::methods::fluid::alpha_viscosity;
 use crate::methods::fluid::{
     DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
 };
-use crate::methods::open_boundary::add_wcsph_with_open_boundaries;
+use crate::methods::open_boundary::{
+    add_edac_with_open_boundaries, add_wcsph_with_open_boundaries,
+};
 use crate::methods::wcsph::WcsphFluid;
 use crate::open_boundary::{BoundaryZone, Reference, ZoneKind};
 use crate::{input, Kernel, Real, Result, Scene, Vector};
 
 pub const WIDTH: f64 = 1.0;
 pub const RHO0: f64 = 1.0;
+/// EDAC's pressure damping coefficient (Ramachandran & Puri 2019's 0.5).
+pub const EDAC_ALPHA: f64 = 0.5;
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Inflow {
@@ -47,7 +54,9 @@ pub struct OpenChannelSetup {
     /// The channel's length L in widths.
     pub length: f64,
     pub smoothing_factor: f64,
-    /// Summation density (the default: the particles' crowding shows in the pressure) or
+    /// WCSPH (the default) or EDAC.
+    pub scheme: Scheme,
+    /// WCSPH: summation density (the default: the particles' crowding shows in the pressure) or
     /// the continuity equation.
     pub density: DensityModel,
     /// Density diffusion coefficient (Molteni-Colagrossi; with the continuity equation).
@@ -65,6 +74,7 @@ impl OpenChannelSetup {
             reynolds: 10.0,
             length: 2.0,
             smoothing_factor: 1.0,
+            scheme: Scheme::Wcsph,
             density: DensityModel::Summation,
             delta: 0.1,
             capacity: 0,
@@ -173,28 +183,19 @@ impl OpenChannelSetup {
         // The initial pressure and the inflow's reference: the developed flow's drop, G
         // per unit length to 0 at the outflow (the pipe's entrance adds a little more).
         let p_at = |x: f64| g * (length - x);
-        let fluid_like = |x: Vec<Vector<T, 2>>| {
-            let mut f = WcsphFluid::<T, 2>::new(x);
-            f.v = f
-                .x
-                .iter()
+        let velocities = |x: &[Vector<T, 2>]| -> Vec<Vector<T, 2>> {
+            x.iter()
                 .map(|p| Vector::<T, 2>::new(T::of(self.inflow_velocity(p[1].f64())), T::zero()))
-                .collect();
-            f.rho =
-                f.x.iter()
-                    .map(|p| T::of(RHO0 + p_at(p[0].f64().clamp(0.0, length)) / (c0 * c0)))
-                    .collect();
-            f.m = vec![T::of(RHO0 * dp * dp); f.x.len()];
-            f.rho0 = T::of(RHO0);
-            f.c0 = T::of(c0);
-            f.gamma = T::one();
-            f.nu = T::of(self.nu());
-            f.delta = T::of(self.delta);
-            f.flow_direction = Vector::<T, 2>::new(T::one(), T::zero());
-            f
+                .collect()
         };
+        let pressures = |x: &[Vector<T, 2>]| -> Vec<f64> {
+            x.iter()
+                .map(|p| p_at(p[0].f64().clamp(0.0, length)))
+                .collect()
+        };
+        let downstream = Vector::<T, 2>::new(T::one(), T::zero());
         let terms = FluidTerms {
-            scheme: Scheme::Wcsph,
+            scheme: self.scheme,
             density: self.density,
             diffusion: DensityDiffusion::MolteniColagrossi.unless_zero(self.delta),
             artificial_viscosity: false,
@@ -204,11 +205,59 @@ impl OpenChannelSetup {
             no_slip: true,
             gravity: false,
         };
-        let fluid = scene.add("fluid", fluid_like(fluid_x));
-        let inflow = scene.add("inflow", fluid_like(inflow_x));
-        let outflow = scene.add("outflow", fluid_like(outflow_x));
-        let zones = [(inflow, ZoneKind::Inflow), (outflow, ZoneKind::Outflow)];
-        add_wcsph_with_open_boundaries(&mut scene, fluid, Some(w), &zones, &terms);
+        let systems = [
+            ("fluid", fluid_x),
+            ("inflow", inflow_x),
+            ("outflow", outflow_x),
+        ];
+        let kinds = [ZoneKind::Inflow, ZoneKind::Outflow];
+        let (fluid, inflow, outflow) = match self.scheme {
+            Scheme::Wcsph => {
+                let handles: Vec<_> = systems
+                    .into_iter()
+                    .map(|(name, x)| {
+                        let mut f = WcsphFluid::<T, 2>::new(x);
+                        f.v = velocities(&f.x);
+                        f.rho = pressures(&f.x)
+                            .iter()
+                            .map(|p| T::of(RHO0 + p / (c0 * c0)))
+                            .collect();
+                        f.m = vec![T::of(RHO0 * dp * dp); f.x.len()];
+                        f.rho0 = T::of(RHO0);
+                        f.c0 = T::of(c0);
+                        f.gamma = T::one();
+                        f.nu = T::of(self.nu());
+                        f.delta = T::of(self.delta);
+                        f.flow_direction = downstream;
+                        scene.add(name, f)
+                    })
+                    .collect();
+                let zones = [(handles[1], kinds[0]), (handles[2], kinds[1])];
+                add_wcsph_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
+                (handles[0].index, handles[1].index, handles[2].index)
+            }
+            Scheme::Edac => {
+                let handles: Vec<_> = systems
+                    .into_iter()
+                    .map(|(name, x)| {
+                        let mut f = EdacFluid::<T, 2>::new(x);
+                        f.v = velocities(&f.x);
+                        f.p = pressures(&f.x).iter().map(|p| T::of(*p)).collect();
+                        f.rho = vec![T::of(RHO0); f.x.len()];
+                        f.m = vec![T::of(RHO0 * dp * dp); f.x.len()];
+                        f.rho0 = T::of(RHO0);
+                        f.c0 = T::of(c0);
+                        f.nu_edac = T::of(alpha_viscosity(EDAC_ALPHA, h, c0));
+                        f.nu = T::of(self.nu());
+                        f.flow_direction = downstream;
+                        scene.add(name, f)
+                    })
+                    .collect();
+                let zones = [(handles[1], kinds[0]), (handles[2], kinds[1])];
+                add_edac_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
+                (handles[0].index, handles[1].index, handles[2].index)
+            }
+        };
 
         let (p_in, p_out) = (p_at(0.0), 0.0);
         let s = self.clone();
@@ -235,27 +284,15 @@ impl OpenChannelSetup {
             [-1.0, 0.0],
             depth,
         )?;
-        scene.add_open_boundary(
-            inflow_zone,
-            inflow.index,
-            fluid.index,
-            references(p_in),
-            "m",
-        )?;
-        scene.add_open_boundary(
-            outflow_zone,
-            outflow.index,
-            fluid.index,
-            references(p_out),
-            "m",
-        )?;
+        scene.add_open_boundary(inflow_zone, inflow, fluid, references(p_in), "m")?;
+        scene.add_open_boundary(outflow_zone, outflow, fluid, references(p_out), "m")?;
         if self.capacity > 0 {
-            scene.set_capacity(fluid.index, self.capacity);
+            scene.set_capacity(fluid, self.capacity);
         }
         scene.prepare()?;
         Ok(OpenChannelScene {
             scene,
-            fluid: fluid.index,
+            fluid: fluid,
             length,
             setup: self.clone(),
         })

@@ -1,16 +1,37 @@
-//! How open boundaries join a WCSPH scene: the zones' passes (the characteristic sums over
-//! the fluid, then the zone particles' state) and the fluid's terms over the zone
-//! particles, as over its own.
+//! How open boundaries join a WCSPH or EDAC scene: the zones' passes (the characteristic
+//! sums over the fluid, then the zone particles' state) and the fluid's terms over the
+//! zone particles, as over its own.
 
 use super::*;
 use crate::boundary::WallBoundary;
+use crate::edac::{add_edac, EdacFluid, EdacPressureEvolution};
 use crate::fluid::{fused_pairs, viscosity_flags, DensityDiffusion, DensityModel, FluidTerms};
 use crate::fluid::{
     AdamiViscosity, MonaghanViscosity, MorrisViscosity, PressureGradient, SummationDensity,
 };
 use crate::wcsph::*;
 use sph::open_boundary::ZoneKind;
-use sph::{Handle, Kernel, Real, Scene};
+use sph::scene::{PairTerms, UpdateTerms};
+use sph::{Handle, Kernel, ParticleSystem, Real, Scene};
+
+/// A zone's state from the fluid `f`: the characteristic sums, then the inflow's or the
+/// outflow's choice of characteristics.
+fn add_zone_state<T: Real, const D: usize, K: Kernel, F: ParticleSystem<T, D>>(
+    scene: &mut Scene<T, D, K>,
+    z: Handle<F>,
+    f: Handle<F>,
+    kind: ZoneKind,
+) where
+    (CharacteristicSums,): PairTerms<T, D, F, F>,
+    (InflowCharacteristics,): UpdateTerms<T, D, F>,
+    (OutflowCharacteristics,): UpdateTerms<T, D, F>,
+{
+    scene.pairs(z, f, (CharacteristicSums,));
+    match kind {
+        ZoneKind::Inflow => scene.update(z, (InflowCharacteristics,)),
+        ZoneKind::Outflow => scene.update(z, (OutflowCharacteristics,)),
+    }
+}
 
 /// A WCSPH fluid `f` (`wcsph::add_wcsph`, with its walls) and its open boundaries, each a
 /// system of zone particles and what it is. In order: the zones' masses in the fluid's
@@ -36,15 +57,36 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     let mc = !summation && t.diffusion == DensityDiffusion::MolteniColagrossi;
     let (morris, adami) = viscosity_flags(t);
     for &(z, kind) in zones {
-        scene.pairs(z, f, (CharacteristicSums,));
-        match kind {
-            ZoneKind::Inflow => scene.update(z, (InflowCharacteristics,)),
-            ZoneKind::Outflow => scene.update(z, (OutflowCharacteristics,)),
-        }
+        add_zone_state(scene, z, f, kind);
         fused_pairs!(scene, f, z, [PressureGradient]
             { !summation => Continuity }
             { t.artificial_viscosity => MonaghanViscosity }
             { mc => DensityDiffusionMolteniColagrossi }
+            { morris => MorrisViscosity, adami => AdamiViscosity });
+    }
+}
+
+/// An EDAC fluid `f` (`edac::add_edac`, with its walls) and its open boundaries: the zones'
+/// masses in the fluid's summation density, the fluid's own passes, then per zone its state
+/// (method of characteristics) and the fluid's pressure evolution, pressure gradient and
+/// viscosities over the zone particles. The average pressure and the transport velocity
+/// are the fluid's own (they do not see the zones).
+pub fn add_edac_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<EdacFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
+    zones: &[(Handle<EdacFluid<T, D>>, ZoneKind)],
+    t: &FluidTerms,
+) {
+    for &(z, _) in zones {
+        scene.pairs(f, z, (SummationDensity,));
+    }
+    add_edac(scene, f, w, t);
+    let (morris, adami) = viscosity_flags(t);
+    for &(z, kind) in zones {
+        add_zone_state(scene, z, f, kind);
+        fused_pairs!(scene, f, z, [EdacPressureEvolution, PressureGradient]
+            { t.artificial_viscosity => MonaghanViscosity }
             { morris => MorrisViscosity, adami => AdamiViscosity });
     }
 }
