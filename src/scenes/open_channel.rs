@@ -292,7 +292,7 @@ impl OpenChannelSetup {
         scene.prepare()?;
         Ok(OpenChannelScene {
             scene,
-            fluid: fluid,
+            fluid,
             length,
             setup: self.clone(),
         })
