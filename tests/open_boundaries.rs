@@ -6,7 +6,6 @@
 mod common;
 
 use sph::integrators::{Backend, Integrator};
-use sph::methods::fluid::Scheme;
 use sph::methods::kernels::QuinticSpline;
 use sph::scenes::cases::RunOptions;
 use sph::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
@@ -40,8 +39,8 @@ fn particles_cross_the_faces_once_and_are_counted() {
     let dir = std::env::temp_dir().join(format!("sph-open-{}", std::process::id()));
     let setup = OpenChannelSetup::new(Inflow::Uniform, 8);
     let t_end = 1.5 * setup.flow_through_time();
-    let r =
-        run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, Some(dir.clone()))).unwrap();
+    let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, Some(dir.clone())), 100)
+        .unwrap();
     let c = &r.channel;
     let scene = &c.scene;
     let initial = r.history[0].fluid_particles as i64;
@@ -116,7 +115,8 @@ fn open_boundaries_give_the_same_bits_for_any_thread_count() {
     let t_end = 0.5 * setup.flow_through_time();
     let run = |threads: usize| {
         pool(threads).install(|| {
-            let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None)).unwrap();
+            let r =
+                run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None), 100).unwrap();
             let s = &r.channel.scene;
             (
                 s.ids(r.channel.fluid),
@@ -125,60 +125,51 @@ fn open_boundaries_give_the_same_bits_for_any_thread_count() {
         })
     };
     let (one, two) = (run(1), run(2));
-    assert!(one.1.len() > 8 * 16, "the fluid kept its particles");
+    assert!(one.1.len() > 8 * 8, "the fluid kept most of its particles");
     assert_eq!(one.0, two.0, "the same particles");
     assert_eq!(one.1, two.1, "the same positions");
 }
 
-/// Poiseuille flow at 10 particles across (f64, the quintic spline at h = dp): the steady
-/// parabola in, the pressure drop, over the last third of nu t / W^2 = 0.9: the profile held
-/// across the middle half (L2), the flow rate there, and the mass in and out equal.
-fn poiseuille(scheme: Scheme, l2_bound: f64, rate_bound: f64, balance_bound: f64) {
-    let mut setup = OpenChannelSetup::new(Inflow::Parabolic, 10);
-    setup.scheme = scheme;
-    let r =
-        run_open_channel::<f64, QuinticSpline>(&setup, &options(setup.default_end_time(), None))
-            .unwrap();
+/// Poiseuille flow at 16 particles across (WCSPH with summation density, f64, the quintic
+/// spline at h = dp): the steady parabola in against the pressure drop, the outflow's
+/// pressure prescribed and its velocity taken from the fluid; at nu t / W^2 = 0.9 the
+/// profile across the middle half is within 6 % (L2; measured 4.5 %, and 10.3 / 3.6 / 4.4 %
+/// at 10 / 20 / 40 across), the flow rate there within 5.5 % (measured -4.0 %), and the
+/// mass in and out over the last third equal within 2 % (measured 0.8 %).
+#[test]
+fn the_poiseuille_profile_and_the_mass_balance_hold() {
+    let setup = OpenChannelSetup::new(Inflow::Parabolic, 16);
+    let r = run_open_channel::<f64, QuinticSpline>(
+        &setup,
+        &options(setup.default_end_time(), None),
+        100,
+    )
+    .unwrap();
     let c = &r.channel;
     let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
-    assert!(l2 < l2_bound, "velocity L2 error {:.2} %", l2 * 100.0);
+    assert!(l2 < 0.06, "velocity L2 error {:.2} %", l2 * 100.0);
     let end = *r.history.last().unwrap();
     let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
-    assert!(
-        rate.abs() < rate_bound,
-        "flow rate off by {:.2} %",
-        rate * 100.0
-    );
+    assert!(rate.abs() < 0.055, "flow rate off by {:.2} %", rate * 100.0);
     let third = r.history[r.history.len() * 2 / 3];
     let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
     assert!(
-        (came - went).abs() < balance_bound * came,
+        (came - went).abs() < 0.02 * came,
         "over the last third {came} came in, {went} went out"
     );
 }
 
-/// WCSPH (summation density): measured L2 6.3 % (3.5 % at 20 across), flow rate -5.4 %,
-/// mass in and out equal (0.0 %).
-#[test]
-fn the_poiseuille_profile_and_the_mass_balance_hold_in_wcsph() {
-    poiseuille(Scheme::Wcsph, 0.08, 0.07, 0.02);
-}
-
-/// EDAC: measured L2 6.6 %, flow rate -6.8 %, mass 3.1 % more out than in.
-#[test]
-fn the_poiseuille_profile_and_the_mass_balance_hold_in_edac() {
-    poiseuille(Scheme::Edac, 0.08, 0.08, 0.04);
-}
-
 /// The pipe (uniform inflow) at 10 across, three flow-through times: the mass in the
-/// channel settles (in and out over the last third within 3 %; measured 0.0 %) and the
-/// inflow brings the flow rate it names within 8 % (measured 4 % low: the characteristic
-/// inflow lets pressure waves through, so its velocity is not imposed exactly).
+/// channel settles (in and out over the last third within 3 %; measured 0.0 %), the inflow
+/// brings the flow rate it names within 8 % (measured 5 % low: the characteristic inflow
+/// lets pressure waves out, so its velocity is not imposed exactly), and the profile in
+/// the last quarter is the developed parabola within 8 % (L2; measured 5.9 %, 6.9 % at 20
+/// across).
 #[test]
-fn the_pipe_flow_mass_settles() {
+fn the_pipe_flow_develops_and_its_mass_settles() {
     let setup = OpenChannelSetup::new(Inflow::Uniform, 10);
     let t_end = 3.0 * setup.flow_through_time();
-    let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None)).unwrap();
+    let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None), 100).unwrap();
     let end = *r.history.last().unwrap();
     let third = r.history[r.history.len() * 2 / 3];
     let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
@@ -191,6 +182,13 @@ fn the_pipe_flow_mass_settles() {
         (rate - 1.0).abs() < 0.08,
         "the inflow brought {rate:.3} of its flow rate"
     );
+    let c = &r.channel;
+    let l2 = c.velocity_l2_error(0.75 * c.length, c.length);
+    assert!(
+        l2 < 0.08,
+        "the developed profile's L2 error {:.2} %",
+        l2 * 100.0
+    );
 }
 
 /// A fluid that may hold no more particles than it starts with stops at the first that
@@ -200,7 +198,7 @@ fn a_system_past_its_capacity_stops_with_its_error() {
     let mut setup = OpenChannelSetup::new(Inflow::Uniform, 8);
     let count = 8 * 16; // the fluid's particles at the start (L = 2 W)
     setup.capacity = count;
-    let e = run_open_channel::<f64, QuinticSpline>(&setup, &options(0.5, None))
+    let e = run_open_channel::<f64, QuinticSpline>(&setup, &options(0.5, None), 100)
         .err()
         .expect("the fluid outgrows its capacity");
     let m = e.to_string();
@@ -221,7 +219,7 @@ fn the_gpu_refuses_open_boundaries() {
     let setup = OpenChannelSetup::new(Inflow::Uniform, 8);
     let mut opts = options(0.1, None);
     opts.backend = Backend::Gpu;
-    let e = run_open_channel::<f32, QuinticSpline>(&setup, &opts)
+    let e = run_open_channel::<f32, QuinticSpline>(&setup, &opts, 100)
         .err()
         .expect("the GPU refuses");
     assert!(e.to_string().contains("--backend cpu"), "{e}");

@@ -61,11 +61,7 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
         ),
         (
             "open_boundary",
-            vec![
-                CharacteristicSums::info(),
-                InflowCharacteristics::info(),
-                OutflowCharacteristics::info(),
-            ],
+            vec![CharacteristicSums::info(), CharacteristicState::info()],
         ),
         (
             "tlsph",

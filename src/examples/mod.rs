@@ -33,6 +33,7 @@ pub mod oscillating_beam_2d;
 pub mod oscillating_plate_2d;
 pub use open_channel_2d::{pipe_flow_2d, poiseuille_flow_2d};
 pub mod taylor_green_vortex_2d;
+pub mod vortex_street_2d;
 
 use crate::Result;
 use std::collections::BTreeMap;

@@ -33,6 +33,10 @@ pub struct ChannelArgs {
     /// Density diffusion coefficient (Molteni-Colagrossi, with --density continuity; 0: none).
     #[arg(long, default_value_t = 0.1)]
     pub delta: f64,
+    /// Prescribe the outflow's velocity (the developed profile) instead of taking it from
+    /// the fluid.
+    #[arg(long)]
+    pub prescribe_outflow_velocity: bool,
     /// The most fluid particles the run may hold [default: twice the initial count].
     #[arg(long)]
     pub capacity: Option<usize>,
@@ -52,6 +56,7 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     setup.delta = cli.delta;
     setup.density = cli.density;
     setup.scheme = cli.scheme;
+    setup.free_outflow_velocity = !cli.prescribe_outflow_velocity;
     setup.capacity = cli.capacity.unwrap_or(0);
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let out = a.out_or(name);
@@ -77,7 +82,7 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     let threads = a.threads()?;
     let r = a
         .pool()?
-        .install(|| run_open_channel::<T, K>(&setup, &opts))?;
+        .install(|| run_open_channel::<T, K>(&setup, &opts, 100))?;
     let c = &r.channel;
     let l = c.length;
     let rows: Vec<Vec<f64>> = c

@@ -63,6 +63,23 @@ pub struct OpenChannelSetup {
     pub delta: f64,
     /// The most fluid particles the run may hold (0: twice the initial count).
     pub capacity: usize,
+    /// A cylinder in the flow (the vortex street); the Reynolds number is then U D / nu.
+    pub cylinder: Option<Cylinder>,
+    /// No-slip walls at y = 0 and y = W (true), or a domain periodic across (false).
+    pub side_walls: bool,
+    /// The outflow leaves its velocity free (the fluid's Shepard average around each zone
+    /// particle, the default) or prescribes the developed profile. (The inflow prescribes
+    /// all three: with its pressure free, J3 = -rho c (v - v_ref).n feeds back and the
+    /// runs here blew up.)
+    pub free_outflow_velocity: bool,
+}
+
+/// A circular cylinder of no-slip wall particles: its centre's distance from the inflow
+/// face and its diameter, in widths; it sits at mid-height.
+#[derive(Clone, Copy, Debug)]
+pub struct Cylinder {
+    pub centre: f64,
+    pub diameter: f64,
 }
 
 impl OpenChannelSetup {
@@ -78,15 +95,39 @@ impl OpenChannelSetup {
             density: DensityModel::Summation,
             delta: 0.1,
             capacity: 0,
+            cylinder: None,
+            side_walls: true,
+            free_outflow_velocity: true,
         }
+    }
+
+    /// The vortex street: a uniform inflow past a cylinder of diameter W / 8 at 3 W / 8 from
+    /// the inflow, in a domain 1.5 W long, periodic across (a row of cylinders 8 D apart:
+    /// blockage 1/8), Re = U D / nu = 100.
+    pub fn vortex_street(particles_across: usize) -> Self {
+        let mut s = Self::new(Inflow::Uniform, particles_across);
+        s.cylinder = Some(Cylinder {
+            centre: 0.375,
+            diameter: 0.125,
+        });
+        s.side_walls = false;
+        s.reynolds = 100.0;
+        s.length = 1.5;
+        s
+    }
+
+    /// The length the Reynolds number is of: the cylinder's diameter, or the width.
+    pub fn reference_length(&self) -> f64 {
+        self.cylinder.map_or(WIDTH, |c| c.diameter * WIDTH)
     }
     pub fn spacing(&self) -> f64 {
         WIDTH / self.particles_across as f64
     }
     pub fn nu(&self) -> f64 {
-        self.speed * WIDTH / self.reynolds
+        self.speed * self.reference_length() / self.reynolds
     }
-    /// The peak speed: U, or 1.5 U once a uniform inflow has developed.
+    /// The peak speed: U, or 1.5 U once a uniform inflow has developed (or around a
+    /// cylinder).
     pub fn peak_speed(&self) -> f64 {
         match self.inflow {
             Inflow::Parabolic => self.speed,
@@ -96,12 +137,19 @@ impl OpenChannelSetup {
     pub fn sound_speed(&self) -> f64 {
         10.0 * self.peak_speed()
     }
-    /// The pressure gradient of the developed flow: G = 8 nu U_peak / W^2 (times rho0).
+    /// The pressure gradient of the developed flow: G = 8 nu U_peak / W^2 (times rho0)
+    /// between walls, none in a domain periodic across.
     pub fn pressure_gradient(&self) -> f64 {
+        if !self.side_walls {
+            return 0.0;
+        }
         8.0 * self.nu() * self.peak_speed() / (WIDTH * WIDTH) * RHO0
     }
-    /// The developed (Poiseuille) velocity at height y.
+    /// The developed velocity at height y: Poiseuille's between walls, U without them.
     pub fn developed_velocity(&self, y: f64) -> f64 {
+        if !self.side_walls {
+            return self.speed;
+        }
         4.0 * self.peak_speed() * y * (WIDTH - y) / (WIDTH * WIDTH)
     }
     /// The inflow's velocity at height y.
@@ -123,8 +171,12 @@ impl OpenChannelSetup {
         self.length * WIDTH * WIDTH / self.flow_rate()
     }
     /// The end by default: three flow-through times (and at least nu t / W^2 = 0.5, the
-    /// viscous time a profile takes to settle).
+    /// viscous time a profile takes to settle); past a cylinder, 60 D / U (the wake sheds
+    /// after 20 to 30, then a dozen periods).
     pub fn default_end_time(&self) -> f64 {
+        if let Some(c) = self.cylinder {
+            return 60.0 * c.diameter * WIDTH / self.speed;
+        }
         (3.0 * self.flow_through_time()).max(0.5 * WIDTH * WIDTH / self.nu())
     }
 
@@ -163,11 +215,30 @@ impl OpenChannelSetup {
                 .collect()
         };
         let (nx, ny_i, l) = (nx as i64, ny as i64, layers as i64);
-        let fluid_x = lattice(0, nx, 0, ny_i);
+        let mut fluid_x = lattice(0, nx, 0, ny_i);
         let inflow_x = lattice(-l, 0, 0, ny_i);
         let outflow_x = lattice(nx, nx + l, 0, ny_i);
-        let mut wall_x = lattice(-l, nx + l, -l, 0);
-        wall_x.extend(lattice(-l, nx + l, ny_i, ny_i + l));
+        let mut wall_x = Vec::new();
+        if self.side_walls {
+            wall_x.extend(lattice(-l, nx + l, -l, 0));
+            wall_x.extend(lattice(-l, nx + l, ny_i, ny_i + l));
+        }
+        if let Some(c) = self.cylinder {
+            // The lattice points inside the circle are the cylinder's (a solid disc: the
+            // fluid beside it sees full wall layers).
+            let centre = [c.centre * WIDTH, 0.5 * WIDTH];
+            let r = 0.5 * c.diameter * WIDTH;
+            if !(r > dp && centre[0] - r > 0.0 && centre[0] + r < length) {
+                return input(format!(
+                    "the cylinder (diameter {} W at {} W) must lie inside the channel and span more than a particle spacing",
+                    c.diameter, c.centre
+                ));
+            }
+            let inside =
+                |p: &Vector<T, 2>| (p[0].f64() - centre[0]).hypot(p[1].f64() - centre[1]) < r;
+            wall_x.extend(fluid_x.iter().filter(|p| inside(p)).copied());
+            fluid_x.retain(|p| !inside(p));
+        }
 
         let c0 = self.sound_speed();
         let g = self.pressure_gradient();
@@ -194,6 +265,11 @@ impl OpenChannelSetup {
                 .collect()
         };
         let downstream = Vector::<T, 2>::new(T::one(), T::zero());
+        let flag = |on: bool| if on { 1.0 } else { 0.0 };
+        let free = |name: &str| match name {
+            "outflow" => (0.0, flag(self.free_outflow_velocity)),
+            _ => (0.0, 0.0),
+        };
         let terms = FluidTerms {
             scheme: self.scheme,
             density: self.density,
@@ -229,6 +305,9 @@ impl OpenChannelSetup {
                         f.nu = T::of(self.nu());
                         f.delta = T::of(self.delta);
                         f.flow_direction = downstream;
+                        let (free_p, free_v) = free(name);
+                        f.free_p = T::of(free_p);
+                        f.free_v = T::of(free_v);
                         scene.add(name, f)
                     })
                     .collect();
@@ -250,6 +329,9 @@ impl OpenChannelSetup {
                         f.nu_edac = T::of(alpha_viscosity(EDAC_ALPHA, h, c0));
                         f.nu = T::of(self.nu());
                         f.flow_direction = downstream;
+                        let (free_p, free_v) = free(name);
+                        f.free_p = T::of(free_p);
+                        f.free_v = T::of(free_v);
                         scene.add(name, f)
                     })
                     .collect();
@@ -289,11 +371,21 @@ impl OpenChannelSetup {
         if self.capacity > 0 {
             scene.set_capacity(fluid, self.capacity);
         }
+        if !self.side_walls {
+            let margin = depth + WIDTH;
+            scene.set_periodic([-margin, 0.0], [length + margin, WIDTH], &[1])?;
+        }
         scene.prepare()?;
+        // The wake's probe: a disc of a quarter diameter two diameters behind the cylinder.
+        let probe = self.cylinder.map(|c| {
+            let d = c.diameter * WIDTH;
+            ([c.centre * WIDTH + 2.0 * d, 0.5 * WIDTH], 0.25 * d)
+        });
         Ok(OpenChannelScene {
             scene,
             fluid,
             length,
+            probe,
             setup: self.clone(),
         })
     }
@@ -304,6 +396,8 @@ pub struct OpenChannelScene<T: Real, K: Kernel> {
     pub fluid: usize,
     /// The fluid's length along x (the lattice's: L rounded to whole spacings).
     pub length: f64,
+    /// Where the wake's transverse velocity is sampled (centre, radius), past a cylinder.
+    pub probe: Option<([f64; 2], f64)>,
     pub setup: OpenChannelSetup,
 }
 
@@ -319,6 +413,8 @@ pub struct ChannelSample {
     /// The mean u of the fluid in the middle half of the channel, and in its last quarter.
     pub mean_u_middle: f64,
     pub mean_u_outlet: f64,
+    /// The mean transverse velocity in the wake's probe (0 without a cylinder).
+    pub wake_v: f64,
 }
 
 impl<T: Real, K: Kernel> OpenChannelScene<T, K> {
@@ -343,7 +439,7 @@ impl<T: Real, K: Kernel> OpenChannelScene<T, K> {
     }
 
     pub fn sample(&self, t: f64) -> ChannelSample {
-        sample(&self.scene, self.fluid, self.length, t)
+        sample(&self.scene, self.fluid, self.length, self.probe, t)
     }
 }
 
@@ -360,6 +456,7 @@ fn sample<T: Real, K: Kernel>(
     scene: &Scene<T, 2, K>,
     fluid: usize,
     length: f64,
+    probe: Option<([f64; 2], f64)>,
     t: f64,
 ) -> ChannelSample {
     let m = scene.field(fluid, "m").expect("a fluid has masses");
@@ -378,8 +475,18 @@ fn sample<T: Real, K: Kernel>(
             .collect();
         u.iter().sum::<f64>() / u.len().max(1) as f64
     };
+    let wake_v = probe.map_or(0.0, |(c, r)| {
+        let x = scene.positions(fluid);
+        let v = scene.field(fluid, "v").expect("a fluid has a velocity");
+        let inside: Vec<f64> = (0..x.len())
+            .filter(|&i| (x[i][0].f64() - c[0]).hypot(x[i][1].f64() - c[1]) < r)
+            .map(|i| v.get(i, 1).f64())
+            .collect();
+        inside.iter().sum::<f64>() / inside.len().max(1) as f64
+    });
     ChannelSample {
         t,
+        wake_v,
         fluid_particles: m.len(),
         mass,
         mass_in,
@@ -392,21 +499,23 @@ fn sample<T: Real, K: Kernel>(
 pub struct OpenChannelResult<T: Real, K: Kernel> {
     pub channel: OpenChannelScene<T, K>,
     pub stats: RunStats,
-    /// 100 samples over the run, the first at t = 0.
+    /// The samples over the run, the first at t = 0.
     pub history: Vec<ChannelSample>,
 }
 
+/// Runs the channel, sampling it `samples` times (and at t = 0).
 pub fn run_open_channel<T: Real, K: Kernel>(
     setup: &OpenChannelSetup,
     opts: &RunOptions,
+    samples: usize,
 ) -> Result<OpenChannelResult<T, K>> {
     let mut channel = setup.build::<T, K>()?;
-    let (fluid, length) = (channel.fluid, channel.length);
+    let (fluid, length, wake) = (channel.fluid, channel.length, channel.probe);
     let mut history = vec![channel.sample(0.0)];
     let mut probe = Every::new(
-        opts.t_end / 100.0,
+        opts.t_end / samples.max(1) as f64,
         |scene: &Scene<T, 2, K>, st: &RunState| {
-            history.push(sample(scene, fluid, length, st.t));
+            history.push(sample(scene, fluid, length, wake, st.t));
             Ok(())
         },
     );

@@ -14,23 +14,17 @@ use sph::open_boundary::ZoneKind;
 use sph::scene::{PairTerms, UpdateTerms};
 use sph::{Handle, Kernel, ParticleSystem, Real, Scene};
 
-/// A zone's state from the fluid `f`: the characteristic sums, then the inflow's or the
-/// outflow's choice of characteristics.
+/// A zone's state from the fluid `f`: the characteristic sums, then the state.
 fn add_zone_state<T: Real, const D: usize, K: Kernel, F: ParticleSystem<T, D>>(
     scene: &mut Scene<T, D, K>,
     z: Handle<F>,
     f: Handle<F>,
-    kind: ZoneKind,
 ) where
     (CharacteristicSums,): PairTerms<T, D, F, F>,
-    (InflowCharacteristics,): UpdateTerms<T, D, F>,
-    (OutflowCharacteristics,): UpdateTerms<T, D, F>,
+    (CharacteristicState,): UpdateTerms<T, D, F>,
 {
     scene.pairs(z, f, (CharacteristicSums,));
-    match kind {
-        ZoneKind::Inflow => scene.update(z, (InflowCharacteristics,)),
-        ZoneKind::Outflow => scene.update(z, (OutflowCharacteristics,)),
-    }
+    scene.update(z, (CharacteristicState,));
 }
 
 /// A WCSPH fluid `f` (`wcsph::add_wcsph`, with its walls) and its open boundaries, each a
@@ -57,7 +51,9 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     let mc = !summation && t.diffusion == DensityDiffusion::MolteniColagrossi;
     let (morris, adami) = viscosity_flags(t);
     for &(z, kind) in zones {
-        add_zone_state(scene, z, f, kind);
+        // The zone's particles are told what they are (`Characteristics::inflow`).
+        scene.get_mut(z).inflow = T::of(if kind == ZoneKind::Inflow { 1.0 } else { 0.0 });
+        add_zone_state(scene, z, f);
         fused_pairs!(scene, f, z, [PressureGradient]
             { !summation => Continuity }
             { t.artificial_viscosity => MonaghanViscosity }
@@ -84,7 +80,9 @@ pub fn add_edac_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     add_edac(scene, f, w, t);
     let (morris, adami) = viscosity_flags(t);
     for &(z, kind) in zones {
-        add_zone_state(scene, z, f, kind);
+        // The zone's particles are told what they are (`Characteristics::inflow`).
+        scene.get_mut(z).inflow = T::of(if kind == ZoneKind::Inflow { 1.0 } else { 0.0 });
+        add_zone_state(scene, z, f);
         fused_pairs!(scene, f, z, [EdacPressureEvolution, PressureGradient]
             { t.artificial_viscosity => MonaghanViscosity }
             { morris => MorrisViscosity, adami => AdamiViscosity });

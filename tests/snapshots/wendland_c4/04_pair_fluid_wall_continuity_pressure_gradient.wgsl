@@ -109,11 +109,21 @@ fn A_j3(i: u32) -> Real { let o = A_meta[28u] + 1u * i; return Real(A_data[o + 0
 fn A_set_j3(i: u32, v: Real) { let o = A_meta[28u] + 1u * i; A_data[o + 0u] = v; }
 fn A_j_w(i: u32) -> Real { let o = A_meta[29u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_j_w(i: u32, v: Real) { let o = A_meta[29u] + 1u * i; A_data[o + 0u] = v; }
-fn A_flow_direction(i: u32) -> VecN { let o = A_meta[30u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[31u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[31u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[32u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[32u] + 1u * i; A_data[o + 0u] = v; }
+fn A_rho_w(i: u32) -> Real { let o = A_meta[30u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_rho_w(i: u32, v: Real) { let o = A_meta[30u] + 1u * i; A_data[o + 0u] = v; }
+fn A_p_w(i: u32) -> Real { let o = A_meta[31u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_p_w(i: u32, v: Real) { let o = A_meta[31u] + 1u * i; A_data[o + 0u] = v; }
+fn A_v_w(i: u32) -> VecN { let o = A_meta[32u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_v_w(i: u32, v: VecN) { let o = A_meta[32u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_flow_direction(i: u32) -> VecN { let o = A_meta[33u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_inflow(i: u32) -> Real { let o = A_meta[34u]; return Real(A_data[o + 0u]); }
+fn A_free_rho(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
+fn A_free_p(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
+fn A_free_v(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[38u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[38u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[39u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[39u] + 1u * i; A_data[o + 0u] = v; }
 @group(0) @binding(2) var<storage, read> B_data: array<f32>;
 @group(0) @binding(3) var<storage, read> B_meta: array<u32>;
 fn B_x(i: u32) -> VecN { let o = B_meta[1u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
@@ -131,7 +141,7 @@ fn B_v(i: u32) -> VecN { let o = B_meta[12u] + 2u * i; return VecN(B_data[o + 0u
 fn B_v_wall(i: u32) -> VecN { let o = B_meta[13u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_sum_vw(i: u32) -> VecN { let o = B_meta[14u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_g(i: u32) -> VecN { let o = B_meta[15u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, rho_ref: Real, p_ref: Real, v_ref: VecN, j1: Real, j2: Real, j3: Real, j_w: Real, d_v: VecN, d_rho: Real }
+struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, rho_ref: Real, p_ref: Real, v_ref: VecN, j1: Real, j2: Real, j3: Real, j_w: Real, rho_w: Real, p_w: Real, v_w: VecN, d_v: VecN, d_rho: Real }
 fn wendland_c4_shape(l_q: Real) -> Real {
     return (powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 6) * ((((((35.0 / 12.0) * l_q) * l_q) + (3.0 * l_q)) + 1.0)));
 }
