@@ -16,7 +16,7 @@
 //! passes in `methods` (`sph::methods::open_boundary`).
 
 use crate::error::{input, Result};
-use crate::scene::population::{scalar, set_particle};
+use crate::scene::population::set_particle;
 use crate::scene::Scene;
 use crate::storage::NEW;
 use crate::{Kernel, Real, Vector};
@@ -236,7 +236,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         let mass_of = |scene: &Self, system: usize, i: usize| {
             scene
                 .field(system, mass_field)
-                .map_or(0.0, |m| scalar(&m, i))
+                .map_or(0.0, |m| m.get(i, 0).f64())
         };
         // Fluid particles behind the face: into an outflow zone, or back into an inflow zone.
         let fluid_x = self.slots[f].system.positions();

@@ -9,7 +9,7 @@ pub use super::fluid::FlowModel;
 use super::fluid::{add_viscous_fluid, check_viscous_flow, ViscousFluid};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::boundary::WallBoundary;
+use crate::methods::wcsph::TaitFluid;
 use crate::{input, Kernel, Real, Result, Scene, Vector};
 use std::f64::consts::PI;
 
@@ -104,14 +104,9 @@ impl ChannelSetup {
         let g = self.body_force();
         let c0 = self.sound_speed();
         let mut scene = Scene::<T, 2, K>::new(h)?;
-        let mut wall = WallBoundary::<T, 2>::new(wall_x);
-        wall.m = vec![T::of(RHO0 * dp * dp); wall.x.len()];
-        wall.v_wall = vec![Vector::zeros(); wall.x.len()];
-        wall.rho0 = T::of(RHO0);
-        wall.c0 = T::of(c0);
-        wall.gamma = T::one();
         // The walls extrapolate the pressure with the body force, as with gravity.
-        wall.g = Vector::<T, 2>::new(T::of(g), T::zero());
+        let mut wall = wall_of(c0).walls(wall_x, dp * dp, Vector::<T, 2>::new(T::of(g), T::zero()));
+        wall.v_wall = vec![Vector::zeros(); wall.x.len()];
         let w = scene.add("wall", wall);
         let terms = self.model.terms(true, true);
         let viscous = ViscousFluid {
@@ -142,6 +137,15 @@ impl ChannelSetup {
             length,
             setup: self.clone(),
         })
+    }
+}
+
+/// The equation of state the channels' walls extrapolate with: linear (gamma 1) at RHO0.
+pub fn wall_of(c0: f64) -> TaitFluid {
+    TaitFluid {
+        rho0: RHO0,
+        c0,
+        gamma: 1.0,
     }
 }
 

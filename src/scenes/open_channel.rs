@@ -14,9 +14,9 @@
 //! (summation density, by default) or EDAC, Adami's viscosity and no-slip walls.
 
 use super::cases::{run_scene, RunOptions};
+use super::channel::wall_of;
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::boundary::WallBoundary;
 use crate::methods::edac::EdacFluid;
 use crate::methods::fluid::alpha_viscosity;
 use crate::methods::fluid::{
@@ -243,12 +243,8 @@ impl OpenChannelSetup {
         let c0 = self.sound_speed();
         let g = self.pressure_gradient();
         let mut scene = Scene::<T, 2, K>::new(h)?;
-        let mut wall = WallBoundary::<T, 2>::new(wall_x);
-        wall.m = vec![T::of(RHO0 * dp * dp); wall.x.len()];
+        let mut wall = wall_of(c0).walls(wall_x, dp * dp, Vector::zeros());
         wall.v_wall = vec![Vector::zeros(); wall.x.len()];
-        wall.rho0 = T::of(RHO0);
-        wall.c0 = T::of(c0);
-        wall.gamma = T::one();
         let w = scene.add("wall", wall);
 
         // The initial pressure and the inflow's reference: the developed flow's drop, G
@@ -265,10 +261,13 @@ impl OpenChannelSetup {
                 .collect()
         };
         let downstream = Vector::<T, 2>::new(T::one(), T::zero());
-        let flag = |on: bool| if on { 1.0 } else { 0.0 };
-        let free = |name: &str| match name {
-            "outflow" => (0.0, flag(self.free_outflow_velocity)),
-            _ => (0.0, 0.0),
+        // The outflow takes its velocity from the fluid unless told to prescribe it.
+        let free_v = |name: &str| {
+            T::of(if name == "outflow" && self.free_outflow_velocity {
+                1.0
+            } else {
+                0.0
+            })
         };
         let terms = FluidTerms {
             scheme: self.scheme,
@@ -286,7 +285,6 @@ impl OpenChannelSetup {
             ("inflow", inflow_x),
             ("outflow", outflow_x),
         ];
-        let kinds = [ZoneKind::Inflow, ZoneKind::Outflow];
         let (fluid, inflow, outflow) = match self.scheme {
             Scheme::Wcsph => {
                 let handles: Vec<_> = systems
@@ -305,13 +303,14 @@ impl OpenChannelSetup {
                         f.nu = T::of(self.nu());
                         f.delta = T::of(self.delta);
                         f.flow_direction = downstream;
-                        let (free_p, free_v) = free(name);
-                        f.free_p = T::of(free_p);
-                        f.free_v = T::of(free_v);
+                        f.free_v = free_v(name);
                         scene.add(name, f)
                     })
                     .collect();
-                let zones = [(handles[1], kinds[0]), (handles[2], kinds[1])];
+                let zones = [
+                    (handles[1], ZoneKind::Inflow),
+                    (handles[2], ZoneKind::Outflow),
+                ];
                 add_wcsph_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
                 (handles[0].index, handles[1].index, handles[2].index)
             }
@@ -329,13 +328,14 @@ impl OpenChannelSetup {
                         f.nu_edac = T::of(alpha_viscosity(EDAC_ALPHA, h, c0));
                         f.nu = T::of(self.nu());
                         f.flow_direction = downstream;
-                        let (free_p, free_v) = free(name);
-                        f.free_p = T::of(free_p);
-                        f.free_v = T::of(free_v);
+                        f.free_v = free_v(name);
                         scene.add(name, f)
                     })
                     .collect();
-                let zones = [(handles[1], kinds[0]), (handles[2], kinds[1])];
+                let zones = [
+                    (handles[1], ZoneKind::Inflow),
+                    (handles[2], ZoneKind::Outflow),
+                ];
                 add_edac_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
                 (handles[0].index, handles[1].index, handles[2].index)
             }
@@ -467,9 +467,10 @@ fn sample<T: Real, K: Kernel>(
         mass_in += f.mass_in;
         mass_out += f.mass_out;
     }
+    let fluid_particles = particles(scene, fluid);
     let mean = |x0: f64, x1: f64| {
-        let u: Vec<f64> = particles(scene, fluid)
-            .into_iter()
+        let u: Vec<f64> = fluid_particles
+            .iter()
             .filter(|p| p.0 >= x0 && p.0 < x1)
             .map(|p| p.2)
             .collect();

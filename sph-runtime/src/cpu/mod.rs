@@ -58,7 +58,8 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
             }
         } else if scene.open_boundary_count() > 0 {
             return crate::error::input(
-                "the adaptive integrator keeps per-particle registers across steps, so it cannot                  run open boundaries (their particles come and go): choose another integrator",
+                "the adaptive integrator keeps per-particle registers across steps, so it cannot \
+                 run open boundaries (their particles come and go): choose another integrator",
             );
         }
         let start = Instant::now();

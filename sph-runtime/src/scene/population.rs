@@ -7,7 +7,7 @@
 use super::Scene;
 use crate::error::{input, Result};
 use crate::storage::NEW;
-use crate::system::{FieldData, FieldDataMut};
+use crate::system::FieldDataMut;
 use crate::{Kernel, Real};
 
 /// Room a system whose count changes gets, unless `Scene::set_capacity` says: twice its
@@ -72,27 +72,20 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         Ok(())
     }
 
-    /// Copies particle `i` of system `from` into particle `j` of system `to`: every field
-    /// the two allocate under the same name and kind.
+    /// Copies particle `i` of system `from` into particle `j` of system `to`, a system of
+    /// the same type (`add_open_boundary` checks it): every field both allocate.
     pub(crate) fn copy_particle(&mut self, from: usize, i: usize, to: usize, j: usize) {
-        let names = self.slots[to].system.fields();
-        for (g, info) in names.iter().enumerate() {
-            if !info.per_particle() || !self.slots[to].system.is_allocated(g) {
-                continue;
-            }
-            let source = &self.slots[from].system;
-            let Some(f) = source.fields().iter().position(|x| x.name == info.name) else {
-                continue;
-            };
-            if source.fields()[f].kind != info.kind || !source.is_allocated(f) {
+        let fields = self.slots[to].system.fields();
+        for (g, info) in fields.iter().enumerate() {
+            let both = [from, to].map(|s| self.slots[s].system.is_allocated(g));
+            if !info.per_particle() || both != [true, true] {
                 continue;
             }
             let values: Vec<T> = {
-                let data = source.field_data(f);
+                let data = self.slots[from].system.field_data(g);
                 (0..data.components()).map(|c| data.get(i, c)).collect()
             };
-            let target = self.slots[to].system.field_data_mut(g);
-            set_particle(target, j, &values);
+            set_particle(self.slots[to].system.field_data_mut(g), j, &values);
         }
     }
 }
@@ -119,18 +112,13 @@ pub(crate) fn set_particle<T: Real, const D: usize>(
     }
 }
 
-/// Slot order that sorts particles by id (ascending): for ids that are a permutation of
-/// 0..n, the inverse permutation.
+/// Slot order that sorts particles by id (ascending). Ids are unique, so ids all below n
+/// are a permutation of 0..n (no particle came or went): its inverse, without a sort.
 pub fn by_id(ids: &[u32]) -> Vec<u32> {
+    if ids.iter().all(|&id| (id as usize) < ids.len()) {
+        return crate::storage::inverse(ids);
+    }
     let mut order: Vec<u32> = (0..ids.len() as u32).collect();
     order.sort_unstable_by_key(|&s| ids[s as usize]);
     order
-}
-
-/// The value of a scalar field of particle `i` (0 where the field is missing).
-pub(crate) fn scalar<T: Real, const D: usize>(data: &FieldData<'_, T, D>, i: usize) -> f64 {
-    match data {
-        FieldData::Missing => 0.0,
-        d => d.get(i, 0).f64(),
-    }
 }
