@@ -1,7 +1,8 @@
-//! Open boundaries (CPU): particles that cross the zones' faces move between the zones and
+//! Open boundaries: particles that cross the zones' faces move between the zones and
 //! the fluid without duplicates, the same for any thread count; the channel's mass
 //! balances; the Poiseuille profile holds at coarse resolution; a system that outgrows its
-//! capacity stops with an error that says what to give it; the GPU refuses the scene.
+//! capacity stops with an error that says what to give it; the GPU exchanges the same
+//! particles as the CPU.
 
 mod common;
 
@@ -210,17 +211,99 @@ fn a_system_past_its_capacity_stops_with_its_error() {
     );
 }
 
-/// The GPU runs no open boundaries yet, and says so.
+/// The GPU runs open boundaries with the host's exchange between its steps: the same
+/// particles cross (the same counts, the same ids) as on the CPU, in f32 both, and every
+/// particle ends where the CPU's does within rounding (1e-3 dp, the bound of the
+/// CPU-vs-GPU comparisons; measured 2.4e-5 dp).
 #[test]
-fn the_gpu_refuses_open_boundaries() {
+fn the_gpu_exchanges_the_same_particles_as_the_cpu() {
     if !common::gpu_available() {
         return;
     }
     let setup = OpenChannelSetup::new(Inflow::Uniform, 8);
-    let mut opts = options(0.1, None);
+    let t_end = 0.5 * setup.flow_through_time();
+    let run = |backend: Backend| {
+        let mut opts = options(t_end, None);
+        opts.backend = backend;
+        let r = run_open_channel::<f32, QuinticSpline>(&setup, &opts, 100).unwrap();
+        let s = &r.channel.scene;
+        let fluxes: Vec<_> = (0..2)
+            .map(|b| {
+                let f = s.flux(b);
+                (f.particles_in, f.particles_out, f.removed)
+            })
+            .collect();
+        let systems: Vec<(Vec<u32>, Vec<[f64; 2]>)> = ["fluid", "inflow", "outflow"]
+            .iter()
+            .map(|name| {
+                let k = s.index_of(name).unwrap();
+                let x = s.positions(k).iter().map(|p| [p[0] as f64, p[1] as f64]);
+                (s.ids(k), x.collect())
+            })
+            .collect();
+        (fluxes, systems)
+    };
+    let (cpu, gpu) = (run(Backend::Cpu), run(Backend::Gpu));
+    assert!(cpu.0[0].0 > 8, "too few crossings to test: {:?}", cpu.0);
+    assert_eq!(
+        cpu.0, gpu.0,
+        "the same crossings (in, out, removed) at both zones"
+    );
+    let dp = setup.spacing();
+    let mut worst = 0f64;
+    for ((ids_c, x_c), (ids_g, x_g)) in cpu.1.iter().zip(&gpu.1) {
+        assert_eq!(ids_c, ids_g, "the same particles, in id order");
+        for (a, b) in x_c.iter().zip(x_g) {
+            worst = worst.max((a[0] - b[0]).hypot(a[1] - b[1]));
+        }
+    }
+    println!("worst CPU-GPU distance {:.2e} dp", worst / dp);
+    assert!(
+        worst < 1e-3 * dp,
+        "a particle {:.2e} dp from the CPU's",
+        worst / dp
+    );
+}
+
+/// Poiseuille flow on the GPU at 10 particles across (f32, lavapipe about 35 s): the
+/// profile across the middle half within 12 % (L2; measured 10.3 %, as on the CPU in f32
+/// and f64), the flow rate within 8 % (measured -6.7 %), the mass in and out over the last
+/// third within 2 % (measured 1.0 %).
+#[test]
+fn the_poiseuille_profile_holds_on_the_gpu() {
+    if !common::gpu_available() {
+        return;
+    }
+    let setup = OpenChannelSetup::new(Inflow::Parabolic, 10);
+    let mut opts = options(setup.default_end_time(), None);
+    opts.backend = Backend::Gpu;
+    let r = run_open_channel::<f32, QuinticSpline>(&setup, &opts, 100).unwrap();
+    let c = &r.channel;
+    let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
+    assert!(l2 < 0.12, "velocity L2 error {:.2} %", l2 * 100.0);
+    let end = *r.history.last().unwrap();
+    let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
+    assert!(rate.abs() < 0.08, "flow rate off by {:.2} %", rate * 100.0);
+    let third = r.history[r.history.len() * 2 / 3];
+    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
+    assert!(
+        (came - went).abs() < 0.02 * came,
+        "over the last third {came} came in, {went} went out"
+    );
+}
+
+/// On the GPU, a system past its capacity stops with the CPU's error.
+#[test]
+fn a_system_past_its_capacity_stops_on_the_gpu_too() {
+    if !common::gpu_available() {
+        return;
+    }
+    let mut setup = OpenChannelSetup::new(Inflow::Uniform, 8);
+    setup.capacity = 8 * 16;
+    let mut opts = options(0.5, None);
     opts.backend = Backend::Gpu;
     let e = run_open_channel::<f32, QuinticSpline>(&setup, &opts, 100)
         .err()
-        .expect("the GPU refuses");
-    assert!(e.to_string().contains("--backend cpu"), "{e}");
+        .expect("the fluid outgrows its capacity");
+    assert!(e.to_string().contains("set_capacity"), "{e}");
 }

@@ -157,6 +157,12 @@ pub fn time_steps<T: Real, const D: usize, K: Kernel>(
             check_gpu::<T>()?;
             #[cfg(feature = "gpu")]
             {
+                if scene.open_boundary_count() > 0 {
+                    return input(
+                        "a benchmark's steps on the GPU run without the host's particle exchange: \
+                         time a scene with open boundaries through a run (`run_on`)",
+                    );
+                }
                 let mut dev = crate::gpu::DeviceScene::new(crate::gpu::gpu()?, scene, integrator)?;
                 dev.run_steps(rule, 1)?;
                 let start = Instant::now();

@@ -261,6 +261,11 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             return Ok(false);
         }
         let (nf, nz) = (self.slots[f].system.len(), self.slots[z].system.len());
+        // New particles join in the order of the ids they come from (and so take ids in
+        // that order), whatever the storage order: the CPU sorts its storage by cell, the
+        // GPU keeps it, and both give the same particles the same ids.
+        let (entered_by_id, crossed_by_id) =
+            (self.in_id_order(f, &entered), self.in_id_order(z, &crossed));
         let mut flux = self.open_boundaries[b].flux;
         flux.removed += gone.len() as u64;
         match zone.kind {
@@ -270,16 +275,16 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 let mut fluid_order = keep_all_but(nf, &entered);
                 let first_new = fluid_order.len();
                 fluid_order.extend(std::iter::repeat_n(NEW, crossed.len()));
-                for &i in &entered {
+                for &i in &entered_by_id {
                     flux.particles_out += 1;
                     flux.mass_out += mass_of(self, f, i);
                 }
-                for &i in &crossed {
+                for &i in &crossed_by_id {
                     flux.particles_in += 1;
                     flux.mass_in += mass_of(self, z, i);
                 }
                 self.regather(f, &fluid_order)?;
-                for (k, &i) in crossed.iter().enumerate() {
+                for (k, &i) in crossed_by_id.iter().enumerate() {
                     self.copy_particle(z, i, f, first_new + k);
                 }
                 self.shift_back(z, &crossed, &zone);
@@ -291,7 +296,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 let mut fluid_order: Vec<u32> = (0..nf as u32).collect();
                 fluid_order.extend(std::iter::repeat_n(NEW, crossed.len()));
                 self.regather(f, &fluid_order)?;
-                for (k, &i) in crossed.iter().enumerate() {
+                for (k, &i) in crossed_by_id.iter().enumerate() {
                     flux.particles_in += 1;
                     flux.mass_in += mass_of(self, z, i);
                     self.copy_particle(z, i, f, nf + k);
@@ -302,7 +307,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                 let first_new = zone_order.len();
                 zone_order.extend(std::iter::repeat_n(NEW, entered.len()));
                 self.regather(z, &zone_order)?;
-                for (k, &i) in entered.iter().enumerate() {
+                for (k, &i) in entered_by_id.iter().enumerate() {
                     flux.particles_out += 1;
                     flux.mass_out += mass_of(self, f, i);
                     self.copy_particle(f, i, z, first_new + k);
@@ -313,6 +318,14 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         }
         self.open_boundaries[b].flux = flux;
         Ok(true)
+    }
+
+    /// The slots `which` of system `system`, in the order of their particles' ids.
+    fn in_id_order(&self, system: usize, which: &[usize]) -> Vec<usize> {
+        let s = &self.slots[system];
+        let mut v = which.to_vec();
+        v.sort_unstable_by_key(|&i| s.creation_index(i));
+        v
     }
 
     /// Moves the zone particles `which` a depth back along the zone's normal.

@@ -29,6 +29,11 @@ struct DeviceSystem {
     /// The gather into the grid's order, for a system the device keeps in cell order.
     order: Option<DeviceOrder>,
     moves: bool,
+    /// Its count changes (open boundaries): the host exchanges its particles at every step
+    /// boundary and uploads it again (`DeviceScene::upload_dynamic`).
+    dynamic: bool,
+    /// Uploaded since its grid was last built.
+    stale_grid: bool,
     integrate: Option<Kernels>,
     check: Kernels,
     /// Byte ranges cleared before every right-hand side.
@@ -37,7 +42,8 @@ struct DeviceSystem {
 
 struct DevicePass {
     kernels: Kernels,
-    particles: usize,
+    /// The system it runs over (dispatched at its capacity).
+    system: usize,
 }
 
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -100,6 +106,8 @@ impl<'g> Recorder<'g> {
 pub struct DeviceScene {
     gpu: &'static Gpu,
     systems: Vec<DeviceSystem>,
+    /// Each system's `meta` (its live count in the first word).
+    metas: Vec<wgpu::Buffer>,
     passes: Vec<DevicePass>,
     step: StepMachinery,
     readback: wgpu::Buffer,
@@ -136,11 +144,6 @@ impl DeviceScene {
                 "the adaptive integrator (dp54) runs on the CPU only: use --integrator ck2n54 on the GPU, or --backend cpu",
             );
         }
-        if scene.open_boundary_count() > 0 {
-            return input(
-                "open boundaries (particles that come and go) run on the CPU only so far: use --backend cpu",
-            );
-        }
         scene.prepare()?;
         let dev = &gpu.device;
         let max_binding = gpu.limits.max_storage_buffer_binding_size as usize;
@@ -148,14 +151,20 @@ impl DeviceScene {
         let needs_grid: Vec<bool> = (0..scene.slots.len())
             .map(|s| scene.slots[s].searched())
             .collect();
-        let sortable = scene.sortable();
+        // A system whose count changes is exchanged on the host at every step boundary
+        // and stays in the host's order.
+        let sortable: Vec<bool> = (scene.sortable().into_iter())
+            .zip(&scene.slots)
+            .map(|(sortable, slot)| sortable && !slot.dynamic())
+            .collect();
         let lsrk: Vec<(f64, f64)> = CK_A.iter().copied().zip(CK_B.iter().copied()).collect();
         let step_dummy = zeroed(dev, "unbound", 1);
         let mut systems = Vec::new();
         let mut layouts = Vec::new();
         let mut datas = Vec::new();
-        for slot in &scene.slots {
-            let layout = SystemLayout::new(slot.system.as_ref());
+        for (s, slot) in scene.slots.iter().enumerate() {
+            let capacity = if slot.dynamic() { scene.capacity(s) } else { 0 };
+            let layout = SystemLayout::new(slot.system.as_ref(), capacity);
             if 4 * layout.words > max_binding {
                 return input(format!(
                     "system `{}` needs {} MB on the GPU, more than the adapter binds at once ({} MB)",
@@ -190,7 +199,7 @@ impl DeviceScene {
                     &slot.name,
                     D,
                     &data,
-                    layout.n,
+                    (layout.n, layout.capacity),
                     layout.offsets[x].unwrap_or(0),
                     slot.grid.radius().f64() as f32,
                     scene.periodic.as_ref(),
@@ -273,6 +282,8 @@ impl DeviceScene {
                 name: slot.name.clone(),
                 fields,
                 moves: slot.moves(),
+                dynamic: slot.dynamic(),
+                stale_grid: false,
                 layout,
                 data,
                 staging,
@@ -294,7 +305,7 @@ impl DeviceScene {
                 LimitedSystem {
                     data: &a.data,
                     meta: &metas[l.system()],
-                    n: a.layout.n,
+                    n: a.layout.capacity,
                     h: scene.smoothing_length(l.system()),
                 },
             )?;
@@ -368,7 +379,7 @@ impl DeviceScene {
             };
             passes.push(DevicePass {
                 kernels,
-                particles: a.layout.n,
+                system: u.a,
             });
         }
         let readback = dev.create_buffer(&wgpu::BufferDescriptor {
@@ -380,6 +391,7 @@ impl DeviceScene {
         Ok(DeviceScene {
             gpu,
             systems,
+            metas,
             passes,
             step,
             readback,
@@ -394,12 +406,13 @@ impl DeviceScene {
 
     fn encode_rhs(&mut self, rec: &mut Recorder<'_>) {
         rec.phase(Phase::Search);
-        for s in &self.systems {
+        for s in &mut self.systems {
             if let Some(g) = &s.grid {
-                if s.moves || !self.grids_built {
+                if s.moves || !self.grids_built || s.stale_grid {
                     g.encode(&mut rec.encoder);
                 }
             }
+            s.stale_grid = false;
         }
         self.grids_built = true;
         if std::mem::take(&mut self.sort_now) {
@@ -418,7 +431,8 @@ impl DeviceScene {
         }
         let mut pass = rec.encoder.begin_compute_pass(&Default::default());
         for p in &self.passes {
-            p.kernels.dispatch(&mut pass, "main", groups64(p.particles));
+            let n = self.systems[p.system].layout.capacity;
+            p.kernels.dispatch(&mut pass, "main", groups64(n));
         }
     }
 
@@ -429,7 +443,7 @@ impl DeviceScene {
         for s in &self.systems {
             if let Some(k) = &s.integrate {
                 for entry in entries {
-                    k.dispatch(&mut pass, entry, groups64(s.layout.n));
+                    k.dispatch(&mut pass, entry, groups64(s.layout.capacity));
                 }
             }
         }
@@ -471,7 +485,8 @@ impl DeviceScene {
         rec.phase(Phase::Integration);
         let mut pass = rec.encoder.begin_compute_pass(&Default::default());
         for s in &self.systems {
-            s.check.dispatch(&mut pass, "main", groups64(s.layout.n));
+            s.check
+                .dispatch(&mut pass, "main", groups64(s.layout.capacity));
         }
     }
 
@@ -564,13 +579,51 @@ impl DeviceScene {
         self.download_from(scene, true)
     }
 
+    /// Brings the particle data of the systems whose count changes back into the scene,
+    /// for the host's exchange at a step boundary.
+    fn download_dynamic<T: Real, const D: usize, K: Kernel>(
+        &self,
+        scene: &mut Scene<T, D, K>,
+    ) -> Result<()> {
+        self.download_systems(scene, false, |s| s.dynamic)
+    }
+
+    /// Uploads the systems whose count changes, as the host's exchange left them: their
+    /// live counts, their data, their grids to be built again.
+    fn upload_dynamic<T: Real, const D: usize, K: Kernel>(&mut self, scene: &Scene<T, D, K>) {
+        let gpu = self.gpu;
+        for ((s, slot), meta) in self.systems.iter_mut().zip(&scene.slots).zip(&self.metas) {
+            if !s.dynamic {
+                continue;
+            }
+            // The host's exchange stops at the capacity the layout has room for.
+            s.layout.set_count(slot.system.len());
+            gpu.queue
+                .write_buffer(&s.data, 0, &floats(&s.layout.pack(slot.system.as_ref())));
+            gpu.queue.write_buffer(meta, 0, &words(&s.layout.meta[..1]));
+            if let Some(g) = &s.grid {
+                g.set_count(gpu, s.layout.n);
+            }
+            s.stale_grid = true;
+        }
+    }
+
     fn download_from<T: Real, const D: usize, K: Kernel>(
         &self,
         scene: &mut Scene<T, D, K>,
         snapshot: bool,
     ) -> Result<()> {
+        self.download_systems(scene, snapshot, |_| true)
+    }
+
+    fn download_systems<T: Real, const D: usize, K: Kernel>(
+        &self,
+        scene: &mut Scene<T, D, K>,
+        snapshot: bool,
+        which: impl Fn(&DeviceSystem) -> bool,
+    ) -> Result<()> {
         let mut enc = self.gpu.device.create_command_encoder(&Default::default());
-        for s in &self.systems {
+        for s in self.systems.iter().filter(|s| which(s)) {
             let from = if snapshot { &s.snapshot } else { &s.data };
             enc.copy_buffer_to_buffer(from, 0, &s.staging, 0, s.data.size());
             if let Some(o) = &s.order {
@@ -579,6 +632,9 @@ impl DeviceScene {
         }
         self.gpu.queue.submit([enc.finish()]);
         for (s, slot) in self.systems.iter().zip(&mut scene.slots) {
+            if !which(s) {
+                continue;
+            }
             let bytes = read(self.gpu, &s.staging)?;
             let mut data: Vec<f32> = bytes
                 .chunks_exact(4)
@@ -711,6 +767,11 @@ pub struct GpuExecutor {
     bad: Option<(usize, usize, usize, usize)>,
     /// Steps taken so far, for the count of evaluations.
     steps: u64,
+    /// The scene has open boundaries: one step per advance, the particles exchanged on
+    /// the host between steps (the same code as the CPU's, so the same particles).
+    exchanges: bool,
+    /// The scene's storage holds the device's state (after `sync`).
+    synced: bool,
 }
 
 impl GpuExecutor {
@@ -726,6 +787,8 @@ impl GpuExecutor {
             dt_estimate: f64::NAN,
             bad: None,
             steps: 0,
+            exchanges: scene.open_boundary_count() > 0,
+            synced: true,
         })
     }
 }
@@ -736,16 +799,29 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for GpuExecutor {
         scene: &mut Scene<T, D, K>,
         rule: &StepSize,
         leg: Leg,
-        _t: f64,
+        t: f64,
     ) -> Result<Advance> {
         if !self.dt_estimate.is_finite() {
             self.dt_estimate = rule.dt(scene);
         }
         // Enough steps to reach the stop if dt stays as it was, and one for the landing.
-        let steps = (leg.remaining / self.dt_estimate)
+        let mut steps = (leg.remaining / self.dt_estimate)
             .ceil()
             .min(MAX_BATCH as f64) as usize
             + 1;
+        if self.exchanges {
+            // Particles cross at every step boundary: the host moves them, as on the CPU.
+            if !self.synced {
+                self.dev.download_dynamic(scene)?;
+            }
+            if scene.exchange_particles(t)? {
+                // The new particles have no derivatives yet (Verlet reuses the last ones).
+                self.dev.fresh = false;
+            }
+            self.dev.upload_dynamic(scene);
+            steps = 1;
+        }
+        self.synced = false;
         self.dev.snapshot();
         let report = self.dev.run_batch(rule, leg.remaining, steps)?;
         self.bad = report.bad;
@@ -813,7 +889,9 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for GpuExecutor {
     }
 
     fn sync(&mut self, scene: &mut Scene<T, D, K>) -> Result<()> {
-        self.dev.download(scene)
+        self.dev.download(scene)?;
+        self.synced = true;
+        Ok(())
     }
 
     fn on_host(&self) -> bool {

@@ -1,7 +1,8 @@
 //! How a system's particle data lies on the device: all its allocated fields, its
 //! parameters and its low-storage registers in one `array<f32>`, with a `meta` array of
 //! offsets (`meta[0]` = particle count, `meta[1 + field]`, then `meta[1 + fields + r]`
-//! for register r), the layout the generated accessors read.
+//! for register r), the layout the generated accessors read. A system whose count changes
+//! (open boundaries) is laid out at its capacity, `meta[0]` its live count.
 
 use crate::scene::DynSystem;
 use crate::system::{FieldData, FieldDataMut, FieldKind};
@@ -9,7 +10,10 @@ use crate::wgsl::integrated_fields;
 use crate::Real;
 
 pub struct SystemLayout {
+    /// Particles live now (`meta[0]`).
     pub n: usize,
+    /// Particles the buffers hold room for; what the kernels are dispatched over.
+    pub capacity: usize,
     /// Offset (in f32) of each field, `None` when not allocated.
     pub offsets: Vec<Option<u32>>,
     pub allocated: Vec<bool>,
@@ -29,9 +33,11 @@ fn host_component(kind: FieldKind, d: usize, k: usize) -> usize {
 }
 
 impl SystemLayout {
-    pub fn new<T: Real, const D: usize>(sys: &dyn DynSystem<T, D>) -> Self {
+    /// The layout of `sys`, with room for `capacity` particles (at least its count).
+    pub fn new<T: Real, const D: usize>(sys: &dyn DynSystem<T, D>, capacity: usize) -> Self {
         let fields = sys.fields();
         let n = sys.len();
+        let capacity = capacity.max(n);
         let allocated: Vec<bool> = (0..fields.len())
             .map(|f| !fields[f].per_particle() || sys.is_allocated(f))
             .collect();
@@ -44,17 +50,18 @@ impl SystemLayout {
                 continue;
             }
             offsets.push(Some(words as u32));
-            words += if info.per_particle() { c * n } else { c };
+            words += if info.per_particle() { c * capacity } else { c };
         }
         let integrated = integrated_fields(fields, &allocated);
         let mut meta = vec![n as u32];
         meta.extend(offsets.iter().map(|o| o.unwrap_or(0)));
         for &(f, _) in &integrated {
             meta.push(words as u32);
-            words += fields[f].kind.components(D) * n;
+            words += fields[f].kind.components(D) * capacity;
         }
         SystemLayout {
             n,
+            capacity,
             offsets,
             allocated,
             integrated,
@@ -156,8 +163,15 @@ impl SystemLayout {
         out
     }
 
-    /// Offset and length (in f32) of a per-particle field on the device.
+    /// Offset and length (in f32) of a per-particle field on the device, at capacity.
     pub fn range(&self, field: usize, kind: FieldKind, d: usize) -> Option<(u64, u64)> {
-        self.offsets[field].map(|o| (o as u64, (kind.components(d) * self.n) as u64))
+        self.offsets[field].map(|o| (o as u64, (kind.components(d) * self.capacity) as u64))
+    }
+
+    /// Takes `n` live particles (at most the capacity): `meta[0]`.
+    pub fn set_count(&mut self, n: usize) {
+        debug_assert!(n <= self.capacity);
+        self.n = n;
+        self.meta[0] = n as u32;
     }
 }

@@ -125,8 +125,11 @@ pub struct DeviceGrid {
     pub cell_start: wgpu::Buffer,
     pub sorted: wgpu::Buffer,
     counts: wgpu::Buffer,
+    params: wgpu::Buffer,
     kernels: Kernels,
-    n: usize,
+    /// Room for this many particles: what the kernels are dispatched over (they stop at
+    /// the live count, `params.n`).
+    capacity: usize,
 }
 
 impl DeviceGrid {
@@ -136,7 +139,7 @@ impl DeviceGrid {
         name: &str,
         dim: usize,
         data: &wgpu::Buffer,
-        n: usize,
+        (n, capacity): (usize, usize),
         pos_offset: u32,
         cell: f32,
         periodic: Option<&Periodic>,
@@ -144,15 +147,15 @@ impl DeviceGrid {
         let dev = &gpu.device;
         // Twice as many buckets as particles keeps collisions rare; a power of two (at
         // least one scan block) makes the hash a mask and the scan blocks whole.
-        let table = (2 * n).next_power_of_two().max(SCAN_BLOCK as usize) as u32;
+        let table = (2 * capacity).next_power_of_two().max(SCAN_BLOCK as usize) as u32;
         let mut p = words(&[n as u32, pos_offset, table]);
         p.extend((1.0 / cell).to_le_bytes());
         let params = uniform(dev, "sort params", &p);
         let counts = zeroed(dev, "grid counts", table as usize);
-        let buckets = zeroed(dev, "grid buckets", n);
-        let ranks = zeroed(dev, "grid ranks", n);
+        let buckets = zeroed(dev, "grid buckets", capacity);
+        let ranks = zeroed(dev, "grid ranks", capacity);
         let cell_start = zeroed(dev, "grid cell start", table as usize + 1);
-        let sorted = zeroed(dev, "grid sorted", n);
+        let sorted = zeroed(dev, "grid sorted", capacity);
         let block_sums = zeroed(dev, "grid block sums", (table / SCAN_BLOCK) as usize);
         let source = format!(
             "{}{}const DIM: u32 = {dim}u;\n{SORT}",
@@ -187,20 +190,26 @@ impl DeviceGrid {
             cell_start,
             sorted,
             counts,
+            params,
             kernels,
-            n,
+            capacity,
         })
+    }
+
+    /// Takes `n` live particles (at most the capacity) from the next build on.
+    pub fn set_count(&self, gpu: &Gpu, n: usize) {
+        gpu.queue.write_buffer(&self.params, 0, &words(&[n as u32]));
     }
 
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder) {
         encoder.clear_buffer(&self.counts, 0, None);
         let mut pass = encoder.begin_compute_pass(&Default::default());
         let k = &self.kernels;
-        k.dispatch(&mut pass, "count", groups64(self.n));
+        k.dispatch(&mut pass, "count", groups64(self.capacity));
         k.dispatch(&mut pass, "scan_reduce", self.table / SCAN_BLOCK);
         k.dispatch(&mut pass, "scan_blocks", 1);
         k.dispatch(&mut pass, "scan_apply", self.table / SCAN_BLOCK);
-        k.dispatch(&mut pass, "scatter", groups64(self.n));
+        k.dispatch(&mut pass, "scatter", groups64(self.capacity));
         k.dispatch(&mut pass, "order_buckets", groups64(self.table as usize));
     }
 }
