@@ -8,6 +8,7 @@ mod common;
 
 use sph::integrators::{Backend, Integrator};
 use sph::methods::kernels::QuinticSpline;
+use sph::open_boundary::ZoneKind;
 use sph::scenes::cases::RunOptions;
 use sph::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
 
@@ -306,4 +307,139 @@ fn a_system_past_its_capacity_stops_on_the_gpu_too() {
         .err()
         .expect("the fluid outgrows its capacity");
     assert!(e.to_string().contains("set_capacity"), "{e}");
+}
+
+/// A bidirectional zone, on particles that only drift (no forces): while they drift in,
+/// every zone particle that crosses the face joins the fluid and the zone refills (its
+/// count holds); when they drift back out, the fluid that crosses becomes zone particles
+/// and the zone's particles leave through its outer face. Every particle is accounted for
+/// by the fluxes, and the GPU moves the same ones.
+#[test]
+fn a_bidirectional_zone_lets_particles_through_both_ways() {
+    use sph::integrators::StepSize;
+    use sph::methods::wcsph::WcsphFluid;
+    use sph::open_boundary::BoundaryZone;
+    use sph::Vector;
+    let dp = 0.1;
+    let lattice = |i0: i32, i1: i32| -> Vec<Vector<f32, 2>> {
+        (i0..i1)
+            .flat_map(|i| {
+                (0..4).map(move |j| {
+                    Vector::<f32, 2>::new((i as f32 + 0.5) * dp, (j as f32 + 0.5) * dp)
+                })
+            })
+            .collect()
+    };
+    let u = 1.0;
+    let run = |backend: Backend| {
+        let mut scene = sph::Scene::<f32, 2, QuinticSpline>::new(dp as f64).unwrap();
+        let system = |x: Vec<Vector<f32, 2>>| {
+            let mut f = WcsphFluid::<f32, 2>::new(x);
+            f.v = vec![Vector::<f32, 2>::new(u, 0.0); f.x.len()];
+            f.m = vec![dp * dp; f.x.len()];
+            f
+        };
+        let fluid = scene.add("fluid", system(lattice(0, 8)));
+        let zone = scene.add("zone", system(lattice(-4, 0)));
+        let face = BoundaryZone::new(
+            ZoneKind::Bidirectional,
+            [[0.0, 0.0], [0.0, 0.4]],
+            [1.0, 0.0],
+            4.0 * dp as f64,
+        )
+        .unwrap();
+        scene
+            .add_open_boundary(face, zone.index, fluid.index, vec![], "m")
+            .unwrap();
+        let drift = |scene: &mut sph::Scene<f32, 2, QuinticSpline>, t: f64| {
+            sph::integrators::run_on(
+                backend,
+                scene,
+                Integrator::SymplecticEuler,
+                StepSize::fixed(0.01),
+                t,
+                &mut [],
+            )
+            .unwrap();
+        };
+        // In for 2.25 dp / u: two columns and a bit cross.
+        drift(&mut scene, 2.25 * dp as f64 / u as f64);
+        let inward = (
+            scene.flux(0),
+            scene.positions(0).len(),
+            scene.positions(1).len(),
+        );
+        // Then out for 4.5 dp / u.
+        for s in [fluid, zone] {
+            for v in scene.get_mut(s).v.iter_mut() {
+                v[0] = -u;
+            }
+        }
+        drift(&mut scene, 4.5 * dp as f64 / u as f64);
+        (
+            inward,
+            (
+                scene.flux(0),
+                scene.positions(0).len(),
+                scene.positions(1).len(),
+            ),
+        )
+    };
+    let ((f1, fluid1, zone1), (f2, fluid2, zone2)) = run(Backend::Cpu);
+    assert_eq!(f1.particles_in, 8, "two columns of four came in: {f1:?}");
+    assert_eq!((f1.particles_out, f1.removed), (0, 0), "{f1:?}");
+    assert_eq!(
+        (fluid1, zone1),
+        (32 + 8, 16),
+        "the fluid gained them, the zone refilled"
+    );
+    assert!(
+        f2.particles_out >= 8 && f2.removed >= 8,
+        "fluid went into the zone, zone particles out its back: {f2:?}"
+    );
+    assert_eq!(
+        fluid2 as u64,
+        32 + f2.particles_in - f2.particles_out,
+        "the fluid against the fluxes"
+    );
+    assert_eq!(
+        zone2 as u64,
+        16 + f2.particles_out - f2.removed,
+        "the zone against the fluxes"
+    );
+    if common::gpu_available() {
+        let ((g1, gf1, gz1), (g2, gf2, gz2)) = run(Backend::Gpu);
+        let counts = |f: sph::open_boundary::Flux| (f.particles_in, f.particles_out, f.removed);
+        assert_eq!(
+            (counts(g1), gf1, gz1),
+            (counts(f1), fluid1, zone1),
+            "the GPU, drifting in"
+        );
+        assert_eq!(
+            (counts(g2), gf2, gz2),
+            (counts(f2), fluid2, zone2),
+            "the GPU, drifting out"
+        );
+    }
+}
+
+/// Where the fluid only flows out, a bidirectional zone is the outflow: its J3 along the
+/// inward normal is the outflow's J2 along the flow, J1 comes from the fluid in both, and
+/// no particle comes back in. The pipe gives the same bits with either.
+#[test]
+fn a_bidirectional_outlet_where_the_flow_leaves_is_an_outflow() {
+    let run = |kind: ZoneKind| {
+        let mut setup = OpenChannelSetup::new(Inflow::Uniform, 8);
+        setup.outflow_kind = kind;
+        let t_end = 0.5 * setup.flow_through_time();
+        let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None), 100).unwrap();
+        let s = &r.channel.scene;
+        (
+            s.ids(r.channel.fluid),
+            s.positions(r.channel.fluid).to_vec(),
+        )
+    };
+    let (outflow, bidirectional) = (run(ZoneKind::Outflow), run(ZoneKind::Bidirectional));
+    assert_eq!(outflow.0, bidirectional.0, "the same particles");
+    assert_eq!(outflow.1, bidirectional.1, "the same positions");
 }

@@ -3,12 +3,12 @@
 //! depth; its particles form a system of their own, of the fluid's type. At every step
 //! boundary, in storage order (so the same for any thread count):
 //!
-//! - inflow: a zone particle that crossed the face into the domain is copied into the
-//!   fluid, and moves back by the depth (the zone refills its last layer); fluid that flows
-//!   back into the zone is removed;
-//! - outflow: a fluid particle that crossed the face into the zone becomes a zone particle;
-//! - both: a zone particle that left through the outer face (depth behind the face) is
-//!   removed.
+//! - a zone particle that crossed the face into the domain is copied into the fluid; an
+//!   inflow or a bidirectional zone keeps it, moved back by the depth (the zone refills its
+//!   last layer), an outflow lets it go;
+//! - a fluid particle that crossed the face into the zone leaves the fluid: into an outflow
+//!   or a bidirectional zone as a zone particle; into an inflow, it is removed;
+//! - a zone particle that left through the outer face (depth behind the face) is removed.
 //!
 //! The references of the zone's boundary model (velocity, pressure, density) are fields of
 //! the zone's particles, set here from functions of position and time. What the zone
@@ -26,6 +26,21 @@ use crate::{Kernel, Real, Vector};
 pub enum ZoneKind {
     Inflow,
     Outflow,
+    /// Either way, particle by particle (as TrixiParticles' `BidirectionalFlow`): what
+    /// crosses into the domain is refilled, what comes from it joins the zone.
+    Bidirectional,
+}
+
+impl ZoneKind {
+    /// A zone particle that crossed into the domain stays in the zone, a depth back.
+    fn refills(self) -> bool {
+        self != ZoneKind::Outflow
+    }
+    /// A fluid particle that crossed into the zone becomes a zone particle (else it is
+    /// removed).
+    fn takes_fluid(self) -> bool {
+        self != ZoneKind::Inflow
+    }
 }
 
 /// A function of a zone particle's position and the time.
@@ -268,54 +283,42 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             (self.in_id_order(f, &entered), self.in_id_order(z, &crossed));
         let mut flux = self.open_boundaries[b].flux;
         flux.removed += gone.len() as u64;
-        match zone.kind {
-            ZoneKind::Inflow => {
-                // The crossed zone particles join the fluid at the end; the zone keeps them,
-                // a depth further back.
-                let mut fluid_order = keep_all_but(nf, &entered);
-                let first_new = fluid_order.len();
-                fluid_order.extend(std::iter::repeat_n(NEW, crossed.len()));
-                for &i in &entered_by_id {
-                    flux.particles_out += 1;
-                    flux.mass_out += mass_of(self, f, i);
-                }
-                for &i in &crossed_by_id {
-                    flux.particles_in += 1;
-                    flux.mass_in += mass_of(self, z, i);
-                }
-                self.regather(f, &fluid_order)?;
-                for (k, &i) in crossed_by_id.iter().enumerate() {
-                    self.copy_particle(z, i, f, first_new + k);
-                }
-                self.shift_back(z, &crossed, &zone);
-                self.regather(z, &keep_all_but(nz, &gone))?;
-            }
-            ZoneKind::Outflow => {
-                // The entered fluid particles become zone particles (at the zone's end), and
-                // zone particles that crossed back into the domain become fluid.
-                let mut fluid_order: Vec<u32> = (0..nf as u32).collect();
-                fluid_order.extend(std::iter::repeat_n(NEW, crossed.len()));
-                self.regather(f, &fluid_order)?;
-                for (k, &i) in crossed_by_id.iter().enumerate() {
-                    flux.particles_in += 1;
-                    flux.mass_in += mass_of(self, z, i);
-                    self.copy_particle(z, i, f, nf + k);
-                }
-                let mut leaving = [gone.as_slice(), crossed.as_slice()].concat();
-                leaving.sort_unstable();
-                let mut zone_order = keep_all_but(nz, &leaving);
-                let first_new = zone_order.len();
-                zone_order.extend(std::iter::repeat_n(NEW, entered.len()));
-                self.regather(z, &zone_order)?;
-                for (k, &i) in entered_by_id.iter().enumerate() {
-                    flux.particles_out += 1;
-                    flux.mass_out += mass_of(self, f, i);
-                    self.copy_particle(f, i, z, first_new + k);
-                }
-                let new_fluid = nf + crossed.len();
-                self.regather(f, &keep_all_but(new_fluid, &entered))?;
+        for &i in &crossed_by_id {
+            flux.particles_in += 1;
+            flux.mass_in += mass_of(self, z, i);
+        }
+        for &i in &entered_by_id {
+            flux.particles_out += 1;
+            flux.mass_out += mass_of(self, f, i);
+        }
+        // The crossed zone particles join the fluid at its end.
+        let mut fluid_order: Vec<u32> = (0..nf as u32).collect();
+        fluid_order.extend(std::iter::repeat_n(NEW, crossed.len()));
+        self.regather(f, &fluid_order)?;
+        for (k, &i) in crossed_by_id.iter().enumerate() {
+            self.copy_particle(z, i, f, nf + k);
+        }
+        // The zone keeps the crossed a depth back, or lets them go; it loses the gone, and
+        // takes the entered fluid particles at its end.
+        let mut leaving = gone;
+        if zone.kind.refills() {
+            self.shift_back(z, &crossed, &zone);
+        } else {
+            leaving.extend(&crossed);
+            leaving.sort_unstable();
+        }
+        let mut zone_order = keep_all_but(nz, &leaving);
+        let first_new = zone_order.len();
+        if zone.kind.takes_fluid() {
+            zone_order.extend(std::iter::repeat_n(NEW, entered.len()));
+        }
+        self.regather(z, &zone_order)?;
+        if zone.kind.takes_fluid() {
+            for (k, &i) in entered_by_id.iter().enumerate() {
+                self.copy_particle(f, i, z, first_new + k);
             }
         }
+        self.regather(f, &keep_all_but(nf + crossed.len(), &entered))?;
         self.open_boundaries[b].flux = flux;
         Ok(true)
     }

@@ -8,6 +8,7 @@
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::RunArgs;
 use crate::methods::fluid::{DensityModel, Scheme};
+use crate::open_boundary::ZoneKind;
 use crate::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
 use crate::{Kernel, Real, Result};
 use clap::Parser;
@@ -37,6 +38,10 @@ pub struct ChannelArgs {
     /// the fluid.
     #[arg(long)]
     pub prescribe_outflow_velocity: bool,
+    /// Make the zone at the outlet bidirectional (fluid may flow back in through it)
+    /// instead of an outflow.
+    #[arg(long)]
+    pub bidirectional_outflow: bool,
     /// The most fluid particles the run may hold [default: twice the initial count].
     #[arg(long)]
     pub capacity: Option<usize>,
@@ -57,6 +62,9 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     setup.density = cli.density;
     setup.scheme = cli.scheme;
     setup.free_outflow_velocity = !cli.prescribe_outflow_velocity;
+    if cli.bidirectional_outflow {
+        setup.outflow_kind = ZoneKind::Bidirectional;
+    }
     setup.capacity = cli.capacity.unwrap_or(0);
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let out = a.out_or(name);
@@ -74,6 +82,10 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
         setup.particles_across.to_string(),
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
+    settings.insert(
+        "outflow".into(),
+        format!("{:?}", setup.outflow_kind).to_lowercase(),
+    );
     settings.insert(
         "scheme".into(),
         format!("{:?}", setup.scheme).to_lowercase(),

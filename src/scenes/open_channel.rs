@@ -72,6 +72,9 @@ pub struct OpenChannelSetup {
     /// all three: with its pressure free, J3 = -rho c (v - v_ref).n feeds back and the
     /// runs here blew up.)
     pub free_outflow_velocity: bool,
+    /// The zone at x = L: an outflow (the default), or bidirectional (fluid may come back
+    /// in through it, and the zone refills what does).
+    pub outflow_kind: ZoneKind,
 }
 
 /// A circular cylinder of no-slip wall particles: its centre's distance from the inflow
@@ -98,6 +101,7 @@ impl OpenChannelSetup {
             cylinder: None,
             side_walls: true,
             free_outflow_velocity: true,
+            outflow_kind: ZoneKind::Outflow,
         }
     }
 
@@ -260,7 +264,15 @@ impl OpenChannelSetup {
                 .map(|p| p_at(p[0].f64().clamp(0.0, length)))
                 .collect()
         };
-        let downstream = Vector::<T, 2>::new(T::one(), T::zero());
+        // The characteristics' direction: downstream, or a bidirectional zone's inward normal.
+        let direction = |name: &str| {
+            let x = if name == "outflow" && self.outflow_kind == ZoneKind::Bidirectional {
+                -1.0
+            } else {
+                1.0
+            };
+            Vector::<T, 2>::new(T::of(x), T::zero())
+        };
         // The outflow takes its velocity from the fluid unless told to prescribe it.
         let free_v = |name: &str| {
             T::of(if name == "outflow" && self.free_outflow_velocity {
@@ -302,14 +314,14 @@ impl OpenChannelSetup {
                         f.gamma = T::one();
                         f.nu = T::of(self.nu());
                         f.delta = T::of(self.delta);
-                        f.flow_direction = downstream;
+                        f.flow_direction = direction(name);
                         f.free_v = free_v(name);
                         scene.add(name, f)
                     })
                     .collect();
                 let zones = [
                     (handles[1], ZoneKind::Inflow),
-                    (handles[2], ZoneKind::Outflow),
+                    (handles[2], self.outflow_kind),
                 ];
                 add_wcsph_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
                 (handles[0].index, handles[1].index, handles[2].index)
@@ -327,14 +339,14 @@ impl OpenChannelSetup {
                         f.c0 = T::of(c0);
                         f.nu_edac = T::of(alpha_viscosity(EDAC_ALPHA, h, c0));
                         f.nu = T::of(self.nu());
-                        f.flow_direction = downstream;
+                        f.flow_direction = direction(name);
                         f.free_v = free_v(name);
                         scene.add(name, f)
                     })
                     .collect();
                 let zones = [
                     (handles[1], ZoneKind::Inflow),
-                    (handles[2], ZoneKind::Outflow),
+                    (handles[2], self.outflow_kind),
                 ];
                 add_edac_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
                 (handles[0].index, handles[1].index, handles[2].index)
@@ -361,7 +373,7 @@ impl OpenChannelSetup {
             depth,
         )?;
         let outflow_zone = BoundaryZone::new(
-            ZoneKind::Outflow,
+            self.outflow_kind,
             [[length, 0.0], [length, WIDTH]],
             [-1.0, 0.0],
             depth,

@@ -6,8 +6,10 @@
 //!   J3 = -rho c (v - v_ref).n + (p - p_ref)           (running upstream)
 //! are interpolated from the fluid at each zone particle (Shepard-normalised kernel sums).
 //! Those that run into the domain are prescribed (zero: the references hold), those that
-//! leave it are taken from the fluid: an inflow keeps J3 only, an outflow J1 and J2. The
-//! zone particle then takes
+//! leave it are taken from the fluid: an inflow keeps J3 only, an outflow J1 and J2. A
+//! bidirectional zone's n is its inward normal: J2 runs in and J3 out whichever way the
+//! fluid flows, and J1 comes in with it where the fluid's velocity at the particle points
+//! into the domain, and goes out where it points out. The zone particle then takes
 //!   rho = rho_ref + (-J1 + (J2 + J3) / 2) / c^2,  p = p_ref + (J2 + J3) / 2,
 //!   v = v_ref + (J2 - J3) / (2 rho c) n.
 //! A reference may be left free: the fluid's Shepard average around the zone particle
@@ -48,12 +50,16 @@ pub struct Characteristics {
     pub p_w: Real,
     #[aux]
     pub v_w: Vector,
-    /// The flow direction n (a unit vector, downstream).
+    /// The flow direction n (a unit vector, downstream; a bidirectional zone's inward
+    /// normal).
     #[param(default = 0.0)]
     pub flow_direction: Vector,
     /// 1 for an inflow zone (J1 and J2 prescribed), 0 for an outflow (J3 prescribed).
     #[param(default = 0.0)]
     pub inflow: Real,
+    /// 1 for a bidirectional zone (J2 prescribed, J1 too where the fluid flows in).
+    #[param(default = 0.0)]
+    pub bidirectional: Real,
     /// 1 where a reference is left free, taken from the fluid around the zone particle
     /// instead of the zone's function: the density, the pressure, the velocity.
     #[param(default = 0.0)]
@@ -84,7 +90,8 @@ pub fn characteristic_sums(a: &mut (WcsphFluid, EdacFluid), b: &(WcsphFluid, Eda
 /// reference becomes the fluid's Shepard average, which shifts the J's that hold it (J1
 /// by the density's and the pressure's change, J2 and J3 by the pressure's and by
 /// -+ c rho (dv . n)). Then the J's that run into the domain are prescribed (zero): an
-/// inflow's J1 and J2, an outflow's J3.
+/// inflow's J1 and J2, an outflow's J3, a bidirectional zone's J2, and its J1 where the
+/// fluid flows in (no fluid around: in).
 #[update]
 pub fn characteristic_state(a: &mut (WcsphFluid, EdacFluid)) {
     let mut rho_ref = a.rho_ref;
@@ -118,11 +125,18 @@ pub fn characteristic_state(a: &mut (WcsphFluid, EdacFluid)) {
             v_ref += shift;
         }
     }
-    if a.inflow > 0.5 {
-        j1 = 0.0;
+    if a.bidirectional > 0.5 {
+        if dot(a.v_w, a.flow_direction) >= 0.0 {
+            j1 = 0.0;
+        }
         j2 = 0.0;
     } else {
-        j3 = 0.0;
+        if a.inflow > 0.5 {
+            j1 = 0.0;
+            j2 = 0.0;
+        } else {
+            j3 = 0.0;
+        }
     }
     a.rho = rho_ref + (0.5 * (j2 + j3) - j1) / (a.c0 * a.c0);
     a.p = p_ref + 0.5 * (j2 + j3);

@@ -14,6 +14,17 @@ use sph::open_boundary::ZoneKind;
 use sph::scene::{PairTerms, UpdateTerms};
 use sph::{Handle, Kernel, ParticleSystem, Real, Scene};
 
+/// The zone's particles are told what they are (`Characteristics::inflow` and
+/// `::bidirectional`; of either fluid type).
+macro_rules! tell_kind {
+    ($zone:expr, $kind:expr, $t:ty) => {{
+        let z = $zone;
+        let flag = |yes: bool| <$t>::of(if yes { 1.0 } else { 0.0 });
+        z.inflow = flag($kind == ZoneKind::Inflow);
+        z.bidirectional = flag($kind == ZoneKind::Bidirectional);
+    }};
+}
+
 /// A zone's state from the fluid `f`: the characteristic sums, then the state.
 fn add_zone_state<T: Real, const D: usize, K: Kernel, F: ParticleSystem<T, D>>(
     scene: &mut Scene<T, D, K>,
@@ -51,8 +62,7 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     let mc = !summation && t.diffusion == DensityDiffusion::MolteniColagrossi;
     let (morris, adami) = viscosity_flags(t);
     for &(z, kind) in zones {
-        // The zone's particles are told what they are (`Characteristics::inflow`).
-        scene.get_mut(z).inflow = T::of(if kind == ZoneKind::Inflow { 1.0 } else { 0.0 });
+        tell_kind!(scene.get_mut(z), kind, T);
         add_zone_state(scene, z, f);
         fused_pairs!(scene, f, z, [PressureGradient]
             { !summation => Continuity }
@@ -80,8 +90,7 @@ pub fn add_edac_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     add_edac(scene, f, w, t);
     let (morris, adami) = viscosity_flags(t);
     for &(z, kind) in zones {
-        // The zone's particles are told what they are (`Characteristics::inflow`).
-        scene.get_mut(z).inflow = T::of(if kind == ZoneKind::Inflow { 1.0 } else { 0.0 });
+        tell_kind!(scene.get_mut(z), kind, T);
         add_zone_state(scene, z, f);
         fused_pairs!(scene, f, z, [EdacPressureEvolution, PressureGradient]
             { t.artificial_viscosity => MonaghanViscosity }

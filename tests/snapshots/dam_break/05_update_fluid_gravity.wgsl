@@ -100,13 +100,14 @@ fn A_v_w(i: u32) -> VecN { let o = A_meta[32u] + 2u * i; return VecN(A_data[o + 
 fn A_set_v_w(i: u32, v: VecN) { let o = A_meta[32u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
 fn A_flow_direction(i: u32) -> VecN { let o = A_meta[33u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_inflow(i: u32) -> Real { let o = A_meta[34u]; return Real(A_data[o + 0u]); }
-fn A_free_rho(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
-fn A_free_p(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
-fn A_free_v(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[38u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[38u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[39u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[39u] + 1u * i; A_data[o + 0u] = v; }
+fn A_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
+fn A_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
+fn A_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
+fn A_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[39u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[40u] + 1u * i; A_data[o + 0u] = v; }
 fn update_gravity(i: u32) {
     A_set_d_v(i, A_d_v(i) + (A_g(i)));
 }

@@ -90,11 +90,12 @@ fn A_p_w(i: u32) -> Real { let o = A_meta[31u] + 1u * i; return Real(A_data[o + 
 fn A_v_w(i: u32) -> VecN { let o = A_meta[32u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_flow_direction(i: u32) -> VecN { let o = A_meta[33u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_inflow(i: u32) -> Real { let o = A_meta[34u]; return Real(A_data[o + 0u]); }
-fn A_free_rho(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
-fn A_free_p(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
-fn A_free_v(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[38u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[39u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
+fn A_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
+fn A_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
+fn A_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
 fn body_force_step(l_h: Real, l_g: VecN, l_otherwise: Real) -> Real {
     let l_magnitude = length(l_g);
     return select(l_otherwise, (0.25 * sqrt((l_h / l_magnitude))), (l_magnitude > 0.0));

@@ -117,13 +117,14 @@ fn A_v_w(i: u32) -> VecN { let o = A_meta[32u] + 2u * i; return VecN(A_data[o + 
 fn A_set_v_w(i: u32, v: VecN) { let o = A_meta[32u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
 fn A_flow_direction(i: u32) -> VecN { let o = A_meta[33u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_inflow(i: u32) -> Real { let o = A_meta[34u]; return Real(A_data[o + 0u]); }
-fn A_free_rho(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
-fn A_free_p(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
-fn A_free_v(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[38u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[38u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[39u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[39u] + 1u * i; A_data[o + 0u] = v; }
+fn A_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
+fn A_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
+fn A_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
+fn A_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[39u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[40u] + 1u * i; A_data[o + 0u] = v; }
 fn B_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_v_adv(i: u32) -> VecN { let o = A_meta[3u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
@@ -158,11 +159,12 @@ fn B_p_w(i: u32) -> Real { let o = A_meta[31u] + 1u * i; return Real(A_data[o + 
 fn B_v_w(i: u32) -> VecN { let o = A_meta[32u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_flow_direction(i: u32) -> VecN { let o = A_meta[33u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_inflow(i: u32) -> Real { let o = A_meta[34u]; return Real(A_data[o + 0u]); }
-fn B_free_rho(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
-fn B_free_p(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
-fn B_free_v(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
-fn B_d_v(i: u32) -> VecN { let o = A_meta[38u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn B_d_rho(i: u32) -> Real { let o = A_meta[39u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o + 0u]); }
+fn B_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
+fn B_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
+fn B_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
+fn B_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
 struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, rho_ref: Real, p_ref: Real, v_ref: VecN, j1: Real, j2: Real, j3: Real, j_w: Real, rho_w: Real, p_w: Real, v_w: VecN, d_v: VecN, d_rho: Real }
 fn cubic_spline_shape(l_q: Real) -> Real {
     return ((powi(dsl_max((2.0 - l_q), 0.0), 3) / 4.0) - powi(dsl_max((1.0 - l_q), 0.0), 3));

@@ -123,11 +123,12 @@ fn B_p_w(i: u32) -> Real { let o = B_meta[31u] + 1u * i; return Real(B_data[o + 
 fn B_v_w(i: u32) -> VecN { let o = B_meta[32u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_flow_direction(i: u32) -> VecN { let o = B_meta[33u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_inflow(i: u32) -> Real { let o = B_meta[34u]; return Real(B_data[o + 0u]); }
-fn B_free_rho(i: u32) -> Real { let o = B_meta[35u]; return Real(B_data[o + 0u]); }
-fn B_free_p(i: u32) -> Real { let o = B_meta[36u]; return Real(B_data[o + 0u]); }
-fn B_free_v(i: u32) -> Real { let o = B_meta[37u]; return Real(B_data[o + 0u]); }
-fn B_d_v(i: u32) -> VecN { let o = B_meta[38u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_d_rho(i: u32) -> Real { let o = B_meta[39u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_bidirectional(i: u32) -> Real { let o = B_meta[35u]; return Real(B_data[o + 0u]); }
+fn B_free_rho(i: u32) -> Real { let o = B_meta[36u]; return Real(B_data[o + 0u]); }
+fn B_free_p(i: u32) -> Real { let o = B_meta[37u]; return Real(B_data[o + 0u]); }
+fn B_free_v(i: u32) -> Real { let o = B_meta[38u]; return Real(B_data[o + 0u]); }
+fn B_d_v(i: u32) -> VecN { let o = B_meta[39u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_d_rho(i: u32) -> Real { let o = B_meta[40u] + 1u * i; return Real(B_data[o + 0u]); }
 struct AccA { rho: Real, p: Real, sum_w: Real, sum_pw: Real, sum_rho_r_w: VecN, v: VecN, sum_vw: VecN }
 fn cubic_spline_shape(l_q: Real) -> Real {
     return ((powi(dsl_max((2.0 - l_q), 0.0), 3) / 4.0) - powi(dsl_max((1.0 - l_q), 0.0), 3));
