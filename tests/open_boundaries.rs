@@ -443,3 +443,133 @@ fn a_bidirectional_outlet_where_the_flow_leaves_is_an_outflow() {
     assert_eq!(outflow.0, bidirectional.0, "the same particles");
     assert_eq!(outflow.1, bidirectional.1, "the same positions");
 }
+
+/// Mirroring's first-order extrapolation is exact for linear fields, though the mirror
+/// points' neighbourhoods are cut by the face (the zone's particles are no neighbours of
+/// theirs): density, pressure and velocity linear in x and y come out at every zone
+/// particle as the fields there (f64 within 1e-9 of the density's range of 44 over the
+/// zone, measured 8e-13; f32 on the GPU within 1e-4 of it, 4.4e-3, measured 7.3e-4: the
+/// rounding of densities near 1000 summed over some 40 neighbours). The zeroth order is
+/// not (the Shepard average at the mirror point misses the gradient times 2 d: 10 here).
+/// The fluid's pressure, linear in x: 5 + g . x (the pressure is a field a pass writes).
+#[sph::update]
+fn linear_pressure(a: &mut sph::methods::wcsph::WcsphFluid) {
+    a.p = 5.0 + dot(a.g, a.x);
+}
+
+fn mirroring_extrapolates_linear_fields_exactly<T: sph::Real>(backend: Backend) {
+    use sph::methods::open_boundary::{MirrorPoint, MirrorState, MirrorSums};
+    use sph::methods::wcsph::WcsphFluid;
+    use sph::Vector;
+    let dp = 0.1;
+    let lattice = |i: std::ops::Range<i32>, j: std::ops::Range<i32>| -> Vec<Vector<T, 2>> {
+        i.flat_map(|i| {
+            j.clone().map(move |j| {
+                Vector::<T, 2>::new(T::of((i as f64 + 0.5) * dp), T::of((j as f64 + 0.5) * dp))
+            })
+        })
+        .collect()
+    };
+    let rho = |x: &Vector<T, 2>| 1000.0 + 20.0 * x[0].f64() + 30.0 * x[1].f64();
+    let p = |x: &Vector<T, 2>| 5.0 + x[0].f64() - 2.0 * x[1].f64();
+    let v = |x: &Vector<T, 2>| {
+        let (a, b) = (x[0].f64(), x[1].f64());
+        [1.0 + 0.5 * a - b, 2.0 + a + 0.25 * b]
+    };
+    let system = |x: Vec<Vector<T, 2>>| {
+        let mut f = WcsphFluid::<T, 2>::new(x);
+        f.rho = f.x.iter().map(|x| T::of(rho(x))).collect();
+        f.p = f.x.iter().map(|x| T::of(p(x))).collect();
+        f.v = f.x.iter().map(|x| v(x).map(T::of).into()).collect();
+        f.m = f.rho.iter().map(|r| *r * T::of(dp * dp)).collect();
+        f
+    };
+    let run = |order: f64| {
+        let mut scene = sph::Scene::<T, 2, QuinticSpline>::new(dp).unwrap();
+        let mut f = system(lattice(0..10, -4..12));
+        f.g = Vector::<T, 2>::new(T::one(), T::of(-2.0));
+        let fluid = scene.add("fluid", f);
+        scene.update(fluid, (LinearPressure,));
+        let mut z = system(lattice(-3..0, 0..8));
+        z.face_normal = Vector::<T, 2>::new(T::one(), T::zero());
+        z.mirror_order = T::of(order);
+        z.free_rho = T::one();
+        z.free_p = T::one();
+        z.free_v = T::one();
+        // Start the zone away from the answer.
+        z.rho = vec![T::zero(); z.x.len()];
+        z.p = vec![T::zero(); z.x.len()];
+        z.v = vec![Vector::zeros(); z.x.len()];
+        let zone = scene.add("zone", z);
+        scene.update(zone, (MirrorPoint,));
+        scene.pairs(zone, fluid, (MirrorSums,));
+        scene.update(zone, (MirrorState,));
+        common::evaluate(&mut scene, backend);
+        let z = scene.get(zone);
+        let mut worst = 0f64;
+        for i in 0..z.x.len() {
+            let x = &z.x[i];
+            let (u, u_exact) = (z.v[i], v(x));
+            worst = worst
+                .max((z.rho[i].f64() - rho(x)).abs())
+                .max((z.p[i].f64() - p(x)).abs())
+                .max((u[0].f64() - u_exact[0]).abs())
+                .max((u[1].f64() - u_exact[1]).abs());
+        }
+        worst
+    };
+    // The density varies by 20 * 1 + 30 * 0.8 = 44 over the zone's particles.
+    let (first, zeroth) = (run(1.0), run(0.0));
+    println!("{}: first order {first:.2e}, zeroth {zeroth:.2e}", T::NAME);
+    let bound = if T::NAME == "f64" { 1e-9 } else { 1e-4 } * 44.0;
+    assert!(first < bound, "first order off by {first:.3e}");
+    assert!(
+        zeroth > 0.1,
+        "the zeroth order is off by {zeroth:.3e}, not the gradient's 2 d"
+    );
+}
+
+on_both_backends!(mirroring_extrapolates_linear_fields_exactly);
+
+/// Poiseuille flow at 10 particles across with mirroring (first order), WCSPH and EDAC
+/// (f64): the inflow prescribes the parabola and takes its pressure and density from the
+/// fluid, the outflow prescribes the pressure and takes its velocity. The profile across
+/// the middle half within 3 % (L2; measured 1.84 % WCSPH, 1.32 % EDAC, against 10.3 % with
+/// the characteristics, and EDAC's 20 %), the flow rate within 3.5 % (measured +1.0 %,
+/// +2.4 %), the mass in and out over the last third within 2 % (measured 1.0 % both).
+#[test]
+fn mirroring_holds_the_poiseuille_profile_for_wcsph_and_edac() {
+    use sph::methods::fluid::Scheme;
+    use sph::methods::open_boundary::BoundaryModel;
+    for scheme in [Scheme::Wcsph, Scheme::Edac] {
+        let mut setup = OpenChannelSetup::new(Inflow::Parabolic, 10);
+        setup.model = BoundaryModel::Mirroring;
+        setup.scheme = scheme;
+        let r = run_open_channel::<f64, QuinticSpline>(
+            &setup,
+            &options(setup.default_end_time(), None),
+            100,
+        )
+        .unwrap();
+        let c = &r.channel;
+        let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
+        assert!(
+            l2 < 0.03,
+            "{scheme:?}: velocity L2 error {:.2} %",
+            l2 * 100.0
+        );
+        let end = *r.history.last().unwrap();
+        let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
+        assert!(
+            rate.abs() < 0.035,
+            "{scheme:?}: flow rate off by {:.2} %",
+            rate * 100.0
+        );
+        let third = r.history[r.history.len() * 2 / 3];
+        let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
+        assert!(
+            (came - went).abs() < 0.02 * came,
+            "{scheme:?}: over the last third {came} came in, {went} went out"
+        );
+    }
+}

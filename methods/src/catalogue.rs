@@ -61,7 +61,13 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
         ),
         (
             "open_boundary",
-            vec![CharacteristicSums::info(), CharacteristicState::info()],
+            vec![
+                CharacteristicSums::info(),
+                CharacteristicState::info(),
+                MirrorPoint::info(),
+                MirrorSums::info(),
+                MirrorState::info(),
+            ],
         ),
         (
             "tlsph",

@@ -75,7 +75,7 @@ pub struct Access {
 }
 
 impl Usage {
-    fn reach(&mut self, side: Side, reach: Reach, name: &str, span: Span) {
+    pub(crate) fn reach(&mut self, side: Side, reach: Reach, name: &str, span: Span) {
         let known = self
             .accesses
             .iter()

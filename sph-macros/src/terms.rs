@@ -6,7 +6,7 @@ use crate::formula::{
     Reach, Side, Translator,
 };
 use proc_macro2::TokenStream;
-use quote::{format_ident, quote};
+use quote::{format_ident, quote, quote_spanned};
 use syn::{spanned::Spanned, FnArg, ItemFn, Pat, Type};
 
 fn camel(name: &str) -> String {
@@ -461,7 +461,7 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     let (an, at) = arg(args[0])?;
     let (bn, bt) = arg(args[1])?;
     let (kn, kt) = arg(args[2])?;
-    let initial = pair_kind(kt)?;
+    let (initial, at_field) = pair_kind(kt)?;
     // Several `a` types (`&mut (FluidA, FluidB)`) share the formula; the first of each side
     // gives the fields' kinds, and the term serves any system with fields of those kinds.
     let a_types = system_types(at, true, "the particle `a`")?;
@@ -474,6 +474,12 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     let mut tr = Translator::new(Context::Pair, names, &[]).with_laws(laws.clone());
     let mut wgsl_body = String::new();
     let body = tr.block(&f.block, &mut wgsl_body)?;
+    // The point the geometry is taken at is a field the term reads.
+    if let Some(at) = &at_field {
+        let name = at.to_string();
+        tr.usage.reads_a.insert(name.clone());
+        tr.usage.reach(Side::A, Reach::Read, &name, at.span());
+    }
     let fname = f.sig.ident.to_string();
     let wgsl = format!(
         "fn pair_{fname}(i: u32, j: u32, k: Pair, acc: ptr<function, AccA>) {{\n{wgsl_body}}}\n"
@@ -506,6 +512,20 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
     // Both sides of an initial-configuration term need reference positions.
     let needs_reference =
         initial.then(|| quote!(__A: ::sph::HasReference, __B: ::sph::HasReference,));
+    // The point of `PairAt<field>` is a vector.
+    let at_vector = at_field.as_ref().map(|at| {
+        let key = name_type(&at.to_string(), at.span());
+        quote_spanned! {at.span()=>
+            <<__A as ::sph::ParticleSystem<T, D>>::Ptrs as ::sph::Field<#key>>::Value: ::sph::PairPoint<T, D>,
+        }
+    });
+    let at_name = match &at_field {
+        Some(at) => {
+            let name = at.to_string();
+            quote!(::core::option::Option::Some(#name))
+        }
+        None => quote!(::core::option::Option::None),
+    };
     let imp = quote! {
         impl<T: ::sph::Real, const D: usize, __A, __B, #(#law_bounds),*>
             ::sph::PairTerm<T, D, __A, __B> for #term_ty
@@ -513,9 +533,11 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
             __A: ::sph::ParticleSystem<T, D>,
             __B: ::sph::ParticleSystem<T, D>,
             #needs_reference
+            #at_vector
             #(#bounds)*
         {
             const NAME: &'static str = #fname;
+            const AT: ::core::option::Option<&'static str> = #at_name;
             const READS_A: &'static [&'static str] = #reads_a;
             const READS_B: &'static [&'static str] = #reads_b;
             const WRITES: &'static [&'static str] = #writes;
@@ -562,6 +584,27 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
         quote!(#(#law_bounds),*),
         serves,
     );
+    // `PairAt<field>`'s field is a vector in every system the term serves, checked here at
+    // the user's token.
+    let point_checks = at_field.as_ref().map(|at| {
+        let key = name_type(&at.to_string(), at.span());
+        let calls = a_types.iter().map(|t| {
+            respan(
+                quote!(__pair_point::<T, D, <<#t as ::sph::ParticleSystem<T, D>>::Ptrs as ::sph::Field<#key>>::Value>();),
+                at.span(),
+            )
+        });
+        quote! {
+            const _: () = {
+                #[allow(dead_code)]
+                fn __pair_point<T: ::sph::Real, const D: usize, V: ::sph::PairPoint<T, D>>() {}
+                #[allow(dead_code)]
+                fn __check_point<T: ::sph::Real, const D: usize>() {
+                    #(#calls)*
+                }
+            };
+        }
+    });
     let info = info_fn(
         &f,
         &sname,
@@ -580,7 +623,7 @@ pub fn pair(f: ItemFn) -> syn::Result<TokenStream> {
         &sname,
         &law_names,
         imp,
-        quote!(#checks #info),
+        quote!(#checks #point_checks #info),
     ))
 }
 
@@ -621,20 +664,37 @@ fn one_system_term(
 }
 
 /// `&Pair` (current configuration) or `&InitialPair` (reference configuration).
-fn pair_kind(ty: &Type) -> syn::Result<bool> {
-    let name = match ty {
+/// The pair geometry a term declares: `k: &Pair` (current positions), `k: &InitialPair`
+/// (reference positions: true), or `k: &PairAt<field>` (current positions, the particle's
+/// taken from its vector field `field` instead: the field).
+fn pair_kind(ty: &Type) -> syn::Result<(bool, Option<syn::Ident>)> {
+    let segment = match ty {
         Type::Reference(r) if r.mutability.is_none() => match &*r.elem {
-            Type::Path(p) => p.path.segments.last().map(|s| s.ident.to_string()),
+            Type::Path(p) => p.path.segments.last(),
             _ => None,
         },
         _ => None,
     };
-    match name.as_deref() {
-        Some("Pair") => Ok(false),
-        Some("InitialPair") => Ok(true),
+    let at_field = |s: &syn::PathSegment| match &s.arguments {
+        syn::PathArguments::AngleBracketed(g) if g.args.len() == 1 => match &g.args[0] {
+            syn::GenericArgument::Type(Type::Path(p)) => p.path.get_ident().cloned(),
+            _ => None,
+        },
+        _ => None,
+    };
+    match segment {
+        Some(s) if s.ident == "Pair" => Ok((false, None)),
+        Some(s) if s.ident == "InitialPair" => Ok((true, None)),
+        Some(s) if s.ident == "PairAt" => match at_field(s) {
+            Some(field) => Ok((false, Some(field))),
+            None => Err(syn::Error::new(
+                s.span(),
+                "`k: &PairAt<field>` names one vector field of the particle `a`, the point the pair's geometry is taken at",
+            )),
+        },
         _ => Err(syn::Error::new(
             ty.span(),
-            "the pair geometry is `k: &Pair` (current positions) or `k: &InitialPair` (reference positions)",
+            "the pair geometry is `k: &Pair` (current positions), `k: &InitialPair` (reference positions) or `k: &PairAt<field>` (the particle `a` at its vector field `field`)",
         )),
     }
 }

@@ -32,8 +32,9 @@ pub use kernel::{Kernel, KernelVisitor, Mixed};
 pub use scene::{Handle, Scene};
 pub use sph_macros::{field_group, function, law, pair, step_limit, system, update};
 pub use system::{
-    FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Law, Pair, PairTerm,
-    ParticleSystem, Role, Step, StepLimitTerm, TermInfo, UpdateTerm, WgslFunction, PAIR_BATCH,
+    FieldData, FieldDataMut, FieldInfo, FieldKind, HasReference, InitialPair, Law, Pair, PairAt,
+    PairPoint, PairTerm, ParticleSystem, Role, Step, StepLimitTerm, TermInfo, UpdateTerm,
+    WgslFunction, PAIR_BATCH,
 };
 
 /// A choice with names (a backend, an integrator, a method's option), for flags and

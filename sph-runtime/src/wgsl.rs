@@ -180,6 +180,7 @@ pub fn pair_module<K: Kernel>(
     b: &[FieldInfo],
     same_system: bool,
     initial: bool,
+    at: Option<&str>,
     names: &[&str],
     terms: &[&str],
     functions: &[&str],
@@ -246,7 +247,8 @@ pub fn pair_module<K: Kernel>(
         );
         return s;
     }
-    let (xa, xb) = (position_name(a), position_name(b));
+    // The particle's point: its position, or the field `k: &PairAt<field>` names.
+    let (xa, xb) = (at.unwrap_or(position_name(a)), position_name(b));
     // Across periodic faces: neighbour cells wrap, distances take the nearest image.
     let (cell, r_ab) = if periodic.is_some() {
         ("grid_wrap(ci + grid_offset(c))", "nearest_image(xi - xj)")

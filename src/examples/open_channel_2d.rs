@@ -8,6 +8,7 @@
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::RunArgs;
 use crate::methods::fluid::{DensityModel, Scheme};
+use crate::methods::open_boundary::BoundaryModel;
 use crate::open_boundary::ZoneKind;
 use crate::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
 use crate::{Kernel, Real, Result};
@@ -38,6 +39,10 @@ pub struct ChannelArgs {
     /// the fluid.
     #[arg(long)]
     pub prescribe_outflow_velocity: bool,
+    /// How the zone particles take their state from the fluid: the method of
+    /// characteristics, or mirroring (Tafuni et al. 2018), first or zeroth order.
+    #[arg(long, value_parser = crate::cli::named::<BoundaryModel>(), default_value = "characteristics")]
+    pub boundary_model: BoundaryModel,
     /// Make the zone at the outlet bidirectional (fluid may flow back in through it)
     /// instead of an outflow.
     #[arg(long)]
@@ -62,6 +67,7 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     setup.density = cli.density;
     setup.scheme = cli.scheme;
     setup.free_outflow_velocity = !cli.prescribe_outflow_velocity;
+    setup.model = cli.boundary_model;
     if cli.bidirectional_outflow {
         setup.outflow_kind = ZoneKind::Bidirectional;
     }
@@ -82,6 +88,10 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
         setup.particles_across.to_string(),
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
+    settings.insert(
+        "boundary_model".into(),
+        crate::Named::name(&setup.model).to_string(),
+    );
     settings.insert(
         "outflow".into(),
         format!("{:?}", setup.outflow_kind).to_lowercase(),

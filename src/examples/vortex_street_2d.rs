@@ -15,6 +15,7 @@
 use super::{report_speed, Summary};
 use crate::cli::RunArgs;
 use crate::methods::fluid::{DensityModel, Scheme};
+use crate::methods::open_boundary::BoundaryModel;
 use crate::scenes::open_channel::{run_open_channel, OpenChannelSetup, WIDTH};
 use crate::{Kernel, Real, Result};
 use clap::Parser;
@@ -46,6 +47,10 @@ pub struct Cli {
     /// No-slip walls at the top and the bottom instead of a domain periodic across.
     #[arg(long)]
     pub side_walls: bool,
+    /// How the zone particles take their state from the fluid: the method of
+    /// characteristics, or mirroring (Tafuni et al. 2018), first or zeroth order.
+    #[arg(long, value_parser = crate::cli::named::<BoundaryModel>(), default_value = "characteristics")]
+    pub boundary_model: BoundaryModel,
     #[command(flatten)]
     pub run: RunArgs,
 }
@@ -83,6 +88,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     setup.scheme = cli.scheme;
     setup.density = cli.density;
     setup.side_walls = cli.side_walls;
+    setup.model = cli.boundary_model;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let out = a.out_or("vortex_street_2d");
     let t_end = a.t_end.unwrap_or(setup.default_end_time());
@@ -99,6 +105,10 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         setup.particles_across.to_string(),
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
+    settings.insert(
+        "boundary_model".into(),
+        crate::Named::name(&setup.model).to_string(),
+    );
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;
     // Twenty samples a shedding period at least (St ~ 0.2: a period is 5 D / U).

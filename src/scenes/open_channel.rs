@@ -23,7 +23,7 @@ use crate::methods::fluid::{
     DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
 };
 use crate::methods::open_boundary::{
-    add_edac_with_open_boundaries, add_wcsph_with_open_boundaries,
+    add_edac_with_open_boundaries, add_wcsph_with_open_boundaries, BoundaryModel,
 };
 use crate::methods::wcsph::WcsphFluid;
 use crate::open_boundary::{BoundaryZone, Reference, ZoneKind};
@@ -75,6 +75,10 @@ pub struct OpenChannelSetup {
     /// The zone at x = L: an outflow (the default), or bidirectional (fluid may come back
     /// in through it, and the zone refills what does).
     pub outflow_kind: ZoneKind,
+    /// How the zone particles take their state: the method of characteristics (the
+    /// default) or mirroring (the inflow then takes its pressure and density from the
+    /// fluid, the outflow its velocity, as Tafuni's).
+    pub model: BoundaryModel,
 }
 
 /// A circular cylinder of no-slip wall particles: its centre's distance from the inflow
@@ -102,6 +106,7 @@ impl OpenChannelSetup {
             side_walls: true,
             free_outflow_velocity: true,
             outflow_kind: ZoneKind::Outflow,
+            model: BoundaryModel::Characteristics,
         }
     }
 
@@ -273,14 +278,12 @@ impl OpenChannelSetup {
             };
             Vector::<T, 2>::new(T::of(x), T::zero())
         };
-        // The outflow takes its velocity from the fluid unless told to prescribe it.
-        let free_v = |name: &str| {
-            T::of(if name == "outflow" && self.free_outflow_velocity {
-                1.0
-            } else {
-                0.0
-            })
-        };
+        // The outflow takes its velocity from the fluid unless told to prescribe it;
+        // mirroring's inflow takes its density and pressure from the fluid (Tafuni's).
+        let flag = |yes: bool| T::of(if yes { 1.0 } else { 0.0 });
+        let free_v = |name: &str| flag(name == "outflow" && self.free_outflow_velocity);
+        let free_state =
+            |name: &str| flag(name == "inflow" && self.model != BoundaryModel::Characteristics);
         let terms = FluidTerms {
             scheme: self.scheme,
             density: self.density,
@@ -292,6 +295,18 @@ impl OpenChannelSetup {
             no_slip: true,
             gravity: false,
         };
+        let inflow_zone = BoundaryZone::new(
+            ZoneKind::Inflow,
+            [[0.0, 0.0], [0.0, WIDTH]],
+            [1.0, 0.0],
+            depth,
+        )?;
+        let outflow_zone = BoundaryZone::new(
+            self.outflow_kind,
+            [[length, 0.0], [length, WIDTH]],
+            [-1.0, 0.0],
+            depth,
+        )?;
         let systems = [
             ("fluid", fluid_x),
             ("inflow", inflow_x),
@@ -316,14 +331,20 @@ impl OpenChannelSetup {
                         f.delta = T::of(self.delta);
                         f.flow_direction = direction(name);
                         f.free_v = free_v(name);
+                        f.free_p = free_state(name);
+                        f.free_rho = free_state(name);
                         scene.add(name, f)
                     })
                     .collect();
-                let zones = [
-                    (handles[1], ZoneKind::Inflow),
-                    (handles[2], self.outflow_kind),
-                ];
-                add_wcsph_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
+                let zones = [(handles[1], &inflow_zone), (handles[2], &outflow_zone)];
+                add_wcsph_with_open_boundaries(
+                    &mut scene,
+                    handles[0],
+                    Some(w),
+                    &zones,
+                    self.model,
+                    &terms,
+                );
                 (handles[0].index, handles[1].index, handles[2].index)
             }
             Scheme::Edac => {
@@ -341,14 +362,20 @@ impl OpenChannelSetup {
                         f.nu = T::of(self.nu());
                         f.flow_direction = direction(name);
                         f.free_v = free_v(name);
+                        f.free_p = free_state(name);
+                        f.free_rho = free_state(name);
                         scene.add(name, f)
                     })
                     .collect();
-                let zones = [
-                    (handles[1], ZoneKind::Inflow),
-                    (handles[2], self.outflow_kind),
-                ];
-                add_edac_with_open_boundaries(&mut scene, handles[0], Some(w), &zones, &terms);
+                let zones = [(handles[1], &inflow_zone), (handles[2], &outflow_zone)];
+                add_edac_with_open_boundaries(
+                    &mut scene,
+                    handles[0],
+                    Some(w),
+                    &zones,
+                    self.model,
+                    &terms,
+                );
                 (handles[0].index, handles[1].index, handles[2].index)
             }
         };
@@ -366,18 +393,6 @@ impl OpenChannelSetup {
                 ),
             ]
         };
-        let inflow_zone = BoundaryZone::new(
-            ZoneKind::Inflow,
-            [[0.0, 0.0], [0.0, WIDTH]],
-            [1.0, 0.0],
-            depth,
-        )?;
-        let outflow_zone = BoundaryZone::new(
-            self.outflow_kind,
-            [[length, 0.0], [length, WIDTH]],
-            [-1.0, 0.0],
-            depth,
-        )?;
         scene.add_open_boundary(inflow_zone, inflow, fluid, references(p_in), "m")?;
         scene.add_open_boundary(outflow_zone, outflow, fluid, references(p_out), "m")?;
         if self.capacity > 0 {

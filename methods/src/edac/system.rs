@@ -59,4 +59,7 @@ pub struct EdacFluid {
     /// particles (`open_boundary`); unallocated in the fluid itself.
     #[include]
     pub open: Characteristics,
+    /// A mirroring zone's face and sums (`open_boundary::mirroring`); unallocated elsewhere.
+    #[include]
+    pub mirror: Mirroring,
 }

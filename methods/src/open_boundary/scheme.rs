@@ -1,6 +1,6 @@
-//! How open boundaries join a WCSPH or EDAC scene: the zones' passes (the characteristic
-//! sums over the fluid, then the zone particles' state) and the fluid's terms over the
-//! zone particles, as over its own.
+//! How open boundaries join a WCSPH or EDAC scene: the zones' passes (the boundary
+//! model's sums over the fluid, then the zone particles' state) and the fluid's terms over
+//! the zone particles, as over its own.
 
 use super::*;
 use crate::boundary::WallBoundary;
@@ -10,38 +10,79 @@ use crate::fluid::{
     AdamiViscosity, MonaghanViscosity, MorrisViscosity, PressureGradient, SummationDensity,
 };
 use crate::wcsph::*;
-use sph::open_boundary::ZoneKind;
+use sph::open_boundary::{BoundaryZone, ZoneKind};
 use sph::scene::{PairTerms, UpdateTerms};
-use sph::{Handle, Kernel, ParticleSystem, Real, Scene};
+use sph::{Handle, Kernel, Named, ParticleSystem, Real, Scene, Vector};
 
-/// The zone's particles are told what they are (`Characteristics::inflow` and
-/// `::bidirectional`; of either fluid type).
-macro_rules! tell_kind {
-    ($zone:expr, $kind:expr, $t:ty) => {{
-        let z = $zone;
+/// How a zone's particles take their state from the fluid.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BoundaryModel {
+    /// The method of characteristics (Lastiwka, Basa & Quinlan 2009).
+    Characteristics,
+    /// Mirroring, first order (Tafuni et al. 2018).
+    Mirroring,
+    /// Mirroring, zeroth order: the Shepard average at the mirror point.
+    MirroringZerothOrder,
+}
+
+impl Named for BoundaryModel {
+    /// The names a flag or a file gives a boundary model.
+    const NAMES: &'static [(&'static str, Self)] = &[
+        ("characteristics", BoundaryModel::Characteristics),
+        ("mirroring", BoundaryModel::Mirroring),
+        (
+            "mirroring-zeroth-order",
+            BoundaryModel::MirroringZerothOrder,
+        ),
+    ];
+}
+
+/// The zone's particles are told what they are (`Characteristics::inflow`,
+/// `::bidirectional`; `Mirroring::face_point`, `::face_normal`, `::mirror_order`; of
+/// either fluid type).
+macro_rules! tell_zone {
+    ($zone:expr, $geometry:expr, $model:expr, $t:ty) => {{
+        let (z, g) = ($zone, $geometry);
         let flag = |yes: bool| <$t>::of(if yes { 1.0 } else { 0.0 });
-        z.inflow = flag($kind == ZoneKind::Inflow);
-        z.bidirectional = flag($kind == ZoneKind::Bidirectional);
+        z.inflow = flag(g.kind == ZoneKind::Inflow);
+        z.bidirectional = flag(g.kind == ZoneKind::Bidirectional);
+        z.face_point = Vector::from_fn(|k, _| <$t>::of(g.origin[k]));
+        z.face_normal = Vector::from_fn(|k, _| <$t>::of(g.normal[k]));
+        z.mirror_order = flag($model == BoundaryModel::Mirroring);
     }};
 }
 
-/// A zone's state from the fluid `f`: the characteristic sums, then the state.
+/// A zone's state from the fluid `f`, by the boundary model.
 fn add_zone_state<T: Real, const D: usize, K: Kernel, F: ParticleSystem<T, D>>(
     scene: &mut Scene<T, D, K>,
     z: Handle<F>,
     f: Handle<F>,
+    model: BoundaryModel,
 ) where
     (CharacteristicSums,): PairTerms<T, D, F, F>,
     (CharacteristicState,): UpdateTerms<T, D, F>,
+    (MirrorPoint,): UpdateTerms<T, D, F>,
+    (MirrorSums,): PairTerms<T, D, F, F>,
+    (MirrorState,): UpdateTerms<T, D, F>,
 {
-    scene.pairs(z, f, (CharacteristicSums,));
-    scene.update(z, (CharacteristicState,));
+    match model {
+        BoundaryModel::Characteristics => {
+            scene.pairs(z, f, (CharacteristicSums,));
+            scene.update(z, (CharacteristicState,));
+        }
+        BoundaryModel::Mirroring | BoundaryModel::MirroringZerothOrder => {
+            scene.update(z, (MirrorPoint,));
+            scene.pairs(z, f, (MirrorSums,));
+            scene.update(z, (MirrorState,));
+        }
+    }
 }
 
 /// A WCSPH fluid `f` (`wcsph::add_wcsph`, with its walls) and its open boundaries, each a
-/// system of zone particles and what it is. In order: the zones' masses in the fluid's
-/// summation density (if it sums), the fluid's own passes, then per zone its state by the
-/// method of characteristics (from the fluid's pressure of this evaluation) and the fluid's
+/// system of zone particles and its zone (the geometry `add_open_boundary` takes too). In
+/// order: the zones' masses in the fluid's summation density (if it sums), the fluid's own
+/// passes, then per zone its state by the boundary model (from the fluid's pressure of this
+/// evaluation) and the fluid's
 /// continuity, pressure gradient and viscosities over the zone particles. Of the density
 /// diffusions only Molteni-Colagrossi sees the zones (Antuono's renormalised gradient is
 /// the fluid's own); the transport velocity does not.
@@ -49,7 +90,8 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
     f: Handle<WcsphFluid<T, D>>,
     w: Option<Handle<WallBoundary<T, D>>>,
-    zones: &[(Handle<WcsphFluid<T, D>>, ZoneKind)],
+    zones: &[(Handle<WcsphFluid<T, D>>, &BoundaryZone<D>)],
+    model: BoundaryModel,
     t: &FluidTerms,
 ) {
     let summation = t.density == DensityModel::Summation;
@@ -61,9 +103,9 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     add_wcsph(scene, f, w, t);
     let mc = !summation && t.diffusion == DensityDiffusion::MolteniColagrossi;
     let (morris, adami) = viscosity_flags(t);
-    for &(z, kind) in zones {
-        tell_kind!(scene.get_mut(z), kind, T);
-        add_zone_state(scene, z, f);
+    for &(z, zone) in zones {
+        tell_zone!(scene.get_mut(z), zone, model, T);
+        add_zone_state(scene, z, f, model);
         fused_pairs!(scene, f, z, [PressureGradient]
             { !summation => Continuity }
             { t.artificial_viscosity => MonaghanViscosity }
@@ -74,14 +116,15 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
 
 /// An EDAC fluid `f` (`edac::add_edac`, with its walls) and its open boundaries: the zones'
 /// masses in the fluid's summation density, the fluid's own passes, then per zone its state
-/// (method of characteristics) and the fluid's pressure evolution, pressure gradient and
+/// (by the boundary model) and the fluid's pressure evolution, pressure gradient and
 /// viscosities over the zone particles. The average pressure and the transport velocity
 /// are the fluid's own (they do not see the zones).
 pub fn add_edac_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
     f: Handle<EdacFluid<T, D>>,
     w: Option<Handle<WallBoundary<T, D>>>,
-    zones: &[(Handle<EdacFluid<T, D>>, ZoneKind)],
+    zones: &[(Handle<EdacFluid<T, D>>, &BoundaryZone<D>)],
+    model: BoundaryModel,
     t: &FluidTerms,
 ) {
     for &(z, _) in zones {
@@ -89,9 +132,9 @@ pub fn add_edac_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     }
     add_edac(scene, f, w, t);
     let (morris, adami) = viscosity_flags(t);
-    for &(z, kind) in zones {
-        tell_kind!(scene.get_mut(z), kind, T);
-        add_zone_state(scene, z, f);
+    for &(z, zone) in zones {
+        tell_zone!(scene.get_mut(z), zone, model, T);
+        add_zone_state(scene, z, f, model);
         fused_pairs!(scene, f, z, [EdacPressureEvolution, PressureGradient]
             { t.artificial_viscosity => MonaghanViscosity }
             { morris => MorrisViscosity, adami => AdamiViscosity });

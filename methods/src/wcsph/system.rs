@@ -68,4 +68,7 @@ pub struct WcsphFluid {
     /// particles (`open_boundary`); unallocated in the fluid itself.
     #[include]
     pub open: Characteristics,
+    /// A mirroring zone's face and sums (`open_boundary::mirroring`); unallocated elsewhere.
+    #[include]
+    pub mirror: Mirroring,
 }

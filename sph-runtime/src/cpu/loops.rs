@@ -8,7 +8,7 @@ use crate::scene::{
     downcast, pair_smoothing, PairPass, PairTerms, Scene, Slot, StepLimitOf, UpdatePass,
     UpdateTerms,
 };
-use crate::system::{FieldDataMut, Pair, ParticleSystem, Role, Step, StepLimitTerm};
+use crate::system::{FieldData, FieldDataMut, Pair, ParticleSystem, Role, Step, StepLimitTerm};
 use crate::{Kernel, Real, Result, Vector};
 use rayon::prelude::*;
 use std::any::Any;
@@ -77,6 +77,21 @@ struct PairLoop<'a, T: Real, const D: usize, M, A: ParticleSystem<T, D>, B: Part
     grid: &'a crate::neighbors::CellGrid<T, D>,
     list: Option<&'a crate::neighbors::NeighborList>,
     rows: bool,
+    /// The particles' points where the terms take them elsewhere (`k: &PairAt<field>`).
+    at: Option<&'a [Vector<T, D>]>,
+}
+
+impl<T: Real, const D: usize, M, A: ParticleSystem<T, D>, B: ParticleSystem<T, D>>
+    PairLoop<'_, T, D, M, A, B>
+{
+    /// Where particle `i`'s neighbours are sought and its geometry taken from.
+    #[inline(always)]
+    unsafe fn point(&self, i: usize) -> Vector<T, D> {
+        match self.at {
+            Some(x) => *x.get_unchecked(i),
+            None => A::position(&self.pa, i),
+        }
+    }
 }
 
 /// A pair pass's loop with kernel `kernel`.
@@ -100,6 +115,14 @@ fn pair_loop<T, const D: usize, M, A, B, P>(
         downcast::<B, T, D>(&mut slots[pass.b]).ptrs()
     };
     let n = slots[pass.a].system.len();
+    let at = P::AT.map(|name| {
+        let s = &slots[pass.a].system;
+        let f = A::FIELDS.iter().position(|f| f.name == name);
+        match f.map(|f| s.field_data(f)) {
+            Some(FieldData::Vector(x)) => x,
+            _ => panic!("`{name}`, where a pair term takes its geometry, is no allocated vector field of `{}`", A::TYPE_NAME),
+        }
+    });
     let grid = &slots[pass.b].grid;
     let list = P::INITIAL.then(|| {
         slots[pass.a]
@@ -115,6 +138,7 @@ fn pair_loop<T, const D: usize, M, A, B, P>(
         grid,
         list,
         rows: grid.has_rows(),
+        at,
     };
     let wide = wide_lanes();
     (0..n)
@@ -203,7 +227,7 @@ where
         // The candidates' runs of cells, in the grid's order: the same pairs in the same
         // order as the grid's own loop.
         None if c.rows => {
-            let xi = A::position(&c.pa, i);
+            let xi = c.point(i);
             let (xs, order) = (c.grid.sorted_positions(), c.grid.order());
             for &(start, end) in c.grid.rows(&xi).runs() {
                 for s in start as usize..end as usize {
@@ -223,7 +247,7 @@ where
             batch!(b);
             let mut m = 0usize;
             c.grid
-                .for_each_neighbor_within(&A::position(&c.pa, i), c.radius2, |j, r_ab, _| {
+                .for_each_neighbor_within(&c.point(i), c.radius2, |j, r_ab, _| {
                     b.set(m, j as u32, r_ab);
                     m += 1;
                     if m == BATCH {

@@ -19,6 +19,7 @@ mod step_limits;
 mod terms;
 mod watchdog;
 
+#[cfg(feature = "gpu")]
 pub(crate) use cell_order::sort_due;
 pub use cell_order::DEFAULT_CELL_SORT;
 pub(crate) use passes::{downcast, mask_of};
@@ -269,6 +270,12 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             P::INITIAL == P::ALL_INITIAL,
             "the terms {:?} mix the initial and the current configuration; name them in two passes",
             P::names()
+        );
+        assert!(
+            P::ats().iter().all(|at| *at == P::AT),
+            "the terms {:?} take their geometry at different points ({:?}); name them in separate passes",
+            P::names(),
+            P::ats()
         );
         Box::new(PairPass::<A, B, P> {
             a: a.index,

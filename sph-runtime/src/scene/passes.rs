@@ -140,6 +140,7 @@ where
                     B::FIELDS,
                     self.0.a == self.0.b,
                     P::INITIAL,
+                    P::AT,
                     &P::names(),
                     &terms,
                     &functions,

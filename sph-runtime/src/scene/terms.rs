@@ -13,11 +13,15 @@ pub trait PairTerms<T: Real, const D: usize, A: ParticleSystem<T, D>, B: Particl
     /// fused pass has one geometry).
     const INITIAL: bool;
     const ALL_INITIAL: bool;
+    /// The point of `A` the geometry is taken at (`PairTerm::AT`, the first term's; a
+    /// fused pass has one geometry, `ats` lists every term's).
+    const AT: Option<&'static str>;
     /// The fields of `A` the terms write.
     const WRITES_MASK: u64;
     /// The fields of `B` the terms read (`k.v_ab`'s velocity included).
     const READS_B_MASK: u64;
     fn names() -> Vec<&'static str>;
+    fn ats() -> Vec<Option<&'static str>>;
     fn reads_a() -> Vec<&'static str>;
     fn reads_b() -> Vec<&'static str>;
     fn writes() -> Vec<&'static str>;
@@ -50,9 +54,11 @@ macro_rules! tuples {
             const USES_DW: bool = false $(|| $t::USES_DW)+;
             const INITIAL: bool = false $(|| $t::INITIAL)+;
             const ALL_INITIAL: bool = true $(&& $t::INITIAL)+;
+            const AT: Option<&'static str> = [$($t::AT),+][0];
             const WRITES_MASK: u64 = 0 $(| super::passes::mask_of(A::FIELDS, $t::WRITES))+;
             const READS_B_MASK: u64 = 0 $(| super::passes::mask_of(B::FIELDS, $t::READS_B))+;
             fn names() -> Vec<&'static str> { vec![$($t::NAME),+] }
+            fn ats() -> Vec<Option<&'static str>> { vec![$($t::AT),+] }
             fn reads_a() -> Vec<&'static str> { [$($t::READS_A),+].concat() }
             fn reads_b() -> Vec<&'static str> { [$($t::READS_B),+].concat() }
             fn writes() -> Vec<&'static str> { [$($t::WRITES),+].concat() }

@@ -121,10 +121,35 @@ fn A_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o +
 fn A_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
 fn A_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
 fn A_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[39u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[40u] + 1u * i; A_data[o + 0u] = v; }
+fn A_face_point(i: u32) -> VecN { let o = A_meta[39u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_face_normal(i: u32) -> VecN { let o = A_meta[40u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_order(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
+fn A_x_mirror(i: u32) -> VecN { let o = A_meta[42u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_x_mirror(i: u32, v: VecN) { let o = A_meta[42u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_w(i: u32) -> Real { let o = A_meta[43u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mirror_w(i: u32, v: Real) { let o = A_meta[43u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mirror_xw(i: u32) -> VecN { let o = A_meta[44u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_xw(i: u32, v: VecN) { let o = A_meta[44u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_gw(i: u32) -> VecN { let o = A_meta[45u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_gw(i: u32, v: VecN) { let o = A_meta[45u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_xgw(i: u32) -> MatN { let o = A_meta[46u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_mirror_xgw(i: u32, v: MatN) { let o = A_meta[46u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_mirror_rho_w(i: u32) -> Real { let o = A_meta[47u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mirror_rho_w(i: u32, v: Real) { let o = A_meta[47u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mirror_rho_gw(i: u32) -> VecN { let o = A_meta[48u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_rho_gw(i: u32, v: VecN) { let o = A_meta[48u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_p_w(i: u32) -> Real { let o = A_meta[49u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mirror_p_w(i: u32, v: Real) { let o = A_meta[49u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mirror_p_gw(i: u32) -> VecN { let o = A_meta[50u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_p_gw(i: u32, v: VecN) { let o = A_meta[50u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_v_w(i: u32) -> VecN { let o = A_meta[51u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_v_w(i: u32, v: VecN) { let o = A_meta[51u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_v_gw(i: u32) -> MatN { let o = A_meta[52u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_mirror_v_gw(i: u32, v: MatN) { let o = A_meta[52u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[53u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[53u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[54u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[54u] + 1u * i; A_data[o + 0u] = v; }
 fn B_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_v_adv(i: u32) -> VecN { let o = A_meta[3u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
@@ -163,9 +188,23 @@ fn B_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o +
 fn B_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
 fn B_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
 fn B_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
-fn B_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn B_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
-struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, rho_ref: Real, p_ref: Real, v_ref: VecN, j1: Real, j2: Real, j3: Real, j_w: Real, rho_w: Real, p_w: Real, v_w: VecN, d_v: VecN, d_rho: Real }
+fn B_face_point(i: u32) -> VecN { let o = A_meta[39u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_face_normal(i: u32) -> VecN { let o = A_meta[40u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_mirror_order(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
+fn B_x_mirror(i: u32) -> VecN { let o = A_meta[42u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_mirror_w(i: u32) -> Real { let o = A_meta[43u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_mirror_xw(i: u32) -> VecN { let o = A_meta[44u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_mirror_gw(i: u32) -> VecN { let o = A_meta[45u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_mirror_xgw(i: u32) -> MatN { let o = A_meta[46u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn B_mirror_rho_w(i: u32) -> Real { let o = A_meta[47u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_mirror_rho_gw(i: u32) -> VecN { let o = A_meta[48u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_mirror_p_w(i: u32) -> Real { let o = A_meta[49u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_mirror_p_gw(i: u32) -> VecN { let o = A_meta[50u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_mirror_v_w(i: u32) -> VecN { let o = A_meta[51u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_mirror_v_gw(i: u32) -> MatN { let o = A_meta[52u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn B_d_v(i: u32) -> VecN { let o = A_meta[53u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_d_rho(i: u32) -> Real { let o = A_meta[54u] + 1u * i; return Real(A_data[o + 0u]); }
+struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, rho_ref: Real, p_ref: Real, v_ref: VecN, j1: Real, j2: Real, j3: Real, j_w: Real, rho_w: Real, p_w: Real, v_w: VecN, x_mirror: VecN, mirror_w: Real, mirror_xw: VecN, mirror_gw: VecN, mirror_xgw: MatN, mirror_rho_w: Real, mirror_rho_gw: VecN, mirror_p_w: Real, mirror_p_gw: VecN, mirror_v_w: VecN, mirror_v_gw: MatN, d_v: VecN, d_rho: Real }
 fn wendland_c2_shape(l_q: Real) -> Real {
     return (powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 4) * (((2.0 * l_q) + 1.0)));
 }

@@ -104,10 +104,35 @@ fn A_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o +
 fn A_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
 fn A_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
 fn A_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[39u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[40u] + 1u * i; A_data[o + 0u] = v; }
+fn A_face_point(i: u32) -> VecN { let o = A_meta[39u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_face_normal(i: u32) -> VecN { let o = A_meta[40u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_order(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
+fn A_x_mirror(i: u32) -> VecN { let o = A_meta[42u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_x_mirror(i: u32, v: VecN) { let o = A_meta[42u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_w(i: u32) -> Real { let o = A_meta[43u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mirror_w(i: u32, v: Real) { let o = A_meta[43u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mirror_xw(i: u32) -> VecN { let o = A_meta[44u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_xw(i: u32, v: VecN) { let o = A_meta[44u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_gw(i: u32) -> VecN { let o = A_meta[45u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_gw(i: u32, v: VecN) { let o = A_meta[45u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_xgw(i: u32) -> MatN { let o = A_meta[46u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_mirror_xgw(i: u32, v: MatN) { let o = A_meta[46u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_mirror_rho_w(i: u32) -> Real { let o = A_meta[47u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mirror_rho_w(i: u32, v: Real) { let o = A_meta[47u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mirror_rho_gw(i: u32) -> VecN { let o = A_meta[48u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_rho_gw(i: u32, v: VecN) { let o = A_meta[48u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_p_w(i: u32) -> Real { let o = A_meta[49u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mirror_p_w(i: u32, v: Real) { let o = A_meta[49u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mirror_p_gw(i: u32) -> VecN { let o = A_meta[50u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_p_gw(i: u32, v: VecN) { let o = A_meta[50u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_v_w(i: u32) -> VecN { let o = A_meta[51u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_mirror_v_w(i: u32, v: VecN) { let o = A_meta[51u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_mirror_v_gw(i: u32) -> MatN { let o = A_meta[52u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_mirror_v_gw(i: u32, v: MatN) { let o = A_meta[52u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[53u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[53u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[54u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[54u] + 1u * i; A_data[o + 0u] = v; }
 fn update_tait_equation_of_state(i: u32) {
     A_set_p(i, (((((A_rho0(i) * A_c0(i)) * A_c0(i)) / A_gamma(i)) * ((dsl_powf((A_rho(i) / A_rho0(i)), A_gamma(i)) - 1.0))) + A_p_bg(i)));
 }

@@ -94,8 +94,22 @@ fn A_bidirectional(i: u32) -> Real { let o = A_meta[35u]; return Real(A_data[o +
 fn A_free_rho(i: u32) -> Real { let o = A_meta[36u]; return Real(A_data[o + 0u]); }
 fn A_free_p(i: u32) -> Real { let o = A_meta[37u]; return Real(A_data[o + 0u]); }
 fn A_free_v(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[39u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[40u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_face_point(i: u32) -> VecN { let o = A_meta[39u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_face_normal(i: u32) -> VecN { let o = A_meta[40u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_order(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
+fn A_x_mirror(i: u32) -> VecN { let o = A_meta[42u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_w(i: u32) -> Real { let o = A_meta[43u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_mirror_xw(i: u32) -> VecN { let o = A_meta[44u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_gw(i: u32) -> VecN { let o = A_meta[45u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_xgw(i: u32) -> MatN { let o = A_meta[46u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_mirror_rho_w(i: u32) -> Real { let o = A_meta[47u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_mirror_rho_gw(i: u32) -> VecN { let o = A_meta[48u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_p_w(i: u32) -> Real { let o = A_meta[49u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_mirror_p_gw(i: u32) -> VecN { let o = A_meta[50u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_v_w(i: u32) -> VecN { let o = A_meta[51u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_mirror_v_gw(i: u32) -> MatN { let o = A_meta[52u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[53u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[54u] + 1u * i; return Real(A_data[o + 0u]); }
 fn body_force_step(l_h: Real, l_g: VecN, l_otherwise: Real) -> Real {
     let l_magnitude = length(l_g);
     return select(l_otherwise, (0.25 * sqrt((l_h / l_magnitude))), (l_magnitude > 0.0));

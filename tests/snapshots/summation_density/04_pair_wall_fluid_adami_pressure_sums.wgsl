@@ -127,8 +127,22 @@ fn B_bidirectional(i: u32) -> Real { let o = B_meta[35u]; return Real(B_data[o +
 fn B_free_rho(i: u32) -> Real { let o = B_meta[36u]; return Real(B_data[o + 0u]); }
 fn B_free_p(i: u32) -> Real { let o = B_meta[37u]; return Real(B_data[o + 0u]); }
 fn B_free_v(i: u32) -> Real { let o = B_meta[38u]; return Real(B_data[o + 0u]); }
-fn B_d_v(i: u32) -> VecN { let o = B_meta[39u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_d_rho(i: u32) -> Real { let o = B_meta[40u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_face_point(i: u32) -> VecN { let o = B_meta[39u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_face_normal(i: u32) -> VecN { let o = B_meta[40u]; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_mirror_order(i: u32) -> Real { let o = B_meta[41u]; return Real(B_data[o + 0u]); }
+fn B_x_mirror(i: u32) -> VecN { let o = B_meta[42u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_mirror_w(i: u32) -> Real { let o = B_meta[43u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_mirror_xw(i: u32) -> VecN { let o = B_meta[44u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_mirror_gw(i: u32) -> VecN { let o = B_meta[45u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_mirror_xgw(i: u32) -> MatN { let o = B_meta[46u] + 4u * i; return MatN(B_data[o + 0u], B_data[o + 1u], B_data[o + 2u], B_data[o + 3u]); }
+fn B_mirror_rho_w(i: u32) -> Real { let o = B_meta[47u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_mirror_rho_gw(i: u32) -> VecN { let o = B_meta[48u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_mirror_p_w(i: u32) -> Real { let o = B_meta[49u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_mirror_p_gw(i: u32) -> VecN { let o = B_meta[50u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_mirror_v_w(i: u32) -> VecN { let o = B_meta[51u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_mirror_v_gw(i: u32) -> MatN { let o = B_meta[52u] + 4u * i; return MatN(B_data[o + 0u], B_data[o + 1u], B_data[o + 2u], B_data[o + 3u]); }
+fn B_d_v(i: u32) -> VecN { let o = B_meta[53u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_d_rho(i: u32) -> Real { let o = B_meta[54u] + 1u * i; return Real(B_data[o + 0u]); }
 struct AccA { rho: Real, p: Real, sum_w: Real, sum_pw: Real, sum_rho_r_w: VecN, v: VecN, sum_vw: VecN }
 fn cubic_spline_shape(l_q: Real) -> Real {
     return ((powi(dsl_max((2.0 - l_q), 0.0), 3) / 4.0) - powi(dsl_max((1.0 - l_q), 0.0), 3));
