@@ -26,6 +26,32 @@ fn options(t_end: f64, vtk: Option<std::path::PathBuf>) -> RunOptions {
     }
 }
 
+/// A Poiseuille run's errors against its bounds: the profile across the middle half
+/// (L2), the flow rate there, and the mass in against out over the last third.
+fn assert_poiseuille<T: sph::Real>(
+    what: &str,
+    setup: &OpenChannelSetup,
+    r: &sph::scenes::open_channel::OpenChannelResult<T, QuinticSpline>,
+    (l2_max, rate_max, balance_max): (f64, f64, f64),
+) {
+    let c = &r.channel;
+    let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
+    assert!(l2 < l2_max, "{what}: velocity L2 error {:.2} %", l2 * 100.0);
+    let end = *r.history.last().unwrap();
+    let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
+    assert!(
+        rate.abs() < rate_max,
+        "{what}: flow rate off by {:.2} %",
+        rate * 100.0
+    );
+    let third = r.history[r.history.len() * 2 / 3];
+    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
+    assert!(
+        (came - went).abs() < balance_max * came,
+        "{what}: over the last third {came} came in, {went} went out"
+    );
+}
+
 fn pool(threads: usize) -> sph::rayon_pool::ThreadPool {
     sph::rayon_pool::ThreadPoolBuilder::new()
         .num_threads(threads)
@@ -147,18 +173,7 @@ fn the_poiseuille_profile_and_the_mass_balance_hold() {
         100,
     )
     .unwrap();
-    let c = &r.channel;
-    let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
-    assert!(l2 < 0.06, "velocity L2 error {:.2} %", l2 * 100.0);
-    let end = *r.history.last().unwrap();
-    let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
-    assert!(rate.abs() < 0.055, "flow rate off by {:.2} %", rate * 100.0);
-    let third = r.history[r.history.len() * 2 / 3];
-    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
-    assert!(
-        (came - went).abs() < 0.02 * came,
-        "over the last third {came} came in, {went} went out"
-    );
+    assert_poiseuille("CPU", &setup, &r, (0.06, 0.055, 0.02));
 }
 
 /// The pipe (uniform inflow) at 10 across, three flow-through times: the mass in the
@@ -279,18 +294,7 @@ fn the_poiseuille_profile_holds_on_the_gpu() {
     let mut opts = options(setup.default_end_time(), None);
     opts.backend = Backend::Gpu;
     let r = run_open_channel::<f32, QuinticSpline>(&setup, &opts, 100).unwrap();
-    let c = &r.channel;
-    let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
-    assert!(l2 < 0.12, "velocity L2 error {:.2} %", l2 * 100.0);
-    let end = *r.history.last().unwrap();
-    let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
-    assert!(rate.abs() < 0.08, "flow rate off by {:.2} %", rate * 100.0);
-    let third = r.history[r.history.len() * 2 / 3];
-    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
-    assert!(
-        (came - went).abs() < 0.02 * came,
-        "over the last third {came} came in, {went} went out"
-    );
+    assert_poiseuille("GPU", &setup, &r, (0.12, 0.08, 0.02));
 }
 
 /// On the GPU, a system past its capacity stops with the CPU's error.
@@ -551,25 +555,6 @@ fn mirroring_holds_the_poiseuille_profile_for_wcsph_and_edac() {
             100,
         )
         .unwrap();
-        let c = &r.channel;
-        let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
-        assert!(
-            l2 < 0.03,
-            "{scheme:?}: velocity L2 error {:.2} %",
-            l2 * 100.0
-        );
-        let end = *r.history.last().unwrap();
-        let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
-        assert!(
-            rate.abs() < 0.035,
-            "{scheme:?}: flow rate off by {:.2} %",
-            rate * 100.0
-        );
-        let third = r.history[r.history.len() * 2 / 3];
-        let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
-        assert!(
-            (came - went).abs() < 0.02 * came,
-            "{scheme:?}: over the last third {came} came in, {went} went out"
-        );
+        assert_poiseuille(&format!("{scheme:?}"), &setup, &r, (0.03, 0.035, 0.02));
     }
 }
