@@ -269,15 +269,6 @@ impl OpenChannelSetup {
                 .map(|p| p_at(p[0].f64().clamp(0.0, length)))
                 .collect()
         };
-        // The characteristics' direction: downstream, or a bidirectional zone's inward normal.
-        let direction = |name: &str| {
-            let x = if name == "outflow" && self.outflow_kind == ZoneKind::Bidirectional {
-                -1.0
-            } else {
-                1.0
-            };
-            Vector::<T, 2>::new(T::of(x), T::zero())
-        };
         // The outflow takes its velocity from the fluid unless told to prescribe it;
         // mirroring's inflow takes its density and pressure from the fluid (Tafuni's).
         let flag = |yes: bool| T::of(if yes { 1.0 } else { 0.0 });
@@ -329,7 +320,6 @@ impl OpenChannelSetup {
                         f.gamma = T::one();
                         f.nu = T::of(self.nu());
                         f.delta = T::of(self.delta);
-                        f.flow_direction = direction(name);
                         f.free_v = free_v(name);
                         f.free_p = free_state(name);
                         f.free_rho = free_state(name);
@@ -360,7 +350,6 @@ impl OpenChannelSetup {
                         f.c0 = T::of(c0);
                         f.nu_edac = T::of(alpha_viscosity(EDAC_ALPHA, h, c0));
                         f.nu = T::of(self.nu());
-                        f.flow_direction = direction(name);
                         f.free_v = free_v(name);
                         f.free_p = free_state(name);
                         f.free_rho = free_state(name);

@@ -38,8 +38,9 @@ impl Named for BoundaryModel {
 }
 
 /// The zone's particles are told what they are (`Characteristics::inflow`,
-/// `::bidirectional`; `Mirroring::face_point`, `::face_normal`, `::mirror_order`; of
-/// either fluid type).
+/// `::bidirectional`, `::flow_direction`: downstream, the inward normal for an inflow and
+/// a bidirectional zone, the outward one for an outflow; `Mirroring::face_point`,
+/// `::face_normal`, `::mirror_order`; of either fluid type).
 macro_rules! tell_zone {
     ($zone:expr, $geometry:expr, $model:expr, $t:ty) => {{
         let (z, g) = ($zone, $geometry);
@@ -48,6 +49,12 @@ macro_rules! tell_zone {
         z.bidirectional = flag(g.kind == ZoneKind::Bidirectional);
         z.face_point = Vector::from_fn(|k, _| <$t>::of(g.origin[k]));
         z.face_normal = Vector::from_fn(|k, _| <$t>::of(g.normal[k]));
+        let out = if g.kind == ZoneKind::Outflow {
+            -1.0
+        } else {
+            1.0
+        };
+        z.flow_direction = Vector::from_fn(|k, _| <$t>::of(out * g.normal[k]));
         z.mirror_order = flag($model == BoundaryModel::Mirroring);
     }};
 }

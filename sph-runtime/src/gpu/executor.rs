@@ -556,7 +556,7 @@ impl DeviceScene {
         &self,
         scene: &mut Scene<T, D, K>,
     ) -> Result<()> {
-        self.download_from(scene, false)
+        self.download_systems(scene, false, |_| true)
     }
 
     /// Keeps the particle data as it is now, on the device, for `download_snapshot`.
@@ -576,7 +576,7 @@ impl DeviceScene {
         &self,
         scene: &mut Scene<T, D, K>,
     ) -> Result<()> {
-        self.download_from(scene, true)
+        self.download_systems(scene, true, |_| true)
     }
 
     /// Brings the particle data of the systems whose count changes back into the scene,
@@ -608,14 +608,8 @@ impl DeviceScene {
         }
     }
 
-    fn download_from<T: Real, const D: usize, K: Kernel>(
-        &self,
-        scene: &mut Scene<T, D, K>,
-        snapshot: bool,
-    ) -> Result<()> {
-        self.download_systems(scene, snapshot, |_| true)
-    }
-
+    /// Brings the data of the systems `which` picks back into the scene: as it is now, or
+    /// (`snapshot`) as the last `snapshot` kept it.
     fn download_systems<T: Real, const D: usize, K: Kernel>(
         &self,
         scene: &mut Scene<T, D, K>,
