@@ -4,6 +4,7 @@
 
 use crate::methods::boundary::*;
 use crate::methods::edac::*;
+use crate::methods::fluid::transport_velocity_parameters;
 use crate::methods::wcsph::*;
 use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
 
@@ -58,11 +59,7 @@ pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
     terms: &FluidTerms,
 ) -> usize {
     let (dp, h, c0) = (fluid.spacing, fluid.h, fluid.c0);
-    // The background pressure of the transport velocity (Adami et al. 2013) and the step
-    // of CFL 0.25, the time over which it shifts the particles (as PySPH's
-    // predictor-corrector applies it).
-    let p_tv = c0 * c0;
-    let tv_time = 0.25 * h / (c0 + fluid.u_max);
+    let (p_tv, tv_time) = transport_velocity_parameters(1.0, c0, h, fluid.u_max);
     match terms.scheme {
         Scheme::Edac => {
             let mut f = EdacFluid::<T, D>::new(x);

@@ -12,6 +12,19 @@ pub fn add_edac<T: Real, const D: usize, K: Kernel>(
     w: Option<Handle<WallBoundary<T, D>>>,
     t: &FluidTerms,
 ) {
+    add_edac_state(scene, f, w, t);
+    add_edac_motion(scene, f, w, &[], t);
+}
+
+/// The first half of `add_edac`: the step limit, the summation density and the walls'
+/// state, what a scene's other systems may read before the fluid moves (the open
+/// boundaries' zones take their state from it).
+pub(crate) fn add_edac_state<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<EdacFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
+    t: &FluidTerms,
+) {
     scene.step_limit(f, FluidStep);
     scene.pairs(f, f, (SummationDensity,));
     if let Some(w) = w {
@@ -25,7 +38,19 @@ pub fn add_edac<T: Real, const D: usize, K: Kernel>(
     if let Some(w) = w {
         add_wall(scene, w, f, t.no_slip);
     }
-    add_transport_velocity(scene, f, w, t);
+}
+
+/// The second half of `add_edac`: the transport velocity (its background pressure over
+/// the walls and `neighbours`, systems of the same fluid whose density is known by now),
+/// the pressure evolution, the pressure gradient and the viscosities.
+pub(crate) fn add_edac_motion<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<EdacFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
+    neighbours: &[Handle<EdacFluid<T, D>>],
+    t: &FluidTerms,
+) {
+    add_transport_velocity(scene, f, w, neighbours, t);
     let avg = t.average_pressure;
     if avg {
         scene.pairs(f, f, (AveragePressureSums,));

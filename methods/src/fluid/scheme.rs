@@ -221,11 +221,14 @@ pub(crate) fn viscosity_flags(t: &FluidTerms) -> (bool, bool) {
     )
 }
 
-/// The background-pressure pass and the transport velocity, for either fluid.
+/// The background-pressure pass (over the fluid, its walls and `neighbours`: other
+/// systems of the same kind, as open boundaries' zones) and the transport velocity, for
+/// either fluid.
 pub(crate) fn add_transport_velocity<T: Real, const D: usize, K: Kernel, F>(
     scene: &mut Scene<T, D, K>,
     f: Handle<F>,
     w: Option<Handle<WallBoundary<T, D>>>,
+    neighbours: &[Handle<F>],
     t: &FluidTerms,
 ) where
     F: ParticleSystem<T, D>,
@@ -239,6 +242,9 @@ pub(crate) fn add_transport_velocity<T: Real, const D: usize, K: Kernel, F>(
     scene.pairs(f, f, (BackgroundPressure,));
     if let Some(w) = w {
         scene.pairs(f, w, (BackgroundPressure,));
+    }
+    for &n in neighbours {
+        scene.pairs(f, n, (BackgroundPressure,));
     }
     scene.update(f, (TransportVelocity,));
 }

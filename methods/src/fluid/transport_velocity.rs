@@ -45,3 +45,11 @@ pub fn transport_velocity_stress(
     let stress_b = b.rho * dot(b.v_adv - b.v, k.grad_w) * b.v;
     a.d_v += (va * va + vb * vb) / a.m * 0.5 * (stress_a + stress_b);
 }
+
+/// The transport velocity's parameters `(p_tv, tv_time)` for a fluid of rest density
+/// `rho0`, sound speed `c0` and smoothing length `h` whose speeds reach `u_max`: Adami et
+/// al. (2013)'s background pressure rho0 c0^2, and the step of CFL 0.25, the time over
+/// which it shifts the particles (as PySPH's predictor-corrector applies it).
+pub fn transport_velocity_parameters(rho0: f64, c0: f64, h: f64, u_max: f64) -> (f64, f64) {
+    (rho0 * c0 * c0, 0.25 * h / (c0 + u_max))
+}

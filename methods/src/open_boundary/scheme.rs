@@ -4,7 +4,7 @@
 
 use super::*;
 use crate::boundary::WallBoundary;
-use crate::edac::{add_edac, EdacFluid, EdacPressureEvolution};
+use crate::edac::{add_edac_motion, add_edac_state, EdacFluid, EdacPressureEvolution};
 use crate::fluid::{fused_pairs, viscosity_flags, DensityDiffusion, DensityModel, FluidTerms};
 use crate::fluid::{
     AdamiViscosity, MonaghanViscosity, MorrisViscosity, PressureGradient, SummationDensity,
@@ -87,12 +87,13 @@ fn add_zone_state<T: Real, const D: usize, K: Kernel, F: ParticleSystem<T, D>>(
 
 /// A WCSPH fluid `f` (`wcsph::add_wcsph`, with its walls) and its open boundaries, each a
 /// system of zone particles and its zone (the geometry `add_open_boundary` takes too). In
-/// order: the zones' masses in the fluid's summation density (if it sums), the fluid's own
-/// passes, then per zone its state by the boundary model (from the fluid's pressure of this
-/// evaluation) and the fluid's
+/// order: the zones' masses in the fluid's summation density (if it sums), the fluid's
+/// density, pressure and walls, per zone its state by the boundary model (from the
+/// fluid's pressure of this evaluation), the fluid's motion (its transport velocity's
+/// background pressure over the zone particles too), then per zone the fluid's
 /// continuity, pressure gradient and viscosities over the zone particles. Of the density
 /// diffusions only Molteni-Colagrossi sees the zones (Antuono's renormalised gradient is
-/// the fluid's own); the transport velocity does not.
+/// the fluid's own).
 pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
     f: Handle<WcsphFluid<T, D>>,
@@ -107,12 +108,15 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
             scene.pairs(f, z, (SummationDensity,));
         }
     }
-    add_wcsph(scene, f, w, t);
-    let mc = !summation && t.diffusion == DensityDiffusion::MolteniColagrossi;
-    let (morris, adami) = viscosity_flags(t);
+    add_wcsph_state(scene, f, w, t);
     for &(z, zone) in zones {
         tell_zone!(scene.get_mut(z), zone, model, T);
         add_zone_state(scene, z, f, model);
+    }
+    add_wcsph_motion(scene, f, w, &zone_handles(zones), t);
+    let mc = !summation && t.diffusion == DensityDiffusion::MolteniColagrossi;
+    let (morris, adami) = viscosity_flags(t);
+    for &(z, _) in zones {
         fused_pairs!(scene, f, z, [PressureGradient]
             { !summation => Continuity }
             { t.artificial_viscosity => MonaghanViscosity }
@@ -122,10 +126,11 @@ pub fn add_wcsph_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
 }
 
 /// An EDAC fluid `f` (`edac::add_edac`, with its walls) and its open boundaries: the zones'
-/// masses in the fluid's summation density, the fluid's own passes, then per zone its state
-/// (by the boundary model) and the fluid's pressure evolution, pressure gradient and
-/// viscosities over the zone particles. The average pressure and the transport velocity
-/// are the fluid's own (they do not see the zones).
+/// masses in the fluid's summation density, the fluid's density and walls, per zone its
+/// state (by the boundary model), the fluid's motion (its transport velocity's background
+/// pressure over the zone particles too), then per zone the fluid's pressure evolution,
+/// pressure gradient and viscosities over the zone particles. The average pressure is the
+/// fluid's own (it does not see the zones).
 pub fn add_edac_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     scene: &mut Scene<T, D, K>,
     f: Handle<EdacFluid<T, D>>,
@@ -137,13 +142,20 @@ pub fn add_edac_with_open_boundaries<T: Real, const D: usize, K: Kernel>(
     for &(z, _) in zones {
         scene.pairs(f, z, (SummationDensity,));
     }
-    add_edac(scene, f, w, t);
-    let (morris, adami) = viscosity_flags(t);
+    add_edac_state(scene, f, w, t);
     for &(z, zone) in zones {
         tell_zone!(scene.get_mut(z), zone, model, T);
         add_zone_state(scene, z, f, model);
+    }
+    add_edac_motion(scene, f, w, &zone_handles(zones), t);
+    let (morris, adami) = viscosity_flags(t);
+    for &(z, _) in zones {
         fused_pairs!(scene, f, z, [EdacPressureEvolution, PressureGradient]
             { t.artificial_viscosity => MonaghanViscosity }
             { morris => MorrisViscosity, adami => AdamiViscosity });
     }
+}
+
+fn zone_handles<F, const D: usize>(zones: &[(Handle<F>, &BoundaryZone<D>)]) -> Vec<Handle<F>> {
+    zones.iter().map(|z| z.0).collect()
 }

@@ -13,10 +13,21 @@ pub fn add_wcsph<T: Real, const D: usize, K: Kernel>(
     w: Option<Handle<WallBoundary<T, D>>>,
     t: &FluidTerms,
 ) {
+    add_wcsph_state(scene, f, w, t);
+    add_wcsph_motion(scene, f, w, &[], t);
+}
+
+/// The first half of `add_wcsph`: the step limit, the density (summation) and the
+/// pressure, the walls' state and Antuono's density gradient, what a scene's other systems
+/// may read before the fluid moves (the open boundaries' zones take their state from it).
+pub(crate) fn add_wcsph_state<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<WcsphFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
+    t: &FluidTerms,
+) {
     scene.step_limit(f, FluidStep);
-    let summation = t.density == DensityModel::Summation;
-    let continuity = !summation;
-    if summation {
+    if t.density == DensityModel::Summation {
         scene.pairs(f, f, (SummationDensity,));
         if let Some(w) = w {
             scene.pairs(f, w, (SummationDensity,));
@@ -37,17 +48,35 @@ pub fn add_wcsph<T: Real, const D: usize, K: Kernel>(
     if let Some(w) = w {
         add_wall(scene, w, f, t.no_slip);
     }
-    // Summation density has no continuity equation, hence nothing to diffuse.
-    let diffusion = if continuity {
-        t.diffusion
-    } else {
-        DensityDiffusion::None
-    };
-    if diffusion == DensityDiffusion::Antuono {
+    if diffusion(t) == DensityDiffusion::Antuono {
         scene.pairs(f, f, (DensityGradientSums,));
         scene.update(f, (RenormalisedDensityGradient,));
     }
-    add_transport_velocity(scene, f, w, t);
+}
+
+/// Summation density has no continuity equation, hence nothing to diffuse.
+fn diffusion(t: &FluidTerms) -> DensityDiffusion {
+    if t.density == DensityModel::Summation {
+        DensityDiffusion::None
+    } else {
+        t.diffusion
+    }
+}
+
+/// The second half of `add_wcsph`: the transport velocity (its background pressure over
+/// the walls and `neighbours`, systems of the same fluid whose density is known by now),
+/// the continuity equation, the pressure gradient, the viscosities, the diffusion and
+/// gravity.
+pub(crate) fn add_wcsph_motion<T: Real, const D: usize, K: Kernel>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<WcsphFluid<T, D>>,
+    w: Option<Handle<WallBoundary<T, D>>>,
+    neighbours: &[Handle<WcsphFluid<T, D>>],
+    t: &FluidTerms,
+) {
+    let continuity = t.density != DensityModel::Summation;
+    let diffusion = diffusion(t);
+    add_transport_velocity(scene, f, w, neighbours, t);
     use DensityDiffusion as Dd;
     let (mc, an) = (diffusion == Dd::MolteniColagrossi, diffusion == Dd::Antuono);
     fused_pairs!(scene, f, f, []
