@@ -30,25 +30,22 @@ fn options(t_end: f64, vtk: Option<std::path::PathBuf>) -> RunOptions {
 /// (L2), the flow rate there, and the mass in against out over the last third.
 fn assert_poiseuille<T: sph::Real>(
     what: &str,
-    setup: &OpenChannelSetup,
     r: &sph::scenes::open_channel::OpenChannelResult<T, QuinticSpline>,
     (l2_max, rate_max, balance_max): (f64, f64, f64),
 ) {
-    let c = &r.channel;
-    let l2 = c.velocity_l2_error(0.25 * c.length, 0.75 * c.length);
+    let e = r.errors();
+    let l2 = e.velocity_l2;
     assert!(l2 < l2_max, "{what}: velocity L2 error {:.2} %", l2 * 100.0);
-    let end = *r.history.last().unwrap();
-    let rate = end.mean_u_middle * WIDTH / setup.flow_rate() - 1.0;
     assert!(
-        rate.abs() < rate_max,
+        e.flow_rate.abs() < rate_max,
         "{what}: flow rate off by {:.2} %",
-        rate * 100.0
+        e.flow_rate * 100.0
     );
-    let third = r.history[r.history.len() * 2 / 3];
-    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
     assert!(
-        (came - went).abs() < balance_max * came,
-        "{what}: over the last third {came} came in, {went} went out"
+        e.mass_balance.abs() < balance_max,
+        "{what}: over the last third {} came in, {} went out",
+        e.mass_in,
+        e.mass_out
     );
 }
 
@@ -160,10 +157,11 @@ fn open_boundaries_give_the_same_bits_for_any_thread_count() {
 
 /// Poiseuille flow at 16 particles across (WCSPH with summation density, f64, the quintic
 /// spline at h = dp): the steady parabola in against the pressure drop, the outflow's
-/// pressure prescribed and its velocity taken from the fluid; at nu t / W^2 = 0.9 the
-/// profile across the middle half is within 6 % (L2; measured 4.5 %, and 10.3 / 3.6 / 4.4 %
-/// at 10 / 20 / 40 across), the flow rate there within 5.5 % (measured -4.0 %), and the
-/// mass in and out over the last third equal within 2 % (measured 0.8 %).
+/// pressure prescribed and its velocity taken from the fluid; over the last third of the
+/// run to nu t / W^2 = 0.9 (the means of its samples) the profile across the middle half
+/// is within 6 % (L2; measured 2.6 %, and 8.2 / 2.8 % at 10 / 20 across), the flow rate
+/// there within 5.5 % (measured -1.1 %), and the mass in and out equal within 2 %
+/// (measured 0.8 %).
 #[test]
 fn the_poiseuille_profile_and_the_mass_balance_hold() {
     let setup = OpenChannelSetup::new(Inflow::Parabolic, 16);
@@ -173,15 +171,16 @@ fn the_poiseuille_profile_and_the_mass_balance_hold() {
         100,
     )
     .unwrap();
-    assert_poiseuille("CPU", &setup, &r, (0.06, 0.055, 0.02));
+    assert_poiseuille("CPU", &r, (0.06, 0.055, 0.02));
 }
 
 /// The pipe (uniform inflow) at 10 across, three flow-through times: the mass in the
 /// channel settles (in and out over the last third within 3 %; measured 0.0 %), the inflow
 /// brings the flow rate it names within 8 % (measured 5 % low: the characteristic inflow
 /// lets pressure waves out, so its velocity is not imposed exactly), and the profile in
-/// the last quarter is the developed parabola within 8 % (L2; measured 5.9 %, 6.9 % at 20
-/// across).
+/// the last quarter is the developed parabola within 12 % (L2, the mean over the last
+/// third; measured 10.8 %: its samples swing from 5 to 13 %, and the one at the end, 5.9 %,
+/// is what this bound of 8 % held before).
 #[test]
 fn the_pipe_flow_develops_and_its_mass_settles() {
     let setup = OpenChannelSetup::new(Inflow::Uniform, 10);
@@ -199,10 +198,9 @@ fn the_pipe_flow_develops_and_its_mass_settles() {
         (rate - 1.0).abs() < 0.08,
         "the inflow brought {rate:.3} of its flow rate"
     );
-    let c = &r.channel;
-    let l2 = c.velocity_l2_error(0.75 * c.length, c.length);
+    let l2 = r.errors().velocity_l2;
     assert!(
-        l2 < 0.08,
+        l2 < 0.12,
         "the developed profile's L2 error {:.2} %",
         l2 * 100.0
     );
@@ -282,9 +280,9 @@ fn the_gpu_exchanges_the_same_particles_as_the_cpu() {
 }
 
 /// Poiseuille flow on the GPU at 10 particles across (f32, lavapipe about 35 s): the
-/// profile across the middle half within 12 % (L2; measured 10.3 %, as on the CPU in f32
-/// and f64), the flow rate within 8 % (measured -6.7 %), the mass in and out over the last
-/// third within 2 % (measured 1.0 %).
+/// profile across the middle half within 12 % (L2 over the last third; the CPU's f64 mean
+/// is 8.2 %), the flow rate within 8 %, the mass in and out over the last third within
+/// 2 % (the CPU: 1.0 %).
 #[test]
 fn the_poiseuille_profile_holds_on_the_gpu() {
     if !common::gpu_available() {
@@ -294,7 +292,7 @@ fn the_poiseuille_profile_holds_on_the_gpu() {
     let mut opts = options(setup.default_end_time(), None);
     opts.backend = Backend::Gpu;
     let r = run_open_channel::<f32, QuinticSpline>(&setup, &opts, 100).unwrap();
-    assert_poiseuille("GPU", &setup, &r, (0.12, 0.08, 0.02));
+    assert_poiseuille("GPU", &r, (0.12, 0.08, 0.02));
 }
 
 /// On the GPU, a system past its capacity stops with the CPU's error.
@@ -537,24 +535,32 @@ on_both_backends!(mirroring_extrapolates_linear_fields_exactly);
 
 /// Poiseuille flow at 10 particles across with mirroring (first order), WCSPH and EDAC
 /// (f64): the inflow prescribes the parabola and takes its pressure and density from the
-/// fluid, the outflow prescribes the pressure and takes its velocity. The profile across
-/// the middle half within 3 % (L2; measured 1.84 % WCSPH, 1.32 % EDAC, against 10.3 % with
-/// the characteristics, and EDAC's 20 %), the flow rate within 3.5 % (measured +1.0 %,
-/// +2.4 %), the mass in and out over the last third within 2 % (measured 1.0 % both).
+/// fluid, the outflow prescribes the pressure and takes its velocity. Over the last third,
+/// the profile across the middle half within 5 % (L2; measured 3.7 % WCSPH, 1.25 % EDAC,
+/// against 8.2 % with the characteristics), the flow rate within 3.5 % (measured -0.3 %,
+/// +1.7 %), the mass in and out within 2 % (measured 1.0 % both). The same for EDAC with
+/// zeroth-order mirroring and the transport velocity, whose background pressure reaches
+/// over the zone particles (the vortex street's set-up; measured 1.4 %, +0.4 %, 1.0 %).
 #[test]
 fn mirroring_holds_the_poiseuille_profile_for_wcsph_and_edac() {
     use sph::methods::fluid::Scheme;
-    use sph::methods::open_boundary::BoundaryModel;
-    for scheme in [Scheme::Wcsph, Scheme::Edac] {
+    use sph::methods::open_boundary::BoundaryModel as M;
+    for (scheme, model, transport_velocity) in [
+        (Scheme::Wcsph, M::Mirroring, false),
+        (Scheme::Edac, M::Mirroring, false),
+        (Scheme::Edac, M::MirroringZerothOrder, true),
+    ] {
         let mut setup = OpenChannelSetup::new(Inflow::Parabolic, 10);
-        setup.model = BoundaryModel::Mirroring;
+        setup.model = model;
         setup.scheme = scheme;
+        setup.transport_velocity = transport_velocity;
         let r = run_open_channel::<f64, QuinticSpline>(
             &setup,
             &options(setup.default_end_time(), None),
             100,
         )
         .unwrap();
-        assert_poiseuille(&format!("{scheme:?}"), &setup, &r, (0.03, 0.035, 0.02));
+        let what = format!("{scheme:?}, {model:?}, transport velocity {transport_velocity}");
+        assert_poiseuille(&what, &r, (0.05, 0.035, 0.02));
     }
 }

@@ -519,6 +519,69 @@ pub fn cases() -> Vec<Case> {
             ]),
         },
         Case {
+            name: "pipe_flow_10_throughs",
+            example: "pipe_flow_2d",
+            about: "a uniform inflow into a channel between no-slip walls, 20 across, ten flow-through times: the open ends balance",
+            full: vec!["--particles-across", "20", "--t-end", "20"],
+            quick: Some(vec!["--particles-across", "10", "--t-end", "6"]),
+            gpu_full: vec!["--particles-across", "10"],
+            // Not in the quick battery on the GPU: the host's exchange every step makes it
+            // 25 s there, and tests/open_boundaries.rs runs a channel on the GPU already.
+            gpu: (true, false),
+            outcome: Outcome::Runs(vec![
+                // Over the last third the mass that came in left: a zone that drains or
+                // piles up shows here first. At 10 across a third of the quick run
+                // brings some 200 particles, so 2 % is four of them.
+                check(
+                    "mass in vs out, last third",
+                    at("/errors/mass_balance"),
+                    Bound::AtMost(0.02),
+                ),
+                check(
+                    "mass in the channel, change over the last third",
+                    Box::new(|s: &Summary| at("/mass_change_last_third")(s).map(f64::abs)),
+                    Bound::AtMost(0.01),
+                ),
+                // The developed parabola in the last quarter, the mean over the last third:
+                // 10.8 % at 10 across, 8.9 to 9.1 % at 20 (the characteristic inflow's J3
+                // lets the profile sag, README); 15 % says it has not come apart.
+                check(
+                    "velocity L2 error, last quarter",
+                    at("/errors/velocity_l2"),
+                    Bound::AtMost(0.15),
+                ),
+                // Measured -1.3 % at 10 across, -5.0 to -5.3 % at 20.
+                check(
+                    "flow rate error",
+                    at("/errors/flow_rate"),
+                    Bound::AtMost(0.1),
+                ),
+            ]),
+        },
+        Case {
+            name: "vortex_street_re100",
+            example: "vortex_street_2d",
+            about: "flow past a cylinder at Re = 100 between open ends, 10 particles per diameter, 60 D / U (EDAC, zeroth-order mirroring, transport velocity)",
+            full: vec![],
+            // Some 30 minutes on two cores: the full battery's alone.
+            quick: None,
+            gpu_full: vec![],
+            gpu: (false, false),
+            outcome: Outcome::Runs(vec![
+                // The domain holds its fluid: the drain this case had before the transport
+                // velocity reached the zones (a tenth per 12 D / U) is what this catches.
+                // Measured: -2.2 %, all of it in the first 1.5 s as the wake forms.
+                check(
+                    "fluid particles, change over the run",
+                    Box::new(|s: &Summary| at("/fluid_particle_change")(s).map(f64::abs)),
+                    Bound::AtMost(0.05),
+                ),
+                // Williamson's 0.165 for a cylinder alone, raised by the blockage of 1/8
+                // (REFERENCES.md); the range for Re = 100 to 200. Measured: 0.180.
+                check("Strouhal number", at("/strouhal"), Bound::Between(0.16, 0.2)),
+            ]),
+        },
+        Case {
             name: "granular_pile_5000",
             example: "dem_rectangular_tank_2d",
             about: "5,040 grains (2D) poured into the tank and settled for 2 s",

@@ -72,6 +72,9 @@ pub const STUDY_EXAMPLES: &[(&str, RunFlags)] = &[
     ("elliptic_drop_2d", elliptic_drop_2d::run_flags),
     ("elastic_plate_2d", elastic_plate_2d::run_flags),
     ("oscillating_plate_2d", oscillating_plate_2d::run_flags),
+    ("poiseuille_flow_2d", poiseuille_flow_2d::run_flags),
+    ("pipe_flow_2d", pipe_flow_2d::run_flags),
+    ("vortex_street_2d", vortex_street_2d::run_flags),
 ];
 
 /// Runs an example by name with these flags (as its command line would give them).

@@ -2,15 +2,16 @@
 //! pressure out) and `pipe_flow_2d` (a uniform velocity in, the profile develops). Both
 //! write `velocity_profile.csv` (x, y, u, the developed u of every fluid particle at the
 //! end), `history.csv` (time, fluid particles, mass in the channel, mass in and out so
-//! far, mean u in the middle and at the outlet), the VTK series (fluid and zones, with
-//! particle ids) and `summary.json` with the errors against the developed profile.
+//! far, mean u in the middle and at the outlet, the profile's L2 error), the VTK series
+//! (fluid and zones, with particle ids) and `summary.json` with the errors against the
+//! developed profile over the last third of the run (`velocity_l2_at_end`: at the end).
 
 use super::{parse_flags, report_speed, Summary};
 use crate::cli::RunArgs;
 use crate::methods::fluid::{DensityModel, Scheme};
 use crate::methods::open_boundary::BoundaryModel;
 use crate::open_boundary::ZoneKind;
-use crate::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup, WIDTH};
+use crate::scenes::open_channel::{run_open_channel, Inflow, OpenChannelSetup};
 use crate::{Kernel, Real, Result};
 use clap::Parser;
 use serde_json::json;
@@ -43,6 +44,10 @@ pub struct ChannelArgs {
     /// characteristics, or mirroring (Tafuni et al. 2018), first or zeroth order.
     #[arg(long, value_parser = crate::cli::named::<BoundaryModel>(), default_value = "characteristics")]
     pub boundary_model: BoundaryModel,
+    /// The transport velocity (Adami et al. 2013), which keeps the particles spread (its
+    /// background pressure over the zone particles too): on or off.
+    #[arg(long, value_parser = crate::cli::named::<bool>(), default_value = "off", action = clap::ArgAction::Set)]
+    pub transport_velocity: bool,
     /// Make the zone at the outlet bidirectional (fluid may flow back in through it)
     /// instead of an outflow.
     #[arg(long)]
@@ -68,6 +73,7 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     setup.scheme = cli.scheme;
     setup.free_outflow_velocity = !cli.prescribe_outflow_velocity;
     setup.model = cli.boundary_model;
+    setup.transport_velocity = cli.transport_velocity;
     if cli.bidirectional_outflow {
         setup.outflow_kind = ZoneKind::Bidirectional;
     }
@@ -91,6 +97,10 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     settings.insert(
         "boundary_model".into(),
         crate::Named::name(&setup.model).to_string(),
+    );
+    settings.insert(
+        "transport_velocity".into(),
+        crate::Named::name(&setup.transport_velocity).to_string(),
     );
     settings.insert(
         "outflow".into(),
@@ -129,32 +139,24 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
                 h.mass_out,
                 h.mean_u_middle,
                 h.mean_u_outlet,
+                h.profile_l2,
             ]
         })
         .collect();
     crate::summary::write_csv(
         &out.join("history.csv"),
-        "time,fluid_particles,mass,mass_in,mass_out,mean_u_middle,mean_u_outlet",
+        "time,fluid_particles,mass,mass_in,mass_out,mean_u_middle,mean_u_outlet,profile_l2",
         &rows,
     )?;
-    // The errors: of the profile where the flow is developed (the middle half of a
-    // Poiseuille channel, the last quarter of a pipe), of the mean velocity there against
-    // the inflow's flow rate, and of the mass balance over the last third of the run.
-    let (x0, x1) = match inflow {
-        Inflow::Parabolic => (0.25 * l, 0.75 * l),
-        Inflow::Uniform => (0.75 * l, l),
-    };
-    let l2 = c.velocity_l2_error(x0, x1);
+    // The errors over the last third: of the profile where the flow is developed (the
+    // middle half of a Poiseuille channel, the last quarter of a pipe), of the mean
+    // velocity there against the inflow's flow rate, and of the mass balance.
+    let (x0, x1) = setup.profile_window(l);
+    let e = r.errors();
     let end = r.history.last().copied().unwrap_or_default();
-    let mean_u = match inflow {
-        Inflow::Parabolic => end.mean_u_middle,
-        Inflow::Uniform => end.mean_u_outlet,
-    };
-    let flow_rate = mean_u * WIDTH / setup.flow_rate() - 1.0;
-    let third = r.history[r.history.len() * 2 / 3];
-    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
-    let balance = (came - went) / came.max(f64::MIN_POSITIVE);
-    let mass_drift = (end.mass - third.mass) / third.mass;
+    let (l2, flow_rate, balance, mass_drift) =
+        (e.velocity_l2, e.flow_rate, e.mass_balance, e.mass_change);
+    let (came, went) = (e.mass_in, e.mass_out);
     let mut s = crate::summary::summary(&c.scene, &r.stats, threads, &settings, opts.backend);
     s.insert(
         "errors".into(),
@@ -165,6 +167,7 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
         }),
     );
     s.insert("flow_rate_signed_error".into(), json!(flow_rate));
+    s.insert("velocity_l2_at_end".into(), json!(e.velocity_l2_at_end));
     s.insert("mass_change_last_third".into(), json!(mass_drift));
     s.insert("mass_in_last_third".into(), json!(came));
     s.insert("mass_out_last_third".into(), json!(went));
@@ -175,8 +178,8 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     s.insert("profile_window".into(), json!([x0, x1]));
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(
-        "{name} at t = {:.3} s: velocity L2 error {:.2} % against the developed profile in x = [{x0:.2}, {x1:.2}), \
-         flow rate {:+.2} %; over the last third, mass in {came:.4}, out {went:.4} ({:+.2} %), mass in the channel {:+.2} %",
+        "{name} at t = {:.3} s, over the last third: velocity L2 error {:.2} % against the developed profile in x = [{x0:.2}, {x1:.2}), \
+         flow rate {:+.2} %, mass in {came:.4}, out {went:.4} ({:+.2} %), mass in the channel {:+.2} %",
         r.stats.t,
         l2 * 100.0,
         flow_rate * 100.0,

@@ -1,16 +1,17 @@
 //! `vortex_street_2d`: flow past a circular cylinder at Re = U D / nu = 100 between an
-//! inflow and an outflow zone (the method of characteristics), in a domain periodic across
-//! (a row of cylinders 8 D apart: blockage D / H = 1/8). The wake sheds vortices; the
-//! Strouhal number St = f D / U comes from the transverse velocity two diameters behind
-//! the cylinder, over the second half of the run, against Williamson (1996): St = 0.165
-//! at Re = 100 for a cylinder alone (a blockage of 1/8 raises it by a few percent).
-//! Writes `wake.csv` (time, transverse velocity in the probe, fluid particles), the VTK
-//! series and `summary.json` (`strouhal`, `errors.strouhal`, `shedding_periods`,
-//! `fluid_particle_change`).
+//! inflow and an outflow zone, in a domain periodic across (a row of cylinders 8 D apart:
+//! blockage D / H = 1/8). By default EDAC with zeroth-order mirroring and the transport
+//! velocity (whose background pressure reaches over the zone particles), as
+//! TrixiParticles' vortex street. The wake sheds vortices; the Strouhal number
+//! St = f D / U comes from the transverse velocity two diameters behind the cylinder, over
+//! the second half of the run, against Williamson (1996): St = 0.165 at Re = 100 for a
+//! cylinder alone (the blockage of 1/8 raises it; no reference for this periodic row is
+//! at hand, so the blockage is reported beside it). Writes `wake.csv` (time, transverse
+//! velocity in the probe, fluid particles), the VTK series and `summary.json`
+//! (`strouhal`, `errors.strouhal`, `shedding_periods`, `fluid_particle_change`).
 //!
-//! Not a validation yet: here the domain loses its fluid (a tenth per 12 D / U at 5 and 10
-//! particles per diameter, periodic across or between walls), so the example warns, and
-//! its Strouhal number (0.153 at 10 per diameter) is that of a draining wake.
+//! Without the transport velocity the domain loses its fluid (a tenth per 12 D / U, with
+//! either boundary model), and the example warns when the count drifts by over 5 %.
 
 use super::{report_speed, Summary};
 use crate::cli::RunArgs;
@@ -38,8 +39,8 @@ pub struct Cli {
     /// Reynolds number U D / nu.
     #[arg(long, default_value_t = 100.0)]
     pub reynolds: f64,
-    /// The fluid's scheme: WCSPH or EDAC.
-    #[arg(long, value_parser = crate::cli::named::<Scheme>(), default_value = "wcsph")]
+    /// The fluid's scheme: EDAC or WCSPH.
+    #[arg(long, value_parser = crate::cli::named::<Scheme>(), default_value = "edac")]
     pub scheme: Scheme,
     /// WCSPH's density: summation (the kernel sum) or continuity.
     #[arg(long, value_parser = crate::cli::named::<DensityModel>(), default_value = "summation")]
@@ -49,8 +50,12 @@ pub struct Cli {
     pub side_walls: bool,
     /// How the zone particles take their state from the fluid: the method of
     /// characteristics, or mirroring (Tafuni et al. 2018), first or zeroth order.
-    #[arg(long, value_parser = crate::cli::named::<BoundaryModel>(), default_value = "characteristics")]
+    #[arg(long, value_parser = crate::cli::named::<BoundaryModel>(), default_value = "mirroring-zeroth-order")]
     pub boundary_model: BoundaryModel,
+    /// The transport velocity (Adami et al. 2013), which keeps the particles spread (its
+    /// background pressure over the zone particles too): on or off.
+    #[arg(long, value_parser = crate::cli::named::<bool>(), default_value = "on", action = clap::ArgAction::Set)]
+    pub transport_velocity: bool,
     #[command(flatten)]
     pub run: RunArgs,
 }
@@ -89,6 +94,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     setup.density = cli.density;
     setup.side_walls = cli.side_walls;
     setup.model = cli.boundary_model;
+    setup.transport_velocity = cli.transport_velocity;
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let out = a.out_or("vortex_street_2d");
     let t_end = a.t_end.unwrap_or(setup.default_end_time());
@@ -106,8 +112,16 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     );
     settings.insert("reynolds".into(), crate::cli::number(setup.reynolds));
     settings.insert(
+        "scheme".into(),
+        crate::Named::name(&setup.scheme).to_string(),
+    );
+    settings.insert(
         "boundary_model".into(),
         crate::Named::name(&setup.model).to_string(),
+    );
+    settings.insert(
+        "transport_velocity".into(),
+        crate::Named::name(&setup.transport_velocity).to_string(),
     );
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;

@@ -18,7 +18,7 @@ use super::channel::wall_of;
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::edac::EdacFluid;
-use crate::methods::fluid::alpha_viscosity;
+use crate::methods::fluid::{alpha_viscosity, transport_velocity_parameters};
 use crate::methods::fluid::{
     DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
 };
@@ -79,6 +79,9 @@ pub struct OpenChannelSetup {
     /// default) or mirroring (the inflow then takes its pressure and density from the
     /// fluid, the outflow its velocity, as Tafuni's).
     pub model: BoundaryModel,
+    /// The transport velocity (Adami et al. 2013: background pressure c0^2 rho0, over the
+    /// step of CFL 0.25), which keeps the particles spread.
+    pub transport_velocity: bool,
 }
 
 /// A circular cylinder of no-slip wall particles: its centre's distance from the inflow
@@ -107,12 +110,14 @@ impl OpenChannelSetup {
             free_outflow_velocity: true,
             outflow_kind: ZoneKind::Outflow,
             model: BoundaryModel::Characteristics,
+            transport_velocity: false,
         }
     }
 
     /// The vortex street: a uniform inflow past a cylinder of diameter W / 8 at 3 W / 8 from
     /// the inflow, in a domain 1.5 W long, periodic across (a row of cylinders 8 D apart:
-    /// blockage 1/8), Re = U D / nu = 100.
+    /// blockage 1/8), Re = U D / nu = 100; EDAC, zeroth-order mirroring and the transport
+    /// velocity (without it the domain drains).
     pub fn vortex_street(particles_across: usize) -> Self {
         let mut s = Self::new(Inflow::Uniform, particles_across);
         s.cylinder = Some(Cylinder {
@@ -122,6 +127,9 @@ impl OpenChannelSetup {
         s.side_walls = false;
         s.reynolds = 100.0;
         s.length = 1.5;
+        s.scheme = Scheme::Edac;
+        s.model = BoundaryModel::MirroringZerothOrder;
+        s.transport_velocity = true;
         s
     }
 
@@ -173,6 +181,15 @@ impl OpenChannelSetup {
         match self.inflow {
             Inflow::Parabolic => 2.0 / 3.0 * self.speed * WIDTH,
             Inflow::Uniform => self.speed * WIDTH,
+        }
+    }
+    /// Where the profile is compared with the developed one, in a channel of fluid length
+    /// `length`: the middle half of a Poiseuille channel (away from both ends), the last
+    /// quarter of a pipe (where the profile has developed).
+    pub fn profile_window(&self, length: f64) -> (f64, f64) {
+        match self.inflow {
+            Inflow::Parabolic => (0.25 * length, 0.75 * length),
+            Inflow::Uniform => (0.75 * length, length),
         }
     }
     /// A flow-through time L / U_mean.
@@ -250,6 +267,7 @@ impl OpenChannelSetup {
         }
 
         let c0 = self.sound_speed();
+        let (p_tv, tv_time) = transport_velocity_parameters(RHO0, c0, h, self.peak_speed());
         let g = self.pressure_gradient();
         let mut scene = Scene::<T, 2, K>::new(h)?;
         let mut wall = wall_of(c0).walls(wall_x, dp * dp, Vector::zeros());
@@ -281,7 +299,7 @@ impl OpenChannelSetup {
             diffusion: DensityDiffusion::MolteniColagrossi.unless_zero(self.delta),
             artificial_viscosity: false,
             viscosity: PhysicalViscosity::Adami,
-            transport_velocity: false,
+            transport_velocity: self.transport_velocity,
             average_pressure: false,
             no_slip: true,
             gravity: false,
@@ -320,6 +338,8 @@ impl OpenChannelSetup {
                         f.gamma = T::one();
                         f.nu = T::of(self.nu());
                         f.delta = T::of(self.delta);
+                        f.p_tv = T::of(p_tv);
+                        f.tv_time = T::of(tv_time);
                         f.free_v = free_v(name);
                         f.free_p = free_state(name);
                         f.free_rho = free_state(name);
@@ -350,6 +370,8 @@ impl OpenChannelSetup {
                         f.c0 = T::of(c0);
                         f.nu_edac = T::of(alpha_viscosity(EDAC_ALPHA, h, c0));
                         f.nu = T::of(self.nu());
+                        f.p_tv = T::of(p_tv);
+                        f.tv_time = T::of(tv_time);
                         f.free_v = free_v(name);
                         f.free_p = free_state(name);
                         f.free_rho = free_state(name);
@@ -417,6 +439,26 @@ pub struct OpenChannelScene<T: Real, K: Kernel> {
     pub setup: OpenChannelSetup,
 }
 
+/// A run's errors against the developed flow, each over its last third: the means of the
+/// samples there, since one instant's swings by half its value in the pipe as particles
+/// cross the window's edges (6.1 or 12.3 % at 20 across, ten flow-through times, by
+/// whether the output's times cut the steps).
+#[derive(Clone, Copy, Debug)]
+pub struct ChannelErrors {
+    /// The relative L2 error of u against the developed profile in the profile window.
+    pub velocity_l2: f64,
+    /// The mean u in the window times W over the inflow's flow rate, minus 1 (signed).
+    pub flow_rate: f64,
+    /// The mass that came in and went out over the last third, and (in - out) / in.
+    pub mass_in: f64,
+    pub mass_out: f64,
+    pub mass_balance: f64,
+    /// The change of the mass in the channel over the last third, relative.
+    pub mass_change: f64,
+    /// The velocity L2 error at the end alone.
+    pub velocity_l2_at_end: f64,
+}
+
 /// What the channel holds at one time.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct ChannelSample {
@@ -429,6 +471,8 @@ pub struct ChannelSample {
     /// The mean u of the fluid in the middle half of the channel, and in its last quarter.
     pub mean_u_middle: f64,
     pub mean_u_outlet: f64,
+    /// The relative L2 error of u against the developed profile in the profile window.
+    pub profile_l2: f64,
     /// The mean transverse velocity in the wake's probe (0 without a cylinder).
     pub wake_v: f64,
 }
@@ -442,21 +486,38 @@ impl<T: Real, K: Kernel> OpenChannelScene<T, K> {
     /// The relative L2 error of u against the developed profile, over the fluid in
     /// x0 <= x < x1.
     pub fn velocity_l2_error(&self, x0: f64, x1: f64) -> f64 {
-        let (mut num, mut den) = (0.0, 0.0);
-        for (x, y, u) in self.particles() {
-            if x < x0 || x >= x1 {
-                continue;
-            }
-            let e = self.setup.developed_velocity(y);
-            num += (u - e) * (u - e);
-            den += e * e;
-        }
-        (num / den).sqrt()
+        profile_l2(&self.setup, &self.particles(), (x0, x1))
     }
 
     pub fn sample(&self, t: f64) -> ChannelSample {
-        sample(&self.scene, self.fluid, self.length, self.probe, t)
+        sample(&self.scene, self.sampling(), t)
     }
+
+    fn sampling(&self) -> Sampling<'_> {
+        Sampling {
+            setup: &self.setup,
+            fluid: self.fluid,
+            length: self.length,
+            probe: self.probe,
+        }
+    }
+}
+
+fn profile_l2(
+    setup: &OpenChannelSetup,
+    particles: &[(f64, f64, f64)],
+    (x0, x1): (f64, f64),
+) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for &(x, y, u) in particles {
+        if x < x0 || x >= x1 {
+            continue;
+        }
+        let e = setup.developed_velocity(y);
+        num += (u - e) * (u - e);
+        den += e * e;
+    }
+    (num / den).sqrt()
 }
 
 fn particles<T: Real, K: Kernel>(scene: &Scene<T, 2, K>, fluid: usize) -> Vec<(f64, f64, f64)> {
@@ -468,13 +529,17 @@ fn particles<T: Real, K: Kernel>(scene: &Scene<T, 2, K>, fluid: usize) -> Vec<(f
         .collect()
 }
 
-fn sample<T: Real, K: Kernel>(
-    scene: &Scene<T, 2, K>,
+/// Where a channel's samples look: its fluid system, its length, its wake's probe.
+#[derive(Clone, Copy)]
+struct Sampling<'a> {
+    setup: &'a OpenChannelSetup,
     fluid: usize,
     length: f64,
     probe: Option<([f64; 2], f64)>,
-    t: f64,
-) -> ChannelSample {
+}
+
+fn sample<T: Real, K: Kernel>(scene: &Scene<T, 2, K>, at: Sampling, t: f64) -> ChannelSample {
+    let (fluid, length, probe) = (at.fluid, at.length, at.probe);
     let m = scene.field(fluid, "m").expect("a fluid has masses");
     let mass = (0..m.len()).map(|i| m.get(i, 0).f64()).sum();
     let (mut mass_in, mut mass_out) = (0.0, 0.0);
@@ -510,6 +575,7 @@ fn sample<T: Real, K: Kernel>(
         mass_out,
         mean_u_middle: mean(0.25 * length, 0.75 * length),
         mean_u_outlet: mean(0.75 * length, length),
+        profile_l2: profile_l2(at.setup, &fluid_particles, at.setup.profile_window(length)),
     }
 }
 
@@ -520,6 +586,33 @@ pub struct OpenChannelResult<T: Real, K: Kernel> {
     pub history: Vec<ChannelSample>,
 }
 
+impl<T: Real, K: Kernel> OpenChannelResult<T, K> {
+    /// The run's errors over its last third (`ChannelErrors`).
+    pub fn errors(&self) -> ChannelErrors {
+        let h = &self.history;
+        let (third, end) = (h[h.len() * 2 / 3], h[h.len() - 1]);
+        let last = &h[h.len() * 2 / 3..];
+        let mean =
+            |f: &dyn Fn(&ChannelSample) -> f64| last.iter().map(f).sum::<f64>() / last.len() as f64;
+        let s = &self.channel.setup;
+        let mean_u = mean(&|c| match s.inflow {
+            Inflow::Parabolic => c.mean_u_middle,
+            Inflow::Uniform => c.mean_u_outlet,
+        });
+        let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
+        let (x0, x1) = s.profile_window(self.channel.length);
+        ChannelErrors {
+            velocity_l2: mean(&|c| c.profile_l2),
+            flow_rate: mean_u * WIDTH / s.flow_rate() - 1.0,
+            mass_in: came,
+            mass_out: went,
+            mass_balance: (came - went) / came.max(f64::MIN_POSITIVE),
+            mass_change: (end.mass - third.mass) / third.mass,
+            velocity_l2_at_end: self.channel.velocity_l2_error(x0, x1),
+        }
+    }
+}
+
 /// Runs the channel, sampling it `samples` times (and at t = 0).
 pub fn run_open_channel<T: Real, K: Kernel>(
     setup: &OpenChannelSetup,
@@ -527,12 +620,17 @@ pub fn run_open_channel<T: Real, K: Kernel>(
     samples: usize,
 ) -> Result<OpenChannelResult<T, K>> {
     let mut channel = setup.build::<T, K>()?;
-    let (fluid, length, wake) = (channel.fluid, channel.length, channel.probe);
+    let at = Sampling {
+        setup,
+        fluid: channel.fluid,
+        length: channel.length,
+        probe: channel.probe,
+    };
     let mut history = vec![channel.sample(0.0)];
     let mut probe = Every::new(
         opts.t_end / samples.max(1) as f64,
         |scene: &Scene<T, 2, K>, st: &RunState| {
-            history.push(sample(scene, fluid, length, wake, st.t));
+            history.push(sample(scene, at, st.t));
             Ok(())
         },
     );
