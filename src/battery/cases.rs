@@ -524,9 +524,12 @@ pub fn cases() -> Vec<Case> {
             about: "a uniform inflow into a channel between no-slip walls, 20 across, ten flow-through times: the open ends balance",
             full: vec!["--particles-across", "20", "--t-end", "20"],
             quick: Some(vec!["--particles-across", "10", "--t-end", "6"]),
-            gpu_full: vec!["--particles-across", "10"],
-            // Not in the quick battery on the GPU: the host's exchange every step makes it
-            // 25 s there, and tests/open_boundaries.rs runs a channel on the GPU already.
+            // The GPU at the CPU's 20 across (10 minutes on lavapipe): at 10 across ten
+            // flow-through times are beyond the characteristic pipe on either backend (the
+            // CPU: L2 18.5 %; in f32 the mass in the channel falls by 6 %). Not in the
+            // quick battery on the GPU: the host's exchange every step makes it 25 s
+            // there, and tests/open_boundaries.rs runs a channel on the GPU already.
+            gpu_full: vec![],
             gpu: (true, false),
             outcome: Outcome::Runs(vec![
                 // Over the last third the mass that came in left: a zone that drains or
