@@ -186,19 +186,22 @@ fn the_pipe_flow_develops_and_its_mass_settles() {
     let setup = OpenChannelSetup::new(Inflow::Uniform, 10);
     let t_end = 3.0 * setup.flow_through_time();
     let r = run_open_channel::<f64, QuinticSpline>(&setup, &options(t_end, None), 100).unwrap();
-    let end = *r.history.last().unwrap();
-    let third = r.history[r.history.len() * 2 / 3];
-    let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
+    let e = r.errors();
+    let (came, went) = (e.mass_in, e.mass_out);
     assert!(
         (came - went).abs() < 0.03 * came,
         "over the last third {came} came in, {went} went out"
+    );
+    let (third, end) = (
+        r.history[r.history.len() * 2 / 3],
+        r.history.last().unwrap(),
     );
     let rate = came / (end.t - third.t) / (sph::scenes::open_channel::RHO0 * setup.flow_rate());
     assert!(
         (rate - 1.0).abs() < 0.08,
         "the inflow brought {rate:.3} of its flow rate"
     );
-    let l2 = r.errors().velocity_l2;
+    let l2 = e.velocity_l2;
     assert!(
         l2 < 0.12,
         "the developed profile's L2 error {:.2} %",

@@ -151,26 +151,23 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     // The errors over the last third: of the profile where the flow is developed (the
     // middle half of a Poiseuille channel, the last quarter of a pipe), of the mean
     // velocity there against the inflow's flow rate, and of the mass balance.
-    let (x0, x1) = setup.profile_window(l);
     let e = r.errors();
+    let (x0, x1) = e.window;
     let end = r.history.last().copied().unwrap_or_default();
-    let (l2, flow_rate, balance, mass_drift) =
-        (e.velocity_l2, e.flow_rate, e.mass_balance, e.mass_change);
-    let (came, went) = (e.mass_in, e.mass_out);
     let mut s = crate::summary::summary(&c.scene, &r.stats, threads, &settings, opts.backend);
     s.insert(
         "errors".into(),
         json!({
-            "velocity_l2": l2,
-            "flow_rate": flow_rate.abs(),
-            "mass_balance": balance.abs(),
+            "velocity_l2": e.velocity_l2,
+            "flow_rate": e.flow_rate.abs(),
+            "mass_balance": e.mass_balance.abs(),
         }),
     );
-    s.insert("flow_rate_signed_error".into(), json!(flow_rate));
+    s.insert("flow_rate_signed_error".into(), json!(e.flow_rate));
     s.insert("velocity_l2_at_end".into(), json!(e.velocity_l2_at_end));
-    s.insert("mass_change_last_third".into(), json!(mass_drift));
-    s.insert("mass_in_last_third".into(), json!(came));
-    s.insert("mass_out_last_third".into(), json!(went));
+    s.insert("mass_change_last_third".into(), json!(e.mass_change));
+    s.insert("mass_in_last_third".into(), json!(e.mass_in));
+    s.insert("mass_out_last_third".into(), json!(e.mass_out));
     s.insert("fluid_particles_end".into(), json!(end.fluid_particles));
     s.insert("particle_spacing".into(), json!(setup.spacing()));
     s.insert("channel_length".into(), json!(l));
@@ -179,12 +176,14 @@ fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(
         "{name} at t = {:.3} s, over the last third: velocity L2 error {:.2} % against the developed profile in x = [{x0:.2}, {x1:.2}), \
-         flow rate {:+.2} %, mass in {came:.4}, out {went:.4} ({:+.2} %), mass in the channel {:+.2} %",
+         flow rate {:+.2} %, mass in {:.4}, out {:.4} ({:+.2} %), mass in the channel {:+.2} %",
         r.stats.t,
-        l2 * 100.0,
-        flow_rate * 100.0,
-        balance * 100.0,
-        mass_drift * 100.0
+        e.velocity_l2 * 100.0,
+        e.flow_rate * 100.0,
+        e.mass_in,
+        e.mass_out,
+        e.mass_balance * 100.0,
+        e.mass_change * 100.0
     );
     report_speed(&s, &out);
     Ok(s)

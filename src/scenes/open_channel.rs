@@ -457,6 +457,8 @@ pub struct ChannelErrors {
     pub mass_change: f64,
     /// The velocity L2 error at the end alone.
     pub velocity_l2_at_end: f64,
+    /// The profile window the errors are over (`OpenChannelSetup::profile_window`).
+    pub window: (f64, f64),
 }
 
 /// What the channel holds at one time.
@@ -600,7 +602,7 @@ impl<T: Real, K: Kernel> OpenChannelResult<T, K> {
             Inflow::Uniform => c.mean_u_outlet,
         });
         let (came, went) = (end.mass_in - third.mass_in, end.mass_out - third.mass_out);
-        let (x0, x1) = s.profile_window(self.channel.length);
+        let window = s.profile_window(self.channel.length);
         ChannelErrors {
             velocity_l2: mean(&|c| c.profile_l2),
             flow_rate: mean_u * WIDTH / s.flow_rate() - 1.0,
@@ -608,7 +610,8 @@ impl<T: Real, K: Kernel> OpenChannelResult<T, K> {
             mass_out: went,
             mass_balance: (came - went) / came.max(f64::MIN_POSITIVE),
             mass_change: (end.mass - third.mass) / third.mass,
-            velocity_l2_at_end: self.channel.velocity_l2_error(x0, x1),
+            velocity_l2_at_end: self.channel.velocity_l2_error(window.0, window.1),
+            window,
         }
     }
 }
