@@ -5,7 +5,7 @@ use crate::examples::Settings;
 use crate::integrators::{Backend, Integrator};
 use crate::scenes::cases::RunOptions;
 use crate::scenes::fluid::{FlowModel, PhysicalViscosity};
-use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup};
+use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup, WallModel};
 use crate::{input, Named, Result};
 use clap::builder::TypedValueParser;
 use clap::{Args, ValueEnum};
@@ -153,6 +153,13 @@ pub struct TankArgs {
     /// Monaghan artificial viscosity alpha (0 removes the term).
     #[arg(long, default_value_t = 0.02)]
     pub alpha: f64,
+    /// Walls: dummy (Adami's extrapolated pressure, 4 layers) or repulsive (Monaghan &
+    /// Kajtar's single layer, free-slip).
+    #[arg(long, value_parser = named::<WallModel>(), default_value = "dummy")]
+    pub walls: WallModel,
+    /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
+    #[arg(long, default_value_t = 3.0)]
+    pub wall_spacing_ratio: f64,
     #[command(flatten)]
     pub run: RunArgs,
 }
@@ -171,6 +178,15 @@ impl TankArgs {
             insert_diffusion_settings(s, setup.diffusion, setup.delta);
         }
         s.insert("alpha".into(), number(setup.alpha));
+        // Dummy walls are the default and go unrecorded, so the study's shipped settings
+        // still match.
+        if setup.walls == WallModel::Repulsive {
+            s.insert("walls".into(), setup.walls.name().into());
+            s.insert(
+                "wall_spacing_ratio".into(),
+                number(setup.wall_spacing_ratio),
+            );
+        }
     }
 
     /// Applies the flags to a case's setup.
@@ -186,6 +202,8 @@ impl TankArgs {
         s.delta = self.delta;
         s.scheme = self.scheme;
         s.density = self.density;
+        s.walls = self.walls;
+        s.wall_spacing_ratio = self.wall_spacing_ratio;
         if let Some(d) = self.diffusion {
             s.diffusion = d;
         }

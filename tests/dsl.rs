@@ -249,7 +249,17 @@ fn scene_wgsl_and_storage_hold_exactly_the_named_terms() {
         diffusion: DensityDiffusion::None,
         ..TankSetup::dam_break(8)
     };
-    let tvf_and_summation = ["a_tv", "v_adv", "rho_sum"];
+    // Surface tension's fields too: no tank names it.
+    let tvf_and_summation = [
+        "a_tv",
+        "v_adv",
+        "rho_sum",
+        "colour",
+        "normal",
+        "unit_normal",
+        "curvature_sum",
+        "curvature_weight",
+    ];
     let antuono = ["grad_rho_raw", "correction", "grad_rho"];
     let cases: [(&str, TankSetup, Vec<&str>, Vec<&str>); 3] = [
         (
@@ -296,6 +306,61 @@ fn scene_wgsl_and_storage_hold_exactly_the_named_terms() {
             let len = tank.scene.field(tank.fluid, field).unwrap().len();
             assert_eq!(len, n, "{name}: `{field}` is used but not stored");
         }
+    }
+}
+
+/// Surface tension is in a scene's WGSL and storage only where the scene names it, and
+/// then only its model's: Morris's droplet stores the colour, normals and curvature sums;
+/// Akinci's the normal alone; the repulsive-wall dam break none of them.
+#[test]
+fn surface_tension_is_stored_only_where_a_scene_names_it() {
+    use sph::methods::surface_tension::SurfaceTensionModel as M;
+    use sph::scenes::droplet::DropletSetup;
+    let morris = [
+        "colour",
+        "normal",
+        "unit_normal",
+        "curvature_sum",
+        "curvature_weight",
+    ];
+    for (model, present) in [(M::Morris, &morris[..]), (M::Akinci, &["normal"][..])] {
+        let mut d = DropletSetup::square(model, 8)
+            .build::<f32, QuinticSpline>()
+            .unwrap();
+        let named: std::collections::BTreeSet<String> =
+            d.scene.terms().iter().map(|t| t.to_string()).collect();
+        let mut defined = std::collections::BTreeSet::new();
+        for (_, src) in d.scene.wgsl_modules() {
+            for line in src.lines() {
+                for prefix in ["fn pair_", "fn update_"] {
+                    if let Some(rest) = line.strip_prefix(prefix) {
+                        defined.insert(rest.split('(').next().unwrap().to_string());
+                    }
+                }
+            }
+        }
+        assert_eq!(defined, named, "{model:?}: WGSL terms against the scene's");
+        d.scene.prepare().unwrap();
+        let n = d.scene.positions(d.fluid).len();
+        for field in morris {
+            let len = d.scene.field(d.fluid, field).unwrap().len();
+            let expected = if present.contains(&field) { n } else { 0 };
+            assert_eq!(
+                len, expected,
+                "{model:?}: `{field}` stored for {len} of {n}"
+            );
+        }
+    }
+    let mut tank = TankSetup {
+        walls: sph::scenes::tank::WallModel::Repulsive,
+        ..TankSetup::dam_break(8)
+    }
+    .build::<f32, WendlandC2>()
+    .unwrap();
+    tank.scene.prepare().unwrap();
+    for field in morris {
+        let len = tank.scene.field(tank.fluid, field).unwrap().len();
+        assert_eq!(len, 0, "repulsive walls: `{field}` is stored");
     }
 }
 

@@ -7,6 +7,7 @@ use crate::dem::*;
 use crate::edac::*;
 use crate::fluid::*;
 use crate::open_boundary::*;
+use crate::surface_tension::*;
 use crate::tlsph::*;
 use crate::wcsph::*;
 use sph::TermInfo;
@@ -57,6 +58,8 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
                 AdamiPressureExtrapolation::info(),
                 AdamiVelocitySums::info(),
                 NoSlipWallVelocity::info(),
+                RepulsiveWallForce::info(),
+                RepulsiveWallStep::info(),
             ],
         ),
         (
@@ -98,6 +101,18 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
                 VelocityDamping::info(),
                 SpinDamping::info(),
                 GrainTravel::info(),
+            ],
+        ),
+        (
+            "surface_tension",
+            vec![
+                ColourGradient::info(),
+                TrustedUnitNormal::info(),
+                CurvatureSums::info(),
+                ContinuumSurfaceForce::info(),
+                CapillaryStep::info(),
+                AkinciNormal::info(),
+                AkinciSurfaceTension::info(),
             ],
         ),
     ]

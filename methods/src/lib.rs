@@ -14,6 +14,9 @@ pub mod boundary;
 // `open_boundary` declares the field group `Characteristics` that both fluids include.
 #[macro_use]
 pub mod open_boundary;
+// `surface_tension` declares the field group `Interface` that both fluids include.
+#[macro_use]
+pub mod surface_tension;
 pub mod catalogue;
 pub mod dem;
 pub mod edac;

@@ -91,6 +91,32 @@ impl<T: Real> RectangularTank<T> {
     }
 }
 
+impl<T: Real> RectangularTank<T> {
+    /// A single layer of wall particles on the tank's inner faces (floor, both sides, up
+    /// to the tank's height), `spacing_ratio` of them per fluid spacing: the walls of
+    /// repulsive boundary particles, which stand on the faces instead of behind them.
+    pub fn outline(&self, spacing_ratio: f64) -> Result<Vec<Vector<T, 2>>> {
+        if !(spacing_ratio >= 1.0 && spacing_ratio.is_finite()) {
+            return input(format!(
+                "the wall spacing ratio (fluid spacing / wall spacing) must be at least 1, got {spacing_ratio}"
+            ));
+        }
+        let step = self.spacing / spacing_ratio;
+        let [w, h] = self.tank_size;
+        let point = |x: f64, y: f64| Vector::<T, 2>::new(T::of(x), T::of(y));
+        // Each face from its first point to its last, evenly at about `step`.
+        let face = |len: f64| {
+            let n = (len / step).round().max(1.0) as usize;
+            (0..=n).map(move |i| len * i as f64 / n as f64)
+        };
+        let mut x: Vec<_> = face(w).map(|s| point(s, 0.0)).collect();
+        for side in [0.0, w] {
+            x.extend(face(h).skip(1).map(|s| point(side, s)));
+        }
+        Ok(x)
+    }
+}
+
 fn check_spacing(spacing: f64) -> Result<()> {
     if !(spacing > 0.0 && spacing.is_finite()) {
         return input(format!(

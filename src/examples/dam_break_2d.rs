@@ -1,4 +1,5 @@
-//! 2D dam break: a water column collapses in a tank with dummy-particle walls.
+//! 2D dam break: a water column collapses in a tank with dummy-particle walls, or with
+//! `--walls repulsive` single-layer repulsive walls (Monaghan & Kajtar 2009).
 //!
 //! By default TrixiParticles' example (H = 0.6 m, W = 2H, floor 5.366 H); with
 //! `--geometry martin-moyce` the experiment of Martin & Moyce (1952), whose surge front is
@@ -27,7 +28,7 @@ pub enum Geometry {
 #[derive(Parser, Debug, Clone)]
 #[command(
     name = "dam_break_2d",
-    about = "2D dam break (WCSPH or EDAC, dummy-particle walls)",
+    about = "2D dam break (WCSPH or EDAC; dummy-particle or repulsive walls)",
     long_about = None,
     args_override_self = true
 )]

@@ -4,6 +4,7 @@ pub mod beam;
 pub mod cases;
 pub mod cavity;
 pub mod channel;
+pub mod droplet;
 pub mod elastic_plate;
 pub mod elliptic_drop;
 pub mod falling_sphere;

@@ -4,11 +4,12 @@
 
 use super::fluid::{add_edac, add_wcsph, alpha_viscosity, FluidTerms, TaitFluid};
 pub use super::fluid::{DensityDiffusion, DensityModel, Scheme};
+pub use crate::methods::boundary::WallModel;
 use crate::methods::boundary::*;
 use crate::methods::edac::*;
 use crate::methods::wcsph::*;
 use crate::setups::RectangularTank;
-use crate::{input, Kernel, Real, Result, Scene, Vector};
+use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
 
 /// Everything that defines a tank scene, in SI units.
 #[derive(Clone, Debug)]
@@ -18,7 +19,12 @@ pub struct TankSetup {
     pub spacing: f64,
     /// h / spacing.
     pub smoothing_factor: f64,
+    /// Dummy-particle layers (with `WallModel::Dummy`).
     pub wall_layers: usize,
+    /// Dummy particles behind the walls, or one layer of repulsive particles on them.
+    pub walls: WallModel,
+    /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
+    pub wall_spacing_ratio: f64,
     pub rho0: f64,
     pub gravity: f64,
     pub sound_speed: f64,
@@ -50,6 +56,8 @@ impl TankSetup {
             spacing: dp,
             smoothing_factor: 1.0,
             wall_layers: 4,
+            walls: WallModel::Dummy,
+            wall_spacing_ratio: 3.0,
             rho0: 1000.0,
             gravity: g,
             sound_speed: 20.0 * (g * h).sqrt(),
@@ -148,12 +156,30 @@ impl TankSetup {
             )
         });
 
-        let mut wall = WallBoundary::<T, 2>::new(tank.wall);
+        let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
+        let repulsive = self.walls == WallModel::Repulsive;
+        let outline_x = if repulsive {
+            tank.outline(self.wall_spacing_ratio)?
+        } else {
+            Vec::new()
+        };
+        let mut wall = WallBoundary::<T, 2>::new(if repulsive { Vec::new() } else { tank.wall });
         wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
         wall.rho0 = T::of(self.rho0);
         wall.c0 = T::of(self.sound_speed);
         wall.g = g;
-        let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
+        // Monaghan & Kajtar's K = g D for a tank of depth D (TrixiParticles' dam break uses
+        // the same): c0^2 / 400 in these scenes, whose c0 = 20 sqrt(g D), and a scale that
+        // stays positive without gravity. Each wall particle has a fluid particle's mass,
+        // so 2 m_k / (m_a + m_k) = 1.
+        let outline = move |scene: &mut Scene<T, 2, K>| -> Handle<RepulsiveWall<T, 2>> {
+            let mut rw = RepulsiveWall::<T, 2>::new(outline_x);
+            rw.m = vec![T::of(self.rho0 * dp * dp); rw.x.len()];
+            rw.strength = T::of(self.sound_speed * self.sound_speed / 400.0);
+            rw.spacing_ratio = T::of(self.wall_spacing_ratio);
+            rw.spacing = T::of(dp / self.wall_spacing_ratio);
+            scene.add("wall", rw)
+        };
         let (fluid, wall_index) = match self.scheme {
             Scheme::Wcsph => {
                 let tait = TaitFluid {
@@ -168,9 +194,16 @@ impl TankSetup {
                 fluid.g = g;
                 wall.gamma = fluid.gamma;
                 let f = scene.add("fluid", fluid);
-                let w = scene.add("wall", wall);
-                add_wcsph(&mut scene, f, Some(w), &terms);
-                (f.index, w.index)
+                if repulsive {
+                    add_wcsph(&mut scene, f, None, &terms);
+                    let w = outline(&mut scene);
+                    add_repulsive_wall(&mut scene, f, w);
+                    (f.index, w.index)
+                } else {
+                    let w = scene.add("wall", wall);
+                    add_wcsph(&mut scene, f, Some(w), &terms);
+                    (f.index, w.index)
+                }
             }
             Scheme::Edac => {
                 let mut fluid = EdacFluid::<T, 2>::new(tank.fluid);
@@ -189,9 +222,16 @@ impl TankSetup {
                 // p = c0^2 (rho - rho0), the one EDAC's pressure equation linearises.
                 wall.gamma = T::one();
                 let f = scene.add("fluid", fluid);
-                let w = scene.add("wall", wall);
-                add_edac(&mut scene, f, Some(w), &terms);
-                (f.index, w.index)
+                if repulsive {
+                    add_edac(&mut scene, f, None, &terms);
+                    let w = outline(&mut scene);
+                    add_repulsive_wall(&mut scene, f, w);
+                    (f.index, w.index)
+                } else {
+                    let w = scene.add("wall", wall);
+                    add_edac(&mut scene, f, Some(w), &terms);
+                    (f.index, w.index)
+                }
             }
         };
         scene.prepare()?;

@@ -24,3 +24,35 @@ pub fn add_wall<T: Real, const D: usize, K: Kernel, F>(
         scene.update(w, (AdamiPressureExtrapolation,));
     }
 }
+
+/// Which particles make a scene's walls.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum WallModel {
+    /// Layers of dummy particles behind the wall (Adami et al. 2012), as thick as the
+    /// kernel's support, carrying the fluid's extrapolated pressure.
+    Dummy,
+    /// One layer of repulsive particles on the wall (Monaghan & Kajtar 2009), free-slip.
+    Repulsive,
+}
+
+impl sph::Named for WallModel {
+    /// The names a flag or a file gives a wall model.
+    const NAMES: &'static [(&'static str, Self)] = &[
+        ("dummy", WallModel::Dummy),
+        ("repulsive", WallModel::Repulsive),
+    ];
+}
+
+/// The repulsive wall's pass, its force on the fluid (the only way the fluid sees it), and
+/// the step that force allows.
+pub fn add_repulsive_wall<T: Real, const D: usize, K: Kernel, F>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<F>,
+    w: Handle<RepulsiveWall<T, D>>,
+) where
+    F: ParticleSystem<T, D>,
+    (RepulsiveWallForce,): sph::scene::PairTerms<T, D, F, RepulsiveWall<T, D>>,
+{
+    scene.step_limit(w, RepulsiveWallStep);
+    scene.pairs(f, w, (RepulsiveWallForce,));
+}

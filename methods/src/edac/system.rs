@@ -62,4 +62,8 @@ pub struct EdacFluid {
     /// A mirroring zone's face and sums (`open_boundary::mirroring`); unallocated elsewhere.
     #[include]
     pub mirror: Mirroring,
+    /// The colour, normals and curvature of surface tension (`surface_tension`);
+    /// unallocated in a fluid without it.
+    #[include]
+    pub interface: Interface,
 }

@@ -71,4 +71,8 @@ pub struct WcsphFluid {
     /// A mirroring zone's face and sums (`open_boundary::mirroring`); unallocated elsewhere.
     #[include]
     pub mirror: Mirroring,
+    /// The colour, normals and curvature of surface tension (`surface_tension`);
+    /// unallocated in a fluid without it.
+    #[include]
+    pub interface: Interface,
 }

@@ -1,0 +1,57 @@
+//! How surface tension joins a fluid scene: the passes of each model, after the fluid's
+//! own (they add to its acceleration).
+
+use super::*;
+use sph::system::StepLimitTerm;
+use sph::{Handle, Kernel, Named, ParticleSystem, Real, Scene};
+
+/// Which surface tension a fluid has.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SurfaceTensionModel {
+    None,
+    /// Morris (2000): the continuum surface force between a liquid and the fluid around it.
+    Morris,
+    /// Akinci et al. (2013): cohesion and curvature forces of a free surface.
+    Akinci,
+}
+
+impl Named for SurfaceTensionModel {
+    /// The names a flag or a file gives a surface-tension model.
+    const NAMES: &'static [(&'static str, Self)] = &[
+        ("none", SurfaceTensionModel::None),
+        ("morris", SurfaceTensionModel::Morris),
+        ("akinci", SurfaceTensionModel::Akinci),
+    ];
+}
+
+/// The surface tension's passes for fluid `f`: Morris's colour gradient, trusted normals,
+/// curvature and force (and the capillary step), or Akinci's normals and forces.
+pub fn add_surface_tension<T: Real, const D: usize, K: Kernel, F>(
+    scene: &mut Scene<T, D, K>,
+    f: Handle<F>,
+    model: SurfaceTensionModel,
+) where
+    F: ParticleSystem<T, D>,
+    (ColourGradient,): sph::scene::PairTerms<T, D, F, F>,
+    (CurvatureSums,): sph::scene::PairTerms<T, D, F, F>,
+    (TrustedUnitNormal,): sph::scene::UpdateTerms<T, D, F>,
+    (ContinuumSurfaceForce,): sph::scene::UpdateTerms<T, D, F>,
+    CapillaryStep: StepLimitTerm<T, D, F> + Send + Sync + 'static,
+    (AkinciNormal,): sph::scene::PairTerms<T, D, F, F>,
+    (AkinciSurfaceTension,): sph::scene::PairTerms<T, D, F, F>,
+{
+    match model {
+        SurfaceTensionModel::None => {}
+        SurfaceTensionModel::Morris => {
+            scene.step_limit(f, CapillaryStep);
+            scene.pairs(f, f, (ColourGradient,));
+            scene.update(f, (TrustedUnitNormal,));
+            scene.pairs(f, f, (CurvatureSums,));
+            scene.update(f, (ContinuumSurfaceForce,));
+        }
+        SurfaceTensionModel::Akinci => {
+            scene.pairs(f, f, (AkinciNormal,));
+            scene.pairs(f, f, (AkinciSurfaceTension,));
+        }
+    }
+}

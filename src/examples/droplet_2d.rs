@@ -1,0 +1,177 @@
+//! 2D droplets without gravity, for surface tension. `--case square` (the default): a
+//! square relaxes to a circle; with `--model morris` (the continuum surface force, in a
+//! periodic box of a second fluid of the same density) its pressure jump is compared with
+//! Young-Laplace, sigma / R; with `--model akinci` (cohesion and curvature forces, a free
+//! surface) the jump gives the surface tension the model's coefficient stands for,
+//! sigma_eff = R Delta p. `--case ellipse`: an ellipse released at rest oscillates in mode
+//! 2, whose period is compared with Lamb's for a drop in a fluid of the same density.
+//!
+//! Writes `history.csv` (time, pressure jump, radius spread, deformation, kinetic
+//! energy), the VTK series (`fluid.pvd`; the `colour` field tells the phases apart) and
+//! `summary.json`.
+
+use super::{report_speed, Summary};
+use crate::cli::RunArgs;
+use crate::methods::surface_tension::SurfaceTensionModel;
+use crate::scenes::droplet::{run_droplet, DropletSetup};
+use crate::{Kernel, Named, Real, Result};
+use clap::{Parser, ValueEnum};
+use serde_json::json;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Case {
+    /// A square relaxing to a circle: the pressure jump.
+    Square,
+    /// An ellipse oscillating in mode 2: the period.
+    Ellipse,
+}
+
+#[derive(Parser, Debug, Clone)]
+#[command(
+    name = "droplet_2d",
+    about = "2D droplet without gravity: surface tension (Morris's CSF or Akinci's cohesion)",
+    long_about = None,
+    args_override_self = true
+)]
+pub struct Cli {
+    #[arg(long, value_enum, default_value_t = Case::Square)]
+    pub case: Case,
+    /// Surface tension: morris (continuum surface force, two phases) or akinci (cohesion
+    /// and curvature, free surface; the ellipse is Morris's only).
+    #[arg(long, value_parser = crate::cli::named::<SurfaceTensionModel>(), default_value = "morris")]
+    pub model: SurfaceTensionModel,
+    /// Particles across the square's side (0.5 m).
+    #[arg(long, default_value_t = 40)]
+    pub particles_per_side: usize,
+    /// Morris: sigma in N (2D); Akinci: the cohesion coefficient gamma.
+    #[arg(long, default_value_t = 1.0)]
+    pub sigma: f64,
+    /// Kinematic viscosity in m^2/s [default: 0.05 for the square, 0.005 for the ellipse].
+    #[arg(long)]
+    pub nu: Option<f64>,
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+entry_points!("droplet_2d");
+
+pub fn run(cli: &Cli) -> Result<Summary> {
+    crate::dispatch!(cli.run, QuinticSpline, run_with(cli))
+}
+
+fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
+    let a = &cli.run;
+    let ellipse = cli.case == Case::Ellipse;
+    if ellipse && cli.model != SurfaceTensionModel::Morris {
+        return crate::input("the ellipse runs with --model morris only (its reference has a second fluid around the drop)");
+    }
+    let mut setup = if ellipse {
+        DropletSetup::ellipse(cli.particles_per_side)
+    } else {
+        DropletSetup::square(cli.model, cli.particles_per_side)
+    };
+    setup.sigma = cli.sigma;
+    setup.nu = cli.nu.unwrap_or(setup.nu);
+    setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
+    let period = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
+    let out = a.out_or("droplet_2d");
+    let t_end = a.t_end.unwrap_or(if ellipse { 2.5 * period } else { 1.0 });
+    let integrator = a.integrator()?;
+    let cfl = a.cfl()?;
+    let mut settings = a.settings(
+        Some((K::NAME, setup.smoothing_factor)),
+        integrator,
+        Some(cfl),
+        t_end,
+    );
+    settings.insert("case".into(), crate::cli::value_name(&cli.case));
+    settings.insert("model".into(), setup.model.name().into());
+    settings.insert(
+        "particles_per_side".into(),
+        setup.particles_per_side.to_string(),
+    );
+    settings.insert("sigma".into(), crate::cli::number(setup.sigma));
+    settings.insert("nu".into(), crate::cli::number(setup.nu));
+    let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
+    let threads = a.threads()?;
+    let samples = if ellipse { 400 } else { 200 };
+    let result = a
+        .pool()?
+        .install(|| run_droplet::<T, K>(&setup, &opts, samples))?;
+    let rows: Vec<Vec<f64>> = result
+        .samples
+        .iter()
+        .map(|s| {
+            vec![
+                s.t,
+                s.pressure_jump,
+                s.radius_spread,
+                s.deformation,
+                s.kinetic_energy,
+            ]
+        })
+        .collect();
+    crate::summary::write_csv(
+        &out.join("history.csv"),
+        "time,pressure_jump,radius_spread,deformation,kinetic_energy",
+        &rows,
+    )?;
+
+    let mut s = crate::summary::summary(
+        &result.droplet.scene,
+        &result.stats,
+        threads,
+        &settings,
+        opts.backend,
+    );
+    let radius = setup.radius();
+    s.insert("radius".into(), json!(radius));
+    s.insert("particle_spacing".into(), json!(setup.spacing()));
+    s.insert(
+        "fluid_particles".into(),
+        json!(result.droplet.scene.positions(result.droplet.fluid).len()),
+    );
+    // The late means: over the last fifth of the run, once the drop has settled.
+    let jump = result.late_mean(0.2, |s| s.pressure_jump);
+    let spread = result.late_mean(0.2, |s| s.radius_spread);
+    s.insert("pressure_jump".into(), json!(jump));
+    s.insert("radius_spread".into(), json!(spread));
+    if ellipse {
+        let exact = period;
+        let measured = result.oscillation_period();
+        s.insert("mode2_period_reference".into(), json!(exact));
+        s.insert("mode2_period".into(), json!(measured));
+        if let Some(p) = measured {
+            let e = (p - exact).abs() / exact;
+            s.insert("errors".into(), json!({ "mode2_period": e }));
+            eprintln!(
+                "oscillating drop: mode-2 period {p:.4} s, Lamb's {exact:.4} s ({:.1} % off)",
+                e * 100.0
+            );
+        } else {
+            eprintln!(
+                "oscillating drop: fewer than three crossings of the mean deformation; run longer"
+            );
+        }
+    } else if setup.model == SurfaceTensionModel::Morris {
+        let exact = setup.young_laplace();
+        let e = (jump - exact).abs() / exact;
+        s.insert("young_laplace".into(), json!(exact));
+        s.insert("errors".into(), json!({ "pressure_jump": e }));
+        eprintln!(
+            "droplet (Morris): pressure jump {jump:.4} Pa, Young-Laplace sigma / R = {exact:.4} Pa ({:.1} % off), radius spread {:.3}",
+            e * 100.0,
+            spread
+        );
+    } else {
+        let sigma_eff = jump * radius;
+        s.insert("effective_sigma".into(), json!(sigma_eff));
+        eprintln!(
+            "droplet (Akinci, gamma = {}): pressure jump {jump:.4} Pa, effective sigma R Delta p = {sigma_eff:.4} N, radius spread {:.3}",
+            setup.sigma, spread
+        );
+    }
+    crate::summary::write(&out.join("summary.json"), &s)?;
+    report_speed(&s, &out);
+    Ok(s)
+}

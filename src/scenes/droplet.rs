@@ -1,0 +1,405 @@
+//! A 2D droplet without gravity, for surface tension: a square (or an ellipse) of liquid
+//! that surface tension pulls into a circle (or sets oscillating).
+//!
+//! With Morris's continuum surface force the liquid (colour 1) sits in a periodic box of a
+//! fluid of the same density and viscosity (colour 0), as in Morris (2000): the pressure
+//! jump across the interface is checked against Young-Laplace, sigma / R. With Akinci's
+//! cohesion the drop has a free surface and nothing around it; the pressure inside it is
+//! its whole jump, and sigma_eff = R Delta p is the surface tension the model gives.
+//!
+//! Both run WCSPH with the continuity equation, the linear equation of state p = c0^2 (rho
+//! - rho0), Morris's viscosity and Molteni-Colagrossi density diffusion.
+
+use super::cases::{run_scene, RunOptions};
+use super::fluid::{
+    add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme, TaitFluid,
+};
+use crate::callbacks::{Every, RunState};
+use crate::integrators::{RunStats, StepSize};
+use crate::methods::surface_tension::{add_surface_tension, SurfaceTensionModel};
+use crate::{input, Kernel, Real, Result, Scene, Vector};
+use std::f64::consts::PI;
+
+/// The drop's shape at the start.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum DropShape {
+    /// A square of side `side`: it relaxes to a circle of the same area.
+    Square,
+    /// An ellipse of the square's area whose semi-axes are R (1 + e) and R / (1 + e):
+    /// released at rest, it oscillates in mode 2.
+    Ellipse { e: f64 },
+}
+
+#[derive(Clone, Debug)]
+pub struct DropletSetup {
+    pub model: SurfaceTensionModel,
+    pub shape: DropShape,
+    /// Particles across the square's side (the ellipse has the square's area).
+    pub particles_per_side: usize,
+    /// The square's side (m).
+    pub side: f64,
+    /// Morris: sigma (N in 2D). Akinci: the cohesion coefficient gamma.
+    pub sigma: f64,
+    pub rho0: f64,
+    /// Kinematic viscosity (both phases).
+    pub nu: f64,
+    /// Sound speed: 10 times the capillary speed sqrt(sigma / (rho0 R)) for Morris's
+    /// model by default.
+    pub sound_speed: f64,
+    /// h / spacing.
+    pub smoothing_factor: f64,
+    pub delta: f64,
+}
+
+impl DropletSetup {
+    /// A square of side 0.5 m at unit density, sigma = 1 N, nu = 0.05 m^2/s (Ohnesorge
+    /// number 0.09), in a periodic box of side 1 m (Morris) or free (Akinci).
+    pub fn square(model: SurfaceTensionModel, particles_per_side: usize) -> Self {
+        let side = 0.5;
+        let sigma = 1.0;
+        let radius = side / PI.sqrt();
+        DropletSetup {
+            model,
+            shape: DropShape::Square,
+            particles_per_side,
+            side,
+            sigma,
+            rho0: 1.0,
+            nu: 0.05,
+            sound_speed: 20.0 * (sigma / radius).sqrt(),
+            smoothing_factor: 1.0,
+            delta: 0.1,
+        }
+    }
+
+    /// The oscillating drop: an ellipse with e = 0.1 and a tenth of the square's viscosity.
+    pub fn ellipse(particles_per_side: usize) -> Self {
+        DropletSetup {
+            shape: DropShape::Ellipse { e: 0.1 },
+            nu: 0.005,
+            ..Self::square(SurfaceTensionModel::Morris, particles_per_side)
+        }
+    }
+
+    pub fn spacing(&self) -> f64 {
+        self.side / self.particles_per_side as f64
+    }
+    pub fn smoothing_length(&self) -> f64 {
+        self.smoothing_factor * self.spacing()
+    }
+    /// The radius of the circle of the drop's area.
+    pub fn radius(&self) -> f64 {
+        self.side / PI.sqrt()
+    }
+    /// The periodic box around Morris's drop: twice the square's side.
+    pub fn box_side(&self) -> f64 {
+        2.0 * self.side
+    }
+    /// Young-Laplace in 2D: Delta p = sigma / R.
+    pub fn young_laplace(&self) -> f64 {
+        self.sigma / self.radius()
+    }
+    /// The mode-2 angular frequency of a 2D drop of density rho_in in a fluid of density
+    /// rho_out: omega^2 = n (n^2 - 1) sigma / ((rho_in + rho_out) R^3) (Lamb 1932, section
+    /// 275), n = 2. Rayleigh's drop in vacuum is rho_out = 0; here the two are equal.
+    pub fn mode2_frequency(&self) -> f64 {
+        (6.0 * self.sigma / (2.0 * self.rho0 * self.radius().powi(3))).sqrt()
+    }
+
+    fn check(&self) -> Result<()> {
+        if self.particles_per_side < 4 {
+            return input(format!(
+                "--particles-per-side must be at least 4, got {}",
+                self.particles_per_side
+            ));
+        }
+        for (name, v) in [
+            ("drop side", self.side),
+            ("surface tension", self.sigma),
+            ("density", self.rho0),
+            ("sound speed", self.sound_speed),
+            ("smoothing length factor", self.smoothing_factor),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return input(format!("the {name} must be positive, got {v}"));
+            }
+        }
+        for (name, v) in [("viscosity", self.nu), ("delta", self.delta)] {
+            if !(v >= 0.0 && v.is_finite()) {
+                return input(format!("the {name} must be zero or positive, got {v}"));
+            }
+        }
+        if let DropShape::Ellipse { e } = self.shape {
+            if !(0.0..1.0).contains(&e) {
+                return input(format!("the ellipse's e must be in [0, 1), got {e}"));
+            }
+        }
+        if self.model == SurfaceTensionModel::None {
+            return input("a droplet needs a surface-tension model: morris or akinci");
+        }
+        Ok(())
+    }
+
+    /// Whether a point (relative to the drop's centre) is in the drop at the start.
+    fn inside(&self, x: f64, y: f64) -> bool {
+        match self.shape {
+            DropShape::Square => x.abs() < 0.5 * self.side && y.abs() < 0.5 * self.side,
+            DropShape::Ellipse { e } => {
+                let (a, b) = (self.radius() * (1.0 + e), self.radius() / (1.0 + e));
+                (x / a).powi(2) + (y / b).powi(2) < 1.0
+            }
+        }
+    }
+
+    pub fn build<T: Real, K: Kernel>(&self) -> Result<DropletScene<T, K>> {
+        self.check()?;
+        let dp = self.spacing();
+        let morris = self.model == SurfaceTensionModel::Morris;
+        // Morris: the lattice fills the periodic box, centred on the drop; Akinci: the
+        // lattice over the drop's bounding square only.
+        let extent = if morris {
+            self.box_side()
+        } else {
+            2.0 * self.radius() * 1.2 + self.side
+        };
+        let n = (extent / dp).round() as usize;
+        let centre = 0.5 * n as f64 * dp;
+        let mut x = Vec::new();
+        let mut colour = Vec::new();
+        for j in 0..n {
+            for i in 0..n {
+                let (px, py) = ((i as f64 + 0.5) * dp, (j as f64 + 0.5) * dp);
+                let liquid = self.inside(px - centre, py - centre);
+                if liquid || morris {
+                    x.push(Vector::<T, 2>::new(T::of(px), T::of(py)));
+                    colour.push(T::of(if liquid { 1.0 } else { 0.0 }));
+                }
+            }
+        }
+        let tait = TaitFluid {
+            rho0: self.rho0,
+            c0: self.sound_speed,
+            gamma: 1.0,
+        };
+        let h = self.smoothing_length();
+        let mut fluid = tait.fluid(x, dp * dp, |_| 0.0);
+        fluid.nu = T::of(self.nu);
+        fluid.delta = T::of(self.delta);
+        if morris {
+            fluid.colour = colour;
+            fluid.sigma = T::of(self.sigma);
+            fluid.normal_threshold = T::of(0.01 / h);
+        } else {
+            fluid.cohesion = T::of(self.sigma);
+            fluid.cohesion_radius = T::of(K::SUPPORT * h);
+        }
+        let terms = FluidTerms {
+            scheme: Scheme::Wcsph,
+            density: DensityModel::Continuity,
+            diffusion: DensityDiffusion::MolteniColagrossi.unless_zero(self.delta),
+            artificial_viscosity: false,
+            viscosity: PhysicalViscosity::Morris,
+            transport_velocity: false,
+            average_pressure: false,
+            no_slip: false,
+            gravity: false,
+        };
+        let mut scene = Scene::<T, 2, K>::new(h)?;
+        let f = scene.add("fluid", fluid);
+        add_wcsph(&mut scene, f, None, &terms);
+        add_surface_tension(&mut scene, f, self.model);
+        if morris {
+            let l = n as f64 * dp;
+            scene.set_periodic([0.0, 0.0], [l, l], &[0, 1])?;
+        }
+        scene.prepare()?;
+        Ok(DropletScene {
+            scene,
+            fluid: f.index,
+            setup: self.clone(),
+        })
+    }
+}
+
+pub struct DropletScene<T: Real, K: Kernel> {
+    pub scene: Scene<T, 2, K>,
+    pub fluid: usize,
+    pub setup: DropletSetup,
+}
+
+/// What the droplet looks like at one time.
+#[derive(Clone, Copy, Debug, serde::Serialize)]
+pub struct DropletSample {
+    pub t: f64,
+    /// Mean pressure inside (within R / 2 of the drop's centre) minus outside (beyond R +
+    /// 3 h, Morris; zero for Akinci's free surface).
+    pub pressure_jump: f64,
+    /// (largest - smallest) / mean of the drop's radius over up to 36 directions from its
+    /// centre (0 for a circle; about 0.34 for the square at the start).
+    pub radius_spread: f64,
+    /// The drop's second moments' difference (Ixx - Iyy) / (Ixx + Iyy): the mode-2
+    /// deformation along x.
+    pub deformation: f64,
+    pub kinetic_energy: f64,
+}
+
+impl<T: Real, K: Kernel> DropletScene<T, K> {
+    pub fn sample(&self, t: f64) -> DropletSample {
+        sample(&self.scene, self.fluid, &self.setup, t)
+    }
+}
+
+/// The droplet of `setup`, system `fluid` of `scene`, at time t.
+pub fn sample<T: Real, K: Kernel>(
+    s: &Scene<T, 2, K>,
+    fluid: usize,
+    setup: &DropletSetup,
+    t: f64,
+) -> DropletSample {
+    let x = s.positions(fluid);
+    let p = s.field(fluid, "p").expect("a fluid has a pressure");
+    let v = s.field(fluid, "v").expect("a fluid has a velocity");
+    let m = s.field(fluid, "m").expect("a fluid has masses");
+    let colour = s.field(fluid, "colour").filter(|c| c.len() == x.len());
+    let liquid = |i: usize| colour.as_ref().is_none_or(|c| c.get(i, 0).f64() > 0.5);
+    let at = |i: usize| [x[i][0].f64(), x[i][1].f64()];
+    let drop: Vec<usize> = (0..x.len()).filter(|&i| liquid(i)).collect();
+    // The centre: the drop does not cross the periodic faces (it is centred in the box).
+    let c = drop.iter().fold([0.0, 0.0], |c, &i| {
+        let a = at(i);
+        [c[0] + a[0], c[1] + a[1]]
+    });
+    let c = [c[0] / drop.len() as f64, c[1] / drop.len() as f64];
+    let r_of = |i: usize| {
+        let a = at(i);
+        [a[0] - c[0], a[1] - c[1]]
+    };
+    let radius = setup.radius();
+    let h = setup.smoothing_length();
+    let mean = |ids: &mut dyn Iterator<Item = usize>| {
+        let (sum, count) = ids.fold((0.0, 0usize), |(s, n), i| (s + p.get(i, 0).f64(), n + 1));
+        if count > 0 {
+            sum / count as f64
+        } else {
+            0.0
+        }
+    };
+    let inside = mean(&mut drop.iter().copied().filter(|&i| {
+        let d = r_of(i);
+        d[0].hypot(d[1]) < 0.5 * radius
+    }));
+    let outside = if colour.is_some() {
+        mean(&mut (0..x.len()).filter(|&i| {
+            let d = r_of(i);
+            !liquid(i) && d[0].hypot(d[1]) > radius + 3.0 * h
+        }))
+    } else {
+        0.0
+    };
+    // The drop's radius in up to 36 directions: its farthest particle in each sector,
+    // plus half a spacing (the particle's own extent). A sector spans about three surface
+    // particles at least, so that none falls between two of them.
+    let around = 2.0 * PI * setup.radius() / setup.spacing();
+    let sectors = ((around / 3.0).round() as usize).clamp(8, 36);
+    let mut reach = vec![0.0f64; sectors];
+    let (mut ixx, mut iyy) = (0.0, 0.0);
+    for &i in &drop {
+        let d = r_of(i);
+        let angle = d[1].atan2(d[0]) + PI;
+        let k = ((angle / (2.0 * PI) * sectors as f64) as usize).min(sectors - 1);
+        reach[k] = reach[k].max(d[0].hypot(d[1]));
+        ixx += d[0] * d[0];
+        iyy += d[1] * d[1];
+    }
+    let half = 0.5 * setup.spacing();
+    let (lo, hi, sum) = reach
+        .iter()
+        .fold((f64::INFINITY, 0.0f64, 0.0), |(lo, hi, s), r| {
+            (lo.min(r + half), hi.max(r + half), s + r + half)
+        });
+    let kinetic = (0..x.len())
+        .map(|i| {
+            let speed2 = v.get(i, 0).f64().powi(2) + v.get(i, 1).f64().powi(2);
+            0.5 * m.get(i, 0).f64() * speed2
+        })
+        .sum();
+    DropletSample {
+        t,
+        pressure_jump: inside - outside,
+        radius_spread: (hi - lo) / (sum / sectors as f64),
+        deformation: (ixx - iyy) / (ixx + iyy),
+        kinetic_energy: kinetic,
+    }
+}
+
+pub struct DropletResult<T: Real, K: Kernel> {
+    pub droplet: DropletScene<T, K>,
+    pub stats: RunStats,
+    pub samples: Vec<DropletSample>,
+}
+
+impl<T: Real, K: Kernel> DropletResult<T, K> {
+    /// The mean of a sample's value over the last `fraction` of the run.
+    pub fn late_mean(&self, fraction: f64, value: impl Fn(&DropletSample) -> f64) -> f64 {
+        let from = self.stats.t * (1.0 - fraction);
+        let late: Vec<f64> = self
+            .samples
+            .iter()
+            .filter(|s| s.t >= from)
+            .map(value)
+            .collect();
+        late.iter().sum::<f64>() / late.len().max(1) as f64
+    }
+
+    /// The mode-2 period from the deformation's crossings of its mean: twice the mean time
+    /// between successive crossings. `None` with fewer than three crossings.
+    pub fn oscillation_period(&self) -> Option<f64> {
+        let d: Vec<(f64, f64)> = self.samples.iter().map(|s| (s.t, s.deformation)).collect();
+        let mean = d.iter().map(|p| p.1).sum::<f64>() / d.len().max(1) as f64;
+        let mut crossings = Vec::new();
+        for w in d.windows(2) {
+            let (a, b) = (w[0].1 - mean, w[1].1 - mean);
+            if a != 0.0 && a.signum() != b.signum() {
+                crossings.push(w[0].0 + (w[1].0 - w[0].0) * a / (a - b));
+            }
+        }
+        if crossings.len() < 3 {
+            return None;
+        }
+        let n = crossings.len() - 1;
+        Some(2.0 * (crossings[n] - crossings[0]) / n as f64)
+    }
+}
+
+/// Runs the droplet to `opts.t_end`, sampling it `samples` times.
+pub fn run_droplet<T: Real, K: Kernel>(
+    setup: &DropletSetup,
+    opts: &RunOptions,
+    samples: usize,
+) -> Result<DropletResult<T, K>> {
+    let mut droplet = setup.build::<T, K>()?;
+    let (fluid, s) = (droplet.fluid, setup.clone());
+    let mut taken = Vec::new();
+    let mut probe = Every::new(
+        opts.t_end / samples.max(1) as f64,
+        |scene: &Scene<T, 2, K>, state: &RunState| {
+            taken.push(sample(scene, fluid, &s, state.t));
+            Ok(())
+        },
+    );
+    let stats = run_scene(
+        &mut droplet.scene,
+        opts,
+        StepSize::cfl(opts.cfl),
+        &mut probe,
+    )?;
+    drop(probe);
+    if taken.last().is_none_or(|l| l.t < stats.t) {
+        taken.push(droplet.sample(stats.t));
+    }
+    Ok(DropletResult {
+        droplet,
+        stats,
+        samples: taken,
+    })
+}

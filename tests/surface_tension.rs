@@ -1,0 +1,178 @@
+//! Surface tension and repulsive walls at small resolution: the droplet's pressure jump
+//! against Young-Laplace (Morris's continuum surface force) and its round shape (both
+//! models), the oscillating drop's period, and the dam break behind single-layer repulsive
+//! walls (Monaghan & Kajtar), which no particle crosses.
+
+use sph::integrators::{Backend, Integrator};
+use sph::methods::kernels::{QuinticSpline, WendlandC2};
+use sph::methods::surface_tension::SurfaceTensionModel;
+use sph::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors, RunOptions};
+use sph::scenes::droplet::{run_droplet, DropletSetup};
+use sph::scenes::tank::{TankSetup, WallModel};
+use sph::Real;
+
+mod common;
+
+on_both_backends!(
+    morris_droplet_holds_the_young_laplace_jump,
+    repulsive_walls_hold_the_dam_break,
+);
+
+fn options(t_end: f64, backend: Backend) -> RunOptions {
+    RunOptions {
+        t_end,
+        integrator: Integrator::CarpenterKennedy2N54,
+        cfl: 0.9,
+        vtk: None,
+        quiet: true,
+        backend,
+        wall_limit: None,
+        step_floor: sph::scene::DEFAULT_STEP_FLOOR,
+        force_integrator: false,
+    }
+}
+
+/// Morris's square drop, 16 particles across its side, relaxes to a circle (radius spread
+/// below 0.05 over the last fifth of t = 0.6 s, from 0.34) whose pressure jump is within
+/// 15 % of sigma / R. Measured here: +7.3 % and a spread of 0.025 on both backends (CPU
+/// f64, lavapipe f32); the jump comes down with resolution (README).
+fn morris_droplet_holds_the_young_laplace_jump<T: Real>(backend: Backend) {
+    let setup = DropletSetup::square(SurfaceTensionModel::Morris, 16);
+    let r = run_droplet::<T, QuinticSpline>(&setup, &options(0.6, backend), 60).unwrap();
+    let jump = r.late_mean(0.2, |s| s.pressure_jump);
+    let spread = r.late_mean(0.2, |s| s.radius_spread);
+    let exact = setup.young_laplace();
+    println!(
+        "{backend:?} {}: pressure jump {jump:.4} (Young-Laplace {exact:.4}, {:.1} %), radius spread {spread:.4}",
+        T::NAME,
+        100.0 * (jump / exact - 1.0)
+    );
+    assert!(
+        (jump - exact).abs() < 0.15 * exact,
+        "jump {jump} vs {exact}"
+    );
+    assert!(spread < 0.05, "the drop is not round: spread {spread}");
+}
+
+/// Akinci's cohesion pulls the free square drop round (spread below 0.06 over the last
+/// fifth of t = 1 s, from 0.34) with a positive pressure inside. Measured here: spread
+/// 0.038, jump 0.135 (sigma_eff 0.038 N for gamma = 1).
+#[test]
+fn akinci_droplet_turns_round() {
+    let setup = DropletSetup::square(SurfaceTensionModel::Akinci, 16);
+    let r = run_droplet::<f64, QuinticSpline>(&setup, &options(1.0, Backend::Cpu), 50).unwrap();
+    let jump = r.late_mean(0.2, |s| s.pressure_jump);
+    let spread = r.late_mean(0.2, |s| s.radius_spread);
+    println!(
+        "Akinci: pressure jump {jump:.4}, effective sigma {:.4}, radius spread {spread:.4}",
+        jump * setup.radius()
+    );
+    assert!(jump > 0.0, "no pressure inside: {jump}");
+    assert!(spread < 0.06, "the drop is not round: spread {spread}");
+}
+
+/// The ellipse (e = 0.1), 16 particles across the square of its area, oscillates in mode
+/// 2 with a period within 15 % of Lamb's for a drop in a fluid of its density (measured:
+/// 0.5712 s against 0.5435 s, +5.1 %; +7.6 % at 20 across over 2.5 periods).
+#[test]
+fn oscillating_drop_has_the_mode_2_period() {
+    let setup = DropletSetup::ellipse(16);
+    let exact = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
+    let r = run_droplet::<f64, QuinticSpline>(&setup, &options(2.0 * exact, Backend::Cpu), 200)
+        .unwrap();
+    let period = r.oscillation_period().expect("the drop oscillates");
+    println!("mode-2 period {period:.4} s, Lamb's {exact:.4} s");
+    assert!(
+        (period - exact).abs() < 0.15 * exact,
+        "period {period} vs {exact}"
+    );
+}
+
+/// The Martin & Moyce column at 20 particles per height behind single-layer repulsive
+/// walls (three wall particles per fluid spacing), up to T = 3.4: no particle crosses a
+/// wall, and the surge front is within 25 % of the experiment at every point (measured:
+/// 22.4 % at worst on both backends, the early points ahead, as the walls push the column
+/// off at the start; 6 % at T = 3.3).
+fn repulsive_walls_hold_the_dam_break<T: Real>(backend: Backend) {
+    let mut setup = TankSetup::martin_moyce(20);
+    setup.walls = WallModel::Repulsive;
+    let t_end = martin_moyce_time(3.4, setup.gravity);
+    let r = run_tank::<T, WendlandC2>(&setup, &options(t_end, backend)).unwrap();
+    let errs = surge_front_errors(&r.front, setup.gravity);
+    assert!(errs.len() >= 5);
+    for (t, z, zs, e) in &errs {
+        println!(
+            "{backend:?} {}: T = {t:.3}: Z experiment {z:.3}, repulsive walls {zs:.3}, error {:.1} %",
+            T::NAME,
+            e * 100.0
+        );
+        assert!(*e < 0.25, "surge front at T = {t}: {zs} vs {z}");
+    }
+    assert_eq!(r.max_escaped, 0, "particles crossed the walls");
+}
+
+/// The thin wall in the dam break's surge: TrixiParticles' column at 20 particles per
+/// height hits the far wall and climbs it, and no particle crosses the single layer.
+#[test]
+fn no_particle_crosses_a_single_layer_wall_in_the_surge() {
+    let mut setup = TankSetup::dam_break(20);
+    setup.walls = WallModel::Repulsive;
+    let t_end = 5.7 / (setup.gravity / 0.6).sqrt();
+    let r = run_tank::<f64, WendlandC2>(&setup, &options(t_end, Backend::Cpu)).unwrap();
+    println!(
+        "escaped {}, largest front {:.3}",
+        r.max_escaped,
+        r.front.iter().map(|f| f.1).fold(0.0, f64::max)
+    );
+    assert_eq!(r.max_escaped, 0, "particles crossed the walls");
+}
+
+/// The repulsive wall's force on one fluid particle over a straight wall is Monaghan &
+/// Kajtar's sum, term by term, and points away from the wall.
+#[test]
+fn repulsive_force_is_monaghan_kajtars() {
+    use sph::methods::boundary::{add_repulsive_wall, RepulsiveWall};
+    use sph::methods::wcsph::WcsphFluid;
+    use sph::{Scene, Vector};
+    let (dp, beta, k) = (0.06, 3.0, 5.886);
+    let d = dp / beta;
+    let h = dp;
+    let wall_x: Vec<Vector<f64, 2>> = (-12..=12)
+        .map(|i| Vector::<f64, 2>::new(i as f64 * d, 0.0))
+        .collect();
+    for y in [0.5 * dp, 0.3 * dp, 1.05 * d] {
+        let at = Vector::<f64, 2>::new(0.3 * d, y);
+        let mut f = WcsphFluid::<f64, 2>::new(vec![at]);
+        f.m = vec![3.6];
+        f.rho = vec![1000.0];
+        let mut w = RepulsiveWall::<f64, 2>::new(wall_x.clone());
+        w.m = vec![3.6; wall_x.len()];
+        w.strength = k;
+        w.spacing_ratio = beta;
+        w.spacing = d;
+        let mut scene = Scene::<f64, 2, WendlandC2>::new(h).unwrap();
+        let fh = scene.add("fluid", f);
+        let wh = scene.add("wall", w);
+        add_repulsive_wall(&mut scene, fh, wh);
+        scene.prepare().unwrap();
+        scene.rhs().unwrap();
+        let got = scene.get(fh).d_v[0];
+        let mut expected = Vector::<f64, 2>::zeros();
+        for xw in &wall_x {
+            let r_ab = at - xw;
+            let r = r_ab.norm();
+            let q = r / h;
+            if q < 2.0 {
+                let shape = 2.0 / 3.0 * (1.0 + 1.5 * q) * (1.0 - 0.5 * q).powi(4);
+                let gap = (r - d).max(0.05 * d);
+                expected += k / beta * shape / (r * gap) * r_ab;
+            }
+        }
+        println!("y = {y}: {got:?} against {expected:?}");
+        assert!(
+            (got - expected).norm() < 1e-9 * expected.norm(),
+            "{got:?} vs {expected:?}"
+        );
+        assert!(got[1] > 0.0);
+    }
+}
