@@ -237,6 +237,23 @@ fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
     assert!(count >= 20, "{count} modules validated");
 }
 
+/// The terms a scene's WGSL modules define (`fn pair_NAME(` and `fn update_NAME(`).
+fn wgsl_terms<T: sph::Real, const D: usize, K: Kernel>(
+    scene: &Scene<T, D, K>,
+) -> std::collections::BTreeSet<String> {
+    let mut defined = std::collections::BTreeSet::new();
+    for (_, src) in scene.wgsl_modules() {
+        for line in src.lines() {
+            for prefix in ["fn pair_", "fn update_"] {
+                if let Some(rest) = line.strip_prefix(prefix) {
+                    defined.insert(rest.split('(').next().unwrap().to_string());
+                }
+            }
+        }
+    }
+    defined
+}
+
 /// The WGSL composed for a scene defines exactly the terms the scene names, no more and
 /// no fewer, and its storage holds only the fields those terms use: without Antuono's
 /// density diffusion no density gradient or correction matrix, without the transport
@@ -285,17 +302,11 @@ fn scene_wgsl_and_storage_hold_exactly_the_named_terms() {
         let mut tank = setup.build::<f32, WendlandC2>().unwrap();
         let named: std::collections::BTreeSet<String> =
             tank.scene.terms().iter().map(|t| t.to_string()).collect();
-        let mut defined = std::collections::BTreeSet::new();
-        for (_, src) in tank.scene.wgsl_modules() {
-            for line in src.lines() {
-                for prefix in ["fn pair_", "fn update_"] {
-                    if let Some(rest) = line.strip_prefix(prefix) {
-                        defined.insert(rest.split('(').next().unwrap().to_string());
-                    }
-                }
-            }
-        }
-        assert_eq!(defined, named, "{name}: WGSL terms against the scene's");
+        assert_eq!(
+            wgsl_terms(&tank.scene),
+            named,
+            "{name}: WGSL terms against the scene's"
+        );
         tank.scene.prepare().unwrap();
         let n = tank.positions().len();
         for field in absent {
@@ -329,17 +340,11 @@ fn surface_tension_is_stored_only_where_a_scene_names_it() {
             .unwrap();
         let named: std::collections::BTreeSet<String> =
             d.scene.terms().iter().map(|t| t.to_string()).collect();
-        let mut defined = std::collections::BTreeSet::new();
-        for (_, src) in d.scene.wgsl_modules() {
-            for line in src.lines() {
-                for prefix in ["fn pair_", "fn update_"] {
-                    if let Some(rest) = line.strip_prefix(prefix) {
-                        defined.insert(rest.split('(').next().unwrap().to_string());
-                    }
-                }
-            }
-        }
-        assert_eq!(defined, named, "{model:?}: WGSL terms against the scene's");
+        assert_eq!(
+            wgsl_terms(&d.scene),
+            named,
+            "{model:?}: WGSL terms against the scene's"
+        );
         d.scene.prepare().unwrap();
         let n = d.scene.positions(d.fluid).len();
         for field in morris {

@@ -393,7 +393,6 @@ pub fn run_droplet<T: Real, K: Kernel>(
         StepSize::cfl(opts.cfl),
         &mut probe,
     )?;
-    drop(probe);
     if taken.last().is_none_or(|l| l.t < stats.t) {
         taken.push(droplet.sample(stats.t));
     }

@@ -9,7 +9,7 @@ use crate::methods::boundary::*;
 use crate::methods::edac::*;
 use crate::methods::wcsph::*;
 use crate::setups::RectangularTank;
-use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
+use crate::{input, Handle, Kernel, ParticleSystem, Real, Result, Scene, Vector};
 
 /// Everything that defines a tank scene, in SI units.
 #[derive(Clone, Debug)]
@@ -158,28 +158,25 @@ impl TankSetup {
 
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
         let repulsive = self.walls == WallModel::Repulsive;
-        let outline_x = if repulsive {
-            tank.outline(self.wall_spacing_ratio)?
+        // Monaghan & Kajtar's K = g D for a tank of depth D (TrixiParticles' dam break uses
+        // the same): c0^2 / 400 in these scenes, whose c0 = 20 sqrt(g D), and a scale that
+        // stays positive without gravity. Each wall particle has a fluid particle's mass,
+        // so 2 m_k / (m_a + m_k) = 1.
+        let outline = if repulsive {
+            let mut rw = RepulsiveWall::<T, 2>::new(tank.outline(self.wall_spacing_ratio)?);
+            rw.m = vec![T::of(self.rho0 * dp * dp); rw.x.len()];
+            rw.strength = T::of(self.sound_speed * self.sound_speed / 400.0);
+            rw.spacing_ratio = T::of(self.wall_spacing_ratio);
+            rw.spacing = T::of(dp / self.wall_spacing_ratio);
+            Some(rw)
         } else {
-            Vec::new()
+            None
         };
         let mut wall = WallBoundary::<T, 2>::new(if repulsive { Vec::new() } else { tank.wall });
         wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
         wall.rho0 = T::of(self.rho0);
         wall.c0 = T::of(self.sound_speed);
         wall.g = g;
-        // Monaghan & Kajtar's K = g D for a tank of depth D (TrixiParticles' dam break uses
-        // the same): c0^2 / 400 in these scenes, whose c0 = 20 sqrt(g D), and a scale that
-        // stays positive without gravity. Each wall particle has a fluid particle's mass,
-        // so 2 m_k / (m_a + m_k) = 1.
-        let outline = move |scene: &mut Scene<T, 2, K>| -> Handle<RepulsiveWall<T, 2>> {
-            let mut rw = RepulsiveWall::<T, 2>::new(outline_x);
-            rw.m = vec![T::of(self.rho0 * dp * dp); rw.x.len()];
-            rw.strength = T::of(self.sound_speed * self.sound_speed / 400.0);
-            rw.spacing_ratio = T::of(self.wall_spacing_ratio);
-            rw.spacing = T::of(dp / self.wall_spacing_ratio);
-            scene.add("wall", rw)
-        };
         let (fluid, wall_index) = match self.scheme {
             Scheme::Wcsph => {
                 let tait = TaitFluid {
@@ -194,16 +191,10 @@ impl TankSetup {
                 fluid.g = g;
                 wall.gamma = fluid.gamma;
                 let f = scene.add("fluid", fluid);
-                if repulsive {
-                    add_wcsph(&mut scene, f, None, &terms);
-                    let w = outline(&mut scene);
-                    add_repulsive_wall(&mut scene, f, w);
-                    (f.index, w.index)
-                } else {
-                    let w = scene.add("wall", wall);
-                    add_wcsph(&mut scene, f, Some(w), &terms);
-                    (f.index, w.index)
-                }
+                let w = add_fluid_and_walls(&mut scene, f, wall, outline, |s, f, w| {
+                    add_wcsph(s, f, w, &terms)
+                });
+                (f.index, w)
             }
             Scheme::Edac => {
                 let mut fluid = EdacFluid::<T, 2>::new(tank.fluid);
@@ -222,16 +213,10 @@ impl TankSetup {
                 // p = c0^2 (rho - rho0), the one EDAC's pressure equation linearises.
                 wall.gamma = T::one();
                 let f = scene.add("fluid", fluid);
-                if repulsive {
-                    add_edac(&mut scene, f, None, &terms);
-                    let w = outline(&mut scene);
-                    add_repulsive_wall(&mut scene, f, w);
-                    (f.index, w.index)
-                } else {
-                    let w = scene.add("wall", wall);
-                    add_edac(&mut scene, f, Some(w), &terms);
-                    (f.index, w.index)
-                }
+                let w = add_fluid_and_walls(&mut scene, f, wall, outline, |s, f, w| {
+                    add_edac(s, f, w, &terms)
+                });
+                (f.index, w)
             }
         };
         scene.prepare()?;
@@ -241,6 +226,34 @@ impl TankSetup {
             wall: wall_index,
             setup: self.clone(),
         })
+    }
+}
+
+/// Adds the tank's walls and fluid `f`'s passes (`add_fluid`, given the dummy walls it
+/// reads, or none): the dummy walls `wall`, or the repulsive layer `outline` where there is
+/// one. Returns the walls' system index.
+fn add_fluid_and_walls<T: Real, K: Kernel, F: ParticleSystem<T, 2>>(
+    scene: &mut Scene<T, 2, K>,
+    f: Handle<F>,
+    wall: WallBoundary<T, 2>,
+    outline: Option<RepulsiveWall<T, 2>>,
+    add_fluid: impl FnOnce(&mut Scene<T, 2, K>, Handle<F>, Option<Handle<WallBoundary<T, 2>>>),
+) -> usize
+where
+    (RepulsiveWallForce,): crate::scene::PairTerms<T, 2, F, RepulsiveWall<T, 2>>,
+{
+    match outline {
+        Some(layer) => {
+            add_fluid(scene, f, None);
+            let w = scene.add("wall", layer);
+            add_repulsive_wall(scene, f, w);
+            w.index
+        }
+        None => {
+            let w = scene.add("wall", wall);
+            add_fluid(scene, f, Some(w));
+            w.index
+        }
     }
 }
 
