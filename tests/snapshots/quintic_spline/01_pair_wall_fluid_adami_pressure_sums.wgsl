@@ -141,8 +141,17 @@ fn B_mirror_p_w(i: u32) -> Real { let o = B_meta[49u] + 1u * i; return Real(B_da
 fn B_mirror_p_gw(i: u32) -> VecN { let o = B_meta[50u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_mirror_v_w(i: u32) -> VecN { let o = B_meta[51u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
 fn B_mirror_v_gw(i: u32) -> MatN { let o = B_meta[52u] + 4u * i; return MatN(B_data[o + 0u], B_data[o + 1u], B_data[o + 2u], B_data[o + 3u]); }
-fn B_d_v(i: u32) -> VecN { let o = B_meta[53u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
-fn B_d_rho(i: u32) -> Real { let o = B_meta[54u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_colour(i: u32) -> Real { let o = B_meta[53u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_normal(i: u32) -> VecN { let o = B_meta[54u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_unit_normal(i: u32) -> VecN { let o = B_meta[55u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_curvature_sum(i: u32) -> Real { let o = B_meta[56u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_curvature_weight(i: u32) -> Real { let o = B_meta[57u] + 1u * i; return Real(B_data[o + 0u]); }
+fn B_sigma(i: u32) -> Real { let o = B_meta[58u]; return Real(B_data[o + 0u]); }
+fn B_normal_threshold(i: u32) -> Real { let o = B_meta[59u]; return Real(B_data[o + 0u]); }
+fn B_cohesion(i: u32) -> Real { let o = B_meta[60u]; return Real(B_data[o + 0u]); }
+fn B_cohesion_radius(i: u32) -> Real { let o = B_meta[61u]; return Real(B_data[o + 0u]); }
+fn B_d_v(i: u32) -> VecN { let o = B_meta[62u] + 2u * i; return VecN(B_data[o + 0u], B_data[o + 1u]); }
+fn B_d_rho(i: u32) -> Real { let o = B_meta[63u] + 1u * i; return Real(B_data[o + 0u]); }
 struct AccA { rho: Real, p: Real, sum_w: Real, sum_pw: Real, sum_rho_r_w: VecN, v: VecN, sum_vw: VecN }
 fn quintic_spline_shape(l_q: Real) -> Real {
     return ((powi(dsl_max((3.0 - l_q), 0.0), 5) - (6.0 * powi(dsl_max((2.0 - l_q), 0.0), 5))) + (15.0 * powi(dsl_max((1.0 - l_q), 0.0), 5)));

@@ -108,8 +108,17 @@ fn A_mirror_p_w(i: u32) -> Real { let o = A_meta[49u] + 1u * i; return Real(A_da
 fn A_mirror_p_gw(i: u32) -> VecN { let o = A_meta[50u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_mirror_v_w(i: u32) -> VecN { let o = A_meta[51u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn A_mirror_v_gw(i: u32) -> MatN { let o = A_meta[52u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[53u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[54u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_colour(i: u32) -> Real { let o = A_meta[53u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_normal(i: u32) -> VecN { let o = A_meta[54u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_unit_normal(i: u32) -> VecN { let o = A_meta[55u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_curvature_sum(i: u32) -> Real { let o = A_meta[56u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_curvature_weight(i: u32) -> Real { let o = A_meta[57u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_sigma(i: u32) -> Real { let o = A_meta[58u]; return Real(A_data[o + 0u]); }
+fn A_normal_threshold(i: u32) -> Real { let o = A_meta[59u]; return Real(A_data[o + 0u]); }
+fn A_cohesion(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
+fn A_cohesion_radius(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[62u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[63u] + 1u * i; return Real(A_data[o + 0u]); }
 fn body_force_step(l_h: Real, l_g: VecN, l_otherwise: Real) -> Real {
     let l_magnitude = length(l_g);
     return select(l_otherwise, (0.25 * sqrt((l_h / l_magnitude))), (l_magnitude > 0.0));

@@ -129,10 +129,24 @@ fn A_mirror_v_w(i: u32) -> VecN { let o = A_meta[51u] + 2u * i; return VecN(A_da
 fn A_set_mirror_v_w(i: u32, v: VecN) { let o = A_meta[51u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
 fn A_mirror_v_gw(i: u32) -> MatN { let o = A_meta[52u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
 fn A_set_mirror_v_gw(i: u32, v: MatN) { let o = A_meta[52u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[53u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[53u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[54u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[54u] + 1u * i; A_data[o + 0u] = v; }
+fn A_colour(i: u32) -> Real { let o = A_meta[53u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_colour(i: u32, v: Real) { let o = A_meta[53u] + 1u * i; A_data[o + 0u] = v; }
+fn A_normal(i: u32) -> VecN { let o = A_meta[54u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_normal(i: u32, v: VecN) { let o = A_meta[54u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_unit_normal(i: u32) -> VecN { let o = A_meta[55u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_unit_normal(i: u32, v: VecN) { let o = A_meta[55u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_curvature_sum(i: u32) -> Real { let o = A_meta[56u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_curvature_sum(i: u32, v: Real) { let o = A_meta[56u] + 1u * i; A_data[o + 0u] = v; }
+fn A_curvature_weight(i: u32) -> Real { let o = A_meta[57u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_curvature_weight(i: u32, v: Real) { let o = A_meta[57u] + 1u * i; A_data[o + 0u] = v; }
+fn A_sigma(i: u32) -> Real { let o = A_meta[58u]; return Real(A_data[o + 0u]); }
+fn A_normal_threshold(i: u32) -> Real { let o = A_meta[59u]; return Real(A_data[o + 0u]); }
+fn A_cohesion(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
+fn A_cohesion_radius(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[62u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[62u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[63u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[63u] + 1u * i; A_data[o + 0u] = v; }
 fn update_tait_equation_of_state(i: u32) {
     A_set_p(i, (((((A_rho0(i) * A_c0(i)) * A_c0(i)) / A_gamma(i)) * ((dsl_powf((A_rho(i) / A_rho0(i)), A_gamma(i)) - 1.0))) + A_p_bg(i)));
 }
