@@ -56,7 +56,7 @@ fn morris_droplet_holds_the_young_laplace_jump<T: Real>(backend: Backend) {
 
 /// Akinci's cohesion pulls the free square drop round (spread below 0.06 over the last
 /// fifth of t = 1 s, from 0.34) with a positive pressure inside. Measured here: spread
-/// 0.038, jump 0.135 (sigma_eff 0.038 N for gamma = 1).
+/// 0.031, jump 0.135 (sigma_eff 0.038 N for gamma = 1).
 #[test]
 fn akinci_droplet_turns_round() {
     let setup = DropletSetup::square(SurfaceTensionModel::Akinci, 16);
@@ -73,7 +73,7 @@ fn akinci_droplet_turns_round() {
 
 /// The ellipse (e = 0.1), 16 particles across the square of its area, oscillates in mode
 /// 2 with a period within 15 % of Lamb's for a drop in a fluid of its density (measured:
-/// 0.5712 s against 0.5435 s, +5.1 %; +7.6 % at 20 across over 2.5 periods).
+/// 0.5605 s against 0.5435 s, +3.1 %; the period from the deformation's extrema).
 #[test]
 fn oscillating_drop_has_the_mode_2_period() {
     let setup = DropletSetup::ellipse(16);

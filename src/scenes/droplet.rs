@@ -10,14 +10,17 @@
 //! Both run WCSPH with the continuity equation, the linear equation of state p = c0^2 (rho
 //! - rho0), Morris's viscosity and Molteni-Colagrossi density diffusion.
 
+use super::beam::Oscillation;
 use super::cases::{run_scene, RunOptions};
+use super::cavity::kinetic_energy;
 use super::fluid::{
     add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme, TaitFluid,
 };
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::surface_tension::{add_surface_tension, SurfaceTensionModel};
-use crate::{input, Kernel, Real, Result, Scene, Vector};
+use crate::setups::lattice;
+use crate::{input, Kernel, Real, Result, Scene};
 use std::f64::consts::PI;
 
 /// The drop's shape at the start.
@@ -166,14 +169,11 @@ impl DropletSetup {
         let centre = 0.5 * n as f64 * dp;
         let mut x = Vec::new();
         let mut colour = Vec::new();
-        for j in 0..n {
-            for i in 0..n {
-                let (px, py) = ((i as f64 + 0.5) * dp, (j as f64 + 0.5) * dp);
-                let liquid = self.inside(px - centre, py - centre);
-                if liquid || morris {
-                    x.push(Vector::<T, 2>::new(T::of(px), T::of(py)));
-                    colour.push(T::of(if liquid { 1.0 } else { 0.0 }));
-                }
+        for p in lattice::<T, 2>(dp, [0.5 * dp; 2], [n; 2])? {
+            let liquid = self.inside(p[0].f64() - centre, p[1].f64() - centre);
+            if liquid || morris {
+                x.push(p);
+                colour.push(T::of(if liquid { 1.0 } else { 0.0 }));
             }
         }
         let tait = TaitFluid {
@@ -258,8 +258,6 @@ pub fn sample<T: Real, K: Kernel>(
 ) -> DropletSample {
     let x = s.positions(fluid);
     let p = s.field(fluid, "p").expect("a fluid has a pressure");
-    let v = s.field(fluid, "v").expect("a fluid has a velocity");
-    let m = s.field(fluid, "m").expect("a fluid has masses");
     let colour = s.field(fluid, "colour").filter(|c| c.len() == x.len());
     let liquid = |i: usize| colour.as_ref().is_none_or(|c| c.get(i, 0).f64() > 0.5);
     let at = |i: usize| [x[i][0].f64(), x[i][1].f64()];
@@ -299,7 +297,7 @@ pub fn sample<T: Real, K: Kernel>(
     // The drop's radius in up to 36 directions: its farthest particle in each sector,
     // plus half a spacing (the particle's own extent). A sector spans about three surface
     // particles at least, so that none falls between two of them.
-    let around = 2.0 * PI * setup.radius() / setup.spacing();
+    let around = 2.0 * PI * radius / setup.spacing();
     let sectors = ((around / 3.0).round() as usize).clamp(8, 36);
     let mut reach = vec![0.0f64; sectors];
     let (mut ixx, mut iyy) = (0.0, 0.0);
@@ -317,18 +315,12 @@ pub fn sample<T: Real, K: Kernel>(
         .fold((f64::INFINITY, 0.0f64, 0.0), |(lo, hi, s), r| {
             (lo.min(r + half), hi.max(r + half), s + r + half)
         });
-    let kinetic = (0..x.len())
-        .map(|i| {
-            let speed2 = v.get(i, 0).f64().powi(2) + v.get(i, 1).f64().powi(2);
-            0.5 * m.get(i, 0).f64() * speed2
-        })
-        .sum();
     DropletSample {
         t,
         pressure_jump: inside - outside,
         radius_spread: (hi - lo) / (sum / sectors as f64),
         deformation: (ixx - iyy) / (ixx + iyy),
-        kinetic_energy: kinetic,
+        kinetic_energy: kinetic_energy(s, fluid),
     }
 }
 
@@ -351,23 +343,11 @@ impl<T: Real, K: Kernel> DropletResult<T, K> {
         late.iter().sum::<f64>() / late.len().max(1) as f64
     }
 
-    /// The mode-2 period from the deformation's crossings of its mean: twice the mean time
-    /// between successive crossings. `None` with fewer than three crossings.
+    /// The mode-2 period: the deformation's, from its extrema (`beam::Oscillation`, as
+    /// the beam's and the plate's). `None` with fewer than two extrema.
     pub fn oscillation_period(&self) -> Option<f64> {
         let d: Vec<(f64, f64)> = self.samples.iter().map(|s| (s.t, s.deformation)).collect();
-        let mean = d.iter().map(|p| p.1).sum::<f64>() / d.len().max(1) as f64;
-        let mut crossings = Vec::new();
-        for w in d.windows(2) {
-            let (a, b) = (w[0].1 - mean, w[1].1 - mean);
-            if a != 0.0 && a.signum() != b.signum() {
-                crossings.push(w[0].0 + (w[1].0 - w[0].0) * a / (a - b));
-            }
-        }
-        if crossings.len() < 3 {
-            return None;
-        }
-        let n = crossings.len() - 1;
-        Some(2.0 * (crossings[n] - crossings[0]) / n as f64)
+        Oscillation::of(&d).map(|o| o.period)
     }
 }
 
