@@ -179,3 +179,151 @@ fn falling_sphere_enters_the_water_in_one_piece() {
     );
     assert_eq!(inside, 0, "{inside} water particles inside the sphere");
 }
+
+/// A disc twice as dense as water (dp = 0.04 m, 3.5 s: it reaches the floor at about 1 s
+/// and stops bouncing by 2.5 s) rests on the floor through contact, behind dummy walls (a
+/// repulsive layer on the faces that only the disc sees) and behind Monaghan & Kajtar's
+/// single-layer walls: its lowest particle never below the floor, no particle outside
+/// the tank, and over the last 0.5 s its centre within 2 spacings above a radius from
+/// the floor and still to half a spacing. Without the contact it falls through the floor.
+#[test]
+fn dense_sphere_stops_at_the_floor() {
+    use sph::methods::boundary::WallModel;
+    use sph::scenes::falling_sphere::{run_falling_sphere, FallingSphereSetup};
+    let run = |walls: WallModel, contact: bool, t_end: f64| {
+        let mut setup = FallingSphereSetup::new(0.04);
+        setup.material.density = 2000.0;
+        setup.walls = walls;
+        setup.contact = contact;
+        let r =
+            run_falling_sphere::<f64, 2, WendlandC2>(&setup, &beam_options(t_end, Backend::Cpu))
+                .unwrap();
+        let lowest = r.lowest_point.iter().copied().fold(f64::INFINITY, f64::min);
+        (setup, r, lowest)
+    };
+    for walls in [WallModel::Dummy, WallModel::Repulsive] {
+        let (setup, r, lowest) = run(walls, true, 3.5);
+        let late: Vec<f64> = r
+            .centre
+            .iter()
+            .filter(|(t, _)| *t >= 3.0)
+            .map(|(_, c)| c[1])
+            .collect();
+        let (lo, hi) = late
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &y| {
+                (lo.min(y), hi.max(y))
+            });
+        let mean = late.iter().sum::<f64>() / late.len() as f64;
+        let outside = r.case.particles_outside();
+        let dp = setup.spacing;
+        eprintln!(
+            "{walls:?} walls: lowest particle {lowest:.4} m, centre at rest {mean:.4} m (range {:.4} m), {outside} outside",
+            hi - lo
+        );
+        assert!(
+            lowest > 0.0,
+            "{walls:?}: the disc reached {lowest} m, below the floor"
+        );
+        assert_eq!(
+            outside, 0,
+            "{walls:?}: {outside} particles outside the tank"
+        );
+        assert!(
+            mean > setup.radius && mean < setup.radius + 2.0 * dp,
+            "{walls:?}: the disc's centre rests at {mean} m, not on the floor (radius {} m)",
+            setup.radius
+        );
+        assert!(
+            hi - lo < 0.5 * dp,
+            "{walls:?}: the disc still moves {} m over the last 0.5 s",
+            hi - lo
+        );
+    }
+    let (_, _, lowest) = run(WallModel::Dummy, false, 1.5);
+    assert!(
+        lowest < 0.0,
+        "without contact the disc should fall through the floor (lowest {lowest} m)"
+    );
+}
+
+/// A dry elastic disc dropped 0.1 m onto a layer of repulsive particles (Monaghan &
+/// Kajtar's force on a structure, K = 20 m^2/s^2), to 0.35 s: it never reaches the layer's
+/// spacing d from it, and bounces back (the force is conservative; the disc's vibration
+/// takes a little of the energy) to at least 95 % of its drop height (measured 99.9 %, CPU f64
+/// and GPU f32 alike); both backends.
+fn disc_bounces_off_a_contact_layer<T: Real>(backend: Backend) {
+    use sph::callbacks::{Every, RunState};
+    use sph::integrators::StepSize;
+    use sph::methods::boundary::{add_repulsive_wall, RepulsiveWall};
+    let dp = 0.04;
+    let (radius, height) = (0.1, 0.2);
+    let disc = sph::setups::sphere::<T, 2>(dp, [0.0, height], radius, None).unwrap();
+    let mut scene = Scene::<T, 2, WendlandC2>::new(std::f64::consts::SQRT_2 * dp).unwrap();
+    let material = ElasticMaterial {
+        density: 1000.0,
+        young: 1e6,
+        poisson: 0.3,
+    };
+    let s = add_solid(
+        &mut scene,
+        "disc",
+        SolidSpec {
+            positions: disc,
+            clamped: vec![],
+            spacing: dp,
+            material,
+            gravity: [0.0, -9.81],
+            hourglass: 0.0,
+        },
+    )
+    .unwrap();
+    let mass = T::of(1000.0 * dp * dp);
+    let n = scene.get(s).x.len();
+    scene.get_mut(s).m = vec![mass; n];
+    let floor = sph::setups::lattice::<T, 2>(dp, [-0.4, 0.0], [21, 1]).unwrap();
+    let mut layer = RepulsiveWall::<T, 2>::new(floor);
+    layer.m = vec![mass; layer.x.len()];
+    layer.strength = T::of(20.0);
+    layer.spacing_ratio = T::one();
+    layer.spacing = T::of(dp);
+    let w = scene.add("floor", layer);
+    add_repulsive_wall(&mut scene, s, w);
+    let mut path = Vec::new();
+    let mut probe = Every::new(
+        0.005,
+        |scene: &Scene<T, 2, WendlandC2>, state: &RunState| {
+            let x = scene.positions(0);
+            let centre = x.iter().map(|p| p[1].f64()).sum::<f64>() / x.len() as f64;
+            let lowest = x.iter().map(|p| p[1].f64()).fold(f64::INFINITY, f64::min);
+            path.push((state.t, centre, lowest));
+            Ok(())
+        },
+    );
+    let opts = beam_options(0.35, backend);
+    sph::scenes::cases::run_scene(&mut scene, &opts, StepSize::cfl(opts.cfl), &mut probe).unwrap();
+    let lowest = path.iter().map(|p| p.2).fold(f64::INFINITY, f64::min);
+    let start = path[0].1;
+    let bottom = path.iter().map(|p| p.1).fold(f64::INFINITY, f64::min);
+    let t_bottom = path.iter().find(|p| p.1 == bottom).unwrap().0;
+    let apex = path
+        .iter()
+        .filter(|p| p.0 > t_bottom)
+        .map(|p| p.1)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let rebound = (apex - bottom) / (start - bottom);
+    eprintln!(
+        "{backend:?}: lowest particle {lowest:.4} m, centre {start:.4} -> {bottom:.4} m at {t_bottom:.3} s -> {apex:.4} m: {:.1} % of the drop",
+        100.0 * rebound
+    );
+    assert!(
+        lowest > dp,
+        "a disc particle came to {lowest} m of the layer, closer than its spacing {dp} m"
+    );
+    assert!(
+        rebound > 0.95,
+        "the disc bounced back {:.1} % of its drop",
+        100.0 * rebound
+    );
+}
+on_both_backends!(disc_bounces_off_a_contact_layer);

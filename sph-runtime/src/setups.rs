@@ -101,20 +101,54 @@ impl<T: Real> RectangularTank<T> {
                 "the wall spacing ratio (fluid spacing / wall spacing) must be at least 1, got {spacing_ratio}"
             ));
         }
-        let step = self.spacing / spacing_ratio;
         let [w, h] = self.tank_size;
-        let point = |x: f64, y: f64| Vector::<T, 2>::new(T::of(x), T::of(y));
-        // Each face from its first point to its last, evenly at about `step`.
-        let face = |len: f64| {
-            let n = (len / step).round().max(1.0) as usize;
-            (0..=n).map(move |i| len * i as f64 / n as f64)
-        };
-        let mut x: Vec<_> = face(w).map(|s| point(s, 0.0)).collect();
-        for side in [0.0, w] {
-            x.extend(face(h).skip(1).map(|s| point(side, s)));
-        }
-        Ok(x)
+        box_faces(w, h, self.spacing / spacing_ratio)
     }
+}
+
+/// Points on the floor and the side faces of an open box [0, width]^(D-1) x [0, height]
+/// (the last axis up), evenly about `step` apart along each axis, none twice: a single
+/// layer of repulsive wall particles on a tank's inner faces.
+pub fn box_faces<T: Real, const D: usize>(
+    width: f64,
+    height: f64,
+    step: f64,
+) -> Result<Vec<Vector<T, D>>> {
+    check_spacing(step)?;
+    for (name, len) in [("width", width), ("height", height)] {
+        if !(len > 0.0 && len.is_finite()) {
+            return input(format!("the box's {name} must be positive, got {len}"));
+        }
+    }
+    let up = D - 1;
+    let segments = |len: f64| (len / step).round().max(1.0) as usize;
+    let (nw, nh) = (segments(width), segments(height));
+    let mut counts = [nw + 1; D];
+    counts[up] = nh + 1;
+    let total: usize = counts.iter().product();
+    if total > 200_000_000 {
+        return input(format!(
+            "{total} wall points is more than this machine can hold; choose a larger spacing"
+        ));
+    }
+    let mut x = Vec::new();
+    let mut index = [0usize; D];
+    for flat in 0..total {
+        let mut rest = flat;
+        for k in 0..D {
+            index[k] = rest % counts[k];
+            rest /= counts[k];
+        }
+        // On the floor, or on a side (the top stays open).
+        let on_face = index[up] == 0 || (0..up).any(|k| index[k] == 0 || index[k] == nw);
+        if on_face {
+            x.push(Vector::<T, D>::from_fn(|k, _| {
+                let (n, len) = if k == up { (nh, height) } else { (nw, width) };
+                T::of(len * index[k] as f64 / n as f64)
+            }));
+        }
+    }
+    Ok(x)
 }
 
 fn check_spacing(spacing: f64) -> Result<()> {

@@ -1,16 +1,20 @@
 //! An elastic sphere (a disc in 2D) dropped into a tank of water: TLSPH coupled both
 //! ways to WCSPH. The fluid sees the sphere's particles as a moving wall (Adami's pressure
 //! extrapolation, the sphere's velocity in the continuity equation), and the fluid's
-//! pressure pushes back on the sphere.
+//! pressure pushes back on the sphere. The sphere meets the tank's faces through Monaghan &
+//! Kajtar's repulsive force (contact): a layer of repulsive particles on the faces that
+//! only the sphere sees behind dummy walls, or the single layer that is the tank's wall
+//! for both with `--walls repulsive`.
 
 use super::cases::{run_scene, RunOptions};
 use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
 use super::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
+use crate::methods::boundary::{add_repulsive_wall, RepulsiveWall, RepulsiveWallForce, WallModel};
 use crate::neighbors::{CellGrid, NeighborSearch};
-use crate::setups::{lattice, sphere};
-use crate::{input, Kernel, Real, Result, Scene, Vector};
+use crate::setups::{box_faces, lattice, sphere};
+use crate::{input, Kernel, Named, Real, Result, Scene, Vector};
 
 #[derive(Clone, Debug)]
 pub struct FallingSphereSetup {
@@ -34,6 +38,14 @@ pub struct FallingSphereSetup {
     pub alpha: f64,
     pub delta: f64,
     pub wall_layers: usize,
+    /// The tank's walls: dummy particles (Adami), or one layer of repulsive particles.
+    pub walls: WallModel,
+    /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
+    pub wall_spacing_ratio: f64,
+    /// Behind dummy walls, a layer of repulsive particles (one per spacing) on the tank's
+    /// faces that keeps the sphere off them; without it a sphere denser than water falls
+    /// through the floor. (Repulsive walls hold the sphere themselves.)
+    pub contact: bool,
 }
 
 impl FallingSphereSetup {
@@ -60,6 +72,9 @@ impl FallingSphereSetup {
             alpha: 0.02,
             delta: 0.1,
             wall_layers: 3,
+            walls: WallModel::Dummy,
+            wall_spacing_ratio: 3.0,
+            contact: true,
         }
     }
 
@@ -137,16 +152,47 @@ impl FallingSphereSetup {
         fluid.g = g;
         let wall = tait.walls(wall_x, volume, g);
 
+        // Monaghan & Kajtar's strength K = g D (the tank's, c0^2 / 400 here), each of the
+        // layer's particles with a fluid particle's mass (the mass the coupling gives a
+        // sphere particle too), so 2 m_k / (m_a + m_k) = 1.
+        let repulsive = self.walls == WallModel::Repulsive;
+        let layer = |ratio: f64| -> Result<RepulsiveWall<T, D>> {
+            let mut rw = RepulsiveWall::<T, D>::new(box_faces::<T, D>(
+                self.tank_width,
+                self.tank_height,
+                dp / ratio,
+            )?);
+            rw.m = vec![T::of(self.rho0 * volume); rw.x.len()];
+            rw.strength = T::of(c0 * c0 / 400.0);
+            rw.spacing_ratio = T::of(ratio);
+            rw.spacing = T::of(dp / ratio);
+            Ok(rw)
+        };
+        if repulsive && !(self.wall_spacing_ratio >= 1.0 && self.wall_spacing_ratio.is_finite()) {
+            return input(format!(
+                "the wall spacing ratio (fluid spacing / wall spacing) must be at least 1, got {}",
+                self.wall_spacing_ratio
+            ));
+        }
+
         let mut scene = Scene::<T, D, K>::new(self.smoothing_factor * dp)?;
         let f = scene.add("fluid", fluid);
-        let w = scene.add("wall", wall);
         let terms = FluidTerms::wcsph_continuity(
             DensityDiffusion::MolteniColagrossi,
             self.alpha,
             self.delta,
             true,
         );
-        add_wcsph(&mut scene, f, Some(w), &terms);
+        let faces = if repulsive {
+            add_wcsph(&mut scene, f, None, &terms);
+            let w = scene.add("wall", layer(self.wall_spacing_ratio)?);
+            add_repulsive_wall(&mut scene, f, w);
+            Some(w)
+        } else {
+            let w = scene.add("wall", wall);
+            add_wcsph(&mut scene, f, Some(w), &terms);
+            None
+        };
         let s = add_solid(
             &mut scene,
             "sphere",
@@ -159,6 +205,16 @@ impl FallingSphereSetup {
                 hourglass: 0.0,
             },
         )?;
+        // Contact, before the coupling, whose last pass keeps the sphere's acceleration
+        // (the contact's push included) for the moving-wall pressure.
+        match faces {
+            Some(w) => scene.pairs(s, w, (RepulsiveWallForce,)),
+            None if self.contact => {
+                let w = scene.add("contact", layer(1.0)?);
+                add_repulsive_wall(&mut scene, s, w);
+            }
+            None => {}
+        }
         // The coupling: the sphere's wall pressure from the water, then the water against
         // the sphere and the sphere against the water.
         couple_to_wcsph(&mut scene, s, f, true, false);
@@ -211,6 +267,30 @@ impl<T: Real, const D: usize, K: Kernel> FallingSphere<T, D, K> {
         }
         worst / self.setup.spacing
     }
+    /// The height of the sphere's lowest particle (below 0: it went through the floor).
+    pub fn lowest_sphere_point(&self) -> f64 {
+        let up = D - 1;
+        self.sphere_positions()
+            .iter()
+            .map(|x| x[up].f64())
+            .fold(f64::INFINITY, f64::min)
+    }
+    /// Particles (water and sphere) beyond the tank's floor or sides.
+    pub fn particles_outside(&self) -> usize {
+        let (up, w) = (D - 1, self.setup.tank_width);
+        let outside =
+            |x: &Vector<T, D>| (0..D).any(|k| x[k].f64() < 0.0 || (k != up && x[k].f64() > w));
+        [self.fluid, self.solid]
+            .iter()
+            .map(|&i| {
+                self.scene
+                    .positions(i)
+                    .iter()
+                    .filter(|x| outside(x))
+                    .count()
+            })
+            .sum()
+    }
     /// Fluid particles within `radius - spacing` of the sphere's centre (inside it).
     pub fn fluid_inside(&self) -> usize {
         let c = self.centre();
@@ -228,6 +308,8 @@ pub struct FallingSphereResult<T: Real, const D: usize, K: Kernel> {
     pub stats: RunStats,
     /// (t, centre) of the sphere, 100 samples per second.
     pub centre: Vec<(f64, Vec<f64>)>,
+    /// The height of the sphere's lowest particle at the same times.
+    pub lowest_point: Vec<f64>,
 }
 
 pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
@@ -237,10 +319,16 @@ pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
     let mut case = setup.build::<T, D, K>()?;
     let step = StepSize::cfl(opts.cfl);
     let solid = case.solid;
-    let mut centre = Vec::new();
+    let (mut centre, mut lowest_point) = (Vec::new(), Vec::new());
     let mut probe = Every::new(0.01, |scene: &Scene<T, D, K>, state: &RunState| {
-        let c = centroid(scene.positions(solid));
+        let x = scene.positions(solid);
+        let c = centroid(x);
         centre.push((state.t, c.iter().copied().collect()));
+        lowest_point.push(
+            x.iter()
+                .map(|p| p[D - 1].f64())
+                .fold(f64::INFINITY, f64::min),
+        );
         Ok(())
     });
     let stats = run_scene(&mut case.scene, opts, step, &mut probe)?;
@@ -248,6 +336,7 @@ pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
         case,
         stats,
         centre,
+        lowest_point,
     })
 }
 
@@ -269,6 +358,18 @@ pub struct FallingSphereArgs {
     /// Poisson's ratio of the sphere.
     #[arg(long, default_value_t = 0.3)]
     pub poisson: f64,
+    /// The tank's walls: dummy (Adami's extrapolated pressure, 3 layers) or repulsive
+    /// (Monaghan & Kajtar's single layer, for the water and the sphere).
+    #[arg(long, value_parser = crate::cli::named::<WallModel>(), default_value = "dummy")]
+    pub walls: WallModel,
+    /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
+    #[arg(long, default_value_t = 3.0)]
+    pub wall_spacing_ratio: f64,
+    /// Contact between the sphere and dummy walls (a repulsive layer on the tank's faces
+    /// that only the sphere sees): on or off (off: a sphere denser than water falls
+    /// through the floor).
+    #[arg(long, value_parser = crate::cli::named::<bool>(), default_value = "on", action = clap::ArgAction::Set)]
+    pub contact: bool,
     #[command(flatten)]
     pub run: crate::cli::RunArgs,
 }
@@ -291,16 +392,28 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         poisson: args.poisson,
     };
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
+    setup.walls = args.walls;
+    setup.wall_spacing_ratio = args.wall_spacing_ratio;
+    setup.contact = args.contact;
     let out = a.out_or(name);
     let t_end = a.t_end.unwrap_or(1.0);
     let integrator = a.integrator()?;
     let cfl = a.cfl_for(integrator)?;
-    let settings = a.settings(
+    let mut settings = a.settings(
         Some((K::NAME, setup.smoothing_factor)),
         integrator,
         Some(cfl),
         t_end,
     );
+    settings.insert("walls".into(), setup.walls.name().into());
+    if setup.walls == WallModel::Repulsive {
+        settings.insert(
+            "wall_spacing_ratio".into(),
+            crate::cli::number(setup.wall_spacing_ratio),
+        );
+    } else {
+        settings.insert("contact".into(), setup.contact.name().into());
+    }
     let opts = a.options(t_end, integrator, cfl, Some((&out, 0.02)));
     let threads = a.threads()?;
     let r = a
@@ -334,12 +447,24 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         "fluid_particles_inside_sphere".into(),
         json!(r.case.fluid_inside()),
     );
+    // Below 0 the sphere went through the floor.
+    let lowest_point = r.lowest_point.iter().copied().fold(f64::INFINITY, f64::min);
+    s.insert("lowest_sphere_point".into(), json!(lowest_point));
+    s.insert(
+        "particles_outside_tank".into(),
+        json!(r.case.particles_outside()),
+    );
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(
         "sphere centre lowest at {lowest:.3} m (water surface {:.3} m); largest gap {:.2} dp, {} fluid particles inside",
         setup.water_depth,
         r.case.largest_gap(),
         r.case.fluid_inside()
+    );
+    eprintln!(
+        "sphere's lowest particle at {lowest_point:.4} m at the lowest, {:.4} m at the end; {} particles outside the tank",
+        r.case.lowest_sphere_point(),
+        r.case.particles_outside()
     );
     eprintln!(
         "{} particles, {} steps, {:.1} s wall; output in {}",

@@ -3,9 +3,12 @@
 //! close. The wall particles sit closer together than the fluid's (the spacing ratio beta
 //! = fluid spacing / wall spacing, typically 3), so the force along a wall is nearly
 //! uniform and no particle slips between two of them. The walls carry no pressure or
-//! density: the fluid's own terms do not see them, and they are free-slip.
+//! density: the fluid's own terms do not see them, and they are free-slip. The same force
+//! keeps an elastic structure off a wall (contact): a structure particle is pushed as a
+//! fluid particle of the mass the structure's coupling gives it (rho0 V) would be.
 
 use crate::edac::EdacFluid;
+use crate::tlsph::TlsphSolid;
 use crate::wcsph::WcsphFluid;
 use sph::{function, pair, step_limit, system};
 
@@ -41,7 +44,11 @@ pub struct RepulsiveWall {
 /// twice the dam break's surge load, and one or two leading particles crossed the far
 /// wall at 10 and 40 particles per height.
 #[pair]
-pub fn repulsive_wall_force(a: &mut (WcsphFluid, EdacFluid), b: &RepulsiveWall, k: &Pair) {
+pub fn repulsive_wall_force(
+    a: &mut (WcsphFluid, EdacFluid, TlsphSolid),
+    b: &RepulsiveWall,
+    k: &Pair,
+) {
     let q = k.r / k.h;
     if q < 2.0 {
         let s = 1.0 - 0.5 * q;
