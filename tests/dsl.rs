@@ -341,7 +341,7 @@ fn surface_tension_is_stored_only_where_a_scene_names_it() {
     ];
     for (model, present) in [(M::Morris, &morris[..]), (M::Akinci, &["normal"][..])] {
         let mut d = DropletSetup::square(model, 8)
-            .build::<f32, QuinticSpline>()
+            .build::<f32, 2, QuinticSpline>()
             .unwrap();
         let named: std::collections::BTreeSet<String> =
             d.scene.terms().iter().map(|t| t.to_string()).collect();

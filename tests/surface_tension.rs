@@ -38,7 +38,7 @@ fn options(t_end: f64, backend: Backend) -> RunOptions {
 /// f64, lavapipe f32); the jump comes down with resolution (README).
 fn morris_droplet_holds_the_young_laplace_jump<T: Real>(backend: Backend) {
     let setup = DropletSetup::square(SurfaceTensionModel::Morris, 16);
-    let r = run_droplet::<T, QuinticSpline>(&setup, &options(0.6, backend), 60).unwrap();
+    let r = run_droplet::<T, 2, QuinticSpline>(&setup, &options(0.6, backend), 60).unwrap();
     let jump = r.late_mean(0.2, |s| s.pressure_jump);
     let spread = r.late_mean(0.2, |s| s.radius_spread);
     let exact = setup.young_laplace();
@@ -54,13 +54,36 @@ fn morris_droplet_holds_the_young_laplace_jump<T: Real>(backend: Backend) {
     assert!(spread < 0.05, "the drop is not round: spread {spread}");
 }
 
+/// Morris's drop in 3D: a cube 10 particles across its side (a periodic box of 8,000
+/// particles) relaxes to a sphere (radius spread below 0.1 over the last fifth of t = 0.6
+/// s, from 0.44 for the cube) whose pressure jump is within 20 % of 2 sigma / R. Measured:
+/// +11.2 %, spread 0.026 (CPU f64; 820 steps, about 8 minutes on this machine's 2 cores,
+/// most of it in the periodic neighbour search, so it is not in the default run).
+#[test]
+#[ignore = "3D, about 8 minutes: cargo test --test surface_tension -- --ignored"]
+fn morris_droplet_in_3d_holds_the_young_laplace_jump() {
+    let setup = DropletSetup::cube(SurfaceTensionModel::Morris, 10);
+    let r = run_droplet::<f64, 3, QuinticSpline>(&setup, &options(0.6, Backend::Cpu), 30).unwrap();
+    let jump = r.late_mean(0.2, |s| s.pressure_jump);
+    let spread = r.late_mean(0.2, |s| s.radius_spread);
+    let exact = setup.young_laplace();
+    println!(
+        "3D: pressure jump {jump:.4} (Young-Laplace {exact:.4}, {:.1} %), radius spread {spread:.4} (start {:.4}), {} steps",
+        100.0 * (jump / exact - 1.0),
+        r.samples[0].radius_spread,
+        r.stats.time_steps
+    );
+    assert!((jump - exact).abs() < 0.2 * exact, "jump {jump} vs {exact}");
+    assert!(spread < 0.1, "the drop is not round: spread {spread}");
+}
+
 /// Akinci's cohesion pulls the free square drop round (spread below 0.06 over the last
 /// fifth of t = 1 s, from 0.34) with a positive pressure inside. Measured here: spread
 /// 0.031, jump 0.135 (sigma_eff 0.038 N for gamma = 1).
 #[test]
 fn akinci_droplet_turns_round() {
     let setup = DropletSetup::square(SurfaceTensionModel::Akinci, 16);
-    let r = run_droplet::<f64, QuinticSpline>(&setup, &options(1.0, Backend::Cpu), 50).unwrap();
+    let r = run_droplet::<f64, 2, QuinticSpline>(&setup, &options(1.0, Backend::Cpu), 50).unwrap();
     let jump = r.late_mean(0.2, |s| s.pressure_jump);
     let spread = r.late_mean(0.2, |s| s.radius_spread);
     println!(
@@ -78,7 +101,7 @@ fn akinci_droplet_turns_round() {
 fn oscillating_drop_has_the_mode_2_period() {
     let setup = DropletSetup::ellipse(16);
     let exact = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
-    let r = run_droplet::<f64, QuinticSpline>(&setup, &options(2.0 * exact, Backend::Cpu), 200)
+    let r = run_droplet::<f64, 2, QuinticSpline>(&setup, &options(2.0 * exact, Backend::Cpu), 200)
         .unwrap();
     let period = r.oscillation_period().expect("the drop oscillates");
     println!("mode-2 period {period:.4} s, Lamb's {exact:.4} s");

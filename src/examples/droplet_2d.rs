@@ -8,7 +8,8 @@
 //!
 //! Writes `history.csv` (time, pressure jump, radius spread, deformation, kinetic
 //! energy), the VTK series (`fluid.pvd`; the `colour` field tells the phases apart) and
-//! `summary.json`.
+//! `summary.json`. `droplet_3d` runs the square's case in 3D (a cube relaxing to a sphere,
+//! Young-Laplace 2 sigma / R) with the same flags and files.
 
 use super::{report_speed, Summary};
 use crate::cli::RunArgs;
@@ -36,14 +37,21 @@ pub enum Case {
 pub struct Cli {
     #[arg(long, value_enum, default_value_t = Case::Square)]
     pub case: Case,
+    #[command(flatten)]
+    pub droplet: DropletArgs,
+}
+
+/// The flags of `droplet_2d` and `droplet_3d`.
+#[derive(clap::Args, Debug, Clone)]
+pub struct DropletArgs {
     /// Surface tension: morris (continuum surface force, two phases) or akinci (cohesion
     /// and curvature, free surface; the ellipse is Morris's only).
     #[arg(long, value_parser = crate::cli::named::<SurfaceTensionModel>(), default_value = "morris")]
     pub model: SurfaceTensionModel,
-    /// Particles across the square's side (0.5 m).
-    #[arg(long, default_value_t = 40)]
-    pub particles_per_side: usize,
-    /// Morris: sigma in N (2D); Akinci: the cohesion coefficient gamma.
+    /// Particles across the square's (cube's) side, 0.5 m [default: 40 in 2D, 10 in 3D].
+    #[arg(long)]
+    pub particles_per_side: Option<usize>,
+    /// Morris: sigma in N (2D) or N/m (3D); Akinci: the cohesion coefficient gamma.
     #[arg(long, default_value_t = 1.0)]
     pub sigma: f64,
     /// Kinematic viscosity in m^2/s [default: 0.05 for the square, 0.005 for the ellipse].
@@ -56,25 +64,39 @@ pub struct Cli {
 entry_points!("droplet_2d");
 
 pub fn run(cli: &Cli) -> Result<Summary> {
-    crate::dispatch!(cli.run, QuinticSpline, run_with(cli))
+    crate::dispatch!(cli.droplet.run, QuinticSpline, run_with(cli))
 }
 
 fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
-    let a = &cli.run;
+    let args = &cli.droplet;
     let ellipse = cli.case == Case::Ellipse;
-    if ellipse && cli.model != SurfaceTensionModel::Morris {
+    if ellipse && args.model != SurfaceTensionModel::Morris {
         return crate::input("the ellipse runs with --model morris only (its reference has a second fluid around the drop)");
     }
-    let mut setup = if ellipse {
-        DropletSetup::ellipse(cli.particles_per_side)
+    let n = args.particles_per_side.unwrap_or(40);
+    let setup = if ellipse {
+        DropletSetup::ellipse(n)
     } else {
-        DropletSetup::square(cli.model, cli.particles_per_side)
+        DropletSetup::square(args.model, n)
     };
+    run_case::<T, 2, K>(args, setup, cli.case, "droplet_2d")
+}
+
+/// Runs a droplet example (`name`) of `setup`, with the flags' sigma, viscosity and run
+/// settings, and writes its files.
+pub(super) fn run_case<T: Real, const D: usize, K: Kernel>(
+    cli: &DropletArgs,
+    mut setup: DropletSetup,
+    case: Case,
+    name: &str,
+) -> Result<Summary> {
+    let a = &cli.run;
+    let ellipse = case == Case::Ellipse;
     setup.sigma = cli.sigma;
     setup.nu = cli.nu.unwrap_or(setup.nu);
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let period = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
-    let out = a.out_or("droplet_2d");
+    let out = a.out_or(name);
     let t_end = a.t_end.unwrap_or(if ellipse { 2.5 * period } else { 1.0 });
     let integrator = a.integrator()?;
     let cfl = a.cfl()?;
@@ -84,7 +106,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         Some(cfl),
         t_end,
     );
-    settings.insert("case".into(), crate::cli::value_name(&cli.case));
+    settings.insert("case".into(), crate::cli::value_name(&case));
     settings.insert("model".into(), setup.model.name().into());
     settings.insert(
         "particles_per_side".into(),
@@ -97,7 +119,7 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     let samples = if ellipse { 400 } else { 200 };
     let result = a
         .pool()?
-        .install(|| run_droplet::<T, K>(&setup, &opts, samples))?;
+        .install(|| run_droplet::<T, D, K>(&setup, &opts, samples))?;
     let rows: Vec<Vec<f64>> = result
         .samples
         .iter()
@@ -159,15 +181,16 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
         s.insert("young_laplace".into(), json!(exact));
         s.insert("errors".into(), json!({ "pressure_jump": e }));
         eprintln!(
-            "droplet (Morris): pressure jump {jump:.4} Pa, Young-Laplace sigma / R = {exact:.4} Pa ({:.1} % off), radius spread {:.3}",
+            "droplet (Morris, {D}D): pressure jump {jump:.4} Pa, Young-Laplace {} sigma / R = {exact:.4} Pa ({:.1} % off), radius spread {:.3}",
+            D - 1,
             e * 100.0,
             spread
         );
     } else {
-        let sigma_eff = jump * radius;
+        let sigma_eff = jump * radius / (D - 1) as f64;
         s.insert("effective_sigma".into(), json!(sigma_eff));
         eprintln!(
-            "droplet (Akinci, gamma = {}): pressure jump {jump:.4} Pa, effective sigma R Delta p = {sigma_eff:.4} N, radius spread {:.3}",
+            "droplet (Akinci, {D}D, gamma = {}): pressure jump {jump:.4} Pa, effective sigma R Delta p / (D - 1) = {sigma_eff:.4}, radius spread {:.3}",
             setup.sigma, spread
         );
     }

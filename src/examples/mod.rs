@@ -25,6 +25,7 @@ pub mod dem_collapsing_column_3d;
 pub mod dem_impact;
 pub mod dem_rectangular_tank_2d;
 pub mod droplet_2d;
+pub mod droplet_3d;
 pub mod elastic_plate_2d;
 pub mod elliptic_drop_2d;
 pub mod hydrostatic_water_column_2d;

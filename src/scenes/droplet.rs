@@ -1,9 +1,10 @@
-//! A 2D droplet without gravity, for surface tension: a square (or an ellipse) of liquid
-//! that surface tension pulls into a circle (or sets oscillating).
+//! A droplet without gravity, for surface tension: a square (a cube in 3D) of liquid that
+//! surface tension pulls into a circle (a sphere), or a 2D ellipse that it sets
+//! oscillating.
 //!
 //! With Morris's continuum surface force the liquid (colour 1) sits in a periodic box of a
 //! fluid of the same density and viscosity (colour 0), as in Morris (2000): the pressure
-//! jump across the interface is checked against Young-Laplace, sigma / R. With Akinci's
+//! jump across the interface is checked against Young-Laplace, (D - 1) sigma / R. With Akinci's
 //! cohesion the drop has a free surface and nothing around it; the pressure inside it is
 //! its whole jump, and sigma_eff = R Delta p is the surface tension the model gives.
 //!
@@ -21,7 +22,7 @@ use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::surface_tension::{add_surface_tension, SurfaceTensionModel};
 use crate::setups::lattice;
-use crate::{input, Kernel, Real, Result, Scene};
+use crate::{input, Kernel, Real, Result, Scene, Vector};
 use std::f64::consts::PI;
 
 /// The drop's shape at the start.
@@ -37,18 +38,19 @@ pub enum DropShape {
 #[derive(Clone, Debug)]
 pub struct DropletSetup {
     pub model: SurfaceTensionModel,
+    /// 2, or 3 for the cube relaxing to a sphere.
+    pub dimensions: usize,
     pub shape: DropShape,
     /// Particles across the square's side (the ellipse has the square's area).
     pub particles_per_side: usize,
     /// The square's side (m).
     pub side: f64,
-    /// Morris: sigma (N in 2D). Akinci: the cohesion coefficient gamma.
+    /// Morris: sigma (N/m, N in 2D). Akinci: the cohesion coefficient gamma.
     pub sigma: f64,
     pub rho0: f64,
     /// Kinematic viscosity (both phases).
     pub nu: f64,
-    /// Sound speed: 10 times the capillary speed sqrt(sigma / (rho0 R)) for Morris's
-    /// model by default.
+    /// Sound speed: 20 times the capillary speed sqrt(Delta p / rho0) by default.
     pub sound_speed: f64,
     /// h / spacing.
     pub smoothing_factor: f64,
@@ -64,6 +66,7 @@ impl DropletSetup {
         let radius = side / PI.sqrt();
         DropletSetup {
             model,
+            dimensions: 2,
             shape: DropShape::Square,
             particles_per_side,
             side,
@@ -74,6 +77,17 @@ impl DropletSetup {
             smoothing_factor: 1.0,
             delta: 0.1,
         }
+    }
+
+    /// The cube of the square's side, relaxing to a sphere: the 3D Young-Laplace jump 2
+    /// sigma / R, with the sound speed scaled to it.
+    pub fn cube(model: SurfaceTensionModel, particles_per_side: usize) -> Self {
+        let mut s = DropletSetup {
+            dimensions: 3,
+            ..Self::square(model, particles_per_side)
+        };
+        s.sound_speed = 20.0 * (s.young_laplace() / s.rho0).sqrt();
+        s
     }
 
     /// The oscillating drop: an ellipse with e = 0.1 and a tenth of the square's viscosity.
@@ -91,17 +105,21 @@ impl DropletSetup {
     pub fn smoothing_length(&self) -> f64 {
         self.smoothing_factor * self.spacing()
     }
-    /// The radius of the circle of the drop's area.
+    /// The radius of the circle of the drop's area (the sphere of its volume in 3D).
     pub fn radius(&self) -> f64 {
-        self.side / PI.sqrt()
+        if self.dimensions == 3 {
+            self.side * (3.0 / (4.0 * PI)).cbrt()
+        } else {
+            self.side / PI.sqrt()
+        }
     }
     /// The periodic box around Morris's drop: twice the square's side.
     pub fn box_side(&self) -> f64 {
         2.0 * self.side
     }
-    /// Young-Laplace in 2D: Delta p = sigma / R.
+    /// Young-Laplace: Delta p = sigma / R in 2D, 2 sigma / R in 3D.
     pub fn young_laplace(&self) -> f64 {
-        self.sigma / self.radius()
+        (self.dimensions - 1) as f64 * self.sigma / self.radius()
     }
     /// The mode-2 angular frequency of a 2D drop of density rho_in in a fluid of density
     /// rho_out: omega^2 = n (n^2 - 1) sigma / ((rho_in + rho_out) R^3) (Lamb 1932, section
@@ -110,7 +128,13 @@ impl DropletSetup {
         (6.0 * self.sigma / (2.0 * self.rho0 * self.radius().powi(3))).sqrt()
     }
 
-    fn check(&self) -> Result<()> {
+    fn check(&self, dimensions: usize) -> Result<()> {
+        if self.dimensions != dimensions || !(2..=3).contains(&dimensions) {
+            return input(format!(
+                "this droplet is set up in {}D, built in {dimensions}D",
+                self.dimensions
+            ));
+        }
         if self.particles_per_side < 4 {
             return input(format!(
                 "--particles-per-side must be at least 4, got {}",
@@ -134,6 +158,9 @@ impl DropletSetup {
             }
         }
         if let DropShape::Ellipse { e } = self.shape {
+            if dimensions != 2 {
+                return input("the oscillating ellipse is a 2D case");
+            }
             if !(0.0..1.0).contains(&e) {
                 return input(format!("the ellipse's e must be in [0, 1), got {e}"));
             }
@@ -145,22 +172,22 @@ impl DropletSetup {
     }
 
     /// Whether a point (relative to the drop's centre) is in the drop at the start.
-    fn inside(&self, x: f64, y: f64) -> bool {
+    fn inside(&self, x: &[f64]) -> bool {
         match self.shape {
-            DropShape::Square => x.abs() < 0.5 * self.side && y.abs() < 0.5 * self.side,
+            DropShape::Square => x.iter().all(|v| v.abs() < 0.5 * self.side),
             DropShape::Ellipse { e } => {
                 let (a, b) = (self.radius() * (1.0 + e), self.radius() / (1.0 + e));
-                (x / a).powi(2) + (y / b).powi(2) < 1.0
+                (x[0] / a).powi(2) + (x[1] / b).powi(2) < 1.0
             }
         }
     }
 
-    pub fn build<T: Real, K: Kernel>(&self) -> Result<DropletScene<T, K>> {
-        self.check()?;
+    pub fn build<T: Real, const D: usize, K: Kernel>(&self) -> Result<DropletScene<T, D, K>> {
+        self.check(D)?;
         let dp = self.spacing();
         let morris = self.model == SurfaceTensionModel::Morris;
         // Morris: the lattice fills the periodic box, centred on the drop; Akinci: the
-        // lattice over the drop's bounding square only.
+        // lattice over the drop's bounding square (cube) only.
         let extent = if morris {
             self.box_side()
         } else {
@@ -170,8 +197,9 @@ impl DropletSetup {
         let centre = 0.5 * n as f64 * dp;
         let mut x = Vec::new();
         let mut colour = Vec::new();
-        for p in lattice::<T, 2>(dp, [0.5 * dp; 2], [n; 2])? {
-            let liquid = self.inside(p[0].f64() - centre, p[1].f64() - centre);
+        for p in lattice::<T, D>(dp, [0.5 * dp; D], [n; D])? {
+            let relative: [f64; D] = std::array::from_fn(|k| p[k].f64() - centre);
+            let liquid = self.inside(&relative);
             if liquid || morris {
                 x.push(p);
                 colour.push(T::of(if liquid { 1.0 } else { 0.0 }));
@@ -183,7 +211,7 @@ impl DropletSetup {
             gamma: 1.0,
         };
         let h = self.smoothing_length();
-        let mut fluid = tait.fluid(x, dp * dp, |_| 0.0);
+        let mut fluid = tait.fluid(x, dp.powi(D as i32), |_| 0.0);
         fluid.nu = T::of(self.nu);
         fluid.delta = T::of(self.delta);
         if morris {
@@ -206,13 +234,14 @@ impl DropletSetup {
             no_slip: false,
             gravity: false,
         };
-        let mut scene = Scene::<T, 2, K>::new(h)?;
+        let mut scene = Scene::<T, D, K>::new(h)?;
         let f = scene.add("fluid", fluid);
         add_wcsph(&mut scene, f, None, &terms);
         add_surface_tension(&mut scene, f, self.model);
         if morris {
             let l = n as f64 * dp;
-            scene.set_periodic([0.0, 0.0], [l, l], &[0, 1])?;
+            let axes: Vec<usize> = (0..D).collect();
+            scene.set_periodic([0.0; D], [l; D], &axes)?;
         }
         scene.prepare()?;
         Ok(DropletScene {
@@ -223,8 +252,8 @@ impl DropletSetup {
     }
 }
 
-pub struct DropletScene<T: Real, K: Kernel> {
-    pub scene: Scene<T, 2, K>,
+pub struct DropletScene<T: Real, const D: usize, K: Kernel> {
+    pub scene: Scene<T, D, K>,
     pub fluid: usize,
     pub setup: DropletSetup,
 }
@@ -237,7 +266,7 @@ pub struct DropletSample {
     /// 3 h, Morris; zero for Akinci's free surface).
     pub pressure_jump: f64,
     /// (largest - smallest) / mean of the drop's radius over up to 36 directions from its
-    /// centre (0 for a circle; about 0.34 for the square at the start).
+    /// centre in 2D, 100 in 3D (0 for a circle; about 0.34 for the square at the start).
     pub radius_spread: f64,
     /// The drop's second moments' difference (Ixx - Iyy) / (Ixx + Iyy): the mode-2
     /// deformation along x.
@@ -245,15 +274,15 @@ pub struct DropletSample {
     pub kinetic_energy: f64,
 }
 
-impl<T: Real, K: Kernel> DropletScene<T, K> {
+impl<T: Real, const D: usize, K: Kernel> DropletScene<T, D, K> {
     pub fn sample(&self, t: f64) -> DropletSample {
         sample(&self.scene, self.fluid, &self.setup, t)
     }
 }
 
 /// The droplet of `setup`, system `fluid` of `scene`, at time t.
-pub fn sample<T: Real, K: Kernel>(
-    s: &Scene<T, 2, K>,
+pub fn sample<T: Real, const D: usize, K: Kernel>(
+    s: &Scene<T, D, K>,
     fluid: usize,
     setup: &DropletSetup,
     t: f64,
@@ -262,18 +291,14 @@ pub fn sample<T: Real, K: Kernel>(
     let p = s.field(fluid, "p").expect("a fluid has a pressure");
     let colour = s.field(fluid, "colour").filter(|c| c.len() == x.len());
     let liquid = |i: usize| colour.as_ref().is_none_or(|c| c.get(i, 0).f64() > 0.5);
-    let at = |i: usize| [x[i][0].f64(), x[i][1].f64()];
+    let at = |i: usize| x[i].map(|v| v.f64());
     let drop: Vec<usize> = (0..x.len()).filter(|&i| liquid(i)).collect();
     // The centre: the drop does not cross the periodic faces (it is centred in the box).
-    let c = drop.iter().fold([0.0, 0.0], |c, &i| {
-        let a = at(i);
-        [c[0] + a[0], c[1] + a[1]]
-    });
-    let c = [c[0] / drop.len() as f64, c[1] / drop.len() as f64];
-    let r_of = |i: usize| {
-        let a = at(i);
-        [a[0] - c[0], a[1] - c[1]]
-    };
+    let c = drop
+        .iter()
+        .fold(Vector::<f64, D>::zeros(), |c, &i| c + at(i))
+        / drop.len() as f64;
+    let r_of = |i: usize| at(i) - c;
     let radius = setup.radius();
     let h = setup.smoothing_length();
     let mean = |ids: &mut dyn Iterator<Item = usize>| {
@@ -284,30 +309,27 @@ pub fn sample<T: Real, K: Kernel>(
             0.0
         }
     };
-    let inside = mean(&mut drop.iter().copied().filter(|&i| {
-        let d = r_of(i);
-        d[0].hypot(d[1]) < 0.5 * radius
-    }));
+    let inside = mean(
+        &mut drop
+            .iter()
+            .copied()
+            .filter(|&i| r_of(i).norm() < 0.5 * radius),
+    );
     let outside = if colour.is_some() {
-        mean(&mut (0..x.len()).filter(|&i| {
-            let d = r_of(i);
-            !liquid(i) && d[0].hypot(d[1]) > radius + 3.0 * h
-        }))
+        mean(&mut (0..x.len()).filter(|&i| !liquid(i) && r_of(i).norm() > radius + 3.0 * h))
     } else {
         0.0
     };
-    // The drop's radius in up to 36 directions: its farthest particle in each sector,
-    // plus half a spacing (the particle's own extent). A sector spans about three surface
-    // particles at least, so that none falls between two of them.
-    let around = 2.0 * PI * radius / setup.spacing();
-    let sectors = ((around / 3.0).round() as usize).clamp(8, 36);
-    let mut reach = vec![0.0f64; sectors];
+    // The drop's radius in a set of directions: its farthest particle in each one's
+    // bin, plus half a spacing (the particle's own extent). A bin spans about three
+    // surface particles at least, so that none falls between two of them.
+    let bins = DirectionBins::<D>::new(radius / setup.spacing());
+    let mut reach = vec![0.0f64; bins.count()];
     let (mut ixx, mut iyy) = (0.0, 0.0);
     for &i in &drop {
         let d = r_of(i);
-        let angle = d[1].atan2(d[0]) + PI;
-        let k = ((angle / (2.0 * PI) * sectors as f64) as usize).min(sectors - 1);
-        reach[k] = reach[k].max(d[0].hypot(d[1]));
+        let k = bins.of(&d);
+        reach[k] = reach[k].max(d.norm());
         ixx += d[0] * d[0];
         iyy += d[1] * d[1];
     }
@@ -320,19 +342,71 @@ pub fn sample<T: Real, K: Kernel>(
     DropletSample {
         t,
         pressure_jump: inside - outside,
-        radius_spread: (hi - lo) / (sum / sectors as f64),
+        radius_spread: (hi - lo) / (sum / reach.len() as f64),
         deformation: (ixx - iyy) / (ixx + iyy),
         kinetic_energy: kinetic_energy(s, fluid),
     }
 }
 
-pub struct DropletResult<T: Real, K: Kernel> {
-    pub droplet: DropletScene<T, K>,
+/// Directions from a drop's centre that split its surface into bins of about three
+/// surface particles across: in 2D, 8 to 36 equal sectors; in 3D, 8 to 100 points of a
+/// Fibonacci lattice on the sphere, each bin the directions nearest to one.
+struct DirectionBins<const D: usize> {
+    sectors: usize,
+    points: Vec<Vector<f64, D>>,
+}
+
+impl<const D: usize> DirectionBins<D> {
+    /// For a drop `radius` spacings across.
+    fn new(radius: f64) -> Self {
+        if D == 2 {
+            let around = 2.0 * PI * radius;
+            let sectors = ((around / 3.0).round() as usize).clamp(8, 36);
+            return DirectionBins {
+                sectors,
+                points: Vec::new(),
+            };
+        }
+        let surface = 4.0 * PI * radius * radius;
+        let n = ((surface / 9.0).round() as usize).clamp(8, 100);
+        let golden = PI * (3.0 - 5.0_f64.sqrt());
+        let points = (0..n)
+            .map(|i| {
+                let z = 1.0 - (2 * i + 1) as f64 / n as f64;
+                let ring = (1.0 - z * z).sqrt();
+                let phi = golden * i as f64;
+                Vector::<f64, D>::from_fn(|k, _| [ring * phi.cos(), ring * phi.sin(), z][k])
+            })
+            .collect();
+        DirectionBins { sectors: n, points }
+    }
+    fn count(&self) -> usize {
+        self.sectors
+    }
+    /// The bin of a direction `d` (not normalised).
+    fn of(&self, d: &Vector<f64, D>) -> usize {
+        if D == 2 {
+            let angle = d[1].atan2(d[0]) + PI;
+            return ((angle / (2.0 * PI) * self.sectors as f64) as usize).min(self.sectors - 1);
+        }
+        let mut best = (0, f64::NEG_INFINITY);
+        for (k, p) in self.points.iter().enumerate() {
+            let c = p.dot(d);
+            if c > best.1 {
+                best = (k, c);
+            }
+        }
+        best.0
+    }
+}
+
+pub struct DropletResult<T: Real, const D: usize, K: Kernel> {
+    pub droplet: DropletScene<T, D, K>,
     pub stats: RunStats,
     pub samples: Vec<DropletSample>,
 }
 
-impl<T: Real, K: Kernel> DropletResult<T, K> {
+impl<T: Real, const D: usize, K: Kernel> DropletResult<T, D, K> {
     /// The mean of a sample's value over the last `fraction` of the run.
     pub fn late_mean(&self, fraction: f64, value: impl Fn(&DropletSample) -> f64) -> f64 {
         let from = self.stats.t * (1.0 - fraction);
@@ -354,17 +428,17 @@ impl<T: Real, K: Kernel> DropletResult<T, K> {
 }
 
 /// Runs the droplet to `opts.t_end`, sampling it `samples` times.
-pub fn run_droplet<T: Real, K: Kernel>(
+pub fn run_droplet<T: Real, const D: usize, K: Kernel>(
     setup: &DropletSetup,
     opts: &RunOptions,
     samples: usize,
-) -> Result<DropletResult<T, K>> {
-    let mut droplet = setup.build::<T, K>()?;
+) -> Result<DropletResult<T, D, K>> {
+    let mut droplet = setup.build::<T, D, K>()?;
     let (fluid, s) = (droplet.fluid, setup.clone());
     let mut taken = Vec::new();
     let mut probe = Every::new(
         opts.t_end / samples.max(1) as f64,
-        |scene: &Scene<T, 2, K>, state: &RunState| {
+        |scene: &Scene<T, D, K>, state: &RunState| {
             taken.push(sample(scene, fluid, &s, state.t));
             Ok(())
         },

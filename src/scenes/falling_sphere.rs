@@ -42,7 +42,7 @@ pub struct FallingSphereSetup {
     pub walls: WallModel,
     /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
     pub wall_spacing_ratio: f64,
-    /// Behind dummy walls, a layer of repulsive particles (one per spacing) on the tank's
+    /// Behind dummy walls, a layer of repulsive particles (two per spacing) on the tank's
     /// faces that keeps the sphere off them; without it a sphere denser than water falls
     /// through the floor. (Repulsive walls hold the sphere themselves.)
     pub contact: bool,
@@ -209,8 +209,10 @@ impl FallingSphereSetup {
         // (the contact's push included) for the moving-wall pressure.
         match faces {
             Some(w) => scene.pairs(s, w, (RepulsiveWallForce,)),
+            // Two layer particles per spacing: with one, a 3D ball's particle sank 0.27 dp
+            // below the floor at its first impact, between four of them.
             None if self.contact => {
-                let w = scene.add("contact", layer(1.0)?);
+                let w = scene.add("contact", layer(2.0)?);
                 add_repulsive_wall(&mut scene, s, w);
             }
             None => {}
