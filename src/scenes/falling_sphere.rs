@@ -42,7 +42,7 @@ pub struct FallingSphereSetup {
     pub walls: WallModel,
     /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
     pub wall_spacing_ratio: f64,
-    /// Behind dummy walls, a layer of repulsive particles (two per spacing) on the tank's
+    /// Behind dummy walls, a layer of repulsive particles (one per spacing) on the tank's
     /// faces that keeps the sphere off them; without it a sphere denser than water falls
     /// through the floor. (Repulsive walls hold the sphere themselves.)
     pub contact: bool,
@@ -152,22 +152,27 @@ impl FallingSphereSetup {
         fluid.g = g;
         let wall = tait.walls(wall_x, volume, g);
 
-        // Monaghan & Kajtar's strength K = g D (the tank's, c0^2 / 400 here), each of the
-        // layer's particles with a fluid particle's mass (the mass the coupling gives a
-        // sphere particle too), so 2 m_k / (m_a + m_k) = 1.
+        // Monaghan & Kajtar's strength K, a squared speed: g D for the water (the tank's,
+        // c0^2 / 400 here); for the sphere's own layer the square of the largest speed it
+        // can reach, 2 g times its drop height (with g D the held force let a 3D ball's
+        // particle sink 0.27 dp below the floor at its first impact). Each of the layer's
+        // particles has a fluid particle's mass (the mass the coupling gives a sphere
+        // particle too), so 2 m_k / (m_a + m_k) = 1.
         let repulsive = self.walls == WallModel::Repulsive;
-        let layer = |ratio: f64| -> Result<RepulsiveWall<T, D>> {
+        let layer = |ratio: f64, strength: f64| -> Result<RepulsiveWall<T, D>> {
             let mut rw = RepulsiveWall::<T, D>::new(box_faces::<T, D>(
                 self.tank_width,
                 self.tank_height,
                 dp / ratio,
             )?);
             rw.m = vec![T::of(self.rho0 * volume); rw.x.len()];
-            rw.strength = T::of(c0 * c0 / 400.0);
+            rw.strength = T::of(strength);
             rw.spacing_ratio = T::of(ratio);
             rw.spacing = T::of(dp / ratio);
             Ok(rw)
         };
+        let water_strength = c0 * c0 / 400.0;
+        let sphere_strength = water_strength.max(2.0 * self.gravity * self.drop_height);
         if repulsive && !(self.wall_spacing_ratio >= 1.0 && self.wall_spacing_ratio.is_finite()) {
             return input(format!(
                 "the wall spacing ratio (fluid spacing / wall spacing) must be at least 1, got {}",
@@ -185,7 +190,7 @@ impl FallingSphereSetup {
         );
         let faces = if repulsive {
             add_wcsph(&mut scene, f, None, &terms);
-            let w = scene.add("wall", layer(self.wall_spacing_ratio)?);
+            let w = scene.add("wall", layer(self.wall_spacing_ratio, water_strength)?);
             add_repulsive_wall(&mut scene, f, w);
             Some(w)
         } else {
@@ -209,10 +214,10 @@ impl FallingSphereSetup {
         // (the contact's push included) for the moving-wall pressure.
         match faces {
             Some(w) => scene.pairs(s, w, (RepulsiveWallForce,)),
-            // Two layer particles per spacing: with one, a 3D ball's particle sank 0.27 dp
-            // below the floor at its first impact, between four of them.
+            // One layer particle per spacing: with two (d = dp / 2), a 2D disc's particles
+            // went through the floor at dp = 0.02 m and stayed below it.
             None if self.contact => {
-                let w = scene.add("contact", layer(2.0)?);
+                let w = scene.add("contact", layer(1.0, sphere_strength)?);
                 add_repulsive_wall(&mut scene, s, w);
             }
             None => {}
