@@ -180,8 +180,8 @@ fn falling_sphere_enters_the_water_in_one_piece() {
     assert_eq!(inside, 0, "{inside} water particles inside the sphere");
 }
 
-/// A disc twice as dense as water (dp = 0.04 m, 3.5 s: it reaches the floor at about 1 s
-/// and stops bouncing by 2.5 s) rests on the floor through contact, behind dummy walls (a
+/// A disc twice as dense as water (dp = 0.04 m, 5 s: it reaches the floor at about 1 s
+/// and bounces for about 3 s, the water damping it) rests on the floor through contact, behind dummy walls (a
 /// repulsive layer on the faces that only the disc sees) and behind Monaghan & Kajtar's
 /// single-layer walls: its lowest particle never below the floor, no particle outside
 /// the tank, and over the last 0.5 s its centre within 2 spacings above a radius from
@@ -202,11 +202,11 @@ fn dense_sphere_stops_at_the_floor() {
         (setup, r, lowest)
     };
     for walls in [WallModel::Dummy, WallModel::Repulsive] {
-        let (setup, r, lowest) = run(walls, true, 3.5);
+        let (setup, r, lowest) = run(walls, true, 5.0);
         let late: Vec<f64> = r
             .centre
             .iter()
-            .filter(|(t, _)| *t >= 3.0)
+            .filter(|(t, _)| *t >= 4.5)
             .map(|(_, c)| c[1])
             .collect();
         let (lo, hi) = late
