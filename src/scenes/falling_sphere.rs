@@ -150,7 +150,6 @@ impl FallingSphereSetup {
         fluid.alpha = T::of(self.alpha);
         fluid.delta = T::of(self.delta);
         fluid.g = g;
-        let wall = tait.walls(wall_x, volume, g);
 
         // Monaghan & Kajtar's strength K, a squared speed: g D for the water (the tank's,
         // c0^2 / 400 here); for the sphere's own layer the square of the largest speed it
@@ -194,7 +193,7 @@ impl FallingSphereSetup {
             add_repulsive_wall(&mut scene, f, w);
             Some(w)
         } else {
-            let w = scene.add("wall", wall);
+            let w = scene.add("wall", tait.walls(wall_x, volume, g));
             add_wcsph(&mut scene, f, Some(w), &terms);
             None
         };
@@ -241,6 +240,13 @@ pub struct FallingSphere<T: Real, const D: usize, K: Kernel> {
     pub setup: FallingSphereSetup,
 }
 
+/// The height (the last coordinate) of the lowest of a set of points.
+fn lowest_height<T: Real, const D: usize>(x: &[Vector<T, D>]) -> f64 {
+    x.iter()
+        .map(|p| p[D - 1].f64())
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// The centre of a set of points.
 fn centroid<T: Real, const D: usize>(x: &[Vector<T, D>]) -> Vector<f64, D> {
     let sum = x
@@ -276,11 +282,7 @@ impl<T: Real, const D: usize, K: Kernel> FallingSphere<T, D, K> {
     }
     /// The height of the sphere's lowest particle (below 0: it went through the floor).
     pub fn lowest_sphere_point(&self) -> f64 {
-        let up = D - 1;
-        self.sphere_positions()
-            .iter()
-            .map(|x| x[up].f64())
-            .fold(f64::INFINITY, f64::min)
+        lowest_height(self.sphere_positions())
     }
     /// Particles (water and sphere) beyond the tank's floor or sides.
     pub fn particles_outside(&self) -> usize {
@@ -331,11 +333,7 @@ pub fn run_falling_sphere<T: Real, const D: usize, K: Kernel>(
         let x = scene.positions(solid);
         let c = centroid(x);
         centre.push((state.t, c.iter().copied().collect()));
-        lowest_point.push(
-            x.iter()
-                .map(|p| p[D - 1].f64())
-                .fold(f64::INFINITY, f64::min),
-        );
+        lowest_point.push(lowest_height(x));
         Ok(())
     });
     let stats = run_scene(&mut case.scene, opts, step, &mut probe)?;
@@ -456,11 +454,9 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     );
     // Below 0 the sphere went through the floor.
     let lowest_point = r.lowest_point.iter().copied().fold(f64::INFINITY, f64::min);
+    let outside = r.case.particles_outside();
     s.insert("lowest_sphere_point".into(), json!(lowest_point));
-    s.insert(
-        "particles_outside_tank".into(),
-        json!(r.case.particles_outside()),
-    );
+    s.insert("particles_outside_tank".into(), json!(outside));
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(
         "sphere centre lowest at {lowest:.3} m (water surface {:.3} m); largest gap {:.2} dp, {} fluid particles inside",
@@ -469,9 +465,8 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         r.case.fluid_inside()
     );
     eprintln!(
-        "sphere's lowest particle at {lowest_point:.4} m at the lowest, {:.4} m at the end; {} particles outside the tank",
-        r.case.lowest_sphere_point(),
-        r.case.particles_outside()
+        "sphere's lowest particle at {lowest_point:.4} m at the lowest, {:.4} m at the end; {outside} particles outside the tank",
+        r.case.lowest_sphere_point()
     );
     eprintln!(
         "{} particles, {} steps, {:.1} s wall; output in {}",
