@@ -37,6 +37,7 @@ fn configurations() -> Vec<(&'static str, FluidTerms, f64, f64)> {
         average_pressure: false,
         no_slip: false,
         gravity: true,
+        clip_negative_wall_pressure: false,
     };
     let visc = FluidTerms {
         artificial_viscosity: true,

@@ -1,11 +1,14 @@
-//! The GPU against the CPU in the same precision (f32): the same dam break after the same
-//! steps, the surge-front curve, and the GPU's own determinism.
+//! The GPU against the CPU in the same precision (f32): the same dam break (and the same
+//! sessile drop) after the same steps, the surge-front curve, and the GPU's own
+//! determinism.
 
 use sph::callbacks::Callback;
 use sph::integrators::{run_on, Backend, Integrator, StepSize};
-use sph::methods::kernels::WendlandC2;
+use sph::methods::kernels::{QuinticSpline, WendlandC2};
 use sph::scenes::cases::{martin_moyce_time, run_tank, RunOptions};
+use sph::scenes::droplet::DropletSetup;
 use sph::scenes::tank::{TankScene, TankSetup};
+use sph::{Kernel, Scene};
 
 mod common;
 
@@ -29,14 +32,21 @@ fn fixed_steps_with(
     let setup = TankSetup::martin_moyce(16);
     let mut tank = setup.build::<f32, WendlandC2>().unwrap();
     prepare(&mut tank);
+    run_fixed_steps(&mut tank.scene, backend, steps);
+    tank
+}
+
+/// Runs `scene` `steps` steps of a fixed size: half the initial CFL step, rounded down to
+/// a power of two (which lands exactly in f32 and f64 alike), so that both backends take
+/// exactly the same steps.
+fn run_fixed_steps<K: Kernel>(scene: &mut Scene<f32, 2, K>, backend: Backend, steps: usize) {
     let mut rule = StepSize::cfl(0.9);
-    // A step size that is a power of two lands exactly in f32 and f64 alike.
-    let dt = 2f64.powi((0.5 * rule.dt(&mut tank.scene)).log2().floor() as i32);
+    let dt = 2f64.powi((0.5 * rule.dt(scene)).log2().floor() as i32);
     rule.max = dt;
-    let callbacks: &mut [&mut dyn Callback<f32, 2, WendlandC2>] = &mut [];
+    let callbacks: &mut [&mut dyn Callback<f32, 2, K>] = &mut [];
     let stats = run_on(
         backend,
-        &mut tank.scene,
+        scene,
         Integrator::CarpenterKennedy2N54,
         rule,
         dt * steps as f64,
@@ -44,7 +54,40 @@ fn fixed_steps_with(
     )
     .unwrap();
     assert_eq!(stats.time_steps, steps as u64, "{backend:?}");
-    tank
+}
+
+/// Akinci's drop on a floor with adhesion (20 across, beta = 5000) after the same 300
+/// steps: the wall normals, the adhesion and the clipped wall pressure are the same terms
+/// on both backends (the contact angle itself is `tests/surface_tension.rs`'s).
+#[test]
+fn sessile_drop_positions_agree_after_the_same_steps() {
+    if !common::gpu_available() {
+        return;
+    }
+    let steps = 300;
+    let drop = |backend, steps| {
+        let mut d = DropletSetup::on_floor(20, 5000.0)
+            .build::<f32, 2, QuinticSpline>()
+            .unwrap();
+        run_fixed_steps(&mut d.scene, backend, steps);
+        d.scene.positions(d.fluid).to_vec()
+    };
+    let (cpu, gpu, start) = (
+        drop(Backend::Cpu, steps),
+        drop(Backend::Gpu, steps),
+        drop(Backend::Cpu, 0),
+    );
+    let dp = DropletSetup::on_floor(20, 5000.0).spacing();
+    let gap = |a: &[sph::Vector<f32, 2>], b: &[sph::Vector<f32, 2>]| {
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| ((p - q).norm() as f64) / dp)
+            .fold(0.0, f64::max)
+    };
+    let (worst, moved) = (gap(&cpu, &gpu), gap(&cpu, &start));
+    println!("sessile drop after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
+    assert!(moved > 0.5, "the test needs motion: {moved} dp");
+    assert!(worst < ROUNDING, "positions differ by {worst} dp");
 }
 
 #[test]

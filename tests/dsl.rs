@@ -327,7 +327,8 @@ fn scene_wgsl_and_storage_hold_exactly_the_named_terms() {
 
 /// Surface tension is in a scene's WGSL and storage only where the scene names it, and
 /// then only its model's: Morris's droplet stores the colour, normals and curvature sums;
-/// Akinci's the normal alone; the repulsive-wall dam break none of them.
+/// Akinci's the normal alone (on a floor, also its wall terms); the repulsive-wall dam
+/// break none of them.
 #[test]
 fn surface_tension_is_stored_only_where_a_scene_names_it() {
     use sph::methods::surface_tension::SurfaceTensionModel as M;
@@ -358,6 +359,29 @@ fn surface_tension_is_stored_only_where_a_scene_names_it() {
             assert_eq!(
                 len, expected,
                 "{model:?}: `{field}` stored for {len} of {n}"
+            );
+        }
+    }
+    // Akinci's drop on a floor adds the wall's part of the normals, the adhesion and the
+    // floor's clipped pressure, which the free drop does not name.
+    let wall_terms = [
+        "akinci_wall_normal",
+        "akinci_adhesion",
+        "clip_negative_wall_pressure",
+    ];
+    for (setup, on_floor) in [
+        (DropletSetup::square(M::Akinci, 8), false),
+        (DropletSetup::on_floor(8, 1.0), true),
+    ] {
+        let d = setup.build::<f32, 2, QuinticSpline>().unwrap();
+        let named: std::collections::BTreeSet<String> =
+            d.scene.terms().iter().map(|t| t.to_string()).collect();
+        assert_eq!(wgsl_terms(&d.scene), named, "on a floor: {on_floor}");
+        for term in wall_terms {
+            assert_eq!(
+                named.contains(term),
+                on_floor,
+                "`{term}`, on a floor: {on_floor}"
             );
         }
     }

@@ -94,6 +94,34 @@ fn akinci_droplet_turns_round() {
     assert!(spread < 0.06, "the drop is not round: spread {spread}");
 }
 
+/// Akinci's drop on a floor (gamma = 40, 20 across, g = 0.85 m/s^2, to t = 2 s): the
+/// contact angle over the last fifth, from the cap's height and area, falls by at least 10
+/// degrees from beta = 0 to beta = 5000, both stay caps (between 45 and 135 degrees), and
+/// no particle goes below the floor's face. Measured here (CPU f64): 105.2 and 87.8
+/// degrees, none below (beta = 10000 gives 72.7 degrees with 7 particles in the floor:
+/// README). The GPU runs the same terms (`tests/cpu_vs_gpu.rs`).
+#[test]
+fn adhesion_lowers_the_contact_angle() {
+    let run = |beta: f64| {
+        let setup = DropletSetup::on_floor(20, beta);
+        let r =
+            run_droplet::<f64, 2, QuinticSpline>(&setup, &options(2.0, Backend::Cpu), 50).unwrap();
+        let angle = r.late_mean(0.2, |s| s.contact_angle.unwrap_or(f64::NAN));
+        (angle, r.droplet.cap().below_floor)
+    };
+    let (dry, dry_below) = run(0.0);
+    let (wet, wet_below) = run(5000.0);
+    println!("contact angle: beta 0 {dry:.1} degrees ({dry_below} below the floor), beta 5000 {wet:.1} ({wet_below})");
+    assert!(
+        dry - wet > 10.0,
+        "adhesion moved the angle from {dry} to {wet} degrees only"
+    );
+    for angle in [dry, wet] {
+        assert!((45.0..135.0).contains(&angle), "not a cap: {angle} degrees");
+    }
+    assert_eq!((dry_below, wet_below), (0, 0), "particles below the floor");
+}
+
 /// The ellipse (e = 0.1), 16 particles across the square of its area, oscillates in mode
 /// 2 with a period within 15 % of Lamb's for a drop in a fluid of its density (measured:
 /// 0.5605 s against 0.5435 s, +3.1 %; the period from the deformation's extrema).

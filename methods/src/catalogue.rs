@@ -57,6 +57,7 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
             vec![
                 AdamiPressureSums::info(),
                 AdamiPressureExtrapolation::info(),
+                ClipNegativeWallPressure::info(),
                 AdamiVelocitySums::info(),
                 NoSlipWallVelocity::info(),
                 RepulsiveWallForce::info(),
@@ -113,7 +114,9 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
                 ContinuumSurfaceForce::info(),
                 CapillaryStep::info(),
                 AkinciNormal::info(),
+                AkinciWallNormal::info(),
                 AkinciSurfaceTension::info(),
+                AkinciAdhesion::info(),
             ],
         ),
         (

@@ -5,6 +5,8 @@
 //! surface) the jump gives the surface tension the model's coefficient stands for,
 //! sigma_eff = R Delta p. `--case ellipse`: an ellipse released at rest oscillates in mode
 //! 2, whose period is compared with Lamb's for a drop in a fluid of the same density.
+//! `--case wall`: Akinci's square on a floor, under a small gravity, spreads (or beads)
+//! to the contact angle its adhesion `--adhesion` gives.
 //!
 //! Writes `history.csv` (time, pressure jump, radius spread, deformation, kinetic
 //! energy), the VTK series (`fluid.pvd`; the `colour` field tells the phases apart) and
@@ -25,6 +27,8 @@ pub enum Case {
     Square,
     /// An ellipse oscillating in mode 2: the period.
     Ellipse,
+    /// A square on a floor with adhesion (Akinci): the contact angle.
+    Wall,
 }
 
 #[derive(Parser, Debug, Clone)]
@@ -37,6 +41,12 @@ pub enum Case {
 pub struct Cli {
     #[arg(long, value_enum, default_value_t = Case::Square)]
     pub case: Case,
+    /// The wall case: Akinci's adhesion coefficient beta.
+    #[arg(long, default_value_t = 5000.0)]
+    pub adhesion: f64,
+    /// The wall case: gravity in m/s^2 (the default gives a Bond number of about 0.1).
+    #[arg(long, default_value_t = 0.85)]
+    pub gravity: f64,
     #[command(flatten)]
     pub droplet: DropletArgs,
 }
@@ -51,9 +61,10 @@ pub struct DropletArgs {
     /// Particles across the square's (cube's) side, 0.5 m [default: 40 in 2D, 10 in 3D].
     #[arg(long)]
     pub particles_per_side: Option<usize>,
-    /// Morris: sigma in N (2D) or N/m (3D); Akinci: the cohesion coefficient gamma.
-    #[arg(long, default_value_t = 1.0)]
-    pub sigma: f64,
+    /// Morris: sigma in N (2D) or N/m (3D); Akinci: the cohesion coefficient gamma
+    /// [default: 1; 40 for the wall case].
+    #[arg(long)]
+    pub sigma: Option<f64>,
     /// Kinematic viscosity in m^2/s [default: 0.05 for the square, 0.005 for the ellipse].
     #[arg(long)]
     pub nu: Option<f64>,
@@ -69,15 +80,23 @@ pub fn run(cli: &Cli) -> Result<Summary> {
 
 fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     let args = &cli.droplet;
-    let ellipse = cli.case == Case::Ellipse;
-    if ellipse && args.model != SurfaceTensionModel::Morris {
-        return crate::input("the ellipse runs with --model morris only (its reference has a second fluid around the drop)");
-    }
     let n = args.particles_per_side.unwrap_or(40);
-    let setup = if ellipse {
-        DropletSetup::ellipse(n)
-    } else {
-        DropletSetup::square(args.model, n)
+    let setup = match cli.case {
+        Case::Ellipse if args.model != SurfaceTensionModel::Morris => {
+            return crate::input("the ellipse runs with --model morris only (its reference has a second fluid around the drop)");
+        }
+        Case::Wall if args.model != SurfaceTensionModel::Akinci => {
+            return crate::input("the wall case runs with --model akinci only (Morris's model needs a second fluid around the drop)");
+        }
+        Case::Ellipse => DropletSetup::ellipse(n),
+        Case::Wall => {
+            let mut s = DropletSetup::on_floor(n, cli.adhesion);
+            if let Some(floor) = s.floor.as_mut() {
+                floor.gravity = cli.gravity;
+            }
+            s
+        }
+        Case::Square => DropletSetup::square(args.model, n),
     };
     run_case::<T, 2, K>(args, setup, cli.case, "droplet_2d")
 }
@@ -92,12 +111,16 @@ pub(super) fn run_case<T: Real, const D: usize, K: Kernel>(
 ) -> Result<Summary> {
     let a = &cli.run;
     let ellipse = case == Case::Ellipse;
-    setup.sigma = cli.sigma;
+    setup.sigma = cli.sigma.unwrap_or(setup.sigma);
     setup.nu = cli.nu.unwrap_or(setup.nu);
     setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
     let period = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
     let out = a.out_or(name);
-    let t_end = a.t_end.unwrap_or(if ellipse { 2.5 * period } else { 1.0 });
+    let t_end = a.t_end.unwrap_or(match case {
+        Case::Ellipse => 2.5 * period,
+        Case::Wall => 2.0,
+        Case::Square => 1.0,
+    });
     let integrator = a.integrator()?;
     let cfl = a.cfl()?;
     let mut settings = a.settings(
@@ -114,6 +137,10 @@ pub(super) fn run_case<T: Real, const D: usize, K: Kernel>(
     );
     settings.insert("sigma".into(), crate::cli::number(setup.sigma));
     settings.insert("nu".into(), crate::cli::number(setup.nu));
+    if let Some(floor) = setup.floor {
+        settings.insert("adhesion".into(), crate::cli::number(floor.adhesion));
+        settings.insert("gravity".into(), crate::cli::number(floor.gravity));
+    }
     let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
     let threads = a.threads()?;
     let samples = if ellipse { 400 } else { 200 };
@@ -124,20 +151,24 @@ pub(super) fn run_case<T: Real, const D: usize, K: Kernel>(
         .samples
         .iter()
         .map(|s| {
-            vec![
+            let mut row = vec![
                 s.t,
                 s.pressure_jump,
                 s.radius_spread,
                 s.deformation,
                 s.kinetic_energy,
-            ]
+            ];
+            row.extend(s.contact_angle);
+            row
         })
         .collect();
-    crate::summary::write_csv(
-        &out.join("history.csv"),
-        "time,pressure_jump,radius_spread,deformation,kinetic_energy",
-        &rows,
-    )?;
+    let header = "time,pressure_jump,radius_spread,deformation,kinetic_energy";
+    let header = if setup.floor.is_some() {
+        format!("{header},contact_angle")
+    } else {
+        header.to_string()
+    };
+    crate::summary::write_csv(&out.join("history.csv"), &header, &rows)?;
 
     let mut s = crate::summary::summary(
         &result.droplet.scene,
@@ -175,6 +206,17 @@ pub(super) fn run_case<T: Real, const D: usize, K: Kernel>(
                 "oscillating drop: fewer than three crossings of the mean deformation; run longer"
             );
         }
+    } else if let Some(floor) = setup.floor {
+        let angle = result.late_mean(0.2, |s| s.contact_angle.unwrap_or(180.0));
+        let cap = result.droplet.cap();
+        s.insert("contact_angle".into(), json!(angle));
+        s.insert("cap_height".into(), json!(cap.height));
+        s.insert("cap_base_half_width".into(), json!(cap.base_half_width));
+        s.insert("particles_below_floor".into(), json!(cap.below_floor));
+        eprintln!(
+            "drop on a wall (Akinci, {D}D, gamma = {}, beta = {}): contact angle {angle:.1} degrees (at the end: cap height {:.4} m, base half-width {:.4} m, {} particles below the floor's face)",
+            setup.sigma, floor.adhesion, cap.height, cap.base_half_width, cap.below_floor
+        );
     } else if setup.model == SurfaceTensionModel::Morris {
         let exact = setup.young_laplace();
         let e = (jump - exact).abs() / exact;

@@ -8,6 +8,11 @@
 //! cohesion the drop has a free surface and nothing around it; the pressure inside it is
 //! its whole jump, and sigma_eff = R Delta p is the surface tension the model gives.
 //!
+//! On a floor (`DropletSetup::on_floor`, Akinci's model only) the square rests on a floor of
+//! dummy particles under a small gravity, and Akinci's adhesion pulls it onto the floor:
+//! the contact angle it reaches is measured from the cap's height H and base half-width a,
+//! 2 atan(H / a) (a circular cap, which a small Bond number gives).
+//!
 //! Both run WCSPH with the continuity equation, the linear equation of state p = c0^2 (rho
 //! - rho0), Morris's viscosity and Molteni-Colagrossi density diffusion.
 
@@ -20,6 +25,7 @@ use super::fluid::{
 };
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
+use crate::methods::boundary::WallBoundary;
 use crate::methods::surface_tension::{add_surface_tension, SurfaceTensionModel};
 use crate::setups::lattice;
 use crate::{input, Kernel, Real, Result, Scene, Vector};
@@ -33,6 +39,16 @@ pub enum DropShape {
     /// An ellipse of the square's area whose semi-axes are R (1 + e) and R / (1 + e):
     /// released at rest, it oscillates in mode 2.
     Ellipse { e: f64 },
+}
+
+/// The floor under a sessile drop: layers of dummy particles as deep as the kernel's
+/// support, below the plane x_D = 0 on which the square sits.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Floor {
+    /// Akinci's adhesion coefficient beta (0: no adhesion).
+    pub adhesion: f64,
+    /// Gravity (m/s^2, downwards), which holds the drop on the floor.
+    pub gravity: f64,
 }
 
 #[derive(Clone, Debug)]
@@ -55,6 +71,8 @@ pub struct DropletSetup {
     /// h / spacing.
     pub smoothing_factor: f64,
     pub delta: f64,
+    /// The floor under a sessile drop; none for the free drop.
+    pub floor: Option<Floor>,
 }
 
 impl DropletSetup {
@@ -76,6 +94,21 @@ impl DropletSetup {
             sound_speed: 20.0 * (sigma / radius).sqrt(),
             smoothing_factor: 1.0,
             delta: 0.1,
+            floor: None,
+        }
+    }
+
+    /// The sessile drop: Akinci's square with cohesion gamma = 40 (sigma_eff about 0.67 N at
+    /// 20 across, R Delta p of the free drop), on a floor with adhesion beta, under g = 0.85
+    /// m/s^2 (a Bond number rho g R^2 / sigma_eff of about 0.1, so the cap stays round).
+    pub fn on_floor(particles_per_side: usize, adhesion: f64) -> Self {
+        DropletSetup {
+            sigma: 40.0,
+            floor: Some(Floor {
+                adhesion,
+                gravity: 0.85,
+            }),
+            ..Self::square(SurfaceTensionModel::Akinci, particles_per_side)
         }
     }
 
@@ -168,6 +201,16 @@ impl DropletSetup {
         if self.model == SurfaceTensionModel::None {
             return input("a droplet needs a surface-tension model: morris or akinci");
         }
+        if let Some(floor) = self.floor {
+            if self.model != SurfaceTensionModel::Akinci || self.shape != DropShape::Square {
+                return input("the drop on a floor is Akinci's square (--model akinci): Morris's model needs a second fluid around the drop");
+            }
+            for (name, v) in [("adhesion", floor.adhesion), ("gravity", floor.gravity)] {
+                if !(v >= 0.0 && v.is_finite()) {
+                    return input(format!("the {name} must be zero or positive, got {v}"));
+                }
+            }
+        }
         Ok(())
     }
 
@@ -182,27 +225,50 @@ impl DropletSetup {
         }
     }
 
+    /// The floor's dummy particles: a square patch (a strip in 2D) four sides wide under
+    /// the drop, wide enough for the film a strong adhesion spreads, as many layers deep
+    /// as the kernel's support reaches.
+    fn floor_particles<T: Real, const D: usize>(&self, support: f64) -> Result<Vec<Vector<T, D>>> {
+        let dp = self.spacing();
+        let across = 4 * self.particles_per_side + 2 * (support / dp).ceil() as usize;
+        let layers = (support / dp).ceil() as usize;
+        let half = 0.5 * across as f64 * dp;
+        let mut origin = [-half + 0.5 * dp; D];
+        origin[D - 1] = -(layers as f64 - 0.5) * dp;
+        let mut counts = [across; D];
+        counts[D - 1] = layers;
+        lattice::<T, D>(dp, origin, counts)
+    }
+
     pub fn build<T: Real, const D: usize, K: Kernel>(&self) -> Result<DropletScene<T, D, K>> {
         self.check(D)?;
         let dp = self.spacing();
+        let h = self.smoothing_length();
         let morris = self.model == SurfaceTensionModel::Morris;
         // Morris: the lattice fills the periodic box, centred on the drop; Akinci: the
-        // lattice over the drop's bounding square (cube) only.
+        // lattice over the drop's bounding square (cube) only; on a floor, the square
+        // itself, standing on x_D = 0.
         let extent = if morris {
             self.box_side()
         } else {
             2.0 * self.radius() * 1.2 + self.side
         };
         let n = (extent / dp).round() as usize;
-        let centre = 0.5 * n as f64 * dp;
         let mut x = Vec::new();
         let mut colour = Vec::new();
-        for p in lattice::<T, D>(dp, [0.5 * dp; D], [n; D])? {
-            let relative: [f64; D] = std::array::from_fn(|k| p[k].f64() - centre);
-            let liquid = self.inside(&relative);
-            if liquid || morris {
-                x.push(p);
-                colour.push(T::of(if liquid { 1.0 } else { 0.0 }));
+        if self.floor.is_some() {
+            let mut origin = [0.5 * (dp - self.side); D];
+            origin[D - 1] = 0.5 * dp;
+            x = lattice::<T, D>(dp, origin, [self.particles_per_side; D])?;
+        } else {
+            let centre = 0.5 * n as f64 * dp;
+            for p in lattice::<T, D>(dp, [0.5 * dp; D], [n; D])? {
+                let relative: [f64; D] = std::array::from_fn(|k| p[k].f64() - centre);
+                let liquid = self.inside(&relative);
+                if liquid || morris {
+                    x.push(p);
+                    colour.push(T::of(if liquid { 1.0 } else { 0.0 }));
+                }
             }
         }
         let tait = TaitFluid {
@@ -210,7 +276,6 @@ impl DropletSetup {
             c0: self.sound_speed,
             gamma: 1.0,
         };
-        let h = self.smoothing_length();
         let mut fluid = tait.fluid(x, dp.powi(D as i32), |_| 0.0);
         fluid.nu = T::of(self.nu);
         fluid.delta = T::of(self.delta);
@@ -222,6 +287,12 @@ impl DropletSetup {
             fluid.cohesion = T::of(self.sigma);
             fluid.cohesion_radius = T::of(K::SUPPORT * h);
         }
+        let mut gravity = Vector::<T, D>::zeros();
+        let wall = self.floor.map(|floor| {
+            fluid.adhesion = T::of(floor.adhesion);
+            gravity[D - 1] = T::of(-floor.gravity);
+            fluid.g = gravity;
+        });
         let terms = FluidTerms {
             scheme: Scheme::Wcsph,
             density: DensityModel::Continuity,
@@ -232,12 +303,27 @@ impl DropletSetup {
             shifting: ShiftingModel::None,
             average_pressure: false,
             no_slip: false,
-            gravity: false,
+            gravity: wall.is_some(),
+            // The floor pushes and never pulls: its suction would be an adhesion of its
+            // own, stronger than Akinci's (beta 1000 = 25 gamma changed nothing with it).
+            clip_negative_wall_pressure: wall.is_some(),
         };
         let mut scene = Scene::<T, D, K>::new(h)?;
         let f = scene.add("fluid", fluid);
-        add_wcsph(&mut scene, f, None, &terms);
-        add_surface_tension(&mut scene, f, self.model);
+        let w = match wall {
+            Some(()) => {
+                let mut floor = WallBoundary::<T, D>::new(self.floor_particles(K::SUPPORT * h)?);
+                floor.m = vec![T::of(self.rho0 * dp.powi(D as i32)); floor.x.len()];
+                floor.rho0 = T::of(self.rho0);
+                floor.c0 = T::of(self.sound_speed);
+                floor.gamma = T::one();
+                floor.g = gravity;
+                Some(scene.add("floor", floor))
+            }
+            None => None,
+        };
+        add_wcsph(&mut scene, f, w, &terms);
+        add_surface_tension(&mut scene, f, self.model, w);
         if morris {
             let l = n as f64 * dp;
             let axes: Vec<usize> = (0..D).collect();
@@ -272,11 +358,24 @@ pub struct DropletSample {
     /// deformation along x.
     pub deformation: f64,
     pub kinetic_energy: f64,
+    /// On a floor: the contact angle (degrees) of the circular cap of the drop's height H
+    /// and base half-width a, 2 atan(H / a) (180 where the drop has left the floor).
+    pub contact_angle: Option<f64>,
 }
 
 impl<T: Real, const D: usize, K: Kernel> DropletScene<T, D, K> {
     pub fn sample(&self, t: f64) -> DropletSample {
         sample(&self.scene, self.fluid, &self.setup, t)
+    }
+
+    /// The drop's cap on the floor (the sessile drop), now.
+    pub fn cap(&self) -> Cap {
+        let x = self.scene.positions(self.fluid);
+        let c = x
+            .iter()
+            .fold(Vector::<f64, D>::zeros(), |c, p| c + p.map(|v| v.f64()))
+            / x.len().max(1) as f64;
+        cap(x, c, self.setup.spacing())
     }
 }
 
@@ -345,6 +444,77 @@ pub fn sample<T: Real, const D: usize, K: Kernel>(
         radius_spread: (hi - lo) / (sum / reach.len() as f64),
         deformation: (ixx - iyy) / (ixx + iyy),
         kinetic_energy: kinetic_energy(s, fluid),
+        contact_angle: setup.floor.map(|_| cap(&x, c, setup.spacing()).angle()),
+    }
+}
+
+/// A sessile drop's cap: its height above the floor x_D = 0 (to the top particle's outer
+/// edge, half a spacing above its centre), its volume (area in 2D: the particles' dp^D),
+/// and its base half-width (the particles within a spacing of the floor, to their edge).
+#[derive(Clone, Copy, Debug)]
+pub struct Cap {
+    pub dimensions: usize,
+    pub height: f64,
+    pub volume: f64,
+    pub base_half_width: f64,
+    /// Particles below the floor's face (that went into the wall).
+    pub below_floor: usize,
+}
+
+impl Cap {
+    /// The contact angle (degrees) of the circular cap (spherical in 3D) of this height and
+    /// volume: the root of V / H^D = f(theta), with f(theta) = (theta - sin theta cos
+    /// theta) / (1 - cos theta)^2 in 2D and pi (2 - 3 cos theta + cos^3 theta) / (3 (1 -
+    /// cos theta)^3) in 3D, both falling from infinity at 0 to their values at 180
+    /// degrees. The height and the volume are what a drop shows best: its base, a row of
+    /// particles, is coarse.
+    pub fn angle(&self) -> f64 {
+        let shape = |theta: f64| {
+            let c = theta.cos();
+            if self.dimensions == 3 {
+                PI * (2.0 - 3.0 * c + c * c * c) / (3.0 * (1.0 - c).powi(3))
+            } else {
+                (theta - theta.sin() * c) / (1.0 - c).powi(2)
+            }
+        };
+        let target = self.volume / self.height.powi(self.dimensions as i32);
+        if !(target.is_finite() && target > shape(PI)) {
+            return 180.0;
+        }
+        let (mut lo, mut hi) = (1e-6, PI);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if shape(mid) > target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        (0.5 * (lo + hi)).to_degrees()
+    }
+}
+
+/// The cap of the drop at positions `x` with centre `c`, spacing `dp`.
+fn cap<T: Real, const D: usize>(x: &[Vector<T, D>], c: Vector<f64, D>, dp: f64) -> Cap {
+    let (mut top, mut base, mut below_floor) = (0.0f64, None::<f64>, 0);
+    for p in x {
+        let up = p[D - 1].f64();
+        top = top.max(up);
+        below_floor += usize::from(up < 0.0);
+        if up < dp {
+            let across = (0..D - 1)
+                .map(|k| (p[k].f64() - c[k]).powi(2))
+                .sum::<f64>()
+                .sqrt();
+            base = Some(base.unwrap_or(0.0).max(across));
+        }
+    }
+    Cap {
+        dimensions: D,
+        height: top + 0.5 * dp,
+        volume: x.len() as f64 * dp.powi(D as i32),
+        base_half_width: base.map_or(0.0, |b| b + 0.5 * dp),
+        below_floor,
     }
 }
 

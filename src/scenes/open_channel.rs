@@ -304,6 +304,7 @@ impl OpenChannelSetup {
             average_pressure: false,
             no_slip: true,
             gravity: false,
+            clip_negative_wall_pressure: false,
         };
         let inflow_zone = BoundaryZone::new(
             ZoneKind::Inflow,

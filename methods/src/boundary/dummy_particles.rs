@@ -88,6 +88,18 @@ pub fn adami_pressure_extrapolation(a: &mut (WallBoundary, TlsphSolid)) {
     a.rho = inverse_tait_density(a.p, a.p_bg, a.rho0, a.c0, a.gamma);
 }
 
+/// p_w = max(p_w, 0), and the density of that pressure: a wall that pushes and never
+/// pulls. A fluid whose surface meets a wall (a sessile drop) has tension beside its free
+/// surface; the wall's extrapolated suction would hold it there, an adhesion of its own
+/// that the drop's own model (Akinci's) does not name.
+#[update]
+pub fn clip_negative_wall_pressure(a: &mut WallBoundary) {
+    if a.p < 0.0 {
+        a.p = 0.0;
+        a.rho = inverse_tait_density(a.p, a.p_bg, a.rho0, a.c0, a.gamma);
+    }
+}
+
 /// The density of the fluid's Tait equation at pressure p (kept above 0.001 rho0, so a
 /// wall under strong suction keeps a positive density).
 #[function]

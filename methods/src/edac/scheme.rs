@@ -1,7 +1,7 @@
 //! The passes of an EDAC fluid, in order, from the options of `fluid::scheme`.
 
 use super::*;
-use crate::boundary::{add_wall, WallBoundary};
+use crate::boundary::{add_wall, ClipNegativeWallPressure, WallBoundary};
 use crate::fluid::*;
 use crate::shifting::add_shifting;
 use sph::{Handle, Kernel, Real, Scene};
@@ -38,6 +38,9 @@ pub(crate) fn add_edac_state<T: Real, const D: usize, K: Kernel>(
     });
     if let Some(w) = w {
         add_wall(scene, w, f, t.no_slip);
+        if t.clip_negative_wall_pressure {
+            scene.update(w, (ClipNegativeWallPressure,));
+        }
     }
 }
 

@@ -103,6 +103,10 @@ pub struct FluidTerms {
     /// Walls extrapolate a no-slip velocity for the viscous terms.
     pub no_slip: bool,
     pub gravity: bool,
+    /// The walls' extrapolated pressure clipped at zero, so that walls push and never pull
+    /// (`ClipNegativeWallPressure`): for a free surface that meets a wall, whose
+    /// tension would otherwise hold the fluid to the wall.
+    pub clip_negative_wall_pressure: bool,
 }
 
 impl FluidTerms {
@@ -125,6 +129,7 @@ impl FluidTerms {
             average_pressure: false,
             no_slip: false,
             gravity,
+            clip_negative_wall_pressure: false,
         }
     }
 }
@@ -177,6 +182,7 @@ impl FlowModel {
             average_pressure: self.average_pressure,
             no_slip,
             gravity,
+            clip_negative_wall_pressure: false,
         }
     }
 }

@@ -33,4 +33,7 @@ pub struct Interface {
     pub cohesion: Real,
     #[param]
     pub cohesion_radius: Real,
+    /// Akinci: the adhesion coefficient beta, of the pull towards walls.
+    #[param]
+    pub adhesion: Real,
 }

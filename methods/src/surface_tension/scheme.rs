@@ -2,6 +2,7 @@
 //! own (they add to its acceleration).
 
 use super::*;
+use crate::boundary::WallBoundary;
 use sph::system::StepLimitTerm;
 use sph::{Handle, Kernel, Named, ParticleSystem, Real, Scene};
 
@@ -25,11 +26,15 @@ impl Named for SurfaceTensionModel {
 }
 
 /// The surface tension's passes for fluid `f`: Morris's colour gradient, trusted normals,
-/// curvature and force (and the capillary step), or Akinci's normals and forces.
+/// curvature and force (and the capillary step), or Akinci's normals and forces. With
+/// dummy walls `w`, Akinci's model counts the walls as liquid in its normals and pulls
+/// the fluid towards them by its adhesion (the fluid's `adhesion`, beta); Morris's
+/// continuum surface force has no wall terms.
 pub fn add_surface_tension<T: Real, const D: usize, K: Kernel, F>(
     scene: &mut Scene<T, D, K>,
     f: Handle<F>,
     model: SurfaceTensionModel,
+    w: Option<Handle<WallBoundary<T, D>>>,
 ) where
     F: ParticleSystem<T, D>,
     (ColourGradient,): sph::scene::PairTerms<T, D, F, F>,
@@ -39,6 +44,8 @@ pub fn add_surface_tension<T: Real, const D: usize, K: Kernel, F>(
     CapillaryStep: StepLimitTerm<T, D, F> + Send + Sync + 'static,
     (AkinciNormal,): sph::scene::PairTerms<T, D, F, F>,
     (AkinciSurfaceTension,): sph::scene::PairTerms<T, D, F, F>,
+    (AkinciWallNormal,): sph::scene::PairTerms<T, D, F, WallBoundary<T, D>>,
+    (AkinciAdhesion,): sph::scene::PairTerms<T, D, F, WallBoundary<T, D>>,
 {
     match model {
         SurfaceTensionModel::None => {}
@@ -51,7 +58,13 @@ pub fn add_surface_tension<T: Real, const D: usize, K: Kernel, F>(
         }
         SurfaceTensionModel::Akinci => {
             scene.pairs(f, f, (AkinciNormal,));
+            if let Some(w) = w {
+                scene.pairs(f, w, (AkinciWallNormal,));
+            }
             scene.pairs(f, f, (AkinciSurfaceTension,));
+            if let Some(w) = w {
+                scene.pairs(f, w, (AkinciAdhesion,));
+            }
         }
     }
 }
