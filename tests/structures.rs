@@ -181,9 +181,10 @@ fn falling_sphere_enters_the_water_in_one_piece() {
 }
 
 /// A disc twice as dense as water (dp = 0.04 m, 5 s: it reaches the floor at about 1 s
-/// and bounces for about 3 s, the water damping it) rests on the floor through contact, behind dummy walls (a
-/// repulsive layer on the faces that only the disc sees) and behind Monaghan & Kajtar's
-/// single-layer walls: its lowest particle never below the floor, no particle outside
+/// and bounces for about 3 s, the water damping it) rests on the floor through contact (a
+/// repulsive layer on the faces that only the disc sees), behind dummy walls and behind
+/// Monaghan & Kajtar's single-layer walls: its lowest particle never below the floor, no
+/// particle outside
 /// the tank, and over the last 0.5 s its centre within 2 spacings above a radius from
 /// the floor and still to half a spacing. Without the contact it falls through the floor.
 #[test]

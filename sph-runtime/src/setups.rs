@@ -96,14 +96,22 @@ impl<T: Real> RectangularTank<T> {
     /// to the tank's height), `spacing_ratio` of them per fluid spacing: the walls of
     /// repulsive boundary particles, which stand on the faces instead of behind them.
     pub fn outline(&self, spacing_ratio: f64) -> Result<Vec<Vector<T, 2>>> {
-        if !(spacing_ratio >= 1.0 && spacing_ratio.is_finite()) {
-            return input(format!(
-                "the wall spacing ratio (fluid spacing / wall spacing) must be at least 1, got {spacing_ratio}"
-            ));
-        }
+        check_wall_spacing_ratio(spacing_ratio)?;
         let [w, h] = self.tank_size;
         box_faces(w, h, self.spacing / spacing_ratio)
     }
+}
+
+/// A repulsive wall's spacing ratio (fluid spacing / wall spacing): at least 1, so that
+/// the wall is at least as dense as the fluid and no particle slips between two of its
+/// particles.
+pub fn check_wall_spacing_ratio(spacing_ratio: f64) -> Result<()> {
+    if !(spacing_ratio >= 1.0 && spacing_ratio.is_finite()) {
+        return input(format!(
+            "the wall spacing ratio (fluid spacing / wall spacing) must be at least 1, got {spacing_ratio}"
+        ));
+    }
+    Ok(())
 }
 
 /// Points on the floor and the side faces of an open box [0, width]^(D-1) x [0, height]

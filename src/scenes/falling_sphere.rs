@@ -3,8 +3,8 @@
 //! extrapolation, the sphere's velocity in the continuity equation), and the fluid's
 //! pressure pushes back on the sphere. The sphere meets the tank's faces through Monaghan &
 //! Kajtar's repulsive force (contact): a layer of repulsive particles on the faces that
-//! only the sphere sees behind dummy walls, or the single layer that is the tank's wall
-//! for both with `--walls repulsive`.
+//! only the sphere sees, behind dummy walls and behind the single layer that is the
+//! tank's wall for the water with `--walls repulsive`.
 
 use super::cases::{run_scene, RunOptions};
 use super::fluid::{add_wcsph, DensityDiffusion, FluidTerms, TaitFluid};
@@ -42,9 +42,10 @@ pub struct FallingSphereSetup {
     pub walls: WallModel,
     /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
     pub wall_spacing_ratio: f64,
-    /// Behind dummy walls, a layer of repulsive particles (one per spacing) on the tank's
-    /// faces that keeps the sphere off them; without it a sphere denser than water falls
-    /// through the floor. (Repulsive walls hold the sphere themselves.)
+    /// A layer of repulsive particles (one per spacing) on the tank's faces that keeps the
+    /// sphere off them, behind either wall kind. Without it, behind dummy walls, a sphere
+    /// denser than water falls through the floor; behind repulsive walls it meets the
+    /// water's layer, which is softer (it dipped 0.71 dp below the floor).
     pub contact: bool,
 }
 
@@ -172,11 +173,8 @@ impl FallingSphereSetup {
         };
         let water_strength = c0 * c0 / 400.0;
         let sphere_strength = water_strength.max(2.0 * self.gravity * self.drop_height);
-        if repulsive && !(self.wall_spacing_ratio >= 1.0 && self.wall_spacing_ratio.is_finite()) {
-            return input(format!(
-                "the wall spacing ratio (fluid spacing / wall spacing) must be at least 1, got {}",
-                self.wall_spacing_ratio
-            ));
+        if repulsive {
+            crate::setups::check_wall_spacing_ratio(self.wall_spacing_ratio)?;
         }
 
         let mut scene = Scene::<T, D, K>::new(self.smoothing_factor * dp)?;
@@ -211,14 +209,16 @@ impl FallingSphereSetup {
         )?;
         // Contact, before the coupling, whose last pass keeps the sphere's acceleration
         // (the contact's push included) for the moving-wall pressure.
+        // The sphere's own layer behind either wall kind: the water's (K = g D) let a disc's
+        // particle dip 0.71 dp below the floor at its first impact at dp = 0.02 m.
         match faces {
-            Some(w) => scene.pairs(s, w, (RepulsiveWallForce,)),
             // One layer particle per spacing: with two (d = dp / 2), a 2D disc's particles
             // went through the floor at dp = 0.02 m and stayed below it.
-            None if self.contact => {
+            _ if self.contact => {
                 let w = scene.add("contact", layer(1.0, sphere_strength)?);
                 add_repulsive_wall(&mut scene, s, w);
             }
+            Some(w) => scene.pairs(s, w, (RepulsiveWallForce,)),
             None => {}
         }
         // The coupling: the sphere's wall pressure from the water, then the water against
@@ -370,9 +370,10 @@ pub struct FallingSphereArgs {
     /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
     #[arg(long, default_value_t = 3.0)]
     pub wall_spacing_ratio: f64,
-    /// Contact between the sphere and dummy walls (a repulsive layer on the tank's faces
-    /// that only the sphere sees): on or off (off: a sphere denser than water falls
-    /// through the floor).
+    /// Contact between the sphere and the walls (a repulsive layer on the tank's faces that
+    /// only the sphere sees, K = 2 g times the drop height): on or off (off: behind dummy
+    /// walls a sphere denser than water falls through the floor; behind repulsive walls it
+    /// meets the water's layer).
     #[arg(long, value_parser = crate::cli::named::<bool>(), default_value = "on", action = clap::ArgAction::Set)]
     pub contact: bool,
     #[command(flatten)]
@@ -416,9 +417,8 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
             "wall_spacing_ratio".into(),
             crate::cli::number(setup.wall_spacing_ratio),
         );
-    } else {
-        settings.insert("contact".into(), setup.contact.name().into());
     }
+    settings.insert("contact".into(), setup.contact.name().into());
     let opts = a.options(t_end, integrator, cfl, Some((&out, 0.02)));
     let threads = a.threads()?;
     let r = a
@@ -444,14 +444,9 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     );
     s.insert("lowest_centre_height".into(), json!(lowest));
     s.insert("water_depth".into(), json!(setup.water_depth));
-    s.insert(
-        "largest_gap_over_spacing".into(),
-        json!(r.case.largest_gap()),
-    );
-    s.insert(
-        "fluid_particles_inside_sphere".into(),
-        json!(r.case.fluid_inside()),
-    );
+    let (gap, inside) = (r.case.largest_gap(), r.case.fluid_inside());
+    s.insert("largest_gap_over_spacing".into(), json!(gap));
+    s.insert("fluid_particles_inside_sphere".into(), json!(inside));
     // Below 0 the sphere went through the floor.
     let lowest_point = r.lowest_point.iter().copied().fold(f64::INFINITY, f64::min);
     let outside = r.case.particles_outside();
@@ -459,10 +454,8 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     s.insert("particles_outside_tank".into(), json!(outside));
     crate::summary::write(&out.join("summary.json"), &s)?;
     eprintln!(
-        "sphere centre lowest at {lowest:.3} m (water surface {:.3} m); largest gap {:.2} dp, {} fluid particles inside",
+        "sphere centre lowest at {lowest:.3} m (water surface {:.3} m); largest gap {gap:.2} dp, {inside} fluid particles inside",
         setup.water_depth,
-        r.case.largest_gap(),
-        r.case.fluid_inside()
     );
     eprintln!(
         "sphere's lowest particle at {lowest_point:.4} m at the lowest, {:.4} m at the end; {outside} particles outside the tank",
