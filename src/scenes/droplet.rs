@@ -444,7 +444,7 @@ pub fn sample<T: Real, const D: usize, K: Kernel>(
         radius_spread: (hi - lo) / (sum / reach.len() as f64),
         deformation: (ixx - iyy) / (ixx + iyy),
         kinetic_energy: kinetic_energy(s, fluid),
-        contact_angle: setup.floor.map(|_| cap(&x, c, setup.spacing()).angle()),
+        contact_angle: setup.floor.map(|_| cap(x, c, setup.spacing()).angle()),
     }
 }
 
