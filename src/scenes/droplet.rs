@@ -10,8 +10,8 @@
 //!
 //! On a floor (`DropletSetup::on_floor`, Akinci's model only) the square rests on a floor of
 //! dummy particles under a small gravity, and Akinci's adhesion pulls it onto the floor:
-//! the contact angle it reaches is measured from the cap's height H and base half-width a,
-//! 2 atan(H / a) (a circular cap, which a small Bond number gives).
+//! the contact angle it reaches is the one of the circular cap (which a small Bond number
+//! gives) of the drop's height and area (`Cap::angle`).
 //!
 //! Both run WCSPH with the continuity equation, the linear equation of state p = c0^2 (rho
 //! - rho0), Morris's viscosity and Molteni-Colagrossi density diffusion.
@@ -358,8 +358,8 @@ pub struct DropletSample {
     /// deformation along x.
     pub deformation: f64,
     pub kinetic_energy: f64,
-    /// On a floor: the contact angle (degrees) of the circular cap of the drop's height H
-    /// and base half-width a, 2 atan(H / a) (180 where the drop has left the floor).
+    /// On a floor: the contact angle (degrees) of the circular cap of the drop's height
+    /// and area (`Cap::angle`; 180 where the drop is no cap).
     pub contact_angle: Option<f64>,
 }
 
