@@ -690,7 +690,7 @@ fn column<T: sph::Real>(users: bool, viscous: bool) -> (Scene<T, 2, WendlandC2>,
     macro_rules! built_in_passes {
         ($f:expr) => {
             scene.update($f, (TaitEquationOfState,));
-            add_wall(&mut scene, w, $f, false);
+            add_wall(&mut scene, w, $f, false, false);
             scene.pairs($f, $f, (Continuity, PressureGradient));
             scene.pairs($f, w, (Continuity, PressureGradient));
             scene.update($f, (Gravity,));

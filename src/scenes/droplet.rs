@@ -19,13 +19,13 @@
 use super::beam::Oscillation;
 use super::cases::{run_scene, RunOptions};
 use super::cavity::kinetic_energy;
+use super::falling_sphere::centroid;
 use super::fluid::{
     add_wcsph, DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme,
     ShiftingModel, TaitFluid,
 };
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::boundary::WallBoundary;
 use crate::methods::surface_tension::{add_surface_tension, SurfaceTensionModel};
 use crate::setups::lattice;
 use crate::{input, Kernel, Real, Result, Scene, Vector};
@@ -287,12 +287,13 @@ impl DropletSetup {
             fluid.cohesion = T::of(self.sigma);
             fluid.cohesion_radius = T::of(K::SUPPORT * h);
         }
+        let on_floor = self.floor.is_some();
         let mut gravity = Vector::<T, D>::zeros();
-        let wall = self.floor.map(|floor| {
+        if let Some(floor) = self.floor {
             fluid.adhesion = T::of(floor.adhesion);
             gravity[D - 1] = T::of(-floor.gravity);
             fluid.g = gravity;
-        });
+        }
         let terms = FluidTerms {
             scheme: Scheme::Wcsph,
             density: DensityModel::Continuity,
@@ -303,24 +304,18 @@ impl DropletSetup {
             shifting: ShiftingModel::None,
             average_pressure: false,
             no_slip: false,
-            gravity: wall.is_some(),
+            gravity: on_floor,
             // The floor pushes and never pulls: its suction would be an adhesion of its
             // own, stronger than Akinci's (beta 1000 = 25 gamma changed nothing with it).
-            clip_negative_wall_pressure: wall.is_some(),
+            clip_negative_wall_pressure: on_floor,
         };
         let mut scene = Scene::<T, D, K>::new(h)?;
         let f = scene.add("fluid", fluid);
-        let w = match wall {
-            Some(()) => {
-                let mut floor = WallBoundary::<T, D>::new(self.floor_particles(K::SUPPORT * h)?);
-                floor.m = vec![T::of(self.rho0 * dp.powi(D as i32)); floor.x.len()];
-                floor.rho0 = T::of(self.rho0);
-                floor.c0 = T::of(self.sound_speed);
-                floor.gamma = T::one();
-                floor.g = gravity;
-                Some(scene.add("floor", floor))
-            }
-            None => None,
+        let w = if on_floor {
+            let x = self.floor_particles(K::SUPPORT * h)?;
+            Some(scene.add("floor", tait.walls(x, dp.powi(D as i32), gravity)))
+        } else {
+            None
         };
         add_wcsph(&mut scene, f, w, &terms);
         add_surface_tension(&mut scene, f, self.model, w);
@@ -371,11 +366,7 @@ impl<T: Real, const D: usize, K: Kernel> DropletScene<T, D, K> {
     /// The drop's cap on the floor (the sessile drop), now.
     pub fn cap(&self) -> Cap {
         let x = self.scene.positions(self.fluid);
-        let c = x
-            .iter()
-            .fold(Vector::<f64, D>::zeros(), |c, p| c + p.map(|v| v.f64()))
-            / x.len().max(1) as f64;
-        cap(x, c, self.setup.spacing())
+        cap(x, centroid(x), self.setup.spacing())
     }
 }
 

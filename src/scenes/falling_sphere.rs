@@ -247,8 +247,8 @@ fn lowest_height<T: Real, const D: usize>(x: &[Vector<T, D>]) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
-/// The centre of a set of points.
-fn centroid<T: Real, const D: usize>(x: &[Vector<T, D>]) -> Vector<f64, D> {
+/// The centre of a set of points (the droplet's cap uses it too).
+pub(crate) fn centroid<T: Real, const D: usize>(x: &[Vector<T, D>]) -> Vector<f64, D> {
     let sum = x
         .iter()
         .fold(Vector::<f64, D>::zeros(), |s, p| s + p.map(|v| v.f64()));

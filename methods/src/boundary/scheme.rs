@@ -4,13 +4,15 @@
 use super::*;
 use sph::{Handle, Kernel, ParticleSystem, Real, Scene};
 
-/// The wall's passes: Adami's pressure extrapolation from the fluid (and the no-slip
-/// velocity), before the fluid's terms read the walls.
+/// The wall's passes: Adami's pressure extrapolation from the fluid (clipped at zero
+/// where `clip_negative_pressure`: `ClipNegativeWallPressure`), and the no-slip velocity,
+/// before the fluid's terms read the walls.
 pub fn add_wall<T: Real, const D: usize, K: Kernel, F>(
     scene: &mut Scene<T, D, K>,
     w: Handle<WallBoundary<T, D>>,
     f: Handle<F>,
     no_slip: bool,
+    clip_negative_pressure: bool,
 ) where
     F: ParticleSystem<T, D>,
     (AdamiPressureSums,): sph::scene::PairTerms<T, D, WallBoundary<T, D>, F>,
@@ -18,10 +20,22 @@ pub fn add_wall<T: Real, const D: usize, K: Kernel, F>(
 {
     if no_slip {
         scene.pairs(w, f, (AdamiPressureSums, AdamiVelocitySums));
-        scene.update(w, (AdamiPressureExtrapolation, NoSlipWallVelocity));
     } else {
         scene.pairs(w, f, (AdamiPressureSums,));
-        scene.update(w, (AdamiPressureExtrapolation,));
+    }
+    // One pass over the wall particles, whichever terms it runs.
+    match (clip_negative_pressure, no_slip) {
+        (false, false) => scene.update(w, (AdamiPressureExtrapolation,)),
+        (false, true) => scene.update(w, (AdamiPressureExtrapolation, NoSlipWallVelocity)),
+        (true, false) => scene.update(w, (AdamiPressureExtrapolation, ClipNegativeWallPressure)),
+        (true, true) => scene.update(
+            w,
+            (
+                AdamiPressureExtrapolation,
+                ClipNegativeWallPressure,
+                NoSlipWallVelocity,
+            ),
+        ),
     }
 }
 

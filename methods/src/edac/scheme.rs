@@ -1,7 +1,7 @@
 //! The passes of an EDAC fluid, in order, from the options of `fluid::scheme`.
 
 use super::*;
-use crate::boundary::{add_wall, ClipNegativeWallPressure, WallBoundary};
+use crate::boundary::{add_wall, WallBoundary};
 use crate::fluid::*;
 use crate::shifting::add_shifting;
 use sph::{Handle, Kernel, Real, Scene};
@@ -37,10 +37,7 @@ pub(crate) fn add_edac_state<T: Real, const D: usize, K: Kernel>(
             * super::acoustic_energy_density(s.p[i].f64(), s.rho0.f64(), s.c0.f64())
     });
     if let Some(w) = w {
-        add_wall(scene, w, f, t.no_slip);
-        if t.clip_negative_wall_pressure {
-            scene.update(w, (ClipNegativeWallPressure,));
-        }
+        add_wall(scene, w, f, t.no_slip, t.clip_negative_wall_pressure);
     }
 }
 

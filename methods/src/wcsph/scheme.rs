@@ -2,7 +2,7 @@
 //! Tait fluid's parameters.
 
 use super::*;
-use crate::boundary::{add_wall, ClipNegativeWallPressure, WallBoundary};
+use crate::boundary::{add_wall, WallBoundary};
 use crate::fluid::*;
 use crate::shifting::add_shifting;
 use sph::{Handle, Kernel, Real, Scene, Vector};
@@ -47,10 +47,7 @@ pub(crate) fn add_wcsph_state<T: Real, const D: usize, K: Kernel>(
             )
     });
     if let Some(w) = w {
-        add_wall(scene, w, f, t.no_slip);
-        if t.clip_negative_wall_pressure {
-            scene.update(w, (ClipNegativeWallPressure,));
-        }
+        add_wall(scene, w, f, t.no_slip, t.clip_negative_wall_pressure);
     }
     if diffusion(t) == DensityDiffusion::Antuono {
         scene.pairs(f, f, (DensityGradientSums,));
