@@ -139,8 +139,8 @@ pub fn markdown() -> String {
     let mut out = String::from(
         "# The built-in terms and what they need\n\n\
          Generated from the code (`sph::methods::catalogue::markdown`); the test\n\
-         `the_catalogue_of_terms_is_current` (`tests/dsl.rs`) fails when it is stale, and\n\
-         `SPH_UPDATE_SNAPSHOTS=1 cargo test --test dsl catalogue` rewrites it.\n\n\
+         `the_catalogue_of_terms_is_current` (`tests/suite/dsl.rs`) fails when it is stale, and\n\
+         `SPH_UPDATE_SNAPSHOTS=1 cargo test --test suite catalogue_of_terms` rewrites it.\n\n\
          A term serves any system that has the fields it reads and writes, by name and kind:\n\
          the systems listed are those it was written for, and a system of your own with\n\
          fields of the same names and kinds takes the term unchanged (`scene.pairs(mine,\n\

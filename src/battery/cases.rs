@@ -540,7 +540,7 @@ pub fn cases() -> Vec<Case> {
             // flow-through times are beyond the characteristic pipe on either backend (the
             // CPU: L2 18.5 %; in f32 the mass in the channel falls by 6 %). Not in the
             // quick battery on the GPU: the host's exchange every step makes it 25 s
-            // there, and tests/open_boundaries.rs runs a channel on the GPU already.
+            // there, and tests/suite/open_boundaries.rs runs a channel on the GPU already.
             gpu_full: vec![],
             gpu: (true, false),
             outcome: Outcome::Runs(vec![

@@ -6,7 +6,7 @@
 use sph::battery::{run, BatteryOptions, Status};
 use sph::study::Backends;
 
-mod common;
+use crate::common;
 
 /// (case, check) that fail at the quick resolution, and why (README, "Stability battery").
 const KNOWN_FAILURES: &[(&str, &str, &str)] = &[

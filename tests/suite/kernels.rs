@@ -6,7 +6,7 @@ use sph::kernel::KernelAt;
 use sph::methods::kernels::*;
 use sph::{Kernel, Real, Scene, Vector};
 
-mod common;
+use crate::common;
 
 /// Kernel sums over the neighbours: the Shepard sum and the gradient sum.
 #[sph::system]

@@ -8,7 +8,6 @@ use sph::methods::wcsph::*;
 use sph::scenes::tank::{DensityDiffusion, DensityModel, TankSetup};
 use sph::{Kernel, Scene, Vector};
 
-mod common;
 use sph::setups::Random;
 
 /// Total momentum change of a random patch under pressure gradient and viscosity,
@@ -821,6 +820,6 @@ fn the_catalogue_of_terms_is_current() {
     let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         on_disk == text,
-        "docs/terms.md is stale: SPH_UPDATE_SNAPSHOTS=1 cargo test --test dsl catalogue"
+        "docs/terms.md is stale: SPH_UPDATE_SNAPSHOTS=1 cargo test --test suite catalogue_of_terms"
     );
 }

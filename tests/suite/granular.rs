@@ -2,7 +2,7 @@
 //! turns a sliding sphere into a rolling one, energy conservation of elastic collisions, a
 //! settled pile, and grains beside a fluid in one scene.
 
-mod common;
+use crate::common;
 
 use sph::callbacks::{Callback, Every, RunState};
 use sph::integrators::{run_on, Backend, Integrator};

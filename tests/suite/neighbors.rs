@@ -6,7 +6,7 @@ use sph::methods::kernels::WendlandC2;
 use sph::neighbors::{AllPairs, CellGrid, NeighborSearch};
 use sph::{Kernel, Real, Scene, Vector};
 
-mod common;
+use crate::common;
 use sph::setups::Random;
 
 /// Each particle counts its neighbours and sums their ids and squared ids: equal counts and

@@ -1,7 +1,7 @@
 //! TLSPH structures: the deformation gradient's patch test, the Turek & Hron beam, and
 //! CPU-GPU agreement on the beam.
 
-mod common;
+use crate::common;
 
 use sph::integrators::{Backend, Integrator};
 use sph::methods::kernels::WendlandC2;

@@ -1,7 +1,7 @@
 //! Snapshots of the WGSL the macros generate for the built-in methods, composed per pass
 //! of the built-in scenes, so that any change in code generation shows up in review as a
 //! diff of `tests/snapshots/`. After an intended change:
-//! `SPH_UPDATE_SNAPSHOTS=1 cargo test --test wgsl_snapshots`, and review the diff.
+//! `SPH_UPDATE_SNAPSHOTS=1 cargo test --test suite wgsl_snapshots`, and review the diff.
 
 use sph::methods::kernels::*;
 use sph::scenes::tank::{DensityDiffusion, DensityModel, TankSetup};
@@ -45,7 +45,7 @@ fn check_modules(name: &str, modules: &[(String, String)]) {
         }
         let old = std::fs::read_to_string(&file).unwrap_or_else(|_| {
             panic!(
-                "no snapshot {}: run `SPH_UPDATE_SNAPSHOTS=1 cargo test --test wgsl_snapshots` and review it",
+                "no snapshot {}: run `SPH_UPDATE_SNAPSHOTS=1 cargo test --test suite wgsl_snapshots` and review it",
                 file.display()
             )
         });
@@ -57,7 +57,7 @@ fn check_modules(name: &str, modules: &[(String, String)]) {
                 .unwrap_or(old.lines().count().min(text.lines().count()));
             panic!(
                 "the generated WGSL of `{pass}` changed ({}, first at line {}):\n  was: {}\n  now: {}\n\
-                 If intended: `SPH_UPDATE_SNAPSHOTS=1 cargo test --test wgsl_snapshots`, and review the diff.",
+                 If intended: `SPH_UPDATE_SNAPSHOTS=1 cargo test --test suite wgsl_snapshots`, and review the diff.",
                 file.display(),
                 line + 1,
                 old.lines().nth(line).unwrap_or("<end>"),

@@ -11,8 +11,6 @@ use sph::scenes::cases::{
 use sph::scenes::tank::TankSetup;
 use sph::{Error, Real};
 
-mod common;
-
 fn opts(t_end: f64) -> RunOptions {
     RunOptions {
         t_end,

@@ -10,7 +10,7 @@ use sph::scenes::droplet::DropletSetup;
 use sph::scenes::tank::{TankScene, TankSetup};
 use sph::{Kernel, Scene};
 
-mod common;
+use crate::common;
 
 /// Two f32 runs that sum neighbours in different orders: 1e-3 dp is far above that
 /// rounding after 300 steps (a few 1e-6 dp here) and far below a real difference of
@@ -58,7 +58,7 @@ fn run_fixed_steps<K: Kernel>(scene: &mut Scene<f32, 2, K>, backend: Backend, st
 
 /// Akinci's drop on a floor with adhesion (20 across, beta = 5000) after the same 300
 /// steps: the wall normals, the adhesion and the clipped wall pressure are the same terms
-/// on both backends (the contact angle itself is `tests/surface_tension.rs`'s).
+/// on both backends (the contact angle itself is `tests/suite/surface_tension.rs`'s).
 #[test]
 fn sessile_drop_positions_agree_after_the_same_steps() {
     if !common::gpu_available() {

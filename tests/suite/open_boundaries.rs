@@ -4,7 +4,7 @@
 //! capacity stops with an error that says what to give it; the GPU exchanges the same
 //! particles as the CPU.
 
-mod common;
+use crate::common;
 
 use sph::integrators::{Backend, Integrator};
 use sph::methods::kernels::QuinticSpline;

@@ -10,8 +10,6 @@ use sph::scenes::tank::{Scheme, TankSetup};
 use sph::scenes::taylor_green::{run_taylor_green, TaylorGreenSetup};
 use sph::Real;
 
-mod common;
-
 on_both_backends!(
     taylor_green_vortex_decays_at_the_viscous_rate,
     taylor_green_with_shifting_keeps_the_particles_apart,

@@ -11,8 +11,6 @@ use sph::scenes::droplet::{run_droplet, DropletSetup};
 use sph::scenes::tank::{TankSetup, WallModel};
 use sph::Real;
 
-mod common;
-
 on_both_backends!(
     morris_droplet_holds_the_young_laplace_jump,
     repulsive_walls_hold_the_dam_break,
@@ -60,7 +58,7 @@ fn morris_droplet_holds_the_young_laplace_jump<T: Real>(backend: Backend) {
 /// +11.2 %, spread 0.026 (CPU f64; 820 steps, about 8 minutes on this machine's 2 cores,
 /// most of it in the periodic neighbour search, so it is not in the default run).
 #[test]
-#[ignore = "3D, about 8 minutes: cargo test --test surface_tension -- --ignored"]
+#[ignore = "3D, about 8 minutes: cargo test --test suite surface_tension -- --ignored"]
 fn morris_droplet_in_3d_holds_the_young_laplace_jump() {
     let setup = DropletSetup::cube(SurfaceTensionModel::Morris, 10);
     let r = run_droplet::<f64, 3, QuinticSpline>(&setup, &options(0.6, Backend::Cpu), 30).unwrap();
@@ -99,7 +97,7 @@ fn akinci_droplet_turns_round() {
 /// degrees from beta = 0 to beta = 5000, both stay caps (between 45 and 135 degrees), and
 /// no particle goes below the floor's face. Measured here (CPU f64): 105.2 and 87.8
 /// degrees, none below (beta = 10000 gives 72.7 degrees with 7 particles in the floor:
-/// README). The GPU runs the same terms (`tests/cpu_vs_gpu.rs`).
+/// README). The GPU runs the same terms (`tests/suite/cpu_vs_gpu.rs`).
 #[test]
 fn adhesion_lowers_the_contact_angle() {
     let run = |beta: f64| {
