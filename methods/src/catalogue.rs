@@ -98,6 +98,8 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
                 WallContact::<LinearLaw>::info(),
                 Friction::<LinearLaw>::info(),
                 WallFriction::<LinearLaw>::info(),
+                SpringFriction::<LinearLaw>::info(),
+                WallSpringFriction::<LinearLaw>::info(),
                 RollingResistance::<LinearLaw>::info(),
                 WallRollingResistance::<LinearLaw>::info(),
                 VelocityDamping::info(),
@@ -181,25 +183,31 @@ pub fn markdown() -> String {
     out
 }
 
-/// `name` Kind (role), ... for fields of a system's declaration.
+/// `name` Kind (role), ... for fields of a system's declaration (a per-contact field by
+/// its slots' kind).
 fn fields(names: &[&str], declared: &[sph::FieldInfo]) -> String {
     if names.is_empty() {
         return "-".into();
     }
     names
         .iter()
-        .map(|n| match declared.iter().find(|f| f.name == *n) {
-            Some(f) => {
-                let kind = match f.kind {
-                    sph::FieldKind::Scalar => "Real",
-                    sph::FieldKind::Vector => "Vector",
-                    sph::FieldKind::Matrix => "Matrix",
-                };
-                let role = format!("{:?}", f.role).to_lowercase();
-                format!("`{n}` {kind} ({role})")
-            }
-            None => format!("`{n}`"),
-        })
+        .map(
+            |n| match declared.iter().find(|f| f.name == *n || f.group == *n) {
+                Some(f) => {
+                    let kind = match f.kind {
+                        sph::FieldKind::Scalar => "Real",
+                        sph::FieldKind::Vector => "Vector",
+                        sph::FieldKind::Matrix => "Matrix",
+                    };
+                    let role = match f.group == *n {
+                        true => "per contact".to_string(),
+                        false => format!("{:?}", f.role).to_lowercase(),
+                    };
+                    format!("`{n}` {kind} ({role})")
+                }
+                None => format!("`{n}`"),
+            },
+        )
         .collect::<Vec<_>>()
         .join(", ")
 }

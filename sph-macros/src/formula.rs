@@ -65,6 +65,10 @@ pub enum Reach {
     Accumulate,
     /// `sph::dsl::PairVelocity`, for `k.v_ab`.
     PairVelocity,
+    /// `sph::ContactState`: a per-contact field read as `a.xi[b]`.
+    Contact,
+    /// `sph::ContactAccumulates`: its rate, accumulated as `a.d_xi[b] += ...`.
+    ContactAccumulate,
 }
 
 pub struct Access {
@@ -473,11 +477,80 @@ impl Translator {
                     ),
                 }
             }
+            Expr::Index(e) => {
+                let Some(name) = self.contact_field(e)? else {
+                    return err(
+                        e,
+                        "only a local variable or a field of `a` can be assigned, not a component: build the vector or matrix and assign it whole",
+                    );
+                };
+                let fname = name.to_string();
+                if !fname.starts_with("d_") || op_text != "+=" {
+                    return err(
+                        whole,
+                        format!(
+                            "a pair interaction accumulates the rate of a per-contact field: write `{}.d_{}[{}] += ...`",
+                            self.names.a.as_deref().unwrap_or("a"),
+                            fname.trim_start_matches("d_"),
+                            self.names.b.as_deref().unwrap_or("b")
+                        ),
+                    );
+                }
+                let (key, key_w) = self.contact_key(e)?;
+                self.usage.writes_a.insert(fname.clone());
+                self.usage
+                    .reach(Side::A, Reach::ContactAccumulate, &fname, name.span());
+                let k = name_type(&fname, name.span());
+                wgsl.push_str(&format!(
+                    "{}contact_add_{fname}(acc, {key_w}, {w});\n",
+                    self.pad()
+                ));
+                Ok(
+                    quote_spanned!(name.span()=> ::sph::ContactAccumulates::<#k, T>::add(#ACC, #key, #r);),
+                )
+            }
             other => err(
                 other,
                 "only a local variable or a field of `a` can be assigned",
             ),
         }
+    }
+
+    /// `a.xi[b]` in a pair term: the per-contact field `xi` of `a` for its contact with
+    /// `b` (its name), or None for any other indexing.
+    fn contact_field(&self, e: &syn::ExprIndex) -> R<Option<syn::Ident>> {
+        let (Expr::Field(f), Expr::Path(index)) = (&*e.expr, &*e.index) else {
+            return Ok(None);
+        };
+        let Some(index) = index.path.get_ident() else {
+            return Ok(None);
+        };
+        if Some(index.to_string().as_str()) != self.names.b.as_deref() {
+            return Ok(None);
+        }
+        let (owner, field) = self.field_parts(f)?;
+        if self.ctx != Context::Pair || Some(owner.as_str()) != self.names.a.as_deref() {
+            return err(
+                e,
+                format!(
+                    "a per-contact field is read as `{}.name[{index}]`, in a pair interaction: the particle's value for its contact with the neighbour",
+                    self.names.a.as_deref().unwrap_or("a")
+                ),
+            );
+        }
+        Ok(Some(field))
+    }
+
+    /// The key of `b` in `a`'s contact slots: its `id` + 1 (0 marks a free slot).
+    fn contact_key(&mut self, e: &syn::ExprIndex) -> R<(TokenStream, String)> {
+        let b = syn::Ident::new(self.names.b.as_deref().unwrap_or("b"), e.index.span());
+        let id = syn::Ident::new("id", e.index.span());
+        let read: syn::ExprField = syn::parse_quote!(#b.#id);
+        let (r, w) = self.field_read(&read)?;
+        Ok((
+            quote_spanned!(e.index.span()=> ::sph::dsl::add(#r, ::sph::dsl::lit::<T>(1.0))),
+            format!("({w} + 1.0)"),
+        ))
     }
 
     fn field_parts(&self, f: &syn::ExprField) -> R<(String, syn::Ident)> {
@@ -573,6 +646,24 @@ impl Translator {
     /// with integer literals: a formula sees one particle `a` and one neighbour `b`, so
     /// nothing else is indexed.
     fn index(&mut self, e: &syn::ExprIndex) -> R<(TokenStream, String)> {
+        if let Some(name) = self.contact_field(e)? {
+            if name.to_string().starts_with("d_") {
+                return err(
+                    &name,
+                    "a per-contact rate is being accumulated while pairs are summed, so it cannot be read in a pair interaction",
+                );
+            }
+            let (key, key_w) = self.contact_key(e)?;
+            let fname = name.to_string();
+            self.usage.reads_a.insert(fname.clone());
+            self.usage
+                .reach(Side::A, Reach::Contact, &fname, name.span());
+            let k = name_type(&fname, name.span());
+            return Ok((
+                quote_spanned!(name.span()=> ::sph::ContactState::<#k, T>::contact(#A, #I, #key)),
+                format!("A_contact_{fname}(i, {key_w})"),
+            ));
+        }
         let literal = |x: &Expr| -> R<usize> {
             match x {
                 Expr::Lit(syn::ExprLit { lit: Lit::Int(i), .. }) => {

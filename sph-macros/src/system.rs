@@ -35,10 +35,23 @@ struct Field {
     default: Option<syn::Expr>,
     /// `#[aux(or_zero)]`: zero (or what the user gave) where no pass writes it.
     or_zero: bool,
+    /// The per-contact field this one is a slot of (`#[contact(slots = S)]`).
+    group: Option<String>,
+}
+
+/// A per-contact field `#[contact(slots = S)] xi`: S values `xi_s` (integrated, so every
+/// integrator advances them), S keys `xi_key_s` (the contact's neighbour id + 1, 0 for a
+/// free slot) and the S rates `d_xi_s`.
+struct ContactGroup {
+    name: Ident,
+    kind: Kind,
+    values: Vec<Ident>,
+    keys: Vec<Ident>,
+    rates: Vec<Ident>,
 }
 
 const ROLES: &str =
-    "#[position], #[velocity], #[advection], #[reference], #[state], #[aux], #[constant] or #[param]";
+    "#[position], #[velocity], #[advection], #[reference], #[state], #[aux], #[constant], #[param] or #[contact(slots = S)]";
 
 pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
     if !item.generics.params.is_empty() {
@@ -63,14 +76,38 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         return include_group(&item, &named.named, at);
     }
     let mut fields = Vec::new();
+    let mut contact_fields: Vec<(Ident, Kind, usize)> = Vec::new();
     for f in &named.named {
         let name = f.ident.clone().unwrap();
         let mut role = None;
         let mut docs = Vec::new();
         let mut default = None;
         let mut or_zero = false;
+        let mut slots = None;
         for a in &f.attrs {
             let r = match a.path().get_ident().map(|i| i.to_string()).as_deref() {
+                Some("contact") => {
+                    let syntax = "a per-contact field is `#[contact(slots = S)]`, S the most contacts a particle keeps (1 to 32)";
+                    let syn::Meta::List(_) = &a.meta else {
+                        return Err(syn::Error::new(a.span(), syntax));
+                    };
+                    a.parse_nested_meta(|m| {
+                        if m.path.is_ident("slots") {
+                            let n: syn::LitInt = m.value()?.parse()?;
+                            match n.base10_parse::<usize>()? {
+                                s @ 1..=32 => slots = Some(s),
+                                _ => return Err(syn::Error::new(n.span(), syntax)),
+                            }
+                            Ok(())
+                        } else {
+                            Err(m.error(syntax))
+                        }
+                    })?;
+                    if slots.is_none() {
+                        return Err(syn::Error::new(a.span(), syntax));
+                    }
+                    Role::State
+                }
                 Some("position") => Role::Position,
                 Some("velocity") => Role::Velocity,
                 Some("advection") => Role::Advection,
@@ -153,6 +190,37 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 "a parameter is a `Real` or a `Vector`",
             ));
         }
+        if let Some(n) = slots {
+            // The slots as fields of their own: storage, gather, the GPU's layout and the
+            // integrators need nothing new.
+            let group = Some(name.to_string());
+            for s in 0..n {
+                fields.push(Field {
+                    name: format_ident!("{}_{}", name, s, span = name.span()),
+                    kind,
+                    role: Role::State,
+                    vis: f.vis.clone(),
+                    docs: docs.clone(),
+                    default: None,
+                    or_zero: false,
+                    group: group.clone(),
+                });
+            }
+            for s in 0..n {
+                fields.push(Field {
+                    name: format_ident!("{}_key_{}", name, s, span = name.span()),
+                    kind: Kind::Real,
+                    role: Role::Aux,
+                    vis: f.vis.clone(),
+                    docs: vec![],
+                    default: None,
+                    or_zero: true,
+                    group: group.clone(),
+                });
+            }
+            contact_fields.push((name, kind, n));
+            continue;
+        }
         fields.push(Field {
             name,
             kind,
@@ -161,6 +229,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             docs,
             default,
             or_zero,
+            group: None,
         });
     }
     let positions: Vec<_> = fields.iter().filter(|f| f.role == Role::Position).collect();
@@ -217,6 +286,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
                 docs: vec![],
                 default: None,
                 or_zero: false,
+                group: f.group.as_ref().map(|g| format!("d_{g}")),
             });
         }
     }
@@ -238,9 +308,26 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
 
     let per_particle: Vec<&Field> = fields.iter().filter(|f| f.role != Role::Param).collect();
     let params: Vec<&Field> = fields.iter().filter(|f| f.role == Role::Param).collect();
+    // A per-contact field's rates are summed per contact, its keys written at the store:
+    // the code below for `contacts`, not this.
     let accumulated: Vec<&Field> = fields
         .iter()
         .filter(|f| matches!(f.role, Role::Aux | Role::Advection | Role::Derivative))
+        .filter(|f| f.group.is_none())
+        .collect();
+    let contacts: Vec<ContactGroup> = contact_fields
+        .iter()
+        .map(|(n, kind, slots)| ContactGroup {
+            name: n.clone(),
+            kind: *kind,
+            values: (0..*slots).map(|s| format_ident!("{}_{}", n, s)).collect(),
+            keys: (0..*slots)
+                .map(|s| format_ident!("{}_key_{}", n, s))
+                .collect(),
+            rates: (0..*slots)
+                .map(|s| format_ident!("d_{}_{}", n, s))
+                .collect(),
+        })
         .collect();
     let integrated: Vec<&Field> = fields
         .iter()
@@ -294,7 +381,8 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             Kind::Matrix => quote!(Matrix),
         };
         let or_zero = f.or_zero;
-        quote! { ::sph::FieldInfo { name: #n, role: ::sph::Role::#role, kind: ::sph::FieldKind::#kind, or_zero: #or_zero }, }
+        let group = f.group.clone().unwrap_or_default();
+        quote! { ::sph::FieldInfo { name: #n, role: ::sph::Role::#role, kind: ::sph::FieldKind::#kind, or_zero: #or_zero, group: #group }, }
     });
     let index_of = |n: &Ident| fields.iter().position(|f| &f.name == n).unwrap();
 
@@ -353,6 +441,15 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             }
         }
     });
+    let contact = contact_code(&contacts, &ptrs, &acc, |n| index_of(n) as u32);
+    let (contact_acc_fields, contact_acc_zero, contact_acc_add) =
+        (&contact.acc_fields, &contact.acc_zero, &contact.acc_add);
+    let (contact_batch_fields, contact_acc_store, contact_acc_merge, contact_impls) = (
+        &contact.batch_fields,
+        &contact.acc_store,
+        &contact.acc_merge,
+        &contact.impls,
+    );
     // A batch of neighbours' fields, copied from the storage (`ParticleSystem::Stage`).
     let stage = format_ident!("{}Stage", name);
     let stage_fields = per_particle.iter().map(|f| {
@@ -588,6 +685,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         #[allow(non_snake_case)]
         pub struct #acc<T: ::sph::Real, const D: usize> {
             #(#acc_fields)*
+            #contact_acc_fields
             #[doc(hidden)]
             pub __dim: ::core::marker::PhantomData<[T; D]>,
         }
@@ -597,6 +695,7 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         #[allow(non_snake_case)]
         pub struct #batch<T: ::sph::Real, const D: usize> {
             #(#batch_fields)*
+            #contact_batch_fields
             pub __dim: ::core::marker::PhantomData<[T; D]>,
         }
 
@@ -632,19 +731,22 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
             unsafe fn reference(p: &Self::Ptrs, i: usize) -> ::sph::Vector<T, D> { #reference_fn }
             #[inline(always)]
             fn acc_zero() -> Self::Acc {
-                #acc { #(#acc_zero)* __dim: ::core::marker::PhantomData }
+                #acc { #(#acc_zero)* #contact_acc_zero __dim: ::core::marker::PhantomData }
             }
             #[inline(always)]
             unsafe fn acc_add(p: &Self::Ptrs, i: usize, acc: &Self::Acc, mask: ::sph::FieldMask) {
                 #(#acc_add)*
+                #contact_acc_add
             }
             #[inline(always)]
             unsafe fn acc_store(batch: *mut Self::AccBatch, k: usize, c: &Self::Acc, mask: ::sph::FieldMask) {
                 #(#acc_store)*
+                #contact_acc_store
             }
             #[inline(always)]
             unsafe fn acc_merge(acc: &mut Self::Acc, batch: *const Self::AccBatch, m: usize, mask: ::sph::FieldMask) {
                 #(#acc_merge)*
+                #contact_acc_merge
             }
             #[inline(always)]
             unsafe fn stage(p: &Self::Ptrs, stage: *mut Self::Stage, js: *const u32, m: usize, mask: ::sph::FieldMask) {
@@ -679,7 +781,147 @@ pub fn expand(item: ItemStruct) -> syn::Result<TokenStream> {
         #has_reference
         #pair_velocity
         #(#named_fields)*
+        #contact_impls
     })
+}
+
+/// The code of the per-contact fields: the accumulator's entries (a key and a sum per
+/// contact, in the pairs' order), and how they are stored.
+#[derive(Default)]
+struct ContactCode {
+    acc_fields: TokenStream,
+    acc_zero: TokenStream,
+    acc_add: TokenStream,
+    batch_fields: TokenStream,
+    acc_store: TokenStream,
+    acc_merge: TokenStream,
+    impls: TokenStream,
+}
+
+fn contact_code(
+    contacts: &[ContactGroup],
+    ptrs: &Ident,
+    acc: &Ident,
+    bit_of: impl Fn(&Ident) -> u32,
+) -> ContactCode {
+    let mut c = ContactCode::default();
+    let ty = |k: Kind| crate::formula::rust_type(k, proc_macro2::Span::call_site());
+    for g in contacts {
+        let t = ty(g.kind);
+        let n = g.values.len();
+        let rate = format_ident!("d_{}", g.name);
+        let rate_key = format_ident!("d_{}_key", g.name);
+        let bit = bit_of(&g.rates[0]);
+        let (values, keys, rates) = (&g.values, &g.keys, &g.rates);
+        let key_of = crate::formula::name_type(&g.name.to_string(), proc_macro2::Span::call_site());
+        let rate_name =
+            crate::formula::name_type(&rate.to_string(), proc_macro2::Span::call_site());
+        c.acc_fields.extend(quote! {
+            pub #rate: [#t; #n],
+            pub #rate_key: [T; #n],
+        });
+        c.acc_zero.extend(quote! {
+            #rate: [::sph::dsl::Zero::zero(); #n],
+            #rate_key: [::sph::dsl::Zero::zero(); #n],
+        });
+        c.batch_fields.extend(quote! {
+            pub #rate: [#t; ::sph::PAIR_BATCH],
+            pub #rate_key: [T; ::sph::PAIR_BATCH],
+        });
+        // One pair names one contact: its entry is the first.
+        c.acc_store.extend(quote! {
+            if mask & (1 << #bit) != 0 {
+                ::core::ptr::addr_of_mut!((*batch).#rate).cast::<#t>().add(k).write(c.#rate[0]);
+                ::core::ptr::addr_of_mut!((*batch).#rate_key).cast::<T>().add(k).write(c.#rate_key[0]);
+            }
+        });
+        c.acc_merge.extend(quote! {
+            if mask & (1 << #bit) != 0 {
+                let v = ::core::ptr::addr_of!((*batch).#rate).cast::<#t>();
+                let key = ::core::ptr::addr_of!((*batch).#rate_key).cast::<T>();
+                for k in 0..m {
+                    if *key.add(k) != <T as ::sph::dsl::Zero>::zero() {
+                        ::sph::ContactAccumulates::<#rate_name, T>::add(acc, *key.add(k), *v.add(k));
+                    }
+                }
+            }
+        });
+        // A contact keeps its slot; slots no pair named are released; each new contact
+        // takes the first free slot, from zero. In the entries' order: deterministic.
+        c.acc_add.extend(quote! {
+            if mask & (1 << #bit) != 0 {
+                let zero = <T as ::sph::dsl::Zero>::zero();
+                let keys: [*mut T; #n] = [#(p.#keys),*];
+                let values: [*mut #t; #n] = [#(p.#values),*];
+                let rates: [*mut #t; #n] = [#(p.#rates),*];
+                let mut seen = [false; #n];
+                let mut fresh = [0usize; #n];
+                let mut new = 0;
+                for e in 0..#n {
+                    let key = acc.#rate_key[e];
+                    if key == zero {
+                        break;
+                    }
+                    match (0..#n).find(|&s| *keys[s].add(i) == key) {
+                        Some(s) => {
+                            seen[s] = true;
+                            *rates[s].add(i) += acc.#rate[e];
+                        }
+                        None => {
+                            fresh[new] = e;
+                            new += 1;
+                        }
+                    }
+                }
+                for s in 0..#n {
+                    if !seen[s] {
+                        *keys[s].add(i) = zero;
+                    }
+                }
+                let mut s = 0;
+                for &e in &fresh[..new] {
+                    while seen[s] {
+                        s += 1;
+                    }
+                    seen[s] = true;
+                    *keys[s].add(i) = acc.#rate_key[e];
+                    *values[s].add(i) = ::sph::dsl::Zero::zero();
+                    *rates[s].add(i) += acc.#rate[e];
+                }
+            }
+        });
+        c.impls.extend(quote! {
+            impl<T: ::sph::Real, const D: usize> ::sph::ContactState<#key_of, T> for #ptrs<T, D> {
+                type Value = #t;
+                #[inline(always)]
+                unsafe fn contact(&self, i: usize, key: T) -> #t {
+                    #( if *self.#keys.add(i) == key { return *self.#values.add(i); } )*
+                    ::sph::dsl::Zero::zero()
+                }
+            }
+            impl<T: ::sph::Real, const D: usize> ::sph::ContactAccumulates<#rate_name, T> for #acc<T, D> {
+                type Value = #t;
+                /// Into the contact's entry, or the first free one; a contact beyond the
+                /// slots keeps no history (its spring restarts from zero each pass).
+                #[inline(always)]
+                fn add(&mut self, key: T, value: #t) {
+                    let zero = <T as ::sph::dsl::Zero>::zero();
+                    for e in 0..#n {
+                        if self.#rate_key[e] == key {
+                            self.#rate[e] += value;
+                            return;
+                        }
+                        if self.#rate_key[e] == zero {
+                            self.#rate_key[e] = key;
+                            self.#rate[e] = value;
+                            return;
+                        }
+                    }
+                }
+            }
+        });
+    }
+    c
 }
 
 /// The system with field `at` (`#[include] name: Group`) replaced by the group's fields:

@@ -201,6 +201,15 @@ fn field_bounds(
                     }
                 }
                 Reach::PairVelocity => quote! { #own: ::sph::dsl::PairVelocity<T, D>, },
+                Reach::Contact => quote! {
+                    #own: ::sph::ContactState<#key, T, Value = <#given as ::sph::ContactState<#key, T>>::Value>,
+                },
+                Reach::ContactAccumulate => {
+                    let (own, given) = (sums(&sys), sums(&src));
+                    quote! {
+                        #own: ::sph::ContactAccumulates<#key, T, Value = <#given as ::sph::ContactAccumulates<#key, T>>::Value>,
+                    }
+                }
             };
             // Every token at the field's: a bound that fails is reported there.
             respan(bound, span)

@@ -47,3 +47,32 @@ pub trait Accumulates<N> {
     type Value;
     fn slot(&mut self) -> &mut Self::Value;
 }
+
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` keeps no per-contact field `{N}` (the name one character at a time), which the pair term reads as `a.name[b]`",
+    label = "read here",
+    note = "declare the field `#[contact(slots = S)]` in the system"
+)]
+/// A per-contact field (`#[contact(slots = S)]`), read in a pair term as `a.xi[b]`: the
+/// value particle `i` keeps for the contact whose key (the neighbour's `id` + 1) is
+/// `key`, or zero where it keeps none (a new contact starts from zero).
+pub trait ContactState<N, T> {
+    type Value;
+    /// # Safety
+    /// `i` is a particle of the view's system.
+    unsafe fn contact(&self, i: usize, key: T) -> Self::Value;
+}
+
+#[diagnostic::on_unimplemented(
+    message = "`{Self}` accumulates no per-contact rate `{N}` (the name one character at a time), which the pair term adds to as `a.d_name[b]`",
+    label = "accumulated here",
+    note = "the rates `d_xi` are those of a `#[contact(slots = S)] xi` field"
+)]
+/// The rate of a per-contact field, accumulated in a pair term as `a.d_xi[b] += ...`:
+/// summed per contact key. Storing the sums (`ParticleSystem::acc_add`) keeps each
+/// contact in its slot, releases the slots of contacts no pair named and gives each new
+/// contact a free slot, from zero.
+pub trait ContactAccumulates<N, T> {
+    type Value;
+    fn add(&mut self, key: T, value: Self::Value);
+}

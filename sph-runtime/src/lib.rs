@@ -27,7 +27,7 @@ pub mod vtk;
 pub mod wgsl;
 
 pub use error::{input, Error, Result};
-pub use field_names::{Accumulates, Ch, Field, FieldPlace};
+pub use field_names::{Accumulates, Ch, ContactAccumulates, ContactState, Field, FieldPlace};
 pub use kernel::{Kernel, KernelVisitor, Mixed};
 pub use scene::{Handle, Scene};
 pub use sph_macros::{field_group, function, law, pair, step_limit, system, update};

@@ -45,6 +45,10 @@ pub struct FieldInfo {
     /// wall's velocity, zero unless a no-slip pass sets it; a solid's last acceleration.
     /// Any other auxiliary field must be written by an earlier pass before a pass reads it.
     pub or_zero: bool,
+    /// The per-contact field this field is a slot of (`#[contact(slots = S)] xi` gives the
+    /// values `xi_0..`, their keys `xi_key_0..`, both of group `xi`, and the rates
+    /// `d_xi_0..` of group `d_xi`); empty for any other field. Terms name the group.
+    pub group: &'static str,
 }
 
 impl FieldInfo {

@@ -82,7 +82,12 @@ pub fn write_vtu<T: Real, const D: usize>(
         s.push_str("\n</DataArray>\n");
     }
     for (i, f) in sys.fields().iter().enumerate() {
-        if !f.per_particle() || !sys.is_allocated(i) || f.role == crate::Role::Position {
+        // A per-contact field's slots are bookkeeping, not a point field.
+        if !f.per_particle()
+            || !sys.is_allocated(i)
+            || f.role == crate::Role::Position
+            || !f.group.is_empty()
+        {
             continue;
         }
         let data = sys.field_data(i);

@@ -101,17 +101,146 @@ fn accessors(side: &str, buffer: &str, fields: &[FieldInfo], dim: usize, writabl
         .collect()
 }
 
-fn acc_struct(fields: &[FieldInfo]) -> String {
-    let members: Vec<String> = fields
+/// The accumulator of a pair module, with the entries of the per-contact fields its
+/// terms name (`used`).
+fn acc_struct(fields: &[FieldInfo], used: &[&str]) -> String {
+    let mut members: Vec<String> = fields
         .iter()
         .filter(|f| matches!(f.role, Role::Aux | Role::Advection | Role::Derivative))
+        .filter(|f| f.group.is_empty())
         .map(|f| format!("{}: {}", f.name, wgsl_type(f.kind)))
         .collect();
+    // A per-contact rate: a key and a sum per contact the particle meets.
+    for g in contact_groups(fields)
+        .iter()
+        .filter(|g| used.contains(&g.name))
+    {
+        let (ty, n) = (wgsl_type(g.kind), g.slots);
+        members.push(format!(
+            "d_{0}: array<{ty}, {n}>, d_{0}_key: array<Real, {n}>",
+            g.name
+        ));
+    }
     if members.is_empty() {
         "struct AccA { unused: Real }\n".into()
     } else {
         format!("struct AccA {{ {} }}\n", members.join(", "))
     }
+}
+
+/// A per-contact field of a system (`#[contact(slots = S)]`): its slots' values, keys and
+/// rates are fields `first..first + slots` of the system (the macro declares them so).
+struct ContactGroup {
+    name: &'static str,
+    kind: FieldKind,
+    slots: usize,
+    values: usize,
+    keys: usize,
+    rates: usize,
+}
+
+fn contact_groups(fields: &[FieldInfo]) -> Vec<ContactGroup> {
+    let mut out: Vec<ContactGroup> = Vec::new();
+    for (i, f) in fields.iter().enumerate() {
+        if f.group.is_empty() || f.role != Role::State || out.iter().any(|g| g.name == f.group) {
+            continue;
+        }
+        let first = |group: &str, role: Role| {
+            fields
+                .iter()
+                .position(|x| x.group == group && x.role == role)
+                .expect("the system macro declares a per-contact field's keys and rates")
+        };
+        let rates = format!("d_{}", f.group);
+        out.push(ContactGroup {
+            name: f.group,
+            kind: f.kind,
+            slots: fields
+                .iter()
+                .filter(|x| x.group == f.group && x.role == Role::State)
+                .count(),
+            values: i,
+            keys: first(f.group, Role::Aux),
+            rates: first(&rates, Role::Derivative),
+        });
+    }
+    out
+}
+
+/// A slot's accessors `A_<name>_at(i, s)` and `A_set_<name>_at(i, s, v)`, slot `s` being
+/// field `first + s`.
+fn slot_accessor(name: &str, first: usize, kind: FieldKind, dim: usize) -> String {
+    let c = kind.components(dim);
+    let ty = wgsl_type(kind);
+    let base = format!("A_meta[{}u + s] + {c}u * i", first + 1);
+    let parts: Vec<String> = (0..c).map(|k| format!("A_data[o + {k}u]")).collect();
+    let mut body = String::new();
+    for k in 0..c {
+        let comp = match kind {
+            FieldKind::Scalar => "v".to_string(),
+            FieldKind::Vector => format!("v[{k}]"),
+            FieldKind::Matrix => format!("v[{}][{}]", k / dim, k % dim),
+        };
+        let _ = write!(body, " A_data[o + {k}u] = {comp};");
+    }
+    format!(
+        "fn A_{name}_at(i: u32, s: u32) -> {ty} {{ let o = {base}; return {ty}({}); }}\n\
+         fn A_set_{name}_at(i: u32, s: u32, v: {ty}) {{ let o = {base};{body} }}\n",
+        parts.join(", ")
+    )
+}
+
+/// The WGSL of a system's per-contact fields in a pair module: the read `A_contact_xi(i,
+/// key)`, the accumulation `contact_add_d_xi(acc, key, v)` (into the contact's entry or
+/// the first free one) and the store `contact_store_d_xi(i, acc)`, which keeps each
+/// contact in its slot, releases the slots no pair named and gives each new contact the
+/// first free slot, from zero: the CPU's rules (`#[sph::system]`).
+fn contact_functions(fields: &[FieldInfo], dim: usize, used: &[&str]) -> String {
+    let mut s = String::new();
+    for g in contact_groups(fields)
+        .iter()
+        .filter(|g| used.contains(&g.name))
+    {
+        let (x, n, ty) = (g.name, g.slots, wgsl_type(g.kind));
+        s.push_str(&slot_accessor(x, g.values, g.kind, dim));
+        s.push_str(&slot_accessor(
+            &format!("{x}_key"),
+            g.keys,
+            FieldKind::Scalar,
+            dim,
+        ));
+        s.push_str(&slot_accessor(&format!("d_{x}"), g.rates, g.kind, dim));
+        let _ = write!(
+            s,
+            "fn A_contact_{x}(i: u32, key: Real) -> {ty} {{\n\
+             \x20   for (var s = 0u; s < {n}u; s++) {{ if (A_{x}_key_at(i, s) == key) {{ return A_{x}_at(i, s); }} }}\n\
+             \x20   return {ty}();\n}}\n\
+             fn contact_add_d_{x}(acc: ptr<function, AccA>, key: Real, v: {ty}) {{\n\
+             \x20   for (var e = 0u; e < {n}u; e++) {{\n\
+             \x20       if ((*acc).d_{x}_key[e] == key) {{ (*acc).d_{x}[e] += v; return; }}\n\
+             \x20       if ((*acc).d_{x}_key[e] == 0.0) {{ (*acc).d_{x}_key[e] = key; (*acc).d_{x}[e] = v; return; }}\n\
+             \x20   }}\n}}\n\
+             fn contact_store_d_{x}(i: u32, acc: AccA) {{\n\
+             \x20   var seen: array<bool, {n}>;\n    var fresh: array<u32, {n}>;\n    var nf = 0u;\n\
+             \x20   for (var e = 0u; e < {n}u; e++) {{\n\
+             \x20       let key = acc.d_{x}_key[e];\n        if (key == 0.0) {{ break; }}\n\
+             \x20       var found = false;\n\
+             \x20       for (var s = 0u; s < {n}u; s++) {{\n\
+             \x20           if (A_{x}_key_at(i, s) == key) {{ seen[s] = true; A_set_d_{x}_at(i, s, A_d_{x}_at(i, s) + acc.d_{x}[e]); found = true; break; }}\n\
+             \x20       }}\n\
+             \x20       if (!found) {{ fresh[nf] = e; nf++; }}\n\
+             \x20   }}\n\
+             \x20   for (var s = 0u; s < {n}u; s++) {{ if (!seen[s]) {{ A_set_{x}_key_at(i, s, 0.0); }} }}\n\
+             \x20   var t = 0u;\n\
+             \x20   for (var f = 0u; f < nf; f++) {{\n\
+             \x20       while (seen[t]) {{ t++; }}\n\
+             \x20       let e = fresh[f];\n        seen[t] = true;\n\
+             \x20       A_set_{x}_key_at(i, t, acc.d_{x}_key[e]);\n        A_set_{x}_at(i, t, {ty}());\n\
+             \x20       A_set_d_{x}_at(i, t, A_d_{x}_at(i, t) + acc.d_{x}[e]);\n\
+             \x20   }}\n}}\n"
+        );
+    }
+    s
 }
 
 fn reference_name(fields: &[FieldInfo]) -> &'static str {
@@ -210,7 +339,20 @@ pub fn pair_module<K: Kernel>(
         );
         s.push_str(&accessors("B", "B", b, dim, false));
     }
-    s.push_str(&acc_struct(a));
+    // Only the per-contact fields the terms read or accumulate: a pass without them pays
+    // for none.
+    let groups = contact_groups(a);
+    let used: Vec<&str> = groups
+        .iter()
+        .map(|g| g.name)
+        .filter(|g| {
+            terms.iter().any(|t| {
+                t.contains(&format!("A_contact_{g}(")) || t.contains(&format!("contact_add_d_{g}("))
+            })
+        })
+        .collect();
+    s.push_str(&acc_struct(a, &used));
+    s.push_str(&contact_functions(a, dim, &used));
     let mut kf = Vec::new();
     K::wgsl(&mut kf);
     push_once(&mut s, kf.iter().chain(functions));
@@ -226,9 +368,13 @@ pub fn pair_module<K: Kernel>(
     let mut written: Vec<&str> = writes.to_vec();
     written.sort();
     written.dedup();
+    // A per-contact rate is written by its own store; any other sum is added.
     let stores: String = written
         .iter()
-        .map(|w| format!("    A_set_{w}(i, A_{w}(i) + acc.{w});\n"))
+        .map(|w| match a.iter().any(|f| f.group == *w) {
+            true => format!("    contact_store_{w}(i, acc);\n"),
+            false => format!("    A_set_{w}(i, A_{w}(i) + acc.{w});\n"),
+        })
         .collect();
     if initial {
         // The initial configuration: reference positions, neighbours from a fixed list

@@ -1,11 +1,13 @@
 //! A column of grains (discrete elements, 3D) released on a floor, collapsing into a heap.
 //! Writes the VTK series (`grains.pvd`, `walls.pvd`), `energy.csv`, `heap_surface.csv`
 //! (the final heap's height against the distance from its axis) and `summary.json` with
-//! the heap's `angle_of_repose_degrees`.
+//! the heap's `angle_of_repose_degrees` and the grains' `mean_grain_speed` and
+//! `largest_grain_speed` at the end (how fast the heap still creeps).
 
 use super::Summary;
 use crate::cli::Precision;
 use crate::methods::kernels::WendlandC2;
+use crate::scenes::granular::grain_speeds;
 use crate::scenes::granular_cases::{
     angle_of_repose, heap_surface, run_example, ColumnSetup, DemArgs,
 };
@@ -58,6 +60,11 @@ fn run_with<T: Real>(cli: &Cli) -> Result<Summary> {
         if let Err(e) = written {
             eprintln!("warning: heap_surface.csv not written: {e}");
         }
-        vec![("angle_of_repose_degrees", angle_of_repose(c.grains()))]
+        let (mean, largest) = grain_speeds(c.grains());
+        vec![
+            ("angle_of_repose_degrees", angle_of_repose(c.grains())),
+            ("mean_grain_speed", mean),
+            ("largest_grain_speed", largest),
+        ]
     })
 }

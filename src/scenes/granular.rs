@@ -5,7 +5,7 @@
 use crate::methods::dem::*;
 pub use crate::methods::dem::{
     add_dem_terms, add_grains, grain_mass, set_friction_rate, smoothing_length_for, step_size,
-    ContactKind, ContactLaw, DemTerms, GrainMaterial,
+    ContactKind, ContactLaw, DemTerms, FrictionModel, GrainMaterial,
 };
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::{input, Handle, Kernel, Real, Result, Scene, Vector};
@@ -37,9 +37,9 @@ pub fn add_walls<T: Real, const D: usize, K: Kernel>(
             2.0 * ((reach * reach - largest_grain.powi(2)).max(0.0) / (D - 1).max(1) as f64).sqrt()
         ));
     }
-    let (mut x, mut normal, mut t1, mut t2) = (vec![], vec![], vec![], vec![]);
+    let (mut x, mut normal, mut t1, mut t2, mut id) = (vec![], vec![], vec![], vec![], vec![]);
     let unit = |k: usize| Vector::<T, D>::from_fn(|i, _| if i == k { T::one() } else { T::zero() });
-    for &(axis, upper) in faces {
+    for (face, &(axis, upper)) in faces.iter().enumerate() {
         if axis >= D {
             return input(format!("a wall face on axis {axis} in {D} dimensions"));
         }
@@ -63,6 +63,7 @@ pub fn add_walls<T: Real, const D: usize, K: Kernel>(
             normal.push(unit(axis) * sign);
             t1.push(others.first().map_or(Vector::zeros(), |&k| unit(k)));
             t2.push(others.get(1).map_or(Vector::zeros(), |&k| unit(k)));
+            id.push(T::of(face as f64));
         }
     }
     let mut w = DemWall::<T, D>::new(x);
@@ -70,6 +71,7 @@ pub fn add_walls<T: Real, const D: usize, K: Kernel>(
     w.t1 = t1;
     w.t2 = t2;
     w.half = T::of(half);
+    w.id = id;
     Ok(scene.add(name, w))
 }
 
@@ -86,6 +88,13 @@ pub fn kinetic_energy<T: Real, const D: usize>(g: &DemParticles<T, D>) -> f64 {
                 + 0.25 * g.inertia[i].f64() * spin(i)
         })
         .sum()
+}
+
+/// The grains' mean and largest speed (m/s): how fast a settled heap still creeps.
+pub fn grain_speeds<T: Real, const D: usize>(g: &DemParticles<T, D>) -> (f64, f64) {
+    let speeds: Vec<f64> = g.v.iter().map(|v| v.map(|c| c.f64()).norm()).collect();
+    let mean = speeds.iter().sum::<f64>() / speeds.len().max(1) as f64;
+    (mean, speeds.iter().copied().fold(0.0, f64::max))
 }
 
 /// Potential energy in the grains' body force, - sum m g . x.

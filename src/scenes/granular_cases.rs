@@ -118,6 +118,7 @@ impl Default for RockTankSetup {
                 law: ContactLaw::Linear { stiffness: 5e6 },
                 restitution: 0.5,
                 friction: 0.5,
+                contact_history: false,
                 rolling: 0.2,
                 damping: 0.0,
             },
@@ -201,6 +202,7 @@ impl Default for ColumnSetup {
                 law: ContactLaw::Linear { stiffness: 2e4 },
                 restitution: 0.5,
                 friction: 0.5,
+                contact_history: false,
                 rolling: 0.2,
                 damping: 0.0,
             },
@@ -366,6 +368,11 @@ pub struct DemArgs {
     /// Coulomb friction coefficient (0: no friction, no rotation).
     #[arg(long, default_value_t = 0.5)]
     pub friction: f64,
+    /// Friction below the Coulomb bound: spring (Cundall & Strack's tangential spring,
+    /// kept per contact: a grain at rest stays) or regularised (a viscous slip force, no
+    /// contact history: a loaded grain creeps).
+    #[arg(long, value_parser = crate::cli::named::<FrictionModel>(), default_value = "spring")]
+    pub friction_model: FrictionModel,
     /// Rolling resistance coefficient (0: none; needs friction).
     #[arg(long, default_value_t = 0.2)]
     pub rolling: f64,
@@ -394,6 +401,7 @@ impl DemArgs {
         }
         s.insert("restitution".into(), number(self.restitution));
         s.insert("friction".into(), number(self.friction));
+        s.insert("friction_model".into(), self.friction_model.name().into());
         s.insert("rolling".into(), number(self.rolling));
         s.insert("damping".into(), number(self.damping));
         s.insert("steps_per_contact".into(), number(self.steps_per_contact));
@@ -410,6 +418,7 @@ impl DemArgs {
             law: ContactLaw::new(self.contact, stiffness, self.young, self.poisson),
             restitution: self.restitution,
             friction: self.friction,
+            contact_history: self.friction_model == FrictionModel::Spring,
             rolling: self.rolling,
             damping: self.damping,
             ..case
@@ -526,6 +535,7 @@ impl Default for ImpactSetup {
                 law: ContactLaw::Linear { stiffness: 4e7 },
                 restitution: 0.5,
                 friction: 0.0,
+                contact_history: false,
                 rolling: 0.0,
                 damping: 0.0,
             },

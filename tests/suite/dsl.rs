@@ -165,8 +165,9 @@ fn generated_wgsl_validates_in_3d_and_names_only_the_scene_terms() {
 }
 
 /// Granular scenes: every pass's WGSL validates (2D and 3D, both contact laws, with and
-/// without friction and rolling), a frictionless scene names no friction term in its WGSL
-/// and stores no spin, and a scene with friction stores one.
+/// without friction, contact history and rolling), a frictionless scene names no friction
+/// term in its WGSL and stores no spin, a scene with friction stores one, and only a scene
+/// with contact history stores (and composes) the tangential springs.
 #[test]
 fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
     use sph::scenes::granular::{ContactLaw, GrainMaterial};
@@ -179,12 +180,19 @@ fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
             poisson: 0.3,
         },
     ] {
-        for (friction, rolling) in [(0.0, 0.0), (0.5, 0.0), (0.5, 0.2)] {
+        for (friction, contact_history, rolling) in [
+            (0.0, false, 0.0),
+            (0.5, false, 0.0),
+            (0.5, false, 0.2),
+            (0.5, true, 0.0),
+            (0.5, true, 0.2),
+        ] {
             let material = GrainMaterial {
                 density: 2500.0,
                 law,
                 restitution: 0.5,
                 friction,
+                contact_history,
                 rolling,
                 damping: 1.0,
             };
@@ -225,12 +233,31 @@ fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
                     "friction in the WGSL is not what the scene names"
                 );
                 assert_eq!(all.contains("rolling_resistance("), rolling > 0.0);
+                assert_eq!(all.contains("spring_friction("), contact_history);
+                assert_eq!(all.contains("contact_store_d_spring("), contact_history);
+                assert_eq!(
+                    all.contains("contact_store_d_wall_spring("),
+                    contact_history
+                );
                 assert!(all.contains("velocity_damping("));
             }
             tank.scene.prepare().unwrap();
             let g = tank.scene.get(tank.grains);
             assert_eq!(g.spin.len(), if friction > 0.0 { g.x.len() } else { 0 });
             assert_eq!(g.d_spin.len(), g.spin.len());
+            // The tangential springs (values, keys, rates, every slot) only with contact
+            // history.
+            let springs = if contact_history { g.x.len() } else { 0 };
+            for (values, keys, rates) in [
+                (&g.spring_0, &g.spring_key_0, &g.d_spring_0),
+                (&g.spring_11, &g.spring_key_11, &g.d_spring_11),
+                (&g.wall_spring_2, &g.wall_spring_key_2, &g.d_wall_spring_2),
+            ] {
+                assert_eq!(
+                    (values.len(), keys.len(), rates.len()),
+                    (springs, springs, springs)
+                );
+            }
         }
     }
     assert!(count >= 20, "{count} modules validated");

@@ -19,6 +19,7 @@ fn material(law: ContactLaw, restitution: f64, friction: f64) -> GrainMaterial {
         law,
         restitution,
         friction,
+        contact_history: false,
         rolling: 0.0,
         damping: 0.0,
     }
@@ -560,4 +561,100 @@ fn cpu_and_gpu_agree_for_every_integrator() {
             "{integrator:?}: CPU ({xc}, {vc}) against GPU ({xg}, {vg})"
         );
     }
+}
+
+/// Three discs stacked as a pyramid on a floor tilted by 10 degrees (gravity turned),
+/// below the friction angle atan(0.5) = 26.6 degrees. A pyramid of discs rolls without
+/// slipping (the bases one way, the top the other), so the discs are made not to turn
+/// (1e9 times a disc's moment of inertia; at a million times, the torque friction puts
+/// on them turns them by 3 um/s of their rim within the second): then only friction
+/// holds them, at the floor and between them. Returns the fastest grain's mean speed over 0.3 to 1 s,
+/// after it settled, and where the grains end.
+fn pyramid_creep<T: Real>(backend: Backend, history: bool) -> (f64, Vec<Vector<f64, 2>>) {
+    let m = GrainMaterial {
+        contact_history: history,
+        ..material(ContactLaw::Linear { stiffness: 1e4 }, 0.5, 0.5)
+    };
+    let r = 0.005;
+    let tilt = 10f64.to_radians();
+    let g = [9.81 * tilt.sin(), -9.81 * tilt.cos()];
+    let at = |x: f64, y: f64| Vector::<T, 2>::new(T::of(x), T::of(y));
+    let x = vec![at(-r, r), at(r, r), at(0.0, r + 3f64.sqrt() * r)];
+    let mut scene = Scene::<T, 2, K>::new(smoothing_length_for::<K>(r)).unwrap();
+    let grains = add_grains(&mut scene, "pyramid", x, &[r; 3], &m, g).unwrap();
+    for i in scene.get_mut(grains).inertia.iter_mut() {
+        *i *= T::of(1e9);
+    }
+    let walls = add_walls(
+        &mut scene,
+        "floor",
+        [-0.1, 0.0],
+        [0.1, 0.1],
+        &[(1, false)],
+        2.0 * r,
+        r,
+    )
+    .unwrap();
+    add_dem_terms(&mut scene, grains, Some(walls), &DemTerms::of(&m, true));
+    let (mass, _) = grain_mass(m.density, r, 2);
+    let contact_time = m.contact_time(mass, r, 0.1);
+    set_friction_rate(&mut scene, grains, contact_time);
+    let step = step_size(contact_time, 30.0);
+    let mut settled = vec![];
+    let mut probe = Every::new(0.3, |s: &Scene<T, 2, K>, state: &RunState| {
+        if settled.is_empty() && state.t > 0.29 {
+            settled = s.get(grains).x.clone();
+        }
+        Ok(())
+    });
+    run_on(
+        backend,
+        &mut scene,
+        Integrator::VerletKdk,
+        step,
+        1.0,
+        &mut [&mut probe],
+    )
+    .unwrap();
+    let end = &scene.get(grains).x;
+    assert_eq!(settled.len(), 3, "no state at 0.3 s");
+    let creep = (0..3)
+        .map(|i| (end[i] - settled[i]).map(|v| v.f64()).norm() / 0.7)
+        .fold(0.0, f64::max);
+    eprintln!(
+        "{}: pyramid on a 10 degree slope, {} friction: creeps at {creep:.3e} m/s",
+        backend.name(),
+        if history { "spring" } else { "regularised" }
+    );
+    (creep, end.iter().map(|x| x.map(|c| c.f64())).collect())
+}
+
+/// The tangential spring holds the pyramid: it creeps at less than 1e-6 m/s, against the
+/// regularised force's 8 mm/s (g sin(theta) / eta_t is 3 mm/s for one contact), whose
+/// figure is checked too (above 1e-3 m/s) so that the case is one friction must hold.
+fn a_pyramid_on_a_slope_does_not_creep<T: Real>(backend: Backend) {
+    let (spring, _) = pyramid_creep::<T>(backend, true);
+    let (regularised, _) = pyramid_creep::<T>(backend, false);
+    assert!(spring < 1e-6, "creeps at {spring} m/s with the spring");
+    assert!(
+        regularised > 1e-3,
+        "the regularised force creeps at {regularised} m/s only"
+    );
+}
+on_both_backends!(a_pyramid_on_a_slope_does_not_creep);
+
+/// The springs on both backends in f32: the pyramid stands at the same place, within
+/// 1e-7 m (2e-5 of a radius; 3.3e-9 m measured, the two summing in different orders),
+/// where settling moves the grains by tenths of a millimetre: a spring that worked
+/// differently on one backend would show.
+#[test]
+fn the_pyramid_stands_alike_on_cpu_and_gpu() {
+    if !common::gpu_available() {
+        return;
+    }
+    let (_, cpu) = pyramid_creep::<f32>(Backend::Cpu, true);
+    let (_, gpu) = pyramid_creep::<f32>(Backend::Gpu, true);
+    let apart = (0..3).map(|i| (cpu[i] - gpu[i]).norm()).fold(0.0, f64::max);
+    eprintln!("pyramid: CPU and GPU {apart:.2e} m apart");
+    assert!(apart < 1e-7, "CPU {cpu:?} against GPU {gpu:?}");
 }

@@ -2,8 +2,9 @@
 //! contact is a pair term generic over the normal force's law (linear spring-dashpot or
 //! Hertz, the `NormalForce` family), once for grain against grain and once for grain
 //! against wall (their geometries read different fields): the normal force, Coulomb
-//! friction (which also turns the grains), rolling resistance; and the background
-//! damping of a settling pile.
+//! friction (which also turns the grains; regularised, or with contact history: Cundall
+//! & Strack's tangential spring), rolling resistance; and the background damping of a
+//! settling pile.
 
 #[macro_use]
 mod contact_terms;
@@ -13,6 +14,7 @@ mod damping;
 mod friction;
 mod rolling;
 mod scheme;
+mod spring_friction;
 mod step_limit;
 mod system;
 
@@ -22,5 +24,6 @@ pub use damping::*;
 pub use friction::*;
 pub use rolling::*;
 pub use scheme::*;
+pub use spring_friction::*;
 pub use step_limit::*;
 pub use system::*;

@@ -50,6 +50,22 @@ impl ContactLaw {
     }
 }
 
+/// How friction acts below the Coulomb bound, as flags and files name it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FrictionModel {
+    /// Cundall & Strack's tangential spring, kept per contact.
+    Spring,
+    /// A viscous slip force up to the bound, without contact history.
+    Regularised,
+}
+
+impl Named for FrictionModel {
+    const NAMES: &'static [(&'static str, Self)] = &[
+        ("spring", FrictionModel::Spring),
+        ("regularised", FrictionModel::Regularised),
+    ];
+}
+
 /// What grains are made of and how they touch.
 #[derive(Clone, Copy, Debug)]
 pub struct GrainMaterial {
@@ -59,6 +75,10 @@ pub struct GrainMaterial {
     pub restitution: f64,
     /// Coulomb friction coefficient; 0 names no friction term (and the grains do not turn).
     pub friction: f64,
+    /// Friction with contact history: Cundall & Strack's tangential spring per contact,
+    /// which holds a grain at rest, instead of the regularised Coulomb force (a viscous
+    /// slip force up to the bound, under which a loaded grain creeps).
+    pub contact_history: bool,
     /// Rolling resistance coefficient mu_r (with friction); 0 names no rolling term.
     pub rolling: f64,
     /// Background damping rate (1/s); 0 names no damping term.
@@ -115,6 +135,16 @@ impl GrainMaterial {
     pub fn damping_ratio(&self) -> f64 {
         let l = self.restitution.ln();
         -l / (PI * PI + l * l).sqrt()
+    }
+
+    /// The tangential spring's stiffness over the normal tangent stiffness: 2/7 for the
+    /// linear law (Silbert et al. 2001), Mindlin's 8 G* a over Hertz's 2 E* a,
+    /// 2 (1 - nu) / (2 - nu), for Hertz (grain-grain and grain-wall alike).
+    pub fn tangential_stiffness_ratio(&self) -> f64 {
+        match self.law {
+            ContactLaw::Linear { .. } => 2.0 / 7.0,
+            ContactLaw::Hertz { poisson, .. } => 2.0 * (1.0 - poisson) / (2.0 - poisson),
+        }
     }
 
     /// E* between two grains, E / (2 (1 - nu^2)) (0 for the linear law).
@@ -218,6 +248,7 @@ pub fn add_grains<T: Real, const D: usize, K: Kernel>(
         .map(|&r| grain_mass(material.density, r, D))
         .unzip();
     g.radius = radii.iter().map(|&r| T::of(r)).collect();
+    g.id = (0..n).map(|i| T::of(i as f64)).collect();
     g.m = mass.iter().map(|&m| T::of(m)).collect();
     g.inertia = inertia.iter().map(|&i| T::of(i)).collect();
     if material.friction > 0.0 {
@@ -231,6 +262,7 @@ pub fn add_grains<T: Real, const D: usize, K: Kernel>(
     g.zeta = T::of(material.damping_ratio());
     g.mu = T::of(material.friction);
     g.mu_r = T::of(material.rolling);
+    g.stiffness_ratio = T::of(material.tangential_stiffness_ratio());
     g.damping = T::of(material.damping);
     g.g = Vector::from_fn(|k, _| T::of(gravity[k]));
     Ok(scene.add(name, g))
@@ -241,6 +273,8 @@ pub fn add_grains<T: Real, const D: usize, K: Kernel>(
 pub struct DemTerms {
     pub law: ContactLaw,
     pub friction: bool,
+    /// Friction with the tangential spring (`GrainMaterial::contact_history`).
+    pub history: bool,
     pub rolling: bool,
     pub gravity: bool,
     pub damping: bool,
@@ -251,6 +285,7 @@ impl DemTerms {
         DemTerms {
             law: material.law,
             friction: material.friction > 0.0,
+            history: material.contact_history,
             rolling: material.rolling > 0.0,
             gravity,
             damping: material.damping > 0.0,
@@ -295,10 +330,8 @@ fn add_contacts<T: Real, const D: usize, K: Kernel, L: NormalForce>(
 ) {
     macro_rules! contact_pass {
         ($b:expr, $normal:ident, $friction:ident, $rolling:ident) => {
-            match (terms.friction, terms.rolling) {
-                (false, _) => scene.pairs(g, $b, ($normal::<L>::new(),)),
-                (true, false) => scene.pairs(g, $b, ($normal::<L>::new(), $friction::<L>::new())),
-                (true, true) => scene.pairs(
+            if terms.rolling {
+                scene.pairs(
                     g,
                     $b,
                     (
@@ -306,13 +339,31 @@ fn add_contacts<T: Real, const D: usize, K: Kernel, L: NormalForce>(
                         $friction::<L>::new(),
                         $rolling::<L>::new(),
                     ),
-                ),
+                )
+            } else {
+                scene.pairs(g, $b, ($normal::<L>::new(), $friction::<L>::new()))
             }
         };
     }
-    contact_pass!(g, Contact, Friction, RollingResistance);
-    if let Some(w) = walls {
-        contact_pass!(w, WallContact, WallFriction, WallRollingResistance);
+    match (terms.friction, terms.history) {
+        (false, _) => {
+            scene.pairs(g, g, (Contact::<L>::new(),));
+            if let Some(w) = walls {
+                scene.pairs(g, w, (WallContact::<L>::new(),));
+            }
+        }
+        (true, false) => {
+            contact_pass!(g, Contact, Friction, RollingResistance);
+            if let Some(w) = walls {
+                contact_pass!(w, WallContact, WallFriction, WallRollingResistance);
+            }
+        }
+        (true, true) => {
+            contact_pass!(g, Contact, SpringFriction, RollingResistance);
+            if let Some(w) = walls {
+                contact_pass!(w, WallContact, WallSpringFriction, WallRollingResistance);
+            }
+        }
     }
 }
 

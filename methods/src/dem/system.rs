@@ -15,6 +15,18 @@ pub struct DemParticles {
     pub spin: Matrix,
     #[constant]
     pub radius: Real,
+    /// A number of its own per grain: the key of its contacts in the other grains' slots.
+    /// Only friction with contact history reads it.
+    #[constant]
+    pub id: Real,
+    /// Cundall & Strack's tangential spring of each contact with another grain: the
+    /// contact point's accumulated slip, kept while the contact lasts. Only a scene whose
+    /// friction has contact history allocates it.
+    #[contact(slots = 12)]
+    pub spring: Vector,
+    /// The same for the contacts with walls, one per wall plane.
+    #[contact(slots = 3)]
+    pub wall_spring: Vector,
     #[constant]
     pub m: Real,
     /// Moment of inertia: m R^2 / 2 for a disc, 2 m R^2 / 5 for a sphere.
@@ -37,9 +49,14 @@ pub struct DemParticles {
     /// Rolling resistance coefficient mu_r (the torque's bound over R* F_n).
     #[param(default = 0.0)]
     pub mu_r: Real,
-    /// Rate (1/s) of the tangential force below the Coulomb bound, m* eta_t |v_t|.
+    /// Rate (1/s) of the tangential force below the Coulomb bound, m* eta_t |v_t| (the
+    /// tangential spring's dashpot, with contact history).
     #[param(default = 0.0)]
     pub eta_t: Real,
+    /// The tangential spring's stiffness over the normal contact's tangent stiffness:
+    /// 2/7 for the linear law, Mindlin's 2 (1 - nu) / (2 - nu) for Hertz's.
+    #[param(default = 0.0)]
+    pub stiffness_ratio: Real,
     /// Body force per unit mass.
     #[param(default = 0.0)]
     pub g: Vector,
@@ -66,4 +83,8 @@ pub struct DemWall {
     /// Half a tile's side.
     #[param]
     pub half: Real,
+    /// The wall's number, shared by the tiles of one plane: the key of a grain's contact
+    /// with it, which so keeps its history as the grain moves from tile to tile.
+    #[constant]
+    pub id: Real,
 }

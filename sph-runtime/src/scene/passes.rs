@@ -54,15 +54,17 @@ pub struct UpdatePass<A, U> {
     pub(crate) _p: PhantomData<fn() -> (A, U)>,
 }
 
-/// The bits of the fields named (a name no field has sets none); `const`, so that a pair
-/// loop knows at compile time which fields its terms write.
+/// The bits of the fields named, a per-contact field's name standing for all its slots
+/// (a name no field has sets none); `const`, so that a pair loop knows at compile time
+/// which fields its terms write.
 pub(crate) const fn mask_of(fields: &[FieldInfo], names: &[&str]) -> FieldMask {
     let mut mask = 0;
     let mut n = 0;
     while n < names.len() {
         let mut f = 0;
         while f < fields.len() {
-            if same(fields[f].name.as_bytes(), names[n].as_bytes()) {
+            let name = names[n].as_bytes();
+            if same(fields[f].name.as_bytes(), name) || same(fields[f].group.as_bytes(), name) {
                 mask |= 1 << f;
             }
             f += 1;
@@ -70,6 +72,25 @@ pub(crate) const fn mask_of(fields: &[FieldInfo], names: &[&str]) -> FieldMask {
         n += 1;
     }
     mask
+}
+
+/// The names with each per-contact field's name replaced by its slots' fields' (values
+/// and keys, or rates), which is how the plan sees what a pass reads and writes.
+pub(crate) fn expand_groups(fields: &[FieldInfo], names: Vec<&'static str>) -> Vec<&'static str> {
+    let mut out = Vec::with_capacity(names.len());
+    for n in names {
+        let members: Vec<&'static str> = fields
+            .iter()
+            .filter(|f| f.group == n && f.name != n)
+            .map(|f| f.name)
+            .collect();
+        if members.is_empty() {
+            out.push(n);
+        } else {
+            out.extend(members);
+        }
+    }
+    out
 }
 
 const fn same(a: &[u8], b: &[u8]) -> bool {
@@ -156,9 +177,9 @@ where
         PassUsage {
             a: self.a,
             b: Some(self.b),
-            reads_a: P::reads_a(),
-            reads_b: P::reads_b(),
-            writes: P::writes(),
+            reads_a: expand_groups(A::FIELDS, P::reads_a()),
+            reads_b: expand_groups(B::FIELDS, P::reads_b()),
+            writes: expand_groups(A::FIELDS, P::writes()),
             is_pair: true,
             initial: P::INITIAL,
             uses_kernel: P::USES_W || P::USES_DW,

@@ -118,7 +118,11 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                         f.name, s.name
                     ));
                 }
-                if (f.role == Role::State || f.is_given()) && s.used & (1 << i) != 0 {
+                // A per-contact field starts from no contact (zero values, free slots).
+                if (f.role == Role::State || f.is_given())
+                    && f.group.is_empty()
+                    && s.used & (1 << i) != 0
+                {
                     return input(format!(
                         "field `{}` of system `{}` is used by the scene's terms but was not given: \
                          set it (one value per particle) before running",

@@ -75,38 +75,178 @@ fn A_spin(i: u32) -> MatN { let o = A_meta[3u] + 9u * i; return MatN(A_data[o + 
 fn A_set_spin(i: u32, v: MatN) { let o = A_meta[3u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
 fn A_radius(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_radius(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
-fn A_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_m(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
-fn A_inertia(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_inertia(i: u32, v: Real) { let o = A_meta[6u] + 1u * i; A_data[o + 0u] = v; }
-fn A_stiffness(i: u32) -> Real { let o = A_meta[7u]; return Real(A_data[o + 0u]); }
-fn A_e_star(i: u32) -> Real { let o = A_meta[8u]; return Real(A_data[o + 0u]); }
-fn A_zeta(i: u32) -> Real { let o = A_meta[9u]; return Real(A_data[o + 0u]); }
-fn A_mu(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
-fn A_mu_r(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
-fn A_eta_t(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
-fn A_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_damping(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[15u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[15u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
-fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[16u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_id(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_id(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_0(i: u32) -> VecN { let o = A_meta[6u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_0(i: u32, v: VecN) { let o = A_meta[6u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_1(i: u32) -> VecN { let o = A_meta[7u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_1(i: u32, v: VecN) { let o = A_meta[7u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_2(i: u32) -> VecN { let o = A_meta[8u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_2(i: u32, v: VecN) { let o = A_meta[8u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_3(i: u32) -> VecN { let o = A_meta[9u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_3(i: u32, v: VecN) { let o = A_meta[9u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_4(i: u32) -> VecN { let o = A_meta[10u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_4(i: u32, v: VecN) { let o = A_meta[10u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_5(i: u32) -> VecN { let o = A_meta[11u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_5(i: u32, v: VecN) { let o = A_meta[11u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_6(i: u32) -> VecN { let o = A_meta[12u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_6(i: u32, v: VecN) { let o = A_meta[12u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_7(i: u32) -> VecN { let o = A_meta[13u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_7(i: u32, v: VecN) { let o = A_meta[13u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_8(i: u32) -> VecN { let o = A_meta[14u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_8(i: u32, v: VecN) { let o = A_meta[14u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_9(i: u32) -> VecN { let o = A_meta[15u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_9(i: u32, v: VecN) { let o = A_meta[15u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_10(i: u32) -> VecN { let o = A_meta[16u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_10(i: u32, v: VecN) { let o = A_meta[16u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_11(i: u32) -> VecN { let o = A_meta[17u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_spring_11(i: u32, v: VecN) { let o = A_meta[17u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_spring_key_0(i: u32) -> Real { let o = A_meta[18u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_0(i: u32, v: Real) { let o = A_meta[18u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_1(i: u32) -> Real { let o = A_meta[19u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_1(i: u32, v: Real) { let o = A_meta[19u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_2(i: u32) -> Real { let o = A_meta[20u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_2(i: u32, v: Real) { let o = A_meta[20u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_3(i: u32) -> Real { let o = A_meta[21u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_3(i: u32, v: Real) { let o = A_meta[21u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_4(i: u32) -> Real { let o = A_meta[22u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_4(i: u32, v: Real) { let o = A_meta[22u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_5(i: u32) -> Real { let o = A_meta[23u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_5(i: u32, v: Real) { let o = A_meta[23u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_6(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_6(i: u32, v: Real) { let o = A_meta[24u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_7(i: u32) -> Real { let o = A_meta[25u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_7(i: u32, v: Real) { let o = A_meta[25u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_8(i: u32) -> Real { let o = A_meta[26u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_8(i: u32, v: Real) { let o = A_meta[26u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_9(i: u32) -> Real { let o = A_meta[27u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_9(i: u32, v: Real) { let o = A_meta[27u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_10(i: u32) -> Real { let o = A_meta[28u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_10(i: u32, v: Real) { let o = A_meta[28u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_11(i: u32) -> Real { let o = A_meta[29u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_11(i: u32, v: Real) { let o = A_meta[29u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_spring_0(i: u32) -> VecN { let o = A_meta[30u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_wall_spring_0(i: u32, v: VecN) { let o = A_meta[30u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_wall_spring_1(i: u32) -> VecN { let o = A_meta[31u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_wall_spring_1(i: u32, v: VecN) { let o = A_meta[31u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_wall_spring_2(i: u32) -> VecN { let o = A_meta[32u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_wall_spring_2(i: u32, v: VecN) { let o = A_meta[32u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_wall_spring_key_0(i: u32) -> Real { let o = A_meta[33u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_spring_key_0(i: u32, v: Real) { let o = A_meta[33u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_spring_key_1(i: u32) -> Real { let o = A_meta[34u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_spring_key_1(i: u32, v: Real) { let o = A_meta[34u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_spring_key_2(i: u32) -> Real { let o = A_meta[35u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_spring_key_2(i: u32, v: Real) { let o = A_meta[35u] + 1u * i; A_data[o + 0u] = v; }
+fn A_m(i: u32) -> Real { let o = A_meta[36u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_m(i: u32, v: Real) { let o = A_meta[36u] + 1u * i; A_data[o + 0u] = v; }
+fn A_inertia(i: u32) -> Real { let o = A_meta[37u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_inertia(i: u32, v: Real) { let o = A_meta[37u] + 1u * i; A_data[o + 0u] = v; }
+fn A_stiffness(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
+fn A_e_star(i: u32) -> Real { let o = A_meta[39u]; return Real(A_data[o + 0u]); }
+fn A_zeta(i: u32) -> Real { let o = A_meta[40u]; return Real(A_data[o + 0u]); }
+fn A_mu(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
+fn A_mu_r(i: u32) -> Real { let o = A_meta[42u]; return Real(A_data[o + 0u]); }
+fn A_eta_t(i: u32) -> Real { let o = A_meta[43u]; return Real(A_data[o + 0u]); }
+fn A_stiffness_ratio(i: u32) -> Real { let o = A_meta[44u]; return Real(A_data[o + 0u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[45u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_damping(i: u32) -> Real { let o = A_meta[46u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[47u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[47u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spin(i: u32) -> MatN { let o = A_meta[48u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[48u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_spring_0(i: u32) -> VecN { let o = A_meta[49u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_0(i: u32, v: VecN) { let o = A_meta[49u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_1(i: u32) -> VecN { let o = A_meta[50u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_1(i: u32, v: VecN) { let o = A_meta[50u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_2(i: u32) -> VecN { let o = A_meta[51u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_2(i: u32, v: VecN) { let o = A_meta[51u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_3(i: u32) -> VecN { let o = A_meta[52u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_3(i: u32, v: VecN) { let o = A_meta[52u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_4(i: u32) -> VecN { let o = A_meta[53u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_4(i: u32, v: VecN) { let o = A_meta[53u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_5(i: u32) -> VecN { let o = A_meta[54u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_5(i: u32, v: VecN) { let o = A_meta[54u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_6(i: u32) -> VecN { let o = A_meta[55u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_6(i: u32, v: VecN) { let o = A_meta[55u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_7(i: u32) -> VecN { let o = A_meta[56u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_7(i: u32, v: VecN) { let o = A_meta[56u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_8(i: u32) -> VecN { let o = A_meta[57u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_8(i: u32, v: VecN) { let o = A_meta[57u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_9(i: u32) -> VecN { let o = A_meta[58u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_9(i: u32, v: VecN) { let o = A_meta[58u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_10(i: u32) -> VecN { let o = A_meta[59u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_10(i: u32, v: VecN) { let o = A_meta[59u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_11(i: u32) -> VecN { let o = A_meta[60u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_11(i: u32, v: VecN) { let o = A_meta[60u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_wall_spring_0(i: u32) -> VecN { let o = A_meta[61u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_wall_spring_0(i: u32, v: VecN) { let o = A_meta[61u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_wall_spring_1(i: u32) -> VecN { let o = A_meta[62u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_wall_spring_1(i: u32, v: VecN) { let o = A_meta[62u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_wall_spring_2(i: u32) -> VecN { let o = A_meta[63u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_wall_spring_2(i: u32, v: VecN) { let o = A_meta[63u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
 fn B_x(i: u32) -> VecN { let o = A_meta[1u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
 fn B_v(i: u32) -> VecN { let o = A_meta[2u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
 fn B_spin(i: u32) -> MatN { let o = A_meta[3u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
 fn B_radius(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
-fn B_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
-fn B_inertia(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
-fn B_stiffness(i: u32) -> Real { let o = A_meta[7u]; return Real(A_data[o + 0u]); }
-fn B_e_star(i: u32) -> Real { let o = A_meta[8u]; return Real(A_data[o + 0u]); }
-fn B_zeta(i: u32) -> Real { let o = A_meta[9u]; return Real(A_data[o + 0u]); }
-fn B_mu(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
-fn B_mu_r(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
-fn B_eta_t(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
-fn B_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn B_damping(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
-fn B_d_v(i: u32) -> VecN { let o = A_meta[15u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn B_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn B_id(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_0(i: u32) -> VecN { let o = A_meta[6u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_1(i: u32) -> VecN { let o = A_meta[7u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_2(i: u32) -> VecN { let o = A_meta[8u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_3(i: u32) -> VecN { let o = A_meta[9u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_4(i: u32) -> VecN { let o = A_meta[10u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_5(i: u32) -> VecN { let o = A_meta[11u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_6(i: u32) -> VecN { let o = A_meta[12u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_7(i: u32) -> VecN { let o = A_meta[13u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_8(i: u32) -> VecN { let o = A_meta[14u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_9(i: u32) -> VecN { let o = A_meta[15u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_10(i: u32) -> VecN { let o = A_meta[16u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_11(i: u32) -> VecN { let o = A_meta[17u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_spring_key_0(i: u32) -> Real { let o = A_meta[18u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_1(i: u32) -> Real { let o = A_meta[19u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_2(i: u32) -> Real { let o = A_meta[20u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_3(i: u32) -> Real { let o = A_meta[21u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_4(i: u32) -> Real { let o = A_meta[22u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_5(i: u32) -> Real { let o = A_meta[23u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_6(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_7(i: u32) -> Real { let o = A_meta[25u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_8(i: u32) -> Real { let o = A_meta[26u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_9(i: u32) -> Real { let o = A_meta[27u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_10(i: u32) -> Real { let o = A_meta[28u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_spring_key_11(i: u32) -> Real { let o = A_meta[29u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_wall_spring_0(i: u32) -> VecN { let o = A_meta[30u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_wall_spring_1(i: u32) -> VecN { let o = A_meta[31u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_wall_spring_2(i: u32) -> VecN { let o = A_meta[32u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_wall_spring_key_0(i: u32) -> Real { let o = A_meta[33u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_wall_spring_key_1(i: u32) -> Real { let o = A_meta[34u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_wall_spring_key_2(i: u32) -> Real { let o = A_meta[35u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_m(i: u32) -> Real { let o = A_meta[36u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_inertia(i: u32) -> Real { let o = A_meta[37u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_stiffness(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
+fn B_e_star(i: u32) -> Real { let o = A_meta[39u]; return Real(A_data[o + 0u]); }
+fn B_zeta(i: u32) -> Real { let o = A_meta[40u]; return Real(A_data[o + 0u]); }
+fn B_mu(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
+fn B_mu_r(i: u32) -> Real { let o = A_meta[42u]; return Real(A_data[o + 0u]); }
+fn B_eta_t(i: u32) -> Real { let o = A_meta[43u]; return Real(A_data[o + 0u]); }
+fn B_stiffness_ratio(i: u32) -> Real { let o = A_meta[44u]; return Real(A_data[o + 0u]); }
+fn B_g(i: u32) -> VecN { let o = A_meta[45u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_damping(i: u32) -> Real { let o = A_meta[46u]; return Real(A_data[o + 0u]); }
+fn B_d_v(i: u32) -> VecN { let o = A_meta[47u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spin(i: u32) -> MatN { let o = A_meta[48u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn B_d_spring_0(i: u32) -> VecN { let o = A_meta[49u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_1(i: u32) -> VecN { let o = A_meta[50u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_2(i: u32) -> VecN { let o = A_meta[51u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_3(i: u32) -> VecN { let o = A_meta[52u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_4(i: u32) -> VecN { let o = A_meta[53u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_5(i: u32) -> VecN { let o = A_meta[54u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_6(i: u32) -> VecN { let o = A_meta[55u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_7(i: u32) -> VecN { let o = A_meta[56u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_8(i: u32) -> VecN { let o = A_meta[57u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_9(i: u32) -> VecN { let o = A_meta[58u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_10(i: u32) -> VecN { let o = A_meta[59u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_spring_11(i: u32) -> VecN { let o = A_meta[60u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_wall_spring_0(i: u32) -> VecN { let o = A_meta[61u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_wall_spring_1(i: u32) -> VecN { let o = A_meta[62u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn B_d_wall_spring_2(i: u32) -> VecN { let o = A_meta[63u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
 struct AccA { d_v: VecN, d_spin: MatN }
 fn wendland_c2_shape(l_q: Real) -> Real {
     return (powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 4) * (((2.0 * l_q) + 1.0)));

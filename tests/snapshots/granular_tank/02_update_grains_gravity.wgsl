@@ -53,22 +53,115 @@ fn A_spin(i: u32) -> MatN { let o = A_meta[3u] + 4u * i; return MatN(A_data[o + 
 fn A_set_spin(i: u32, v: MatN) { let o = A_meta[3u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
 fn A_radius(i: u32) -> Real { let o = A_meta[4u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_radius(i: u32, v: Real) { let o = A_meta[4u] + 1u * i; A_data[o + 0u] = v; }
-fn A_m(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_m(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
-fn A_inertia(i: u32) -> Real { let o = A_meta[6u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_inertia(i: u32, v: Real) { let o = A_meta[6u] + 1u * i; A_data[o + 0u] = v; }
-fn A_stiffness(i: u32) -> Real { let o = A_meta[7u]; return Real(A_data[o + 0u]); }
-fn A_e_star(i: u32) -> Real { let o = A_meta[8u]; return Real(A_data[o + 0u]); }
-fn A_zeta(i: u32) -> Real { let o = A_meta[9u]; return Real(A_data[o + 0u]); }
-fn A_mu(i: u32) -> Real { let o = A_meta[10u]; return Real(A_data[o + 0u]); }
-fn A_mu_r(i: u32) -> Real { let o = A_meta[11u]; return Real(A_data[o + 0u]); }
-fn A_eta_t(i: u32) -> Real { let o = A_meta[12u]; return Real(A_data[o + 0u]); }
-fn A_g(i: u32) -> VecN { let o = A_meta[13u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_damping(i: u32) -> Real { let o = A_meta[14u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[15u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[15u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_spin(i: u32) -> MatN { let o = A_meta[16u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
-fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[16u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_id(i: u32) -> Real { let o = A_meta[5u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_id(i: u32, v: Real) { let o = A_meta[5u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_0(i: u32) -> VecN { let o = A_meta[6u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_0(i: u32, v: VecN) { let o = A_meta[6u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_1(i: u32) -> VecN { let o = A_meta[7u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_1(i: u32, v: VecN) { let o = A_meta[7u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_2(i: u32) -> VecN { let o = A_meta[8u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_2(i: u32, v: VecN) { let o = A_meta[8u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_3(i: u32) -> VecN { let o = A_meta[9u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_3(i: u32, v: VecN) { let o = A_meta[9u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_4(i: u32) -> VecN { let o = A_meta[10u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_4(i: u32, v: VecN) { let o = A_meta[10u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_5(i: u32) -> VecN { let o = A_meta[11u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_5(i: u32, v: VecN) { let o = A_meta[11u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_6(i: u32) -> VecN { let o = A_meta[12u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_6(i: u32, v: VecN) { let o = A_meta[12u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_7(i: u32) -> VecN { let o = A_meta[13u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_7(i: u32, v: VecN) { let o = A_meta[13u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_8(i: u32) -> VecN { let o = A_meta[14u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_8(i: u32, v: VecN) { let o = A_meta[14u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_9(i: u32) -> VecN { let o = A_meta[15u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_9(i: u32, v: VecN) { let o = A_meta[15u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_10(i: u32) -> VecN { let o = A_meta[16u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_10(i: u32, v: VecN) { let o = A_meta[16u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_11(i: u32) -> VecN { let o = A_meta[17u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_spring_11(i: u32, v: VecN) { let o = A_meta[17u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_spring_key_0(i: u32) -> Real { let o = A_meta[18u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_0(i: u32, v: Real) { let o = A_meta[18u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_1(i: u32) -> Real { let o = A_meta[19u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_1(i: u32, v: Real) { let o = A_meta[19u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_2(i: u32) -> Real { let o = A_meta[20u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_2(i: u32, v: Real) { let o = A_meta[20u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_3(i: u32) -> Real { let o = A_meta[21u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_3(i: u32, v: Real) { let o = A_meta[21u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_4(i: u32) -> Real { let o = A_meta[22u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_4(i: u32, v: Real) { let o = A_meta[22u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_5(i: u32) -> Real { let o = A_meta[23u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_5(i: u32, v: Real) { let o = A_meta[23u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_6(i: u32) -> Real { let o = A_meta[24u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_6(i: u32, v: Real) { let o = A_meta[24u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_7(i: u32) -> Real { let o = A_meta[25u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_7(i: u32, v: Real) { let o = A_meta[25u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_8(i: u32) -> Real { let o = A_meta[26u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_8(i: u32, v: Real) { let o = A_meta[26u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_9(i: u32) -> Real { let o = A_meta[27u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_9(i: u32, v: Real) { let o = A_meta[27u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_10(i: u32) -> Real { let o = A_meta[28u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_10(i: u32, v: Real) { let o = A_meta[28u] + 1u * i; A_data[o + 0u] = v; }
+fn A_spring_key_11(i: u32) -> Real { let o = A_meta[29u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_spring_key_11(i: u32, v: Real) { let o = A_meta[29u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_spring_0(i: u32) -> VecN { let o = A_meta[30u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_wall_spring_0(i: u32, v: VecN) { let o = A_meta[30u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_wall_spring_1(i: u32) -> VecN { let o = A_meta[31u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_wall_spring_1(i: u32, v: VecN) { let o = A_meta[31u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_wall_spring_2(i: u32) -> VecN { let o = A_meta[32u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_wall_spring_2(i: u32, v: VecN) { let o = A_meta[32u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_wall_spring_key_0(i: u32) -> Real { let o = A_meta[33u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_spring_key_0(i: u32, v: Real) { let o = A_meta[33u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_spring_key_1(i: u32) -> Real { let o = A_meta[34u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_spring_key_1(i: u32, v: Real) { let o = A_meta[34u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_spring_key_2(i: u32) -> Real { let o = A_meta[35u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_spring_key_2(i: u32, v: Real) { let o = A_meta[35u] + 1u * i; A_data[o + 0u] = v; }
+fn A_m(i: u32) -> Real { let o = A_meta[36u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_m(i: u32, v: Real) { let o = A_meta[36u] + 1u * i; A_data[o + 0u] = v; }
+fn A_inertia(i: u32) -> Real { let o = A_meta[37u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_inertia(i: u32, v: Real) { let o = A_meta[37u] + 1u * i; A_data[o + 0u] = v; }
+fn A_stiffness(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
+fn A_e_star(i: u32) -> Real { let o = A_meta[39u]; return Real(A_data[o + 0u]); }
+fn A_zeta(i: u32) -> Real { let o = A_meta[40u]; return Real(A_data[o + 0u]); }
+fn A_mu(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
+fn A_mu_r(i: u32) -> Real { let o = A_meta[42u]; return Real(A_data[o + 0u]); }
+fn A_eta_t(i: u32) -> Real { let o = A_meta[43u]; return Real(A_data[o + 0u]); }
+fn A_stiffness_ratio(i: u32) -> Real { let o = A_meta[44u]; return Real(A_data[o + 0u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[45u]; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_damping(i: u32) -> Real { let o = A_meta[46u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[47u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[47u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spin(i: u32) -> MatN { let o = A_meta[48u] + 4u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u]); }
+fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[48u] + 4u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[1][0]; A_data[o + 3u] = v[1][1]; }
+fn A_d_spring_0(i: u32) -> VecN { let o = A_meta[49u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_0(i: u32, v: VecN) { let o = A_meta[49u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_1(i: u32) -> VecN { let o = A_meta[50u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_1(i: u32, v: VecN) { let o = A_meta[50u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_2(i: u32) -> VecN { let o = A_meta[51u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_2(i: u32, v: VecN) { let o = A_meta[51u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_3(i: u32) -> VecN { let o = A_meta[52u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_3(i: u32, v: VecN) { let o = A_meta[52u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_4(i: u32) -> VecN { let o = A_meta[53u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_4(i: u32, v: VecN) { let o = A_meta[53u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_5(i: u32) -> VecN { let o = A_meta[54u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_5(i: u32, v: VecN) { let o = A_meta[54u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_6(i: u32) -> VecN { let o = A_meta[55u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_6(i: u32, v: VecN) { let o = A_meta[55u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_7(i: u32) -> VecN { let o = A_meta[56u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_7(i: u32, v: VecN) { let o = A_meta[56u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_8(i: u32) -> VecN { let o = A_meta[57u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_8(i: u32, v: VecN) { let o = A_meta[57u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_9(i: u32) -> VecN { let o = A_meta[58u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_9(i: u32, v: VecN) { let o = A_meta[58u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_10(i: u32) -> VecN { let o = A_meta[59u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_10(i: u32, v: VecN) { let o = A_meta[59u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_spring_11(i: u32) -> VecN { let o = A_meta[60u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_spring_11(i: u32, v: VecN) { let o = A_meta[60u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_wall_spring_0(i: u32) -> VecN { let o = A_meta[61u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_wall_spring_0(i: u32, v: VecN) { let o = A_meta[61u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_wall_spring_1(i: u32) -> VecN { let o = A_meta[62u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_wall_spring_1(i: u32, v: VecN) { let o = A_meta[62u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_wall_spring_2(i: u32) -> VecN { let o = A_meta[63u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_wall_spring_2(i: u32, v: VecN) { let o = A_meta[63u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
 fn update_gravity(i: u32) {
     A_set_d_v(i, A_d_v(i) + (A_g(i)));
 }
