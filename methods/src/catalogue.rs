@@ -102,6 +102,8 @@ pub fn catalogue() -> Vec<(&'static str, Vec<TermInfo>)> {
                 WallSpringFriction::<LinearLaw>::info(),
                 RollingResistance::<LinearLaw>::info(),
                 WallRollingResistance::<LinearLaw>::info(),
+                RollingSpring::<LinearLaw>::info(),
+                WallRollingSpring::<LinearLaw>::info(),
                 VelocityDamping::info(),
                 SpinDamping::info(),
                 GrainTravel::info(),

@@ -63,21 +63,27 @@ fn accessor(
         parts.join(", ")
     );
     if writable && !param {
-        let mut body = String::new();
-        for k in 0..c {
-            let comp = match kind {
-                FieldKind::Scalar => "v".to_string(),
-                FieldKind::Vector => format!("v[{k}]"),
-                FieldKind::Matrix => format!("v[{}][{}]", k / dim, k % dim),
-            };
-            let _ = write!(body, " {buffer}_data[o + {k}u] = {comp};");
-        }
+        let body = component_stores(buffer, kind, dim);
         let _ = writeln!(
             s,
             "fn {side}_set_{name}(i: u32, v: {ty}) {{ let o = {base};{body} }}"
         );
     }
     s
+}
+
+/// A setter's body: the value `v`'s components into `buffer`'s data from `o`.
+fn component_stores(buffer: &str, kind: FieldKind, dim: usize) -> String {
+    let mut body = String::new();
+    for k in 0..kind.components(dim) {
+        let comp = match kind {
+            FieldKind::Scalar => "v".to_string(),
+            FieldKind::Vector => format!("v[{k}]"),
+            FieldKind::Matrix => format!("v[{}][{}]", k / dim, k % dim),
+        };
+        let _ = write!(body, " {buffer}_data[o + {k}u] = {comp};");
+    }
+    body
 }
 
 /// Accessors for every field of a system; `meta[0]` is the particle count and
@@ -174,15 +180,7 @@ fn slot_accessor(name: &str, first: usize, kind: FieldKind, dim: usize) -> Strin
     let ty = wgsl_type(kind);
     let base = format!("A_meta[{}u + s] + {c}u * i", first + 1);
     let parts: Vec<String> = (0..c).map(|k| format!("A_data[o + {k}u]")).collect();
-    let mut body = String::new();
-    for k in 0..c {
-        let comp = match kind {
-            FieldKind::Scalar => "v".to_string(),
-            FieldKind::Vector => format!("v[{k}]"),
-            FieldKind::Matrix => format!("v[{}][{}]", k / dim, k % dim),
-        };
-        let _ = write!(body, " A_data[o + {k}u] = {comp};");
-    }
+    let body = component_stores("A", kind, dim);
     format!(
         "fn A_{name}_at(i: u32, s: u32) -> {ty} {{ let o = {base}; return {ty}({}); }}\n\
          fn A_set_{name}_at(i: u32, s: u32, v: {ty}) {{ let o = {base};{body} }}\n",

@@ -603,8 +603,11 @@ pub fn cases() -> Vec<Case> {
             full: vec!["--columns", "80", "--rows", "63", "--radii", "0.0015", "0.0025", "--t-end", "2"],
             // Softer contacts (a tenth of the stiffness) make the quick run's contact time
             // three times longer. Its largest overlap is one collision's, and chaotic: 3 of
-            // 32 trajectories reach 1.5 to 1.8 % (README, "The FAILs, explained").
-            quick: Some(vec!["--columns", "12", "--rows", "8", "--t-end", "0.4", "--stiffness", "5e5"]),
+            // 32 trajectories reach 1.5 to 1.8 % (README, "The FAILs, explained"). It runs
+            // 0.5 s: the contact history's springs give back part of what they store, and at
+            // 0.4 s the pile had not settled (late energy 0.0089 on the CPU, 0.0102 on the
+            // GPU, against 0.0076 with the regularised forms; 0.0044 and 0.0034 at 0.5 s).
+            quick: Some(vec!["--columns", "12", "--rows", "8", "--t-end", "0.5", "--stiffness", "5e5"]),
             gpu_full: vec![],
             gpu: (false, true),
             outcome: Outcome::Runs(vec![

@@ -167,7 +167,8 @@ fn generated_wgsl_validates_in_3d_and_names_only_the_scene_terms() {
 /// Granular scenes: every pass's WGSL validates (2D and 3D, both contact laws, with and
 /// without friction, contact history and rolling), a frictionless scene names no friction
 /// term in its WGSL and stores no spin, a scene with friction stores one, and only a scene
-/// with contact history stores (and composes) the tangential springs.
+/// with contact history stores (and composes) the tangential springs, and the rolling
+/// springs where it has rolling resistance.
 #[test]
 fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
     use sph::scenes::granular::{ContactLaw, GrainMaterial};
@@ -232,7 +233,13 @@ fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
                     friction > 0.0,
                     "friction in the WGSL is not what the scene names"
                 );
-                assert_eq!(all.contains("rolling_resistance("), rolling > 0.0);
+                let (regularised, spring) = (
+                    rolling > 0.0 && !contact_history,
+                    rolling > 0.0 && contact_history,
+                );
+                assert_eq!(all.contains("rolling_resistance("), regularised);
+                assert_eq!(all.contains("rolling_spring("), spring);
+                assert_eq!(all.contains("contact_store_d_roll("), spring);
                 assert_eq!(all.contains("spring_friction("), contact_history);
                 assert_eq!(all.contains("contact_store_d_spring("), contact_history);
                 assert_eq!(
@@ -256,6 +263,20 @@ fn granular_wgsl_validates_and_spin_exists_only_with_friction() {
                 assert_eq!(
                     (values.len(), keys.len(), rates.len()),
                     (springs, springs, springs)
+                );
+            }
+            let rolls = if contact_history && rolling > 0.0 {
+                g.x.len()
+            } else {
+                0
+            };
+            for (values, keys, rates) in [
+                (&g.roll_0, &g.roll_key_0, &g.d_roll_0),
+                (&g.wall_roll_2, &g.wall_roll_key_2, &g.d_wall_roll_2),
+            ] {
+                assert_eq!(
+                    (values.len(), keys.len(), rates.len()),
+                    (rolls, rolls, rolls)
                 );
             }
         }

@@ -563,6 +563,43 @@ fn cpu_and_gpu_agree_for_every_integrator() {
     }
 }
 
+/// Runs `scene` to 1 s (Verlet, at `step`) and returns the fastest grain's mean speed
+/// over 0.3 to 1 s, once it settled, and where the grains end.
+fn creep_after_settling<T: Real, const D: usize>(
+    scene: &mut Scene<T, D, K>,
+    grains: sph::Handle<DemParticles<T, D>>,
+    backend: Backend,
+    step: sph::integrators::StepSize,
+) -> (f64, Vec<Vector<f64, D>>) {
+    let mut settled = vec![];
+    let mut probe = Every::new(0.3, |s: &Scene<T, D, K>, state: &RunState| {
+        if settled.is_empty() && state.t > 0.29 {
+            settled = s.get(grains).x.clone();
+        }
+        Ok(())
+    });
+    run_on(
+        backend,
+        scene,
+        Integrator::VerletKdk,
+        step,
+        1.0,
+        &mut [&mut probe],
+    )
+    .unwrap();
+    let end: Vec<Vector<f64, D>> = scene
+        .get(grains)
+        .x
+        .iter()
+        .map(|x| x.map(|c| c.f64()))
+        .collect();
+    assert_eq!(settled.len(), end.len(), "no state at 0.3 s");
+    let creep = (0..end.len())
+        .map(|i| (end[i] - settled[i].map(|c| c.f64())).norm() / 0.7)
+        .fold(0.0, f64::max);
+    (creep, end)
+}
+
 /// Three discs stacked as a pyramid on a floor tilted by 10 degrees (gravity turned),
 /// below the friction angle atan(0.5) = 26.6 degrees. A pyramid of discs rolls without
 /// slipping (the bases one way, the top the other), so the discs are made not to turn
@@ -600,33 +637,13 @@ fn pyramid_creep<T: Real>(backend: Backend, history: bool) -> (f64, Vec<Vector<f
     let contact_time = m.contact_time(mass, r, 0.1);
     set_friction_rate(&mut scene, grains, contact_time);
     let step = step_size(contact_time, 30.0);
-    let mut settled = vec![];
-    let mut probe = Every::new(0.3, |s: &Scene<T, 2, K>, state: &RunState| {
-        if settled.is_empty() && state.t > 0.29 {
-            settled = s.get(grains).x.clone();
-        }
-        Ok(())
-    });
-    run_on(
-        backend,
-        &mut scene,
-        Integrator::VerletKdk,
-        step,
-        1.0,
-        &mut [&mut probe],
-    )
-    .unwrap();
-    let end = &scene.get(grains).x;
-    assert_eq!(settled.len(), 3, "no state at 0.3 s");
-    let creep = (0..3)
-        .map(|i| (end[i] - settled[i]).map(|v| v.f64()).norm() / 0.7)
-        .fold(0.0, f64::max);
+    let (creep, end) = creep_after_settling(&mut scene, grains, backend, step);
     eprintln!(
         "{}: pyramid on a 10 degree slope, {} friction: creeps at {creep:.3e} m/s",
         backend.name(),
         if history { "spring" } else { "regularised" }
     );
-    (creep, end.iter().map(|x| x.map(|c| c.f64())).collect())
+    (creep, end)
 }
 
 /// The tangential spring holds the pyramid: it creeps at less than 1e-6 m/s, against the
@@ -658,3 +675,58 @@ fn the_pyramid_stands_alike_on_cpu_and_gpu() {
     eprintln!("pyramid: CPU and GPU {apart:.2e} m apart");
     assert!(apart < 1e-7, "CPU {cpu:?} against GPU {gpu:?}");
 }
+
+/// A sphere at rest on a floor tilted by 5 degrees, below the friction angle (atan 0.5)
+/// and the rolling resistance's (atan mu_r = 11.3 degrees), free to turn. Returns its
+/// mean speed over 0.3 to 1 s.
+fn sphere_on_a_slope<T: Real>(backend: Backend, history: bool) -> f64 {
+    let m = GrainMaterial {
+        contact_history: history,
+        rolling: 0.2,
+        ..material(ContactLaw::Linear { stiffness: 100.0 }, 0.5, 0.5)
+    };
+    let r = 0.005;
+    let tilt = 5f64.to_radians();
+    let g = [9.81 * tilt.sin(), 0.0, -9.81 * tilt.cos()];
+    let (mass, _) = grain_mass(m.density, r, 3);
+    // Over a tile's centre, at its static overlap.
+    let sunk = mass * 9.81 * tilt.cos() / 100.0;
+    let x = Vector::<T, 3>::new(T::of(0.005), T::of(0.005), T::of(r - sunk));
+    let mut scene = Scene::<T, 3, K>::new(smoothing_length_for::<K>(r)).unwrap();
+    let sphere = add_grains(&mut scene, "sphere", vec![x], &[r], &m, g).unwrap();
+    let floor = add_walls(
+        &mut scene,
+        "floor",
+        [-0.1, -0.1, 0.0],
+        [0.1, 0.1, 0.1],
+        &[(2, false)],
+        2.0 * r,
+        r,
+    )
+    .unwrap();
+    add_dem_terms(&mut scene, sphere, Some(floor), &DemTerms::of(&m, true));
+    let contact_time = m.wall_contact_time(mass, r, 0.1);
+    set_friction_rate(&mut scene, sphere, contact_time);
+    let step = step_size(contact_time, 30.0);
+    let (creep, _) = creep_after_settling(&mut scene, sphere, backend, step);
+    eprintln!(
+        "{}: sphere on a 5 degree slope, {} friction and rolling resistance: creeps at {creep:.3e} m/s",
+        backend.name(),
+        if history { "spring" } else { "regularised" }
+    );
+    creep
+}
+
+/// With both springs the sphere stays: it creeps at less than 1e-6 m/s. With the
+/// regularised forms it rolls on, at about 2.5 g sin(theta) / eta_t (4 mm/s), which is
+/// checked too (above 1e-3 m/s).
+fn a_sphere_on_a_slope_does_not_roll<T: Real>(backend: Backend) {
+    let spring = sphere_on_a_slope::<T>(backend, true);
+    let regularised = sphere_on_a_slope::<T>(backend, false);
+    assert!(spring < 1e-6, "creeps at {spring} m/s with the springs");
+    assert!(
+        regularised > 1e-3,
+        "the regularised forms creep at {regularised} m/s only"
+    );
+}
+on_both_backends!(a_sphere_on_a_slope_does_not_roll);

@@ -3,8 +3,8 @@
 //! Hertz, the `NormalForce` family), once for grain against grain and once for grain
 //! against wall (their geometries read different fields): the normal force, Coulomb
 //! friction (which also turns the grains; regularised, or with contact history: Cundall
-//! & Strack's tangential spring), rolling resistance; and the background damping of a
-//! settling pile.
+//! & Strack's tangential spring), rolling resistance (regularised, or with a rolling
+//! spring); and the background damping of a settling pile.
 
 #[macro_use]
 mod contact_terms;
@@ -13,6 +13,7 @@ mod contact_laws;
 mod damping;
 mod friction;
 mod rolling;
+mod rolling_spring;
 mod scheme;
 mod spring_friction;
 mod step_limit;
@@ -23,6 +24,7 @@ pub use contact_laws::*;
 pub use damping::*;
 pub use friction::*;
 pub use rolling::*;
+pub use rolling_spring::*;
 pub use scheme::*;
 pub use spring_friction::*;
 pub use step_limit::*;

@@ -76,8 +76,9 @@ pub struct GrainMaterial {
     /// Coulomb friction coefficient; 0 names no friction term (and the grains do not turn).
     pub friction: f64,
     /// Friction with contact history: Cundall & Strack's tangential spring per contact,
-    /// which holds a grain at rest, instead of the regularised Coulomb force (a viscous
-    /// slip force up to the bound, under which a loaded grain creeps).
+    /// and the rolling resistance's spring (Ai et al. 2011) where there is one, which hold
+    /// a grain at rest, instead of the regularised forms (a viscous slip force, and a
+    /// viscous torque, up to their bounds, under which a loaded grain creeps).
     pub contact_history: bool,
     /// Rolling resistance coefficient mu_r (with friction); 0 names no rolling term.
     pub rolling: f64,
@@ -359,9 +360,9 @@ fn add_contacts<T: Real, const D: usize, K: Kernel, L: NormalForce>(
             }
         }
         (true, true) => {
-            contact_pass!(g, Contact, SpringFriction, RollingResistance);
+            contact_pass!(g, Contact, SpringFriction, RollingSpring);
             if let Some(w) = walls {
-                contact_pass!(w, WallContact, WallSpringFriction, WallRollingResistance);
+                contact_pass!(w, WallContact, WallSpringFriction, WallRollingSpring);
             }
         }
     }

@@ -27,6 +27,14 @@ pub struct DemParticles {
     /// The same for the contacts with walls, one per wall plane.
     #[contact(slots = 3)]
     pub wall_spring: Vector,
+    /// The rolling spring of each contact with another grain: the relative rotation since
+    /// the contact began, a skew matrix as the spin is. Only a scene whose rolling
+    /// resistance has contact history allocates it.
+    #[contact(slots = 12)]
+    pub roll: Matrix,
+    /// The same for the contacts with walls.
+    #[contact(slots = 3)]
+    pub wall_roll: Matrix,
     #[constant]
     pub m: Real,
     /// Moment of inertia: m R^2 / 2 for a disc, 2 m R^2 / 5 for a sphere.

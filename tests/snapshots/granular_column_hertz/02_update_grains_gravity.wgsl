@@ -120,53 +120,143 @@ fn A_wall_spring_key_1(i: u32) -> Real { let o = A_meta[34u] + 1u * i; return Re
 fn A_set_wall_spring_key_1(i: u32, v: Real) { let o = A_meta[34u] + 1u * i; A_data[o + 0u] = v; }
 fn A_wall_spring_key_2(i: u32) -> Real { let o = A_meta[35u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_wall_spring_key_2(i: u32, v: Real) { let o = A_meta[35u] + 1u * i; A_data[o + 0u] = v; }
-fn A_m(i: u32) -> Real { let o = A_meta[36u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_m(i: u32, v: Real) { let o = A_meta[36u] + 1u * i; A_data[o + 0u] = v; }
-fn A_inertia(i: u32) -> Real { let o = A_meta[37u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_inertia(i: u32, v: Real) { let o = A_meta[37u] + 1u * i; A_data[o + 0u] = v; }
-fn A_stiffness(i: u32) -> Real { let o = A_meta[38u]; return Real(A_data[o + 0u]); }
-fn A_e_star(i: u32) -> Real { let o = A_meta[39u]; return Real(A_data[o + 0u]); }
-fn A_zeta(i: u32) -> Real { let o = A_meta[40u]; return Real(A_data[o + 0u]); }
-fn A_mu(i: u32) -> Real { let o = A_meta[41u]; return Real(A_data[o + 0u]); }
-fn A_mu_r(i: u32) -> Real { let o = A_meta[42u]; return Real(A_data[o + 0u]); }
-fn A_eta_t(i: u32) -> Real { let o = A_meta[43u]; return Real(A_data[o + 0u]); }
-fn A_stiffness_ratio(i: u32) -> Real { let o = A_meta[44u]; return Real(A_data[o + 0u]); }
-fn A_g(i: u32) -> VecN { let o = A_meta[45u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_damping(i: u32) -> Real { let o = A_meta[46u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[47u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[47u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spin(i: u32) -> MatN { let o = A_meta[48u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
-fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[48u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
-fn A_d_spring_0(i: u32) -> VecN { let o = A_meta[49u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_0(i: u32, v: VecN) { let o = A_meta[49u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_1(i: u32) -> VecN { let o = A_meta[50u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_1(i: u32, v: VecN) { let o = A_meta[50u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_2(i: u32) -> VecN { let o = A_meta[51u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_2(i: u32, v: VecN) { let o = A_meta[51u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_3(i: u32) -> VecN { let o = A_meta[52u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_3(i: u32, v: VecN) { let o = A_meta[52u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_4(i: u32) -> VecN { let o = A_meta[53u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_4(i: u32, v: VecN) { let o = A_meta[53u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_5(i: u32) -> VecN { let o = A_meta[54u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_5(i: u32, v: VecN) { let o = A_meta[54u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_6(i: u32) -> VecN { let o = A_meta[55u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_6(i: u32, v: VecN) { let o = A_meta[55u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_7(i: u32) -> VecN { let o = A_meta[56u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_7(i: u32, v: VecN) { let o = A_meta[56u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_8(i: u32) -> VecN { let o = A_meta[57u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_8(i: u32, v: VecN) { let o = A_meta[57u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_9(i: u32) -> VecN { let o = A_meta[58u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_9(i: u32, v: VecN) { let o = A_meta[58u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_10(i: u32) -> VecN { let o = A_meta[59u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_10(i: u32, v: VecN) { let o = A_meta[59u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_spring_11(i: u32) -> VecN { let o = A_meta[60u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_spring_11(i: u32, v: VecN) { let o = A_meta[60u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_wall_spring_0(i: u32) -> VecN { let o = A_meta[61u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_wall_spring_0(i: u32, v: VecN) { let o = A_meta[61u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_wall_spring_1(i: u32) -> VecN { let o = A_meta[62u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_wall_spring_1(i: u32, v: VecN) { let o = A_meta[62u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
-fn A_d_wall_spring_2(i: u32) -> VecN { let o = A_meta[63u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
-fn A_set_d_wall_spring_2(i: u32, v: VecN) { let o = A_meta[63u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_roll_0(i: u32) -> MatN { let o = A_meta[36u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_0(i: u32, v: MatN) { let o = A_meta[36u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_1(i: u32) -> MatN { let o = A_meta[37u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_1(i: u32, v: MatN) { let o = A_meta[37u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_2(i: u32) -> MatN { let o = A_meta[38u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_2(i: u32, v: MatN) { let o = A_meta[38u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_3(i: u32) -> MatN { let o = A_meta[39u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_3(i: u32, v: MatN) { let o = A_meta[39u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_4(i: u32) -> MatN { let o = A_meta[40u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_4(i: u32, v: MatN) { let o = A_meta[40u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_5(i: u32) -> MatN { let o = A_meta[41u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_5(i: u32, v: MatN) { let o = A_meta[41u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_6(i: u32) -> MatN { let o = A_meta[42u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_6(i: u32, v: MatN) { let o = A_meta[42u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_7(i: u32) -> MatN { let o = A_meta[43u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_7(i: u32, v: MatN) { let o = A_meta[43u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_8(i: u32) -> MatN { let o = A_meta[44u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_8(i: u32, v: MatN) { let o = A_meta[44u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_9(i: u32) -> MatN { let o = A_meta[45u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_9(i: u32, v: MatN) { let o = A_meta[45u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_10(i: u32) -> MatN { let o = A_meta[46u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_10(i: u32, v: MatN) { let o = A_meta[46u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_11(i: u32) -> MatN { let o = A_meta[47u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_roll_11(i: u32, v: MatN) { let o = A_meta[47u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_roll_key_0(i: u32) -> Real { let o = A_meta[48u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_0(i: u32, v: Real) { let o = A_meta[48u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_1(i: u32) -> Real { let o = A_meta[49u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_1(i: u32, v: Real) { let o = A_meta[49u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_2(i: u32) -> Real { let o = A_meta[50u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_2(i: u32, v: Real) { let o = A_meta[50u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_3(i: u32) -> Real { let o = A_meta[51u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_3(i: u32, v: Real) { let o = A_meta[51u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_4(i: u32) -> Real { let o = A_meta[52u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_4(i: u32, v: Real) { let o = A_meta[52u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_5(i: u32) -> Real { let o = A_meta[53u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_5(i: u32, v: Real) { let o = A_meta[53u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_6(i: u32) -> Real { let o = A_meta[54u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_6(i: u32, v: Real) { let o = A_meta[54u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_7(i: u32) -> Real { let o = A_meta[55u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_7(i: u32, v: Real) { let o = A_meta[55u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_8(i: u32) -> Real { let o = A_meta[56u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_8(i: u32, v: Real) { let o = A_meta[56u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_9(i: u32) -> Real { let o = A_meta[57u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_9(i: u32, v: Real) { let o = A_meta[57u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_10(i: u32) -> Real { let o = A_meta[58u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_10(i: u32, v: Real) { let o = A_meta[58u] + 1u * i; A_data[o + 0u] = v; }
+fn A_roll_key_11(i: u32) -> Real { let o = A_meta[59u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_roll_key_11(i: u32, v: Real) { let o = A_meta[59u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_roll_0(i: u32) -> MatN { let o = A_meta[60u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_wall_roll_0(i: u32, v: MatN) { let o = A_meta[60u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_wall_roll_1(i: u32) -> MatN { let o = A_meta[61u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_wall_roll_1(i: u32, v: MatN) { let o = A_meta[61u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_wall_roll_2(i: u32) -> MatN { let o = A_meta[62u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_wall_roll_2(i: u32, v: MatN) { let o = A_meta[62u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_wall_roll_key_0(i: u32) -> Real { let o = A_meta[63u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_roll_key_0(i: u32, v: Real) { let o = A_meta[63u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_roll_key_1(i: u32) -> Real { let o = A_meta[64u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_roll_key_1(i: u32, v: Real) { let o = A_meta[64u] + 1u * i; A_data[o + 0u] = v; }
+fn A_wall_roll_key_2(i: u32) -> Real { let o = A_meta[65u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_roll_key_2(i: u32, v: Real) { let o = A_meta[65u] + 1u * i; A_data[o + 0u] = v; }
+fn A_m(i: u32) -> Real { let o = A_meta[66u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_m(i: u32, v: Real) { let o = A_meta[66u] + 1u * i; A_data[o + 0u] = v; }
+fn A_inertia(i: u32) -> Real { let o = A_meta[67u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_inertia(i: u32, v: Real) { let o = A_meta[67u] + 1u * i; A_data[o + 0u] = v; }
+fn A_stiffness(i: u32) -> Real { let o = A_meta[68u]; return Real(A_data[o + 0u]); }
+fn A_e_star(i: u32) -> Real { let o = A_meta[69u]; return Real(A_data[o + 0u]); }
+fn A_zeta(i: u32) -> Real { let o = A_meta[70u]; return Real(A_data[o + 0u]); }
+fn A_mu(i: u32) -> Real { let o = A_meta[71u]; return Real(A_data[o + 0u]); }
+fn A_mu_r(i: u32) -> Real { let o = A_meta[72u]; return Real(A_data[o + 0u]); }
+fn A_eta_t(i: u32) -> Real { let o = A_meta[73u]; return Real(A_data[o + 0u]); }
+fn A_stiffness_ratio(i: u32) -> Real { let o = A_meta[74u]; return Real(A_data[o + 0u]); }
+fn A_g(i: u32) -> VecN { let o = A_meta[75u]; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_damping(i: u32) -> Real { let o = A_meta[76u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[77u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[77u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spin(i: u32) -> MatN { let o = A_meta[78u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_spin(i: u32, v: MatN) { let o = A_meta[78u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_spring_0(i: u32) -> VecN { let o = A_meta[79u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_0(i: u32, v: VecN) { let o = A_meta[79u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_1(i: u32) -> VecN { let o = A_meta[80u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_1(i: u32, v: VecN) { let o = A_meta[80u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_2(i: u32) -> VecN { let o = A_meta[81u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_2(i: u32, v: VecN) { let o = A_meta[81u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_3(i: u32) -> VecN { let o = A_meta[82u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_3(i: u32, v: VecN) { let o = A_meta[82u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_4(i: u32) -> VecN { let o = A_meta[83u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_4(i: u32, v: VecN) { let o = A_meta[83u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_5(i: u32) -> VecN { let o = A_meta[84u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_5(i: u32, v: VecN) { let o = A_meta[84u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_6(i: u32) -> VecN { let o = A_meta[85u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_6(i: u32, v: VecN) { let o = A_meta[85u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_7(i: u32) -> VecN { let o = A_meta[86u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_7(i: u32, v: VecN) { let o = A_meta[86u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_8(i: u32) -> VecN { let o = A_meta[87u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_8(i: u32, v: VecN) { let o = A_meta[87u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_9(i: u32) -> VecN { let o = A_meta[88u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_9(i: u32, v: VecN) { let o = A_meta[88u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_10(i: u32) -> VecN { let o = A_meta[89u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_10(i: u32, v: VecN) { let o = A_meta[89u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_spring_11(i: u32) -> VecN { let o = A_meta[90u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_spring_11(i: u32, v: VecN) { let o = A_meta[90u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_wall_spring_0(i: u32) -> VecN { let o = A_meta[91u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_wall_spring_0(i: u32, v: VecN) { let o = A_meta[91u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_wall_spring_1(i: u32) -> VecN { let o = A_meta[92u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_wall_spring_1(i: u32, v: VecN) { let o = A_meta[92u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_wall_spring_2(i: u32) -> VecN { let o = A_meta[93u] + 3u * i; return VecN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u]); }
+fn A_set_d_wall_spring_2(i: u32, v: VecN) { let o = A_meta[93u] + 3u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; A_data[o + 2u] = v[2]; }
+fn A_d_roll_0(i: u32) -> MatN { let o = A_meta[94u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_0(i: u32, v: MatN) { let o = A_meta[94u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_1(i: u32) -> MatN { let o = A_meta[95u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_1(i: u32, v: MatN) { let o = A_meta[95u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_2(i: u32) -> MatN { let o = A_meta[96u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_2(i: u32, v: MatN) { let o = A_meta[96u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_3(i: u32) -> MatN { let o = A_meta[97u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_3(i: u32, v: MatN) { let o = A_meta[97u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_4(i: u32) -> MatN { let o = A_meta[98u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_4(i: u32, v: MatN) { let o = A_meta[98u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_5(i: u32) -> MatN { let o = A_meta[99u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_5(i: u32, v: MatN) { let o = A_meta[99u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_6(i: u32) -> MatN { let o = A_meta[100u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_6(i: u32, v: MatN) { let o = A_meta[100u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_7(i: u32) -> MatN { let o = A_meta[101u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_7(i: u32, v: MatN) { let o = A_meta[101u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_8(i: u32) -> MatN { let o = A_meta[102u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_8(i: u32, v: MatN) { let o = A_meta[102u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_9(i: u32) -> MatN { let o = A_meta[103u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_9(i: u32, v: MatN) { let o = A_meta[103u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_10(i: u32) -> MatN { let o = A_meta[104u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_10(i: u32, v: MatN) { let o = A_meta[104u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_roll_11(i: u32) -> MatN { let o = A_meta[105u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_roll_11(i: u32, v: MatN) { let o = A_meta[105u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_wall_roll_0(i: u32) -> MatN { let o = A_meta[106u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_wall_roll_0(i: u32, v: MatN) { let o = A_meta[106u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_wall_roll_1(i: u32) -> MatN { let o = A_meta[107u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_wall_roll_1(i: u32, v: MatN) { let o = A_meta[107u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
+fn A_d_wall_roll_2(i: u32) -> MatN { let o = A_meta[108u] + 9u * i; return MatN(A_data[o + 0u], A_data[o + 1u], A_data[o + 2u], A_data[o + 3u], A_data[o + 4u], A_data[o + 5u], A_data[o + 6u], A_data[o + 7u], A_data[o + 8u]); }
+fn A_set_d_wall_roll_2(i: u32, v: MatN) { let o = A_meta[108u] + 9u * i; A_data[o + 0u] = v[0][0]; A_data[o + 1u] = v[0][1]; A_data[o + 2u] = v[0][2]; A_data[o + 3u] = v[1][0]; A_data[o + 4u] = v[1][1]; A_data[o + 5u] = v[1][2]; A_data[o + 6u] = v[2][0]; A_data[o + 7u] = v[2][1]; A_data[o + 8u] = v[2][2]; }
 fn update_gravity(i: u32) {
     A_set_d_v(i, A_d_v(i) + (A_g(i)));
 }
