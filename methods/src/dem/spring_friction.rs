@@ -56,10 +56,11 @@ grain_contact_term! {
         let v_t = slip - dot(slip, n) * n;
         let delta = a.radius + b.radius - k.r;
         let k_t = a.stiffness_ratio * (a.stiffness + 2.0 * a.e_star * sqrt(r_eff * delta));
-        let f_t = spring_force(a.spring[b], v_t, n, k_t, f_n, m_eff, a.eta_t, a.mu);
+        let xi = a.spring[b];
+        let f_t = spring_force(xi, v_t, n, k_t, f_n, m_eff, a.eta_t, a.mu);
         a.d_v += f_t / a.m;
         a.d_spin += spin_rate((0.0 - a.radius) * n, f_t, a.inertia);
-        a.d_spring[b] += spring_rate(a.spring[b], v_t, n, k_t, f_n, a.eta_t, a.mu);
+        a.d_spring[b] += spring_rate(xi, v_t, n, k_t, f_n, a.eta_t, a.mu);
     }
 }
 
@@ -70,9 +71,10 @@ wall_contact_term! {
         let v_t = slip - dot(slip, n) * n;
         let delta = tile_overlap(k.r_ab, b.normal, b.t1, b.t2, b.half, a.radius);
         let k_t = a.stiffness_ratio * (a.stiffness + 4.0 * a.e_star * sqrt(a.radius * delta));
-        let f_t = spring_force(a.wall_spring[b], v_t, n, k_t, f_n, a.m, a.eta_t, a.mu);
+        let xi = a.wall_spring[b];
+        let f_t = spring_force(xi, v_t, n, k_t, f_n, a.m, a.eta_t, a.mu);
         a.d_v += f_t / a.m;
         a.d_spin += spin_rate((0.0 - a.radius) * n, f_t, a.inertia);
-        a.d_wall_spring[b] += spring_rate(a.wall_spring[b], v_t, n, k_t, f_n, a.eta_t, a.mu);
+        a.d_wall_spring[b] += spring_rate(xi, v_t, n, k_t, f_n, a.eta_t, a.mu);
     }
 }
