@@ -1,10 +1,12 @@
 //! 2D droplets without gravity, for surface tension. `--case square` (the default): a
 //! square relaxes to a circle; with `--model morris` (the continuum surface force, in a
-//! periodic box of a second fluid of the same density) its pressure jump is compared with
+//! periodic box of a second fluid of the same density) or `--model morris-free-surface`
+//! (the same force on a free surface: a drop in vacuum) its pressure jump is compared with
 //! Young-Laplace, sigma / R; with `--model akinci` (cohesion and curvature forces, a free
 //! surface) the jump gives the surface tension the model's coefficient stands for,
 //! sigma_eff = R Delta p. `--case ellipse`: an ellipse released at rest oscillates in mode
-//! 2, whose period is compared with Lamb's for a drop in a fluid of the same density.
+//! 2, whose period is compared with Lamb's for a drop in a fluid of the same density
+//! (`morris`) or with Rayleigh's for a drop in vacuum (`morris-free-surface`).
 //! `--case wall`: Akinci's square on a floor, under a small gravity, spreads (or beads)
 //! to the contact angle its adhesion `--adhesion` gives.
 //!
@@ -54,8 +56,9 @@ pub struct Cli {
 /// The flags of `droplet_2d` and `droplet_3d`.
 #[derive(clap::Args, Debug, Clone)]
 pub struct DropletArgs {
-    /// Surface tension: morris (continuum surface force, two phases) or akinci (cohesion
-    /// and curvature, free surface; the ellipse is Morris's only).
+    /// Surface tension: morris (continuum surface force, two phases), morris-free-surface
+    /// (the same force, a drop in vacuum; h = 1.3 dp unless --smoothing-length says) or
+    /// akinci (cohesion and curvature, free surface; the ellipse is Morris's only).
     #[arg(long, value_parser = crate::cli::named::<SurfaceTensionModel>(), default_value = "morris")]
     pub model: SurfaceTensionModel,
     /// Particles across the square's (cube's) side, 0.5 m [default: 40 in 2D, 10 in 3D].
@@ -82,13 +85,13 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     let args = &cli.droplet;
     let n = args.particles_per_side.unwrap_or(40);
     let setup = match cli.case {
-        Case::Ellipse if args.model != SurfaceTensionModel::Morris => {
-            return crate::input("the ellipse runs with --model morris only (its reference has a second fluid around the drop)");
+        Case::Ellipse if args.model == SurfaceTensionModel::Akinci => {
+            return crate::input("the ellipse runs with --model morris or morris-free-surface (Akinci's sigma is not a physical one, so the period has no reference)");
         }
         Case::Wall if args.model != SurfaceTensionModel::Akinci => {
             return crate::input("the wall case runs with --model akinci only (Morris's model needs a second fluid around the drop)");
         }
-        Case::Ellipse => DropletSetup::ellipse(n),
+        Case::Ellipse => DropletSetup::ellipse(args.model, n),
         Case::Wall => {
             let mut s = DropletSetup::on_floor(n, cli.adhesion);
             if let Some(floor) = s.floor.as_mut() {
@@ -198,7 +201,9 @@ pub(super) fn run_case<T: Real, const D: usize, K: Kernel>(
             let e = (p - exact).abs() / exact;
             s.insert("errors".into(), json!({ "mode2_period": e }));
             eprintln!(
-                "oscillating drop: mode-2 period {p:.4} s, Lamb's {exact:.4} s ({:.1} % off)",
+                "oscillating drop ({}): mode-2 period {p:.4} s, {} {exact:.4} s ({:.1} % off)",
+                setup.model.name(),
+                setup.mode2_reference(),
                 e * 100.0
             );
         } else {
@@ -217,13 +222,14 @@ pub(super) fn run_case<T: Real, const D: usize, K: Kernel>(
             "drop on a wall (Akinci, {D}D, gamma = {}, beta = {}): contact angle {angle:.1} degrees (at the end: cap height {:.4} m, base half-width {:.4} m, {} particles below the floor's face)",
             setup.sigma, floor.adhesion, cap.height, cap.base_half_width, cap.below_floor
         );
-    } else if setup.model == SurfaceTensionModel::Morris {
+    } else if setup.model != SurfaceTensionModel::Akinci {
         let exact = setup.young_laplace();
         let e = (jump - exact).abs() / exact;
         s.insert("young_laplace".into(), json!(exact));
         s.insert("errors".into(), json!({ "pressure_jump": e }));
         eprintln!(
-            "droplet (Morris, {D}D): pressure jump {jump:.4} Pa, Young-Laplace {} sigma / R = {exact:.4} Pa ({:.1} % off), radius spread {:.3}",
+            "droplet ({}, {D}D): pressure jump {jump:.4} Pa, Young-Laplace {} sigma / R = {exact:.4} Pa ({:.1} % off), radius spread {:.3}",
+            setup.model.name(),
             D - 1,
             e * 100.0,
             spread

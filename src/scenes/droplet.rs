@@ -4,9 +4,11 @@
 //!
 //! With Morris's continuum surface force the liquid (colour 1) sits in a periodic box of a
 //! fluid of the same density and viscosity (colour 0), as in Morris (2000): the pressure
-//! jump across the interface is checked against Young-Laplace, (D - 1) sigma / R. With Akinci's
-//! cohesion the drop has a free surface and nothing around it; the pressure inside it is
-//! its whole jump, and sigma_eff = R Delta p is the surface tension the model gives.
+//! jump across the interface is checked against Young-Laplace, (D - 1) sigma / R. With
+//! Morris's force on a free surface (`MorrisFreeSurface`) or Akinci's cohesion the drop has
+//! nothing around it, and the pressure inside it is its whole jump: against Young-Laplace
+//! for Morris's, and sigma_eff = R Delta p, the surface tension the model gives, for
+//! Akinci's. The free-surface ellipse is Rayleigh's drop in vacuum.
 //!
 //! On a floor (`DropletSetup::on_floor`, Akinci's model only) the square rests on a floor of
 //! dummy particles under a small gravity, and Akinci's adhesion pulls it onto the floor:
@@ -37,7 +39,10 @@ pub enum DropShape {
     /// A square of side `side`: it relaxes to a circle of the same area.
     Square,
     /// An ellipse of the square's area whose semi-axes are R (1 + e) and R / (1 + e):
-    /// released at rest, it oscillates in mode 2.
+    /// released at rest, it oscillates in mode 2. On a free surface its particles lie on
+    /// rings (a circle's, stretched to the ellipse), so that its surface is smooth from the
+    /// start: cut from the lattice, its steps gave the first half-period a low pressure
+    /// (2 where sigma / R is 3.5 at 40 across) and the period was 10 % long.
     Ellipse { e: f64 },
 }
 
@@ -77,7 +82,9 @@ pub struct DropletSetup {
 
 impl DropletSetup {
     /// A square of side 0.5 m at unit density, sigma = 1 N, nu = 0.05 m^2/s (Ohnesorge
-    /// number 0.09), in a periodic box of side 1 m (Morris) or free (Akinci).
+    /// number 0.09), in a periodic box of side 1 m (Morris) or free (the other models).
+    /// On a free surface Morris's force takes h = 1.3 dp: at h = dp its curvature's noise
+    /// along the surface grew until the drop broke up, at 30 across and finer.
     pub fn square(model: SurfaceTensionModel, particles_per_side: usize) -> Self {
         let side = 0.5;
         let sigma = 1.0;
@@ -92,7 +99,11 @@ impl DropletSetup {
             rho0: 1.0,
             nu: 0.05,
             sound_speed: 20.0 * (sigma / radius).sqrt(),
-            smoothing_factor: 1.0,
+            smoothing_factor: if model == SurfaceTensionModel::MorrisFreeSurface {
+                1.3
+            } else {
+                1.0
+            },
             delta: 0.1,
             floor: None,
         }
@@ -123,12 +134,13 @@ impl DropletSetup {
         s
     }
 
-    /// The oscillating drop: an ellipse with e = 0.1 and a tenth of the square's viscosity.
-    pub fn ellipse(particles_per_side: usize) -> Self {
+    /// The oscillating drop: an ellipse with e = 0.1 and a tenth of the square's viscosity,
+    /// in a fluid of its density (`Morris`) or in vacuum (`MorrisFreeSurface`).
+    pub fn ellipse(model: SurfaceTensionModel, particles_per_side: usize) -> Self {
         DropletSetup {
             shape: DropShape::Ellipse { e: 0.1 },
             nu: 0.005,
-            ..Self::square(SurfaceTensionModel::Morris, particles_per_side)
+            ..Self::square(model, particles_per_side)
         }
     }
 
@@ -156,9 +168,26 @@ impl DropletSetup {
     }
     /// The mode-2 angular frequency of a 2D drop of density rho_in in a fluid of density
     /// rho_out: omega^2 = n (n^2 - 1) sigma / ((rho_in + rho_out) R^3) (Lamb 1932, section
-    /// 275), n = 2. Rayleigh's drop in vacuum is rho_out = 0; here the two are equal.
+    /// 275), n = 2. The two are equal in Morris's two-phase box; on a free surface rho_out
+    /// = 0, Rayleigh's drop in vacuum, omega^2 = 6 sigma / (rho R^3).
     pub fn mode2_frequency(&self) -> f64 {
-        (6.0 * self.sigma / (2.0 * self.rho0 * self.radius().powi(3))).sqrt()
+        let rho_out = if self.free_surface_force() {
+            0.0
+        } else {
+            self.rho0
+        };
+        (6.0 * self.sigma / ((self.rho0 + rho_out) * self.radius().powi(3))).sqrt()
+    }
+    /// The reference the mode-2 period is compared with.
+    pub fn mode2_reference(&self) -> &'static str {
+        if self.free_surface_force() {
+            "Rayleigh's, in vacuum"
+        } else {
+            "Lamb's, in a fluid of the same density"
+        }
+    }
+    fn free_surface_force(&self) -> bool {
+        self.model == SurfaceTensionModel::MorrisFreeSurface
     }
 
     fn check(&self, dimensions: usize) -> Result<()> {
@@ -194,6 +223,9 @@ impl DropletSetup {
             if dimensions != 2 {
                 return input("the oscillating ellipse is a 2D case");
             }
+            if self.model == SurfaceTensionModel::Akinci {
+                return input("the oscillating ellipse runs with Morris's force (--model morris or morris-free-surface): Akinci's sigma is not a physical one, so it has no reference period");
+            }
             if !(0.0..1.0).contains(&e) {
                 return input(format!("the ellipse's e must be in [0, 1), got {e}"));
             }
@@ -203,7 +235,7 @@ impl DropletSetup {
         }
         if let Some(floor) = self.floor {
             if self.model != SurfaceTensionModel::Akinci || self.shape != DropShape::Square {
-                return input("the drop on a floor is Akinci's square (--model akinci): Morris's model needs a second fluid around the drop");
+                return input("the drop on a floor is Akinci's square (--model akinci): Morris's force has no wall terms");
             }
             for (name, v) in [("adhesion", floor.adhesion), ("gravity", floor.gravity)] {
                 if !(v >= 0.0 && v.is_finite()) {
@@ -245,9 +277,9 @@ impl DropletSetup {
         let dp = self.spacing();
         let h = self.smoothing_length();
         let morris = self.model == SurfaceTensionModel::Morris;
-        // Morris: the lattice fills the periodic box, centred on the drop; Akinci: the
-        // lattice over the drop's bounding square (cube) only; on a floor, the square
-        // itself, standing on x_D = 0.
+        // Morris: the lattice fills the periodic box, centred on the drop; free surfaces:
+        // the lattice over the drop's bounding square (cube) only, or the free-surface
+        // ellipse's rings; on a floor, the square itself, standing on x_D = 0.
         let extent = if morris {
             self.box_side()
         } else {
@@ -256,10 +288,17 @@ impl DropletSetup {
         let n = (extent / dp).round() as usize;
         let mut x = Vec::new();
         let mut colour = Vec::new();
+        let rings = match self.shape {
+            DropShape::Ellipse { e } if self.free_surface_force() => Some(e),
+            _ => None,
+        };
         if self.floor.is_some() {
             let mut origin = [0.5 * (dp - self.side); D];
             origin[D - 1] = 0.5 * dp;
             x = lattice::<T, D>(dp, origin, [self.particles_per_side; D])?;
+        } else if let Some(e) = rings {
+            let centre = 0.5 * n as f64 * dp;
+            x = ellipse_rings(self.radius(), e, dp, centre);
         } else {
             let centre = 0.5 * n as f64 * dp;
             for p in lattice::<T, D>(dp, [0.5 * dp; D], [n; D])? {
@@ -276,13 +315,28 @@ impl DropletSetup {
             c0: self.sound_speed,
             gamma: 1.0,
         };
-        let mut fluid = tait.fluid(x, dp.powi(D as i32), |_| 0.0);
+        // The rings hold the ellipse's area exactly; the free-surface ellipse starts at its
+        // Young-Laplace pressure, so that no breathing mode starts with it.
+        let (volume, pressure) = match rings {
+            Some(_) => (
+                PI * self.radius() * self.radius() / x.len() as f64,
+                self.young_laplace(),
+            ),
+            None => (dp.powi(D as i32), 0.0),
+        };
+        let mut fluid = tait.fluid(x, volume, |_| pressure);
         fluid.nu = T::of(self.nu);
         fluid.delta = T::of(self.delta);
         if morris {
             fluid.colour = colour;
             fluid.sigma = T::of(self.sigma);
             fluid.normal_threshold = T::of(0.01 / h);
+        } else if self.free_surface_force() {
+            // A free surface's gradient is about 0.5 / dp at the surface layer, 0.14 / dp a
+            // layer in and 0.02 / dp two layers in: Morris's 0.01 / h trusted the disorder
+            // inside the drop too, and the drop broke up.
+            fluid.sigma = T::of(self.sigma);
+            fluid.normal_threshold = T::of(0.1 / h);
         } else {
             fluid.cohesion = T::of(self.sigma);
             fluid.cohesion_radius = T::of(K::SUPPORT * h);
@@ -437,6 +491,30 @@ pub fn sample<T: Real, const D: usize, K: Kernel>(
         kinetic_energy: kinetic_energy(s, fluid),
         contact_angle: setup.floor.map(|_| cap(x, c, setup.spacing()).angle()),
     }
+}
+
+/// The particles of a circle of radius `radius` about (`centre`, `centre`) on rings a
+/// spacing `dp` apart, each ring's particles as close to dp apart as its length allows
+/// (every other ring turned by half a spacing), stretched to the ellipse of semi-axes
+/// R (1 + e) and R / (1 + e), which has the circle's area.
+fn ellipse_rings<T: Real, const D: usize>(
+    radius: f64,
+    e: f64,
+    dp: f64,
+    centre: f64,
+) -> Vec<Vector<T, D>> {
+    let rings = ((radius / dp).round() as usize).max(1);
+    let mut x = Vec::new();
+    for k in 0..rings {
+        let r = (k as f64 + 0.5) * radius / rings as f64;
+        let count = ((2.0 * PI * r / dp).round() as usize).max(1);
+        for j in 0..count {
+            let phi = 2.0 * PI * (j as f64 + 0.5 * (k % 2) as f64) / count as f64;
+            let at = [r * phi.cos() * (1.0 + e), r * phi.sin() / (1.0 + e)];
+            x.push(Vector::<T, D>::from_fn(|i, _| T::of(centre + at[i])));
+        }
+    }
+    x
 }
 
 /// A sessile drop's cap: its height above the floor x_D = 0 (to the top particle's outer

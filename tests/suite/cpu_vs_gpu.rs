@@ -5,6 +5,7 @@
 use sph::callbacks::Callback;
 use sph::integrators::{run_on, Backend, Integrator, StepSize};
 use sph::methods::kernels::{QuinticSpline, WendlandC2};
+use sph::methods::surface_tension::SurfaceTensionModel;
 use sph::scenes::cases::{martin_moyce_time, run_tank, RunOptions};
 use sph::scenes::droplet::DropletSetup;
 use sph::scenes::tank::{TankScene, TankSetup};
@@ -95,6 +96,38 @@ fn sessile_drop_positions_agree_after_the_same_steps() {
     };
     let (worst, moved) = (gap(&cpu, &gpu), gap(&cpu, &start));
     println!("sessile drop after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
+    assert!(moved > 0.5, "the test needs motion: {moved} dp");
+    assert!(worst < ROUNDING, "positions differ by {worst} dp");
+}
+
+/// Rayleigh's drop in vacuum (Morris's force on a free surface, 16 across) after the same
+/// 300 steps: its colour gradient, tangential curvature, curvature mean and force are the
+/// same terms on both backends (the period itself is `tests/suite/surface_tension.rs`'s).
+#[test]
+fn drop_in_vacuum_positions_agree_after_the_same_steps() {
+    if !common::gpu_available() {
+        return;
+    }
+    let steps = 300;
+    let setup = DropletSetup::ellipse(SurfaceTensionModel::MorrisFreeSurface, 16);
+    let drop = |backend, steps| {
+        let mut d = setup.build::<f32, 2, QuinticSpline>().unwrap();
+        run_fixed_steps(&mut d.scene, backend, steps);
+        d.scene.positions(d.fluid).to_vec()
+    };
+    let (cpu, gpu, start) = (
+        drop(Backend::Cpu, steps),
+        drop(Backend::Gpu, steps),
+        drop(Backend::Cpu, 0),
+    );
+    let gap = |a: &[sph::Vector<f32, 2>], b: &[sph::Vector<f32, 2>]| {
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| ((p - q).norm() as f64) / setup.spacing())
+            .fold(0.0, f64::max)
+    };
+    let (worst, moved) = (gap(&cpu, &gpu), gap(&cpu, &start));
+    println!("drop in vacuum after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
     assert!(moved > 0.5, "the test needs motion: {moved} dp");
     assert!(worst < ROUNDING, "positions differ by {worst} dp");
 }

@@ -374,8 +374,9 @@ fn scene_wgsl_and_storage_hold_exactly_the_named_terms() {
 
 /// Surface tension is in a scene's WGSL and storage only where the scene names it, and
 /// then only its model's: Morris's droplet stores the colour, normals and curvature sums;
-/// Akinci's the normal alone (on a floor, also its wall terms); the repulsive-wall dam
-/// break none of them.
+/// on a free surface, the same but the colour, and the curvature's mean; Akinci's the
+/// normal alone (on a floor, also its wall terms); the repulsive-wall dam break none of
+/// them.
 #[test]
 fn surface_tension_is_stored_only_where_a_scene_names_it() {
     use sph::methods::surface_tension::SurfaceTensionModel as M;
@@ -386,8 +387,15 @@ fn surface_tension_is_stored_only_where_a_scene_names_it() {
         "unit_normal",
         "curvature_sum",
         "curvature_weight",
+        "mean_curvature_sum",
+        "mean_curvature_weight",
     ];
-    for (model, present) in [(M::Morris, &morris[..]), (M::Akinci, &["normal"][..])] {
+    let free_surface = &morris[1..];
+    for (model, present) in [
+        (M::Morris, &morris[..5]),
+        (M::MorrisFreeSurface, free_surface),
+        (M::Akinci, &["normal"][..]),
+    ] {
         let mut d = DropletSetup::square(model, 8)
             .build::<f32, 2, QuinticSpline>()
             .unwrap();

@@ -115,7 +115,7 @@ fn adhesion_lowers_the_contact_angle() {
 /// 0.5605 s against 0.5435 s, +3.1 %; the period from the deformation's extrema).
 #[test]
 fn oscillating_drop_has_the_mode_2_period() {
-    let setup = DropletSetup::ellipse(16);
+    let setup = DropletSetup::ellipse(SurfaceTensionModel::Morris, 16);
     let exact = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
     let r = run_droplet::<f64, 2, QuinticSpline>(
         &setup,
@@ -218,4 +218,43 @@ fn repulsive_force_is_monaghan_kajtars() {
         );
         assert!(got[1] > 0.0);
     }
+}
+
+/// Rayleigh's drop in vacuum: the ellipse (e = 0.1) with Morris's force on its free
+/// surface, 20 particles across the square of its area, over two periods: its mode-2
+/// period within 5 % of omega^2 = 6 sigma / (rho R^3), and its pressure within 15 % of
+/// sigma / R. Measured here (CPU f64): MEASURED.
+#[test]
+fn drop_in_vacuum_has_rayleighs_period() {
+    let setup = DropletSetup::ellipse(SurfaceTensionModel::MorrisFreeSurface, 20);
+    let exact = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
+    let r = run_droplet::<f64, 2, QuinticSpline>(
+        &setup,
+        &RunOptions::quiet(2.0 * exact, Backend::Cpu),
+        200,
+    )
+    .unwrap();
+    let period = r.oscillation_period().expect("the drop oscillates");
+    let jump = r.late_mean(0.5, |s| s.pressure_jump);
+    let spread = r
+        .samples
+        .iter()
+        .map(|s| s.radius_spread)
+        .fold(0.0, f64::max);
+    println!(
+        "in vacuum: mode-2 period {period:.4} s, Rayleigh's {exact:.4} s ({:+.1} %); pressure {jump:.4} against sigma / R = {:.4}; largest radius spread {spread:.3}",
+        100.0 * (period / exact - 1.0),
+        setup.young_laplace()
+    );
+    assert!(
+        (period - exact).abs() < 0.05 * exact,
+        "period {period} vs {exact}"
+    );
+    let laplace = setup.young_laplace();
+    assert!(
+        (jump - laplace).abs() < 0.15 * laplace,
+        "pressure {jump} vs {laplace}"
+    );
+    // The ellipse's own spread is 0.19: a drop that sheds particles shows several.
+    assert!(spread < 0.3, "the drop broke up: radius spread {spread}");
 }

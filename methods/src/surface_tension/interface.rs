@@ -22,8 +22,15 @@ pub struct Interface {
     pub curvature_sum: Real,
     #[aux]
     pub curvature_weight: Real,
+    /// On a free surface: the Shepard sums of the trusted neighbours' curvatures, sum_b
+    /// V_b W_ab kappa_b and sum_b V_b W_ab, whose ratio is the curvature the force uses.
+    #[aux]
+    pub mean_curvature_sum: Real,
+    #[aux]
+    pub mean_curvature_weight: Real,
     /// Morris: the surface tension sigma (N/m in 3D, N in 2D), and the colour-gradient
-    /// magnitude above which a normal is trusted (0.01 / h, Morris 2000).
+    /// magnitude above which a normal is trusted (0.01 / h, Morris 2000; 0.1 / h on a free
+    /// surface).
     #[param]
     pub sigma: Real,
     #[param]

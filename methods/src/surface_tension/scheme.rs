@@ -12,6 +12,8 @@ pub enum SurfaceTensionModel {
     None,
     /// Morris (2000): the continuum surface force between a liquid and the fluid around it.
     Morris,
+    /// Morris's force on a free surface: a liquid with nothing around it (a drop in vacuum).
+    MorrisFreeSurface,
     /// Akinci et al. (2013): cohesion and curvature forces of a free surface.
     Akinci,
 }
@@ -21,12 +23,17 @@ impl Named for SurfaceTensionModel {
     const NAMES: &'static [(&'static str, Self)] = &[
         ("none", SurfaceTensionModel::None),
         ("morris", SurfaceTensionModel::Morris),
+        (
+            "morris-free-surface",
+            SurfaceTensionModel::MorrisFreeSurface,
+        ),
         ("akinci", SurfaceTensionModel::Akinci),
     ];
 }
 
 /// The surface tension's passes for fluid `f`: Morris's colour gradient, trusted normals,
-/// curvature and force (and the capillary step), or Akinci's normals and forces. With
+/// curvature and force (and the capillary step), the same on a free surface with its
+/// tangential curvature and the curvature's mean, or Akinci's normals and forces. With
 /// dummy walls `w`, Akinci's model counts the walls as liquid in its normals and pulls
 /// the fluid towards them by its adhesion (the fluid's `adhesion`, beta); Morris's
 /// continuum surface force has no wall terms.
@@ -42,6 +49,10 @@ pub fn add_surface_tension<T: Real, const D: usize, K: Kernel, F>(
     (TrustedUnitNormal,): sph::scene::UpdateTerms<T, D, F>,
     (ContinuumSurfaceForce,): sph::scene::UpdateTerms<T, D, F>,
     CapillaryStep: StepLimitTerm<T, D, F> + Send + Sync + 'static,
+    (FreeSurfaceColourGradient,): sph::scene::PairTerms<T, D, F, F>,
+    (SurfaceCurvatureSums,): sph::scene::PairTerms<T, D, F, F>,
+    (MeanCurvatureSums,): sph::scene::PairTerms<T, D, F, F>,
+    (FreeSurfaceForce,): sph::scene::UpdateTerms<T, D, F>,
     (AkinciNormal,): sph::scene::PairTerms<T, D, F, F>,
     (AkinciSurfaceTension,): sph::scene::PairTerms<T, D, F, F>,
     (AkinciWallNormal,): sph::scene::PairTerms<T, D, F, WallBoundary<T, D>>,
@@ -55,6 +66,14 @@ pub fn add_surface_tension<T: Real, const D: usize, K: Kernel, F>(
             scene.update(f, (TrustedUnitNormal,));
             scene.pairs(f, f, (CurvatureSums,));
             scene.update(f, (ContinuumSurfaceForce,));
+        }
+        SurfaceTensionModel::MorrisFreeSurface => {
+            scene.step_limit(f, CapillaryStep);
+            scene.pairs(f, f, (FreeSurfaceColourGradient,));
+            scene.update(f, (TrustedUnitNormal,));
+            scene.pairs(f, f, (SurfaceCurvatureSums,));
+            scene.pairs(f, f, (MeanCurvatureSums,));
+            scene.update(f, (FreeSurfaceForce,));
         }
         SurfaceTensionModel::Akinci => {
             scene.pairs(f, f, (AkinciNormal,));

@@ -139,31 +139,35 @@ fn A_curvature_sum(i: u32) -> Real { let o = A_meta[56u] + 1u * i; return Real(A
 fn A_set_curvature_sum(i: u32, v: Real) { let o = A_meta[56u] + 1u * i; A_data[o + 0u] = v; }
 fn A_curvature_weight(i: u32) -> Real { let o = A_meta[57u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_curvature_weight(i: u32, v: Real) { let o = A_meta[57u] + 1u * i; A_data[o + 0u] = v; }
-fn A_sigma(i: u32) -> Real { let o = A_meta[58u]; return Real(A_data[o + 0u]); }
-fn A_normal_threshold(i: u32) -> Real { let o = A_meta[59u]; return Real(A_data[o + 0u]); }
-fn A_cohesion(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
-fn A_cohesion_radius(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
-fn A_adhesion(i: u32) -> Real { let o = A_meta[62u]; return Real(A_data[o + 0u]); }
-fn A_shift_sum(i: u32) -> VecN { let o = A_meta[63u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_shift_sum(i: u32, v: VecN) { let o = A_meta[63u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_position_divergence(i: u32) -> Real { let o = A_meta[64u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_position_divergence(i: u32, v: Real) { let o = A_meta[64u] + 1u * i; A_data[o + 0u] = v; }
-fn A_concentration_gradient(i: u32) -> VecN { let o = A_meta[65u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_concentration_gradient(i: u32, v: VecN) { let o = A_meta[65u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_wall_neighbours(i: u32) -> Real { let o = A_meta[66u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_wall_neighbours(i: u32, v: Real) { let o = A_meta[66u] + 1u * i; A_data[o + 0u] = v; }
-fn A_surface_neighbours(i: u32) -> Real { let o = A_meta[67u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_surface_neighbours(i: u32, v: Real) { let o = A_meta[67u] + 1u * i; A_data[o + 0u] = v; }
-fn A_shift_velocity(i: u32) -> VecN { let o = A_meta[68u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_shift_velocity(i: u32, v: VecN) { let o = A_meta[68u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_shift_coefficient(i: u32) -> Real { let o = A_meta[69u]; return Real(A_data[o + 0u]); }
-fn A_shift_limit(i: u32) -> Real { let o = A_meta[70u]; return Real(A_data[o + 0u]); }
-fn A_kernel_at_spacing(i: u32) -> Real { let o = A_meta[71u]; return Real(A_data[o + 0u]); }
-fn A_surface_divergence(i: u32) -> Real { let o = A_meta[72u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[73u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[73u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[74u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[74u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mean_curvature_sum(i: u32) -> Real { let o = A_meta[58u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mean_curvature_sum(i: u32, v: Real) { let o = A_meta[58u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mean_curvature_weight(i: u32) -> Real { let o = A_meta[59u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mean_curvature_weight(i: u32, v: Real) { let o = A_meta[59u] + 1u * i; A_data[o + 0u] = v; }
+fn A_sigma(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
+fn A_normal_threshold(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
+fn A_cohesion(i: u32) -> Real { let o = A_meta[62u]; return Real(A_data[o + 0u]); }
+fn A_cohesion_radius(i: u32) -> Real { let o = A_meta[63u]; return Real(A_data[o + 0u]); }
+fn A_adhesion(i: u32) -> Real { let o = A_meta[64u]; return Real(A_data[o + 0u]); }
+fn A_shift_sum(i: u32) -> VecN { let o = A_meta[65u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_shift_sum(i: u32, v: VecN) { let o = A_meta[65u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_position_divergence(i: u32) -> Real { let o = A_meta[66u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_position_divergence(i: u32, v: Real) { let o = A_meta[66u] + 1u * i; A_data[o + 0u] = v; }
+fn A_concentration_gradient(i: u32) -> VecN { let o = A_meta[67u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_concentration_gradient(i: u32, v: VecN) { let o = A_meta[67u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_wall_neighbours(i: u32) -> Real { let o = A_meta[68u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_neighbours(i: u32, v: Real) { let o = A_meta[68u] + 1u * i; A_data[o + 0u] = v; }
+fn A_surface_neighbours(i: u32) -> Real { let o = A_meta[69u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_surface_neighbours(i: u32, v: Real) { let o = A_meta[69u] + 1u * i; A_data[o + 0u] = v; }
+fn A_shift_velocity(i: u32) -> VecN { let o = A_meta[70u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_shift_velocity(i: u32, v: VecN) { let o = A_meta[70u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_shift_coefficient(i: u32) -> Real { let o = A_meta[71u]; return Real(A_data[o + 0u]); }
+fn A_shift_limit(i: u32) -> Real { let o = A_meta[72u]; return Real(A_data[o + 0u]); }
+fn A_kernel_at_spacing(i: u32) -> Real { let o = A_meta[73u]; return Real(A_data[o + 0u]); }
+fn A_surface_divergence(i: u32) -> Real { let o = A_meta[74u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[75u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[75u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[76u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[76u] + 1u * i; A_data[o + 0u] = v; }
 fn update_tait_equation_of_state(i: u32) {
     A_set_p(i, (((((A_rho0(i) * A_c0(i)) * A_c0(i)) / A_gamma(i)) * ((dsl_powf((A_rho(i) / A_rho0(i)), A_gamma(i)) - 1.0))) + A_p_bg(i)));
 }

@@ -156,31 +156,35 @@ fn A_curvature_sum(i: u32) -> Real { let o = A_meta[56u] + 1u * i; return Real(A
 fn A_set_curvature_sum(i: u32, v: Real) { let o = A_meta[56u] + 1u * i; A_data[o + 0u] = v; }
 fn A_curvature_weight(i: u32) -> Real { let o = A_meta[57u] + 1u * i; return Real(A_data[o + 0u]); }
 fn A_set_curvature_weight(i: u32, v: Real) { let o = A_meta[57u] + 1u * i; A_data[o + 0u] = v; }
-fn A_sigma(i: u32) -> Real { let o = A_meta[58u]; return Real(A_data[o + 0u]); }
-fn A_normal_threshold(i: u32) -> Real { let o = A_meta[59u]; return Real(A_data[o + 0u]); }
-fn A_cohesion(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
-fn A_cohesion_radius(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
-fn A_adhesion(i: u32) -> Real { let o = A_meta[62u]; return Real(A_data[o + 0u]); }
-fn A_shift_sum(i: u32) -> VecN { let o = A_meta[63u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_shift_sum(i: u32, v: VecN) { let o = A_meta[63u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_position_divergence(i: u32) -> Real { let o = A_meta[64u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_position_divergence(i: u32, v: Real) { let o = A_meta[64u] + 1u * i; A_data[o + 0u] = v; }
-fn A_concentration_gradient(i: u32) -> VecN { let o = A_meta[65u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_concentration_gradient(i: u32, v: VecN) { let o = A_meta[65u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_wall_neighbours(i: u32) -> Real { let o = A_meta[66u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_wall_neighbours(i: u32, v: Real) { let o = A_meta[66u] + 1u * i; A_data[o + 0u] = v; }
-fn A_surface_neighbours(i: u32) -> Real { let o = A_meta[67u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_surface_neighbours(i: u32, v: Real) { let o = A_meta[67u] + 1u * i; A_data[o + 0u] = v; }
-fn A_shift_velocity(i: u32) -> VecN { let o = A_meta[68u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_shift_velocity(i: u32, v: VecN) { let o = A_meta[68u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_shift_coefficient(i: u32) -> Real { let o = A_meta[69u]; return Real(A_data[o + 0u]); }
-fn A_shift_limit(i: u32) -> Real { let o = A_meta[70u]; return Real(A_data[o + 0u]); }
-fn A_kernel_at_spacing(i: u32) -> Real { let o = A_meta[71u]; return Real(A_data[o + 0u]); }
-fn A_surface_divergence(i: u32) -> Real { let o = A_meta[72u]; return Real(A_data[o + 0u]); }
-fn A_d_v(i: u32) -> VecN { let o = A_meta[73u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[73u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
-fn A_d_rho(i: u32) -> Real { let o = A_meta[74u] + 1u * i; return Real(A_data[o + 0u]); }
-fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[74u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mean_curvature_sum(i: u32) -> Real { let o = A_meta[58u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mean_curvature_sum(i: u32, v: Real) { let o = A_meta[58u] + 1u * i; A_data[o + 0u] = v; }
+fn A_mean_curvature_weight(i: u32) -> Real { let o = A_meta[59u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_mean_curvature_weight(i: u32, v: Real) { let o = A_meta[59u] + 1u * i; A_data[o + 0u] = v; }
+fn A_sigma(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
+fn A_normal_threshold(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
+fn A_cohesion(i: u32) -> Real { let o = A_meta[62u]; return Real(A_data[o + 0u]); }
+fn A_cohesion_radius(i: u32) -> Real { let o = A_meta[63u]; return Real(A_data[o + 0u]); }
+fn A_adhesion(i: u32) -> Real { let o = A_meta[64u]; return Real(A_data[o + 0u]); }
+fn A_shift_sum(i: u32) -> VecN { let o = A_meta[65u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_shift_sum(i: u32, v: VecN) { let o = A_meta[65u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_position_divergence(i: u32) -> Real { let o = A_meta[66u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_position_divergence(i: u32, v: Real) { let o = A_meta[66u] + 1u * i; A_data[o + 0u] = v; }
+fn A_concentration_gradient(i: u32) -> VecN { let o = A_meta[67u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_concentration_gradient(i: u32, v: VecN) { let o = A_meta[67u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_wall_neighbours(i: u32) -> Real { let o = A_meta[68u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_wall_neighbours(i: u32, v: Real) { let o = A_meta[68u] + 1u * i; A_data[o + 0u] = v; }
+fn A_surface_neighbours(i: u32) -> Real { let o = A_meta[69u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_surface_neighbours(i: u32, v: Real) { let o = A_meta[69u] + 1u * i; A_data[o + 0u] = v; }
+fn A_shift_velocity(i: u32) -> VecN { let o = A_meta[70u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_shift_velocity(i: u32, v: VecN) { let o = A_meta[70u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_shift_coefficient(i: u32) -> Real { let o = A_meta[71u]; return Real(A_data[o + 0u]); }
+fn A_shift_limit(i: u32) -> Real { let o = A_meta[72u]; return Real(A_data[o + 0u]); }
+fn A_kernel_at_spacing(i: u32) -> Real { let o = A_meta[73u]; return Real(A_data[o + 0u]); }
+fn A_surface_divergence(i: u32) -> Real { let o = A_meta[74u]; return Real(A_data[o + 0u]); }
+fn A_d_v(i: u32) -> VecN { let o = A_meta[75u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn A_set_d_v(i: u32, v: VecN) { let o = A_meta[75u] + 2u * i; A_data[o + 0u] = v[0]; A_data[o + 1u] = v[1]; }
+fn A_d_rho(i: u32) -> Real { let o = A_meta[76u] + 1u * i; return Real(A_data[o + 0u]); }
+fn A_set_d_rho(i: u32, v: Real) { let o = A_meta[76u] + 1u * i; A_data[o + 0u] = v; }
 fn B_x(i: u32) -> VecN { let o = A_meta[1u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_v(i: u32) -> VecN { let o = A_meta[2u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_v_adv(i: u32) -> VecN { let o = A_meta[3u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
@@ -238,24 +242,26 @@ fn B_normal(i: u32) -> VecN { let o = A_meta[54u] + 2u * i; return VecN(A_data[o
 fn B_unit_normal(i: u32) -> VecN { let o = A_meta[55u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
 fn B_curvature_sum(i: u32) -> Real { let o = A_meta[56u] + 1u * i; return Real(A_data[o + 0u]); }
 fn B_curvature_weight(i: u32) -> Real { let o = A_meta[57u] + 1u * i; return Real(A_data[o + 0u]); }
-fn B_sigma(i: u32) -> Real { let o = A_meta[58u]; return Real(A_data[o + 0u]); }
-fn B_normal_threshold(i: u32) -> Real { let o = A_meta[59u]; return Real(A_data[o + 0u]); }
-fn B_cohesion(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
-fn B_cohesion_radius(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
-fn B_adhesion(i: u32) -> Real { let o = A_meta[62u]; return Real(A_data[o + 0u]); }
-fn B_shift_sum(i: u32) -> VecN { let o = A_meta[63u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn B_position_divergence(i: u32) -> Real { let o = A_meta[64u] + 1u * i; return Real(A_data[o + 0u]); }
-fn B_concentration_gradient(i: u32) -> VecN { let o = A_meta[65u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn B_wall_neighbours(i: u32) -> Real { let o = A_meta[66u] + 1u * i; return Real(A_data[o + 0u]); }
-fn B_surface_neighbours(i: u32) -> Real { let o = A_meta[67u] + 1u * i; return Real(A_data[o + 0u]); }
-fn B_shift_velocity(i: u32) -> VecN { let o = A_meta[68u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn B_shift_coefficient(i: u32) -> Real { let o = A_meta[69u]; return Real(A_data[o + 0u]); }
-fn B_shift_limit(i: u32) -> Real { let o = A_meta[70u]; return Real(A_data[o + 0u]); }
-fn B_kernel_at_spacing(i: u32) -> Real { let o = A_meta[71u]; return Real(A_data[o + 0u]); }
-fn B_surface_divergence(i: u32) -> Real { let o = A_meta[72u]; return Real(A_data[o + 0u]); }
-fn B_d_v(i: u32) -> VecN { let o = A_meta[73u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
-fn B_d_rho(i: u32) -> Real { let o = A_meta[74u] + 1u * i; return Real(A_data[o + 0u]); }
-struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, rho_ref: Real, p_ref: Real, v_ref: VecN, j1: Real, j2: Real, j3: Real, j_w: Real, rho_w: Real, p_w: Real, v_w: VecN, x_mirror: VecN, mirror_w: Real, mirror_xw: VecN, mirror_gw: VecN, mirror_xgw: MatN, mirror_rho_w: Real, mirror_rho_gw: VecN, mirror_p_w: Real, mirror_p_gw: VecN, mirror_v_w: VecN, mirror_v_gw: MatN, normal: VecN, unit_normal: VecN, curvature_sum: Real, curvature_weight: Real, shift_sum: VecN, position_divergence: Real, concentration_gradient: VecN, wall_neighbours: Real, surface_neighbours: Real, shift_velocity: VecN, d_v: VecN, d_rho: Real }
+fn B_mean_curvature_sum(i: u32) -> Real { let o = A_meta[58u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_mean_curvature_weight(i: u32) -> Real { let o = A_meta[59u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_sigma(i: u32) -> Real { let o = A_meta[60u]; return Real(A_data[o + 0u]); }
+fn B_normal_threshold(i: u32) -> Real { let o = A_meta[61u]; return Real(A_data[o + 0u]); }
+fn B_cohesion(i: u32) -> Real { let o = A_meta[62u]; return Real(A_data[o + 0u]); }
+fn B_cohesion_radius(i: u32) -> Real { let o = A_meta[63u]; return Real(A_data[o + 0u]); }
+fn B_adhesion(i: u32) -> Real { let o = A_meta[64u]; return Real(A_data[o + 0u]); }
+fn B_shift_sum(i: u32) -> VecN { let o = A_meta[65u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_position_divergence(i: u32) -> Real { let o = A_meta[66u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_concentration_gradient(i: u32) -> VecN { let o = A_meta[67u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_wall_neighbours(i: u32) -> Real { let o = A_meta[68u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_surface_neighbours(i: u32) -> Real { let o = A_meta[69u] + 1u * i; return Real(A_data[o + 0u]); }
+fn B_shift_velocity(i: u32) -> VecN { let o = A_meta[70u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_shift_coefficient(i: u32) -> Real { let o = A_meta[71u]; return Real(A_data[o + 0u]); }
+fn B_shift_limit(i: u32) -> Real { let o = A_meta[72u]; return Real(A_data[o + 0u]); }
+fn B_kernel_at_spacing(i: u32) -> Real { let o = A_meta[73u]; return Real(A_data[o + 0u]); }
+fn B_surface_divergence(i: u32) -> Real { let o = A_meta[74u]; return Real(A_data[o + 0u]); }
+fn B_d_v(i: u32) -> VecN { let o = A_meta[75u] + 2u * i; return VecN(A_data[o + 0u], A_data[o + 1u]); }
+fn B_d_rho(i: u32) -> Real { let o = A_meta[76u] + 1u * i; return Real(A_data[o + 0u]); }
+struct AccA { v_adv: VecN, p: Real, rho_sum: Real, grad_rho_raw: VecN, correction: MatN, grad_rho: VecN, a_tv: VecN, rho_ref: Real, p_ref: Real, v_ref: VecN, j1: Real, j2: Real, j3: Real, j_w: Real, rho_w: Real, p_w: Real, v_w: VecN, x_mirror: VecN, mirror_w: Real, mirror_xw: VecN, mirror_gw: VecN, mirror_xgw: MatN, mirror_rho_w: Real, mirror_rho_gw: VecN, mirror_p_w: Real, mirror_p_gw: VecN, mirror_v_w: VecN, mirror_v_gw: MatN, normal: VecN, unit_normal: VecN, curvature_sum: Real, curvature_weight: Real, mean_curvature_sum: Real, mean_curvature_weight: Real, shift_sum: VecN, position_divergence: Real, concentration_gradient: VecN, wall_neighbours: Real, surface_neighbours: Real, shift_velocity: VecN, d_v: VecN, d_rho: Real }
 fn wendland_c4_shape(l_q: Real) -> Real {
     return (powi(dsl_max((1.0 - (0.5 * l_q)), 0.0), 6) * ((((((35.0 / 12.0) * l_q) * l_q) + (3.0 * l_q)) + 1.0)));
 }
