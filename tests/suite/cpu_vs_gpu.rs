@@ -66,50 +66,9 @@ fn run_fixed_steps<K: Kernel>(scene: &mut Scene<f32, 2, K>, backend: Backend, st
     assert_eq!(stats.time_steps, steps as u64, "{backend:?}");
 }
 
-/// Akinci's drop on a floor with adhesion (20 across, beta = 5000) after the same 300
-/// steps: the wall normals, the adhesion and the clipped wall pressure are the same terms
-/// on both backends (the contact angle itself is `tests/suite/surface_tension.rs`'s).
-#[test]
-fn sessile_drop_positions_agree_after_the_same_steps() {
-    if !common::gpu_available() {
-        return;
-    }
-    let steps = 300;
-    let drop = |backend, steps| {
-        let mut d = DropletSetup::on_floor(20, 5000.0)
-            .build::<f32, 2, QuinticSpline>()
-            .unwrap();
-        run_fixed_steps(&mut d.scene, backend, steps);
-        d.scene.positions(d.fluid).to_vec()
-    };
-    let (cpu, gpu, start) = (
-        drop(Backend::Cpu, steps),
-        drop(Backend::Gpu, steps),
-        drop(Backend::Cpu, 0),
-    );
-    let dp = DropletSetup::on_floor(20, 5000.0).spacing();
-    let gap = |a: &[sph::Vector<f32, 2>], b: &[sph::Vector<f32, 2>]| {
-        a.iter()
-            .zip(b)
-            .map(|(p, q)| ((p - q).norm() as f64) / dp)
-            .fold(0.0, f64::max)
-    };
-    let (worst, moved) = (gap(&cpu, &gpu), gap(&cpu, &start));
-    println!("sessile drop after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
-    assert!(moved > 0.5, "the test needs motion: {moved} dp");
-    assert!(worst < ROUNDING, "positions differ by {worst} dp");
-}
-
-/// Rayleigh's drop in vacuum (Morris's force on a free surface, 16 across) after the same
-/// 300 steps: its colour gradient, tangential curvature, curvature mean and force are the
-/// same terms on both backends (the period itself is `tests/suite/surface_tension.rs`'s).
-#[test]
-fn drop_in_vacuum_positions_agree_after_the_same_steps() {
-    if !common::gpu_available() {
-        return;
-    }
-    let steps = 300;
-    let setup = DropletSetup::ellipse(SurfaceTensionModel::MorrisFreeSurface, 16);
+/// A droplet after `steps` fixed steps on both backends (f32), printed as `name`: the
+/// motion from the start is above 0.5 dp and the backends agree within `ROUNDING`.
+fn droplet_agrees_after_the_same_steps(name: &str, setup: &DropletSetup, steps: usize) {
     let drop = |backend, steps| {
         let mut d = setup.build::<f32, 2, QuinticSpline>().unwrap();
         run_fixed_steps(&mut d.scene, backend, steps);
@@ -127,9 +86,32 @@ fn drop_in_vacuum_positions_agree_after_the_same_steps() {
             .fold(0.0, f64::max)
     };
     let (worst, moved) = (gap(&cpu, &gpu), gap(&cpu, &start));
-    println!("drop in vacuum after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
+    println!("{name} after {steps} steps: particles moved up to {moved:.2} dp; CPU and GPU differ by at most {worst:.2e} dp");
     assert!(moved > 0.5, "the test needs motion: {moved} dp");
     assert!(worst < ROUNDING, "positions differ by {worst} dp");
+}
+
+/// Akinci's drop on a floor with adhesion (20 across, beta = 5000) after the same 300
+/// steps: the wall normals, the adhesion and the clipped wall pressure are the same terms
+/// on both backends (the contact angle itself is `tests/suite/surface_tension.rs`'s).
+#[test]
+fn sessile_drop_positions_agree_after_the_same_steps() {
+    if !common::gpu_available() {
+        return;
+    }
+    droplet_agrees_after_the_same_steps("sessile drop", &DropletSetup::on_floor(20, 5000.0), 300);
+}
+
+/// Rayleigh's drop in vacuum (Morris's force on a free surface, 16 across) after the same
+/// 300 steps: its colour gradient, tangential curvature, curvature mean and force are the
+/// same terms on both backends (the period itself is `tests/suite/surface_tension.rs`'s).
+#[test]
+fn drop_in_vacuum_positions_agree_after_the_same_steps() {
+    if !common::gpu_available() {
+        return;
+    }
+    let setup = DropletSetup::ellipse(SurfaceTensionModel::MorrisFreeSurface, 16);
+    droplet_agrees_after_the_same_steps("drop in vacuum", &setup, 300);
 }
 
 #[test]

@@ -7,7 +7,7 @@ use sph::integrators::Backend;
 use sph::methods::kernels::{QuinticSpline, WendlandC2};
 use sph::methods::surface_tension::SurfaceTensionModel;
 use sph::scenes::cases::{martin_moyce_time, run_tank, surge_front_errors, RunOptions};
-use sph::scenes::droplet::{run_droplet, DropletSetup};
+use sph::scenes::droplet::{run_droplet, DropletResult, DropletSetup};
 use sph::scenes::tank::{TankSetup, WallModel};
 use sph::Real;
 
@@ -116,19 +116,26 @@ fn adhesion_lowers_the_contact_angle() {
 #[test]
 fn oscillating_drop_has_the_mode_2_period() {
     let setup = DropletSetup::ellipse(SurfaceTensionModel::Morris, 16);
-    let exact = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
-    let r = run_droplet::<f64, 2, QuinticSpline>(
-        &setup,
-        &RunOptions::quiet(2.0 * exact, Backend::Cpu),
-        200,
-    )
-    .unwrap();
-    let period = r.oscillation_period().expect("the drop oscillates");
+    let (_, period, exact) = two_periods(&setup);
     println!("mode-2 period {period:.4} s, Lamb's {exact:.4} s");
     assert!(
         (period - exact).abs() < 0.15 * exact,
         "period {period} vs {exact}"
     );
+}
+
+/// The ellipse of `setup` over two of its reference periods (CPU f64, 200 samples): the run,
+/// its mode-2 period and the reference's.
+fn two_periods(setup: &DropletSetup) -> (DropletResult<f64, 2, QuinticSpline>, f64, f64) {
+    let exact = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
+    let r = run_droplet::<f64, 2, QuinticSpline>(
+        setup,
+        &RunOptions::quiet(2.0 * exact, Backend::Cpu),
+        200,
+    )
+    .unwrap();
+    let period = r.oscillation_period().expect("the drop oscillates");
+    (r, period, exact)
 }
 
 /// The Martin & Moyce column at 20 particles per height behind single-layer repulsive
@@ -223,18 +230,12 @@ fn repulsive_force_is_monaghan_kajtars() {
 /// Rayleigh's drop in vacuum: the ellipse (e = 0.1) with Morris's force on its free
 /// surface, 20 particles across the square of its area, over two periods: its mode-2
 /// period within 5 % of omega^2 = 6 sigma / (rho R^3), and its pressure within 15 % of
-/// sigma / R. Measured here (CPU f64): MEASURED.
+/// sigma / R. Measured here (CPU f64): period -0.0 %, pressure +6.7 %, largest radius
+/// spread 0.204 (the ellipse starts at 0.19).
 #[test]
 fn drop_in_vacuum_has_rayleighs_period() {
     let setup = DropletSetup::ellipse(SurfaceTensionModel::MorrisFreeSurface, 20);
-    let exact = 2.0 * std::f64::consts::PI / setup.mode2_frequency();
-    let r = run_droplet::<f64, 2, QuinticSpline>(
-        &setup,
-        &RunOptions::quiet(2.0 * exact, Backend::Cpu),
-        200,
-    )
-    .unwrap();
-    let period = r.oscillation_period().expect("the drop oscillates");
+    let (r, period, exact) = two_periods(&setup);
     let jump = r.late_mean(0.5, |s| s.pressure_jump);
     let spread = r
         .samples
