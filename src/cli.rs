@@ -6,6 +6,7 @@ use crate::integrators::{Backend, Integrator};
 use crate::scenes::cases::RunOptions;
 use crate::scenes::fluid::{FlowModel, PhysicalViscosity};
 use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, TankSetup, WallModel};
+use crate::vtk::VtkFormat;
 use crate::{input, Named, Result};
 use clap::builder::TypedValueParser;
 use clap::{Args, ValueEnum};
@@ -93,6 +94,11 @@ pub struct RunArgs {
     /// Seconds of simulated time between VTK outputs (0: none) [default: the case's own].
     #[arg(long)]
     pub output_interval: Option<f64>,
+    /// How the `.vtu` files hold their arrays: binary (base64, what every VTK reader
+    /// reads), compressed (zlib: the smallest), raw (the fastest to write; VTK, ParaView and
+    /// meshio read it), ascii (text).
+    #[arg(long, value_parser = named::<VtkFormat>(), default_value = "binary")]
+    pub vtk_format: VtkFormat,
     /// No progress bar (and no expectation from the shipped accuracy-cost study).
     #[arg(long)]
     pub quiet: bool,
@@ -266,6 +272,7 @@ impl RunArgs {
                     self.output_interval.unwrap_or(default_interval),
                 )
             }),
+            vtk_format: self.vtk_format,
             quiet: self.quiet,
             backend: self.backend(),
             wall_limit: self.wall_limit,

@@ -221,6 +221,8 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
 /// keeps one `.pvd` series per system that ParaView opens with its time steps.
 pub struct SaveSolution {
     pub dir: PathBuf,
+    /// How the `.vtu` files hold their arrays (binary unless set).
+    pub format: crate::vtk::VtkFormat,
     at: Schedule,
     count: usize,
     series: Vec<Vec<(f64, String)>>,
@@ -230,10 +232,16 @@ impl SaveSolution {
     pub fn new(dir: impl Into<PathBuf>, every: f64) -> Self {
         SaveSolution {
             dir: dir.into(),
+            format: crate::vtk::VtkFormat::default(),
             at: Schedule::new(every),
             count: 0,
             series: Vec::new(),
         }
+    }
+    /// The same, with the `.vtu` files in `format`.
+    pub fn with_format(mut self, format: crate::vtk::VtkFormat) -> Self {
+        self.format = format;
+        self
     }
     fn save<T: Real, const D: usize, K: Kernel>(
         &mut self,
@@ -245,6 +253,7 @@ impl SaveSolution {
             let file = format!("{}_{:04}.vtu", slot.name, self.count);
             crate::vtk::write_vtu(
                 &self.dir.join(&file),
+                self.format,
                 slot.system.as_ref(),
                 slot.creation_order(),
                 slot.dynamic(),

@@ -10,6 +10,7 @@ pub mod dsl;
 pub mod energy;
 pub mod error;
 pub mod field_names;
+pub mod geometry;
 #[cfg(feature = "gpu")]
 pub mod gpu;
 pub mod integrators;

@@ -6,6 +6,7 @@ use crate::callbacks::{Callback, Progress, RunState, SaveSolution};
 use crate::energy::EnergyBudget;
 use crate::integrators::{run_on, Backend, Integrator, RunStats, StepSize};
 use crate::probes::{PressureSensors, Sensor};
+use crate::vtk::VtkFormat;
 use crate::{Kernel, Real, Result, Scene};
 use std::path::PathBuf;
 
@@ -16,6 +17,8 @@ pub struct RunOptions {
     pub cfl: f64,
     /// VTK output folder and interval (none when `None` or the interval is 0).
     pub vtk: Option<(PathBuf, f64)>,
+    /// How the `.vtu` files hold their arrays.
+    pub vtk_format: VtkFormat,
     pub quiet: bool,
     pub backend: Backend,
     /// Stop with an error after this many seconds of wall time.
@@ -35,6 +38,7 @@ impl RunOptions {
             integrator: Integrator::CarpenterKennedy2N54,
             cfl: 0.9,
             vtk: None,
+            vtk_format: VtkFormat::default(),
             quiet: true,
             backend,
             wall_limit: None,
@@ -168,7 +172,7 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
         .vtk
         .as_ref()
         .filter(|(_, dt)| *dt > 0.0)
-        .map(|(dir, dt)| SaveSolution::new(dir, *dt));
+        .map(|(dir, dt)| SaveSolution::new(dir, *dt).with_format(opts.vtk_format));
     let mut limit = opts.wall_limit.map(WallLimit);
     let mut energy = EnergyBudget::new(opts.t_end / ENERGY_SAMPLES);
     let mut callbacks: Vec<&mut dyn Callback<T, D, K>> = vec![probe, &mut progress, &mut energy];

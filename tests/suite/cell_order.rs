@@ -84,18 +84,12 @@ fn results_do_not_depend_on_the_order_particles_were_created_in() {
     assert!(gap < ROUNDING, "the reordered run moved by {gap} spacings");
 }
 
-/// The positions of a `.vtu` file as written (`write_vtu`: ASCII, three per point).
+/// The positions of a `.vtu` file as the `vtkio` crate reads them (through
+/// `ParticleSet::read_vtk`).
 fn vtu_points(path: &std::path::Path) -> Vec<Vector<f64, 2>> {
-    let text = std::fs::read_to_string(path).unwrap();
-    let start = text.find("<Points>").unwrap();
-    let body = &text[start..];
-    let body = &body[body.find('>').unwrap() + 1..];
-    let body = &body[body.find('>').unwrap() + 1..body.find("</DataArray>").unwrap()];
-    let v: Vec<f64> = body
-        .split_whitespace()
-        .map(|s| s.parse().unwrap())
-        .collect();
-    v.chunks(3).map(|c| Vector::from([c[0], c[1]])).collect()
+    sph::geometry::ParticleSet::<2>::read_vtk(path)
+        .unwrap()
+        .positions()
 }
 
 #[test]

@@ -389,3 +389,66 @@ on_both_backends!(
     fluids_of_two_spacings_conserve_momentum,
     fluids_of_two_kernels_conserve_momentum
 );
+
+/// Free-surface shifting in a scene without walls (a drop at rest in vacuum, WCSPH with the
+/// continuity equation): the count of wall neighbours it reads is zero where no wall pass
+/// writes it. Before, the count was unwritten and the scene stopped at `prepare`. At rest
+/// nothing but shifting moves a particle, so the drop without shifting stays where it is,
+/// and with it the particles move by a fraction of a spacing.
+#[test]
+fn free_surface_shifting_needs_no_walls() {
+    use sph::integrators::StepSize;
+    use sph::methods::shifting::ShiftingModel;
+    use sph::scenes::fluid::{add_viscous_fluid, DensityDiffusion, FluidTerms, ViscousFluid};
+    let dp = 0.05;
+    let fluid = ViscousFluid {
+        spacing: dp,
+        h: 1.3 * dp,
+        c0: 10.0,
+        u_max: 1.0,
+        nu: 0.0,
+        edac_alpha: 0.5,
+        body_force: [0.0; 3],
+    };
+    let x = sph::setups::sphere::<f64, 2>(dp, [0.0, 0.0], 0.5, None).unwrap();
+    let n = x.len();
+    let largest_move = |shifting: ShiftingModel| {
+        let mut terms =
+            FluidTerms::wcsph_continuity(DensityDiffusion::MolteniColagrossi, 0.02, 0.1, false);
+        terms.shifting = shifting;
+        let mut scene = sph::Scene::<f64, 2, WendlandC2>::new(fluid.h).unwrap();
+        let f = add_viscous_fluid(
+            &mut scene,
+            &fluid,
+            x.clone(),
+            vec![sph::Vector::zeros(); n],
+            &vec![0.0; n],
+            None,
+            &terms,
+        );
+        sph::driver::run(
+            &mut scene,
+            Integrator::CarpenterKennedy2N54,
+            StepSize::cfl(0.9),
+            0.05,
+            &mut [],
+        )
+        .unwrap();
+        scene
+            .positions(f)
+            .iter()
+            .zip(&x)
+            .map(|(a, b)| (a - b).norm() / dp)
+            .fold(0.0, f64::max)
+    };
+    let (still, shifted) = (
+        largest_move(ShiftingModel::None),
+        largest_move(ShiftingModel::FreeSurface),
+    );
+    println!("a drop at rest without walls: largest move {still:.3e} spacings without shifting, {shifted:.3e} with free-surface shifting");
+    assert!(still < 1e-9, "the drop at rest moved {still} spacings");
+    assert!(
+        shifted > 0.0 && shifted < 0.5,
+        "free-surface shifting moved a particle {shifted} spacings"
+    );
+}

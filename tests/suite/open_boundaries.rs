@@ -107,9 +107,10 @@ fn particles_cross_the_faces_once_and_are_counted() {
             "`{name}` ends in id order"
         );
     }
-    let fluid_file = std::fs::read_to_string(dir.join("fluid_0004.vtu")).unwrap();
-    assert!(
-        fluid_file.contains("Name=\"id\""),
+    let fluid_file = sph::geometry::ParticleSet::<2>::read_vtk(dir.join("fluid_0004.vtu")).unwrap();
+    assert_eq!(
+        fluid_file.scalar::<f64>("id").unwrap().len(),
+        fluid_file.len(),
         "the VTK output has the ids"
     );
     let _ = std::fs::remove_dir_all(&dir);

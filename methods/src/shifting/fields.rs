@@ -17,8 +17,8 @@ pub struct Shifting {
     #[aux]
     pub concentration_gradient: Vector,
     /// How many wall particles lie within the kernel (free-surface flows only): a particle
-    /// near a wall does not shift.
-    #[aux]
+    /// near a wall does not shift. Zero in a scene without walls, where no pass counts.
+    #[aux(or_zero)]
     pub wall_neighbours: Real,
     /// How many neighbours lie at the free surface (free-surface flows only).
     #[aux]
