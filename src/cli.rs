@@ -30,7 +30,9 @@ pub enum Precision {
     F32,
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+/// A smoothing kernel by name, for flags and scene files (`wendland-c2`, ...).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
 pub enum KernelChoice {
     WendlandC2,
     WendlandC4,
@@ -94,10 +96,10 @@ pub struct RunArgs {
     /// Seconds of simulated time between VTK outputs (0: none) [default: the case's own].
     #[arg(long)]
     pub output_interval: Option<f64>,
-    /// How the `.vtu` files hold their arrays: binary (base64, what every VTK reader
-    /// reads), compressed (zlib: the smallest), raw (the fastest to write; VTK, ParaView and
-    /// meshio read it), ascii (text).
-    #[arg(long, value_parser = named::<VtkFormat>(), default_value = "binary")]
+    /// How the `.vtu` files hold their arrays: compressed (zlib, in base64: the smallest),
+    /// binary (base64), raw (the fastest to write; VTK, ParaView and meshio read it, vtkio
+    /// does not), ascii (text).
+    #[arg(long, value_parser = named::<VtkFormat>(), default_value = "compressed")]
     pub vtk_format: VtkFormat,
     /// No progress bar (and no expectation from the shipped accuracy-cost study).
     #[arg(long)]

@@ -15,6 +15,7 @@ pub mod examples;
 pub mod plot;
 #[doc(hidden)]
 pub use rayon as rayon_pool;
+pub mod scene_file;
 pub mod scenes;
 pub mod study;
 pub mod summary;

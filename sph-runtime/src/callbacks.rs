@@ -221,7 +221,7 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Progress {
 /// keeps one `.pvd` series per system that ParaView opens with its time steps.
 pub struct SaveSolution {
     pub dir: PathBuf,
-    /// How the `.vtu` files hold their arrays (binary unless set).
+    /// How the `.vtu` files hold their arrays (compressed unless set).
     pub format: crate::vtk::VtkFormat,
     at: Schedule,
     count: usize,

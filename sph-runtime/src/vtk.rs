@@ -2,8 +2,8 @@
 //! collections, which ParaView opens as time series. Every file is written to a temporary
 //! name and renamed, so an interrupted run never leaves a half-written file behind.
 //!
-//! Four encodings (`VtkFormat`): binary appended data in base64 (the default), the same
-//! compressed with zlib, raw bytes, and ASCII text.
+//! Four encodings (`VtkFormat`): binary appended data compressed with zlib (the default),
+//! the same uncompressed, in base64 or as raw bytes, and ASCII text.
 
 use crate::error::{input, Error, Result};
 use crate::scene::DynSystem;
@@ -18,10 +18,11 @@ use std::path::Path;
 pub enum VtkFormat {
     /// Little-endian bytes in base64 (`<AppendedData encoding="base64">`): what every VTK
     /// reader reads (ParaView, VisIt, meshio, vtkio).
-    #[default]
     Binary,
-    /// The bytes compressed with zlib (`vtkZLibDataCompressor`) in blocks of 32 KiB, as
-    /// VTK writes them, in base64: the smallest, a little slower to write.
+    /// The bytes compressed with zlib (`vtkZLibDataCompressor`, at its fastest level) in
+    /// blocks of 32 KiB as VTK writes them, in base64: the smallest (a third of the text
+    /// for the dam break's fluid and wall together), and still faster to write than text.
+    #[default]
     Compressed,
     /// The bytes as they are (`encoding="raw"`): a quarter smaller than base64 and the
     /// fastest to write; VTK, ParaView and meshio read it, the `vtkio` crate does not.
@@ -156,8 +157,13 @@ fn appended(raw: &[u8], format: VtkFormat) -> Result<Vec<u8>> {
             .map(|s| streams.push(s))
             .map_err(|e| Error::Io("zlib".into(), e))?;
     }
-    let last = raw.len() % BLOCK;
-    for h in [streams.len(), BLOCK.min(raw.len()), last] {
+    // The last block's size. VTK writes 0 where the last block is full, which the vtkio
+    // crate reads as an empty block; VTK, ParaView and meshio read the full size as well.
+    let last = match raw.len() % BLOCK {
+        0 if !raw.is_empty() => BLOCK,
+        rest => rest,
+    };
+    for h in [streams.len(), BLOCK, last] {
         out.extend_from_slice(&(h as u64).to_le_bytes());
     }
     for s in &streams {
@@ -420,53 +426,58 @@ mod tests {
     fn every_format_reads_back_in_vtkio_exactly() {
         use vtkio::model::{Attribute, DataSet, Piece};
         let dir = std::env::temp_dir().join(format!("sph-vtk-{}", std::process::id()));
-        let (x, arrays) = block(1000);
-        for format in [VtkFormat::Binary, VtkFormat::Compressed, VtkFormat::Ascii] {
-            let path = dir.join(format!("block_{}.vtu", format.name()));
-            write_points(&path, format, 0.25, &x, &arrays).unwrap();
-            if std::env::var_os("SPH_KEEP_VTK").is_some() {
-                let _ = std::fs::copy(&path, std::env::temp_dir().join(path.file_name().unwrap()));
+        // 4096 points: each scalar array exactly one block of 32 KiB (the last block full);
+        // 5000: every array in several blocks, the last partial.
+        for n in [4096, 5000] {
+            let (x, arrays) = block(n);
+            for format in [VtkFormat::Binary, VtkFormat::Compressed, VtkFormat::Ascii] {
+                let path = dir.join(format!("block_{}.vtu", format.name()));
+                write_points(&path, format, 0.25, &x, &arrays).unwrap();
+                if std::env::var_os("SPH_KEEP_VTK").is_some() {
+                    let _ =
+                        std::fs::copy(&path, std::env::temp_dir().join(path.file_name().unwrap()));
+                }
+                let vtk = vtkio::Vtk::import(&path).unwrap();
+                let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
+                    panic!("not an unstructured grid")
+                };
+                let Piece::Inline(piece) = &pieces[0] else {
+                    panic!("not inline")
+                };
+                let points: Vec<f64> = piece.points.cast_into().unwrap();
+                assert_eq!(points.len(), 3 * x.len(), "{format:?}");
+                for (p, q) in x.iter().zip(points.chunks(3)) {
+                    assert_eq!([p[0], p[1], 0.0], [q[0], q[1], q[2]], "{format:?}");
+                }
+                assert_eq!(piece.cells.types.len(), x.len());
+                let read: Vec<(String, usize, Vec<f64>)> = piece
+                    .data
+                    .point
+                    .iter()
+                    .map(|a| match a {
+                        Attribute::DataArray(a) => {
+                            (a.name.clone(), a.num_comp(), a.data.cast_into().unwrap())
+                        }
+                        _ => panic!("a field attribute"),
+                    })
+                    .collect();
+                assert_eq!(read.len(), arrays.len());
+                for (a, (name, comps, v)) in arrays.iter().zip(&read) {
+                    assert_eq!((&a.name, a.components), (name, *comps), "{format:?}");
+                    assert_eq!(&reals(a), v, "{format:?}: {name}");
+                }
+                // Our own reader of particle sets (on vtkio) gives the same.
+                let set = crate::geometry::ParticleSet::<2>::read(&path).unwrap();
+                assert_eq!(set.positions::<f64>(), x);
+                assert_eq!(set.vector::<f64>("v").unwrap().len(), x.len());
             }
-            let vtk = vtkio::Vtk::import(&path).unwrap();
-            let DataSet::UnstructuredGrid { pieces, .. } = vtk.data else {
-                panic!("not an unstructured grid")
-            };
-            let Piece::Inline(piece) = &pieces[0] else {
-                panic!("not inline")
-            };
-            let points: Vec<f64> = piece.points.cast_into().unwrap();
-            assert_eq!(points.len(), 3 * x.len(), "{format:?}");
-            for (p, q) in x.iter().zip(points.chunks(3)) {
-                assert_eq!([p[0], p[1], 0.0], [q[0], q[1], q[2]], "{format:?}");
-            }
-            assert_eq!(piece.cells.types.len(), x.len());
-            let read: Vec<(String, usize, Vec<f64>)> = piece
-                .data
-                .point
-                .iter()
-                .map(|a| match a {
-                    Attribute::DataArray(a) => {
-                        (a.name.clone(), a.num_comp(), a.data.cast_into().unwrap())
-                    }
-                    _ => panic!("a field attribute"),
-                })
-                .collect();
-            assert_eq!(read.len(), arrays.len());
-            for (a, (name, comps, v)) in arrays.iter().zip(&read) {
-                assert_eq!((&a.name, a.components), (name, *comps), "{format:?}");
-                assert_eq!(&reals(a), v, "{format:?}: {name}");
-            }
-            // Our own reader of particle sets (on vtkio) gives the same.
-            let set = crate::geometry::ParticleSet::<2>::read(&path).unwrap();
-            assert_eq!(set.positions::<f64>(), x);
-            assert_eq!(set.vector::<f64>("v").unwrap().len(), x.len());
         }
         let _ = std::fs::remove_dir_all(&dir);
     }
 
     /// The sizes are a test (deterministic); the times are printed (`--nocapture`).
     #[test]
-    fn binary_is_several_times_smaller_than_ascii() {
+    fn every_format_against_ascii_in_size() {
         let dir = std::env::temp_dir().join(format!("sph-vtk-size-{}", std::process::id()));
         let (x, arrays) = block(100_000);
         let mut sizes = Vec::new();

@@ -8,8 +8,22 @@
 macro_rules! entry_points {
     ($name:literal) => {
         pub fn main() {
-            let cli = <Cli as clap::Parser>::parse();
+            main_with(std::env::args_os().collect());
+        }
+
+        /// Runs the example with these command-line words (the first is its name), as
+        /// `sph run NAME ...` does.
+        pub fn main_with(words: Vec<std::ffi::OsString>) {
+            let cli = <Cli as clap::Parser>::parse_from(words);
             crate::cli::exit_on_error(run(&cli).map(drop));
+        }
+
+        /// The example's line in `sph list`: its `--help`'s first line.
+        pub fn about() -> String {
+            <Cli as clap::CommandFactory>::command()
+                .get_about()
+                .map(|s| s.to_string())
+                .unwrap_or_default()
         }
 
         /// Runs the example with these flags, as its command line would give them.
@@ -47,6 +61,79 @@ pub type Summary = serde_json::Map<String, serde_json::Value>;
 /// A run's resolved settings (defaults filled in), as the strings `--help` names them:
 /// what the study records per run and what an example matches against the shipped study.
 pub type Settings = BTreeMap<String, String>;
+
+/// A built-in case `sph run NAME` runs: its name, its entry point (given the command-line
+/// words, its name first) and its description.
+pub type Case = (&'static str, fn(Vec<std::ffi::OsString>), fn() -> String);
+
+/// Every built-in case, for `sph list` and `sph run NAME`.
+pub const CASES: &[Case] = &[
+    ("dam_break_2d", dam_break_2d::main_with, dam_break_2d::about),
+    (
+        "hydrostatic_water_column_2d",
+        hydrostatic_water_column_2d::main_with,
+        hydrostatic_water_column_2d::about,
+    ),
+    (
+        "taylor_green_vortex_2d",
+        taylor_green_vortex_2d::main_with,
+        taylor_green_vortex_2d::about,
+    ),
+    (
+        "channel_flow_2d",
+        channel_flow_2d::main_with,
+        channel_flow_2d::about,
+    ),
+    (
+        "poiseuille_flow_2d",
+        poiseuille_flow_2d::main_with,
+        poiseuille_flow_2d::about,
+    ),
+    ("pipe_flow_2d", pipe_flow_2d::main_with, pipe_flow_2d::about),
+    (
+        "vortex_street_2d",
+        vortex_street_2d::main_with,
+        vortex_street_2d::about,
+    ),
+    (
+        "lid_driven_cavity_2d",
+        lid_driven_cavity_2d::main_with,
+        lid_driven_cavity_2d::about,
+    ),
+    (
+        "oscillating_beam_2d",
+        oscillating_beam_2d::main_with,
+        oscillating_beam_2d::about,
+    ),
+    (
+        "oscillating_plate_2d",
+        oscillating_plate_2d::main_with,
+        oscillating_plate_2d::about,
+    ),
+    (
+        "elastic_plate_2d",
+        elastic_plate_2d::main_with,
+        elastic_plate_2d::about,
+    ),
+    (
+        "elliptic_drop_2d",
+        elliptic_drop_2d::main_with,
+        elliptic_drop_2d::about,
+    ),
+    ("droplet_2d", droplet_2d::main_with, droplet_2d::about),
+    ("droplet_3d", droplet_3d::main_with, droplet_3d::about),
+    ("dem_impact", dem_impact::main_with, dem_impact::about),
+    (
+        "dem_rectangular_tank_2d",
+        dem_rectangular_tank_2d::main_with,
+        dem_rectangular_tank_2d::about,
+    ),
+    (
+        "dem_collapsing_column_3d",
+        dem_collapsing_column_3d::main_with,
+        dem_collapsing_column_3d::about,
+    ),
+];
 
 /// An example's entry for the study: it parses the flags as its command line and runs.
 pub type RunFlags = fn(&[String]) -> Result<Summary>;

@@ -119,6 +119,36 @@ pub struct TankScene<T: Real, K: Kernel> {
 
 impl TankSetup {
     pub fn build<T: Real, K: Kernel>(&self) -> Result<TankScene<T, K>> {
+        // The numbers first (`build_among` checks them too, but after the tank's sizes).
+        self.check()?;
+        let tank = RectangularTank::<T>::new(
+            self.spacing,
+            self.fluid_size,
+            self.tank_size,
+            self.wall_layers,
+        )?;
+        let (walls, outline) = match self.walls {
+            WallModel::Repulsive => (Vec::new(), Some(tank.outline(self.wall_spacing_ratio)?)),
+            WallModel::Dummy => (tank.wall, None),
+        };
+        let (scene, fluid, wall) = self.build_among::<T, 2, K>(
+            tank.fluid,
+            walls,
+            outline,
+            self.fluid_size[1],
+            self.fluid_size[1],
+        )?;
+        Ok(TankScene {
+            scene,
+            fluid,
+            wall,
+            setup: self.clone(),
+        })
+    }
+
+    /// The numbers `build` checks: positive where they divide, non-negative where zero
+    /// leaves a term out.
+    pub fn check(&self) -> Result<()> {
         for (name, v) in [
             ("reference density", self.rho0),
             ("sound speed", self.sound_speed),
@@ -139,16 +169,37 @@ impl TankSetup {
                 return input(format!("{name} must be zero or positive, got {v}"));
             }
         }
-        let tank = RectangularTank::<T>::new(
-            self.spacing,
-            self.fluid_size,
-            self.tank_size,
-            self.wall_layers,
-        )?;
+        Ok(())
+    }
+
+    /// This setup's fluid at `fluid` among its walls at `walls` (dummy particles), or
+    /// where `outline` is given, a layer of repulsive particles there instead, in D
+    /// dimensions with gravity along -x_(D-1), and the hydrostatic pressure below a free
+    /// surface at height `surface`, the fluid `depth` deep there (shifting's speed scale,
+    /// sqrt(2 g depth)): what `build` makes of a rectangular tank, and a scene file of its
+    /// shapes (`sph::scene_file`). The sizes and the wall layers of the setup are not
+    /// read. Returns the scene (prepared), the fluid's system index and the walls'.
+    pub fn build_among<T: Real, const D: usize, K: Kernel>(
+        &self,
+        fluid_x: Vec<Vector<T, D>>,
+        wall_x: Vec<Vector<T, D>>,
+        outline: Option<Vec<Vector<T, D>>>,
+        surface: f64,
+        depth: f64,
+    ) -> Result<(Scene<T, D, K>, usize, usize)> {
+        self.check()?;
+        if !(depth >= 0.0 && depth.is_finite()) {
+            return input(format!(
+                "the fluid's depth below its surface must be zero or more, got {depth}"
+            ));
+        }
         let dp = self.spacing;
-        let g = Vector::<T, 2>::new(T::zero(), T::of(-self.gravity));
-        let height = self.fluid_size[1];
-        let hydrostatic = |x: &Vector<T, 2>| self.rho0 * self.gravity * (height - x[1].f64());
+        // dp^D and rho0 dp^D, multiplied in the order the 2D tank always did.
+        let volume = (0..D).fold(1.0, |v, _| v * dp);
+        let mass = (0..D).fold(self.rho0, |m, _| m * dp);
+        let mut g = Vector::<T, D>::zeros();
+        g[D - 1] = T::of(-self.gravity);
+        let hydrostatic = |x: &Vector<T, D>| self.rho0 * self.gravity * (surface - x[D - 1].f64());
         let terms = self.terms.unwrap_or(FluidTerms {
             scheme: self.scheme,
             density: self.density,
@@ -165,31 +216,28 @@ impl TankSetup {
             )
         });
 
-        // The shifting speed scale: the collapse's sqrt(2 g H).
+        // The shifting speed scale: a collapse's sqrt(2 g H).
         let shifting = ShiftingParameters::new::<K>(
-            (2.0 * self.gravity * height).sqrt(),
+            (2.0 * self.gravity * depth).sqrt(),
             dp,
             self.smoothing_length(),
-            2,
+            D,
         );
-        let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
-        let repulsive = self.walls == WallModel::Repulsive;
+        let mut scene = Scene::<T, D, K>::new(self.smoothing_length())?;
         // Monaghan & Kajtar's K = g D for a tank of depth D (TrixiParticles' dam break uses
         // the same): c0^2 / 400 in these scenes, whose c0 = 20 sqrt(g D), and a scale that
         // stays positive without gravity. Each wall particle has a fluid particle's mass,
         // so 2 m_k / (m_a + m_k) = 1.
-        let outline = if repulsive {
-            let mut rw = RepulsiveWall::<T, 2>::new(tank.outline(self.wall_spacing_ratio)?);
-            rw.m = vec![T::of(self.rho0 * dp * dp); rw.x.len()];
+        let outline = outline.map(|x| {
+            let mut rw = RepulsiveWall::<T, D>::new(x);
+            rw.m = vec![T::of(mass); rw.x.len()];
             rw.strength = T::of(self.sound_speed * self.sound_speed / 400.0);
             rw.spacing_ratio = T::of(self.wall_spacing_ratio);
             rw.spacing = T::of(dp / self.wall_spacing_ratio);
-            Some(rw)
-        } else {
-            None
-        };
-        let mut wall = WallBoundary::<T, 2>::new(if repulsive { Vec::new() } else { tank.wall });
-        wall.m = vec![T::of(self.rho0 * dp * dp); wall.x.len()];
+            rw
+        });
+        let mut wall = WallBoundary::<T, D>::new(wall_x);
+        wall.m = vec![T::of(mass); wall.x.len()];
         wall.rho0 = T::of(self.rho0);
         wall.c0 = T::of(self.sound_speed);
         wall.g = g;
@@ -201,7 +249,7 @@ impl TankSetup {
                     gamma: self.gamma,
                 };
                 // Hydrostatic initial pressure.
-                let mut fluid = tait.fluid(tank.fluid, dp * dp, hydrostatic);
+                let mut fluid = tait.fluid(fluid_x, volume, hydrostatic);
                 fluid.alpha = T::of(self.alpha);
                 fluid.delta = T::of(self.delta);
                 fluid.g = g;
@@ -214,9 +262,9 @@ impl TankSetup {
                 (f.index, w)
             }
             Scheme::Edac => {
-                let mut fluid = EdacFluid::<T, 2>::new(tank.fluid);
+                let mut fluid = EdacFluid::<T, D>::new(fluid_x);
                 fluid.p = fluid.x.iter().map(|x| T::of(hydrostatic(x))).collect();
-                fluid.m = vec![T::of(self.rho0 * dp * dp); fluid.x.len()];
+                fluid.m = vec![T::of(mass); fluid.x.len()];
                 fluid.rho0 = T::of(self.rho0);
                 fluid.c0 = T::of(self.sound_speed);
                 fluid.nu_edac = T::of(alpha_viscosity(
@@ -238,27 +286,22 @@ impl TankSetup {
             }
         };
         scene.prepare()?;
-        Ok(TankScene {
-            scene,
-            fluid,
-            wall: wall_index,
-            setup: self.clone(),
-        })
+        Ok((scene, fluid, wall_index))
     }
 }
 
 /// Adds the tank's walls and fluid `f`'s passes (`add_fluid`, given the dummy walls it
 /// reads, or none): the dummy walls `wall`, or the repulsive layer `outline` where there is
 /// one. Returns the walls' system index.
-fn add_fluid_and_walls<T: Real, K: Kernel, F: ParticleSystem<T, 2>>(
-    scene: &mut Scene<T, 2, K>,
+fn add_fluid_and_walls<T: Real, const D: usize, K: Kernel, F: ParticleSystem<T, D>>(
+    scene: &mut Scene<T, D, K>,
     f: Handle<F>,
-    wall: WallBoundary<T, 2>,
-    outline: Option<RepulsiveWall<T, 2>>,
-    add_fluid: impl FnOnce(&mut Scene<T, 2, K>, Handle<F>, Option<Handle<WallBoundary<T, 2>>>),
+    wall: WallBoundary<T, D>,
+    outline: Option<RepulsiveWall<T, D>>,
+    add_fluid: impl FnOnce(&mut Scene<T, D, K>, Handle<F>, Option<Handle<WallBoundary<T, D>>>),
 ) -> usize
 where
-    (RepulsiveWallForce,): crate::scene::PairTerms<T, 2, F, RepulsiveWall<T, 2>>,
+    (RepulsiveWallForce,): crate::scene::PairTerms<T, D, F, RepulsiveWall<T, D>>,
 {
     match outline {
         Some(layer) => {

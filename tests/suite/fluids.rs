@@ -394,7 +394,8 @@ on_both_backends!(
 /// continuity equation): the count of wall neighbours it reads is zero where no wall pass
 /// writes it. Before, the count was unwritten and the scene stopped at `prepare`. At rest
 /// nothing but shifting moves a particle, so the drop without shifting stays where it is,
-/// and with it the particles move by a fraction of a spacing.
+/// and shifting moves the lattice, whose concentration is uniform but at the surface, a
+/// little: 1.2e-4 spacings at most in 0.05 s here, held to 1e-2.
 #[test]
 fn free_surface_shifting_needs_no_walls() {
     use sph::integrators::StepSize;
@@ -448,7 +449,7 @@ fn free_surface_shifting_needs_no_walls() {
     println!("a drop at rest without walls: largest move {still:.3e} spacings without shifting, {shifted:.3e} with free-surface shifting");
     assert!(still < 1e-9, "the drop at rest moved {still} spacings");
     assert!(
-        shifted > 0.0 && shifted < 0.5,
+        shifted > 0.0 && shifted < 1e-2,
         "free-surface shifting moved a particle {shifted} spacings"
     );
 }

@@ -15,6 +15,7 @@ mod granular;
 mod kernels;
 mod neighbors;
 mod open_boundaries;
+mod scene_files;
 mod stability_battery;
 mod structures;
 mod surface_tension;

@@ -1,7 +1,9 @@
 //! Boxes and balls, and the combinations of any shapes. A union's signed distance is the
 //! least of its parts', an intersection's the largest, a difference's that of the first
-//! and the second's complement: exact in sign, and in size outside a union; elsewhere a
-//! bound, which only widens the wall layers near a concave edge where two parts meet.
+//! and the second's complement. The sign is exact, and so is the size outside a union;
+//! elsewhere the size is a bound from below, exact but near the edges where two parts
+//! meet: there the wall layers round a convex corner come out square, not rounded (what a
+//! tank's corner wants).
 
 use super::Shape;
 use crate::error::{input, Result};

@@ -176,20 +176,36 @@ impl TriangleMesh {
                 "{shown} is not an STL file that could be read (binary or ASCII): {e}"
             ))
         })?;
-        let vertices = mesh
+        // stl_io joins vertices of the same bits; -0.0 and 0.0 are joined here too (+ 0.0
+        // makes both 0.0), so that a face on a coordinate plane does not open an edge.
+        let mut index = std::collections::HashMap::new();
+        let mut vertices: Vec<P3> = Vec::new();
+        let joined: Vec<usize> = mesh
             .vertices
             .iter()
-            .map(|v| [v[0] as f64, v[1] as f64, v[2] as f64])
+            .map(|v| {
+                let p = [v[0] as f64 + 0.0, v[1] as f64 + 0.0, v[2] as f64 + 0.0];
+                *index.entry(p.map(f64::to_bits)).or_insert_with(|| {
+                    vertices.push(p);
+                    vertices.len() - 1
+                })
+            })
             .collect();
-        let triangles = mesh.faces.iter().map(|f| f.vertices).collect();
+        let triangles = mesh
+            .faces
+            .iter()
+            .map(|f| f.vertices.map(|v| joined[v]))
+            .collect();
         Self::new(vertices, triangles).map_err(|e| match e {
             Error::Input(m) => Error::Input(format!("{shown}: {m}")),
             e => e,
         })
     }
 
-    /// A mesh of `triangles`, each three indices into `vertices`.
-    pub fn new(vertices: Vec<P3>, triangles: Vec<[usize; 3]>) -> Result<Self> {
+    /// A mesh of `triangles`, each three indices into `vertices`. A triangle with a
+    /// vertex twice (no area: it neither crosses a ray nor is nearest) is dropped.
+    pub fn new(vertices: Vec<P3>, mut triangles: Vec<[usize; 3]>) -> Result<Self> {
+        triangles.retain(|t| t[0] != t[1] && t[1] != t[2] && t[2] != t[0]);
         if triangles.is_empty() {
             return input("the surface has no triangles");
         }

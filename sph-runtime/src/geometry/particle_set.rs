@@ -59,7 +59,9 @@ impl<const D: usize> ParticleSet<D> {
         let mut columns: Vec<(String, usize)> = Vec::with_capacity(header.len());
         for h in &header {
             let (name, comp) = match h.rsplit_once(':') {
-                Some((n, k)) if k.parse::<usize>().is_ok() => (n.to_string(), k.parse().unwrap()),
+                Some((n, k)) if k.parse::<usize>().is_ok_and(|k| k < 64) => {
+                    (n.to_string(), k.parse().unwrap())
+                }
                 _ => match h.as_str() {
                     "x" => ("Points".into(), 0),
                     "y" => ("Points".into(), 1),
@@ -149,8 +151,8 @@ impl<const D: usize> ParticleSet<D> {
         Self::from_parts(&shown, pos_comps, fields)
     }
 
-    /// A VTK file's points and point data (the first piece of an unstructured grid or of
-    /// poly data, or all pieces of a parallel file, one after another).
+    /// A VTK file's points and point data: an unstructured grid or poly data, its pieces one
+    /// after another.
     pub fn read_vtk(path: impl AsRef<Path>) -> Result<Self> {
         use vtkio::model::{Attribute, DataSet};
         let path = path.as_ref();

@@ -1,7 +1,9 @@
 //! Shapes into particles: the lattice points inside a shape (a fluid, a solid), and those
 //! outside it within some layers of its boundary (its walls), as TrixiParticles'
-//! `ComplexShape` and `sample_boundary` do. Convex corners of the wall layers come out
-//! rounded: a point is a wall point when it is within `layers` spacings of the shape.
+//! `ComplexShape` and `sample_boundary` do. A point is a wall point when it is within
+//! `layers` spacings of the shape, so the layers round a convex corner of one shape come
+//! out rounded; where an intersection or a difference makes the corner, its distance is
+//! a bound (`csg`) and the corner stays square.
 
 use super::Shape;
 use crate::error::{input, Result};
@@ -47,6 +49,18 @@ impl<const D: usize> Lattice<D> {
         keep: impl Fn([f64; D]) -> bool + Sync,
     ) -> Result<Vec<Vector<T, D>>> {
         let dp = self.spacing;
+        // Counted in f64 first: far coordinates or a thick margin must give the error, not
+        // an overflow.
+        let span: f64 = (0..D)
+            .map(|k| ((upper[k] - lower[k] + 2.0 * margin) / dp + 3.0).max(1.0))
+            .product();
+        if span.is_nan() || span > MOST_POINTS as f64 {
+            return input(format!(
+                "a shape {:?} across at spacing {dp} would take more than {MOST_POINTS} lattice points; \
+                 choose a larger spacing",
+                std::array::from_fn::<f64, D, _>(|k| upper[k] - lower[k])
+            ));
+        }
         let first: [i64; D] = std::array::from_fn(|k| {
             ((lower[k] - margin - self.origin[k]) / dp - 0.5).floor() as i64
         });
@@ -106,8 +120,8 @@ pub fn wall_layers<T: Real, const D: usize>(
         return input("a wall needs at least one layer of particles");
     }
     let thickness = layers as f64 * lattice.spacing;
+    // Outside as `fill` decides it, so that no point on the boundary is both.
     lattice.collect(shape.bounds(), thickness, |p| {
-        let d = shape.signed_distance(p, 2.0 * thickness);
-        d >= 0.0 && d < thickness
+        !shape.contains(p) && shape.signed_distance(p, 2.0 * thickness).abs() < thickness
     })
 }

@@ -56,6 +56,32 @@ fn a_polygon_samples_as_the_box_it_outlines() {
     assert_eq!(w1, w2);
 }
 
+/// A lattice through the boundary: each point on an edge is fluid or wall, never both.
+#[test]
+fn a_point_on_the_boundary_is_inside_or_a_wall_not_both() {
+    let lattice = Lattice::new(0.1).unwrap().with_origin([-0.05, -0.05]);
+    let square = Polygon::new(vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]]).unwrap();
+    let hole = Cuboid::new([0.3, 0.3], [0.6, 0.6]).unwrap();
+    let shapes: Vec<Box<dyn Shape<2>>> =
+        vec![Box::new(square.clone()), Box::new(difference(square, hole))];
+    for shape in &shapes {
+        let inside: Vec<V2> = fill(shape.as_ref(), lattice).unwrap();
+        let wall: Vec<V2> = wall_layers(shape.as_ref(), lattice, 2).unwrap();
+        assert!(wall.iter().all(|p| !inside.contains(p)), "a point in both");
+        // Every lattice point near the square is one or the other.
+        let near = (-2..=12)
+            .flat_map(|i| (-2..=12).map(move |j| (i, j)))
+            .filter(|(i, j)| (0..=10).contains(i) && (0..=10).contains(j))
+            .count();
+        assert!(
+            inside.len() + wall.len() >= near,
+            "{} + {} < {near}",
+            inside.len(),
+            wall.len()
+        );
+    }
+}
+
 #[test]
 fn a_triangle_holds_its_area() {
     let dp = 0.01;

@@ -1,0 +1,322 @@
+//! Scene files: a case in TOML that `sph run` runs and `sph check` describes, with no Rust
+//! to write. A file names the dimension, the particle spacing, the fluid (a method by name,
+//! its material and scheme parameters, a shape to fill or a particle file), the walls (layers
+//! round a shape, or a shape filled), and the run (kernel, smoothing length, integrator, end
+//! time, output interval). Any key can be set from the command line (`--set fluid.c0=30`),
+//! as TrixiParticles' `trixi_include(...; key = value)`. `scenes/` holds the shipped ones.
+//!
+//! A wrong key or value is an error naming the file, the line and the key, with the values
+//! or keys allowed there (serde's `deny_unknown_fields`, through the `toml` crate's spans).
+
+mod build;
+mod overrides;
+mod shapes;
+
+pub use build::{build, check, merged_flags, run, BuiltScene};
+pub use shapes::ShapeSpec;
+
+use crate::cli::KernelChoice;
+use crate::cli::RunArgs;
+use crate::integrators::Integrator;
+use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme};
+use crate::{input, Error, Kernel, Named, Real, Result};
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// A scene file's contents.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// What the scene is, for `sph check` and the summary.
+    #[serde(default)]
+    pub description: String,
+    /// 2 or 3.
+    pub dimension: usize,
+    /// The particle spacing dp, in metres.
+    pub spacing: f64,
+    /// The smoothing length over the spacing.
+    #[serde(default = "one")]
+    pub h_over_dp: f64,
+    /// The smoothing kernel [default: wendland-c2].
+    #[serde(default)]
+    pub kernel: Option<KernelChoice>,
+    /// The time integrator [default: ck2n54].
+    #[serde(default, deserialize_with = "named_option")]
+    pub integrator: Option<Integrator>,
+    /// The CFL number [default: the integrator's].
+    pub cfl: Option<f64>,
+    /// Simulated time in seconds.
+    pub t_end: f64,
+    /// Seconds between VTK outputs (0: none) [default: t_end / 50].
+    pub output_interval: Option<f64>,
+    /// Gravity along -x_(D-1), in m/s^2.
+    #[serde(default = "standard_gravity")]
+    pub gravity: f64,
+    pub fluid: FluidSection,
+    /// Any number of `[[walls]]`: together one wall system.
+    #[serde(default)]
+    pub walls: Vec<WallSection>,
+}
+
+/// `[fluid]`: the method, the particles and the parameters (the dam break's by default).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidSection {
+    /// wcsph or edac.
+    #[serde(deserialize_with = "named")]
+    pub method: Scheme,
+    /// A shape whose lattice points are the particles.
+    pub geometry: Option<ShapeSpec>,
+    /// Or a particle file (`.csv`, `.vtu`, `.vtp`, `.vtk`): its positions, and its field
+    /// `v` where it has one.
+    pub particles: Option<PathBuf>,
+    #[serde(default = "water")]
+    pub rho0: f64,
+    /// The sound speed [default: 20 sqrt(g H), H the fluid's depth below its surface].
+    pub c0: Option<f64>,
+    /// The Tait exponent (WCSPH).
+    #[serde(default = "one")]
+    pub gamma: f64,
+    /// Monaghan's artificial viscosity (0: none).
+    #[serde(default = "default_alpha")]
+    pub alpha: f64,
+    /// The density diffusion coefficient (WCSPH; 0: none).
+    #[serde(default = "default_delta")]
+    pub delta: f64,
+    #[serde(default = "continuity", deserialize_with = "named")]
+    pub density: DensityModel,
+    #[serde(default = "molteni_colagrossi", deserialize_with = "named")]
+    pub diffusion: DensityDiffusion,
+    /// EDAC's pressure damping, nu_edac = edac_alpha h c0 / 8.
+    #[serde(default = "half")]
+    pub edac_alpha: f64,
+    /// Particle shifting with free-surface detection.
+    #[serde(default)]
+    pub shifting: bool,
+    /// The height of the free surface the initial pressure is hydrostatic below
+    /// [default: the top of the fluid's shape, or of its particles plus dp / 2].
+    pub surface: Option<f64>,
+}
+
+/// `[[walls]]`: dummy-particle walls, `layers` of them round a shape (`around`: the space
+/// the fluid may take, a tank's inside), or a shape filled (`solid`: an obstacle, or a
+/// tank's walls as the difference of two boxes, with square corners).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WallSection {
+    pub around: Option<ShapeSpec>,
+    #[serde(default = "four")]
+    pub layers: usize,
+    pub solid: Option<ShapeSpec>,
+}
+
+fn one() -> f64 {
+    1.0
+}
+fn half() -> f64 {
+    0.5
+}
+fn four() -> usize {
+    4
+}
+fn water() -> f64 {
+    1000.0
+}
+fn standard_gravity() -> f64 {
+    9.81
+}
+fn default_alpha() -> f64 {
+    0.02
+}
+fn default_delta() -> f64 {
+    0.1
+}
+fn continuity() -> DensityModel {
+    DensityModel::Continuity
+}
+fn molteni_colagrossi() -> DensityDiffusion {
+    DensityDiffusion::MolteniColagrossi
+}
+
+/// The names of a choice, each value once (its first name).
+pub fn names<N: Named>() -> String {
+    let mut seen: Vec<N> = Vec::new();
+    let mut out = Vec::new();
+    for (name, v) in N::NAMES {
+        if !seen.contains(v) {
+            seen.push(*v);
+            out.push(format!("`{name}`"));
+        }
+    }
+    out.join(", ")
+}
+
+/// A `Named` choice from its name in a file; a wrong name is an error that lists the right
+/// ones (the file's line comes with it).
+fn named<'de, D: serde::Deserializer<'de>, N: Named>(d: D) -> std::result::Result<N, D::Error> {
+    let s = String::deserialize(d)?;
+    N::NAMES
+        .iter()
+        .find(|(n, _)| *n == s)
+        .map(|(_, v)| *v)
+        .ok_or_else(|| {
+            serde::de::Error::custom(format!(
+                "unknown value `{s}`, expected one of {}",
+                names::<N>()
+            ))
+        })
+}
+
+fn named_option<'de, D: serde::Deserializer<'de>, N: Named>(
+    d: D,
+) -> std::result::Result<Option<N>, D::Error> {
+    named(d).map(Some)
+}
+
+/// A scene file as read: its contents with the command line's `--set`s applied, where it
+/// is (shapes' and particles' files are relative to its folder) and its name (the file's
+/// stem: the default output folder is `out/<name>`).
+#[derive(Clone, Debug)]
+pub struct SceneSource {
+    pub file: SceneFile,
+    pub path: PathBuf,
+    pub dir: PathBuf,
+    pub name: String,
+}
+
+impl SceneSource {
+    /// Reads and checks `path`, then applies `sets` (each `KEY=VALUE`, the key dotted:
+    /// `fluid.c0=30`, `walls.0.layers=3`; the value as TOML writes it, or a bare word).
+    pub fn load(path: &Path, sets: &[String]) -> Result<Self> {
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| Error::Io(shown.clone(), e))?;
+        Self::parse(&text, path, sets)
+    }
+
+    /// As `load`, from the file's text.
+    pub fn parse(text: &str, path: &Path, sets: &[String]) -> Result<Self> {
+        let shown = path.display().to_string();
+        let located = |e: toml::de::Error| Error::Input(format!("{shown}: {e}"));
+        let file: SceneFile = if sets.is_empty() {
+            toml::from_str(text).map_err(located)?
+        } else {
+            // The sets may add a key the file lacks or mend a value, so they go in first;
+            // where the result is wrong and the file alone is wrong too, the file's error
+            // (with its line) is the one to show.
+            let mut root = toml::Value::Table(toml::from_str(text).map_err(located)?);
+            for set in sets {
+                overrides::apply(&mut root, set)?;
+            }
+            match SceneFile::deserialize(root) {
+                Ok(file) => file,
+                Err(e) => {
+                    if let Err(own) = toml::from_str::<SceneFile>(text) {
+                        return Err(located(own));
+                    }
+                    return input(format!(
+                        "{shown} with --set {}: {}",
+                        sets.join(" --set "),
+                        e.message()
+                    ));
+                }
+            }
+        };
+        check_numbers(&file).map_err(|e| Error::Input(format!("{shown}: {e}")))?;
+        Ok(SceneSource {
+            file,
+            path: path.to_path_buf(),
+            dir: path.parent().map(Path::to_path_buf).unwrap_or_default(),
+            name: path
+                .file_stem()
+                .map_or("scene".into(), |s| s.to_string_lossy().into_owned()),
+        })
+    }
+}
+
+/// The checks serde cannot make: the dimension, positive sizes and times.
+fn check_numbers(f: &SceneFile) -> Result<()> {
+    if !(f.dimension == 2 || f.dimension == 3) {
+        return input(format!("`dimension` must be 2 or 3, got {}", f.dimension));
+    }
+    for (key, v) in [
+        ("spacing", f.spacing),
+        ("h_over_dp", f.h_over_dp),
+        ("fluid.rho0", f.fluid.rho0),
+        ("fluid.gamma", f.fluid.gamma),
+    ] {
+        if !(v > 0.0 && v.is_finite()) {
+            return input(format!("`{key}` must be a positive number, got {v}"));
+        }
+    }
+    for (key, v) in [
+        ("t_end", Some(f.t_end)),
+        ("gravity", Some(f.gravity)),
+        ("output_interval", f.output_interval),
+        ("fluid.alpha", Some(f.fluid.alpha)),
+        ("fluid.delta", Some(f.fluid.delta)),
+        ("fluid.edac_alpha", Some(f.fluid.edac_alpha)),
+    ] {
+        if let Some(v) = v {
+            if !(v >= 0.0 && v.is_finite()) {
+                return input(format!("`{key}` must be zero or positive, got {v}"));
+            }
+        }
+    }
+    for (key, v) in [("fluid.c0", f.fluid.c0), ("cfl", f.cfl)] {
+        if let Some(v) = v {
+            if !(v > 0.0 && v.is_finite()) {
+                return input(format!("`{key}` must be a positive number, got {v}"));
+            }
+        }
+    }
+    match (&f.fluid.geometry, &f.fluid.particles) {
+        (Some(_), Some(_)) => {
+            return input(
+                "[fluid] takes `geometry` (a shape to fill) or `particles` (a file), not both",
+            )
+        }
+        (None, None) => {
+            return input(
+                "[fluid] needs `geometry` (a shape to fill) or `particles` (a particle file)",
+            )
+        }
+        _ => {}
+    }
+    for (i, w) in f.walls.iter().enumerate() {
+        if w.around.is_some() == w.solid.is_some() {
+            return input(format!(
+                "[[walls]] number {} needs one of `around` (layers round a shape) or `solid` (a shape filled)",
+                i + 1
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// `sph run FILE` (or, with `check_only`, `sph check FILE`): the scene in the file's
+/// dimension, the precision and kernel the flags or the file name.
+pub fn execute(source: &SceneSource, args: &RunArgs, check_only: bool) -> Result<()> {
+    let merged = merged_flags(&source.file, args);
+    crate::dispatch!(
+        merged,
+        WendlandC2,
+        run_or_check(source, &merged, check_only)
+    )
+}
+
+fn run_or_check<T: Real, K: Kernel>(
+    source: &SceneSource,
+    args: &RunArgs,
+    check_only: bool,
+) -> Result<()> {
+    let lines = match (source.file.dimension, check_only) {
+        (2, true) => check::<T, 2, K>(source, args)?,
+        (3, true) => check::<T, 3, K>(source, args)?,
+        (2, false) => return run::<T, 2, K>(source, args).map(drop),
+        _ => return run::<T, 3, K>(source, args).map(drop),
+    };
+    for l in lines {
+        println!("{l}");
+    }
+    Ok(())
+}
