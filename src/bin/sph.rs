@@ -59,25 +59,29 @@ fn main() {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::List => {
-            for (name, _, about) in sph::examples::CASES {
-                println!("{name:30} {}", about());
-            }
-            println!("\nscene files: any SCENE.toml (the shipped ones are in scenes/)");
+            let mut lines: Vec<String> = sph::examples::CASES
+                .iter()
+                .map(|c| format!("{:30} {}", c.name, (c.about)()))
+                .collect();
+            lines.push("\nscene files: any SCENE.toml (the shipped ones are in scenes/)".into());
+            print_lines(&lines);
             Ok(())
         }
-        Command::Check(f) => load(&f).and_then(|s| execute(&s, &f.run, true)),
+        Command::Check(f) => load(&f)
+            .and_then(|s| execute(&s, &f.run, true))
+            .map(|lines| print_lines(&lines)),
         Command::Run { target, rest } => {
             if target.ends_with(".toml") || std::path::Path::new(&target).is_file() {
                 let words = ["sph run".to_string(), target.clone()]
                     .into_iter()
                     .chain(rest);
                 let f = FileArgs::parse_from(words);
-                load(&f).and_then(|s| execute(&s, &f.run, false))
+                load(&f).and_then(|s| execute(&s, &f.run, false)).map(drop)
             } else {
-                match sph::examples::CASES.iter().find(|c| c.0 == target) {
-                    Some((name, main_with, _)) => {
-                        let words = std::iter::once(name.to_string()).chain(rest);
-                        main_with(words.map(Into::into).collect());
+                match sph::examples::CASES.iter().find(|c| c.name == target) {
+                    Some(case) => {
+                        let words = std::iter::once(case.name.to_string()).chain(rest);
+                        (case.main_with)(words.map(Into::into).collect());
                         Ok(())
                     }
                     None => sph::input(format!(
@@ -88,6 +92,18 @@ fn main() {
         }
     };
     sph::cli::exit_on_error(result);
+}
+
+/// Prints lines to stdout; a reader that stops early (`sph list | head`) ends the output
+/// quietly instead of a panic.
+fn print_lines(lines: &[String]) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    for l in lines {
+        if writeln!(out, "{l}").is_err() {
+            return;
+        }
+    }
 }
 
 fn load(f: &FileArgs) -> sph::Result<SceneSource> {

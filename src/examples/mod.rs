@@ -62,121 +62,62 @@ pub type Summary = serde_json::Map<String, serde_json::Value>;
 /// what the study records per run and what an example matches against the shipped study.
 pub type Settings = BTreeMap<String, String>;
 
-/// A built-in case `sph run NAME` runs: its name, its entry point (given the command-line
-/// words, its name first) and its description.
-pub type Case = (&'static str, fn(Vec<std::ffi::OsString>), fn() -> String);
+/// A built-in case: what `sph run NAME` and `sph list` use, and the study and the battery
+/// (`run_example`).
+pub struct Case {
+    pub name: &'static str,
+    /// Its command line, given the words (its name first).
+    pub main_with: fn(Vec<std::ffi::OsString>),
+    /// Its description, the first line of its `--help`.
+    pub about: fn() -> String,
+    /// Its run with these flags, as its command line would give them.
+    pub run_flags: RunFlags,
+}
 
-/// Every built-in case, for `sph list` and `sph run NAME`.
-pub const CASES: &[Case] = &[
-    ("dam_break_2d", dam_break_2d::main_with, dam_break_2d::about),
-    (
-        "hydrostatic_water_column_2d",
-        hydrostatic_water_column_2d::main_with,
-        hydrostatic_water_column_2d::about,
-    ),
-    (
-        "taylor_green_vortex_2d",
-        taylor_green_vortex_2d::main_with,
-        taylor_green_vortex_2d::about,
-    ),
-    (
-        "channel_flow_2d",
-        channel_flow_2d::main_with,
-        channel_flow_2d::about,
-    ),
-    (
-        "poiseuille_flow_2d",
-        poiseuille_flow_2d::main_with,
-        poiseuille_flow_2d::about,
-    ),
-    ("pipe_flow_2d", pipe_flow_2d::main_with, pipe_flow_2d::about),
-    (
-        "vortex_street_2d",
-        vortex_street_2d::main_with,
-        vortex_street_2d::about,
-    ),
-    (
-        "lid_driven_cavity_2d",
-        lid_driven_cavity_2d::main_with,
-        lid_driven_cavity_2d::about,
-    ),
-    (
-        "oscillating_beam_2d",
-        oscillating_beam_2d::main_with,
-        oscillating_beam_2d::about,
-    ),
-    (
-        "oscillating_plate_2d",
-        oscillating_plate_2d::main_with,
-        oscillating_plate_2d::about,
-    ),
-    (
-        "elastic_plate_2d",
-        elastic_plate_2d::main_with,
-        elastic_plate_2d::about,
-    ),
-    (
-        "elliptic_drop_2d",
-        elliptic_drop_2d::main_with,
-        elliptic_drop_2d::about,
-    ),
-    ("droplet_2d", droplet_2d::main_with, droplet_2d::about),
-    ("droplet_3d", droplet_3d::main_with, droplet_3d::about),
-    ("dem_impact", dem_impact::main_with, dem_impact::about),
-    (
-        "dem_rectangular_tank_2d",
-        dem_rectangular_tank_2d::main_with,
-        dem_rectangular_tank_2d::about,
-    ),
-    (
-        "dem_collapsing_column_3d",
-        dem_collapsing_column_3d::main_with,
-        dem_collapsing_column_3d::about,
-    ),
-];
-
-/// An example's entry for the study: it parses the flags as its command line and runs.
+/// An example's entry for the study and the battery: it parses the flags as its command
+/// line and runs.
 pub type RunFlags = fn(&[String]) -> Result<Summary>;
 
-/// The examples the study can run, by name.
-pub const STUDY_EXAMPLES: &[(&str, RunFlags)] = &[
-    (
-        "hydrostatic_water_column_2d",
-        hydrostatic_water_column_2d::run_flags,
-    ),
-    ("dam_break_2d", dam_break_2d::run_flags),
-    ("taylor_green_vortex_2d", taylor_green_vortex_2d::run_flags),
-    ("lid_driven_cavity_2d", lid_driven_cavity_2d::run_flags),
-    ("channel_flow_2d", channel_flow_2d::run_flags),
-    ("oscillating_beam_2d", oscillating_beam_2d::run_flags),
-    ("dem_impact", dem_impact::run_flags),
-    (
-        "dem_rectangular_tank_2d",
-        dem_rectangular_tank_2d::run_flags,
-    ),
-    (
-        "dem_collapsing_column_3d",
-        dem_collapsing_column_3d::run_flags,
-    ),
-    ("elliptic_drop_2d", elliptic_drop_2d::run_flags),
-    ("elastic_plate_2d", elastic_plate_2d::run_flags),
-    ("oscillating_plate_2d", oscillating_plate_2d::run_flags),
-    ("poiseuille_flow_2d", poiseuille_flow_2d::run_flags),
-    ("pipe_flow_2d", pipe_flow_2d::run_flags),
-    ("vortex_street_2d", vortex_street_2d::run_flags),
+/// The table entry of example module `$m`.
+macro_rules! case {
+    ($m:ident) => {
+        Case {
+            name: stringify!($m),
+            main_with: $m::main_with,
+            about: $m::about,
+            run_flags: $m::run_flags,
+        }
+    };
+}
+
+/// Every built-in case, by name.
+pub const CASES: &[Case] = &[
+    case!(dam_break_2d),
+    case!(hydrostatic_water_column_2d),
+    case!(taylor_green_vortex_2d),
+    case!(channel_flow_2d),
+    case!(poiseuille_flow_2d),
+    case!(pipe_flow_2d),
+    case!(vortex_street_2d),
+    case!(lid_driven_cavity_2d),
+    case!(oscillating_beam_2d),
+    case!(oscillating_plate_2d),
+    case!(elastic_plate_2d),
+    case!(elliptic_drop_2d),
+    case!(droplet_2d),
+    case!(droplet_3d),
+    case!(dem_impact),
+    case!(dem_rectangular_tank_2d),
+    case!(dem_collapsing_column_3d),
 ];
 
 /// Runs an example by name with these flags (as its command line would give them).
 pub fn run_example(name: &str, flags: &[String]) -> Result<Summary> {
-    match STUDY_EXAMPLES.iter().find(|(n, _)| *n == name) {
-        Some((_, run)) => run(flags),
+    match CASES.iter().find(|c| c.name == name) {
+        Some(case) => (case.run_flags)(flags),
         None => crate::input(format!(
-            "no example `{name}` can be run by the study: use one of {}",
-            STUDY_EXAMPLES
-                .iter()
-                .map(|e| e.0)
-                .collect::<Vec<_>>()
-                .join(", ")
+            "no example `{name}`: use one of {}",
+            CASES.iter().map(|c| c.name).collect::<Vec<_>>().join(", ")
         )),
     }
 }

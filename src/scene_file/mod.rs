@@ -293,9 +293,9 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
     Ok(())
 }
 
-/// `sph run FILE` (or, with `check_only`, `sph check FILE`): the scene in the file's
-/// dimension, the precision and kernel the flags or the file name.
-pub fn execute(source: &SceneSource, args: &RunArgs, check_only: bool) -> Result<()> {
+/// `sph run FILE` (or, with `check_only`, `sph check FILE`, whose lines it returns): the
+/// scene in the file's dimension, the precision and kernel the flags or the file name.
+pub fn execute(source: &SceneSource, args: &RunArgs, check_only: bool) -> Result<Vec<String>> {
     let merged = merged_flags(&source.file, args);
     crate::dispatch!(
         merged,
@@ -308,15 +308,11 @@ fn run_or_check<T: Real, K: Kernel>(
     source: &SceneSource,
     args: &RunArgs,
     check_only: bool,
-) -> Result<()> {
-    let lines = match (source.file.dimension, check_only) {
-        (2, true) => check::<T, 2, K>(source, args)?,
-        (3, true) => check::<T, 3, K>(source, args)?,
-        (2, false) => return run::<T, 2, K>(source, args).map(drop),
-        _ => return run::<T, 3, K>(source, args).map(drop),
-    };
-    for l in lines {
-        println!("{l}");
+) -> Result<Vec<String>> {
+    match (source.file.dimension, check_only) {
+        (2, true) => check::<T, 2, K>(source, args),
+        (3, true) => check::<T, 3, K>(source, args),
+        (2, false) => run::<T, 2, K>(source, args).map(|_| Vec::new()),
+        _ => run::<T, 3, K>(source, args).map(|_| Vec::new()),
     }
-    Ok(())
 }

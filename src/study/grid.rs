@@ -21,7 +21,7 @@ pub struct Grid {
 pub struct CaseGrid {
     /// The case's name in the study (`--cases`, `--case`).
     pub name: String,
-    /// The example that runs it (`sph::examples::STUDY_EXAMPLES`).
+    /// The example that runs it (`sph::examples::CASES`).
     pub example: String,
     /// One line on what the case checks.
     pub description: String,
@@ -133,15 +133,12 @@ impl Grid {
                     c.name, c.resolution
                 ));
             }
-            if !crate::examples::STUDY_EXAMPLES
-                .iter()
-                .any(|e| e.0 == c.example)
-            {
+            if !crate::examples::CASES.iter().any(|e| e.name == c.example) {
                 return input(format!(
                     "{origin}: case `{}` names the example `{}`, which the study cannot run: use one of {}",
                     c.name,
                     c.example,
-                    crate::examples::STUDY_EXAMPLES.iter().map(|e| e.0).collect::<Vec<_>>().join(", ")
+                    crate::examples::CASES.iter().map(|e| e.name).collect::<Vec<_>>().join(", ")
                 ));
             }
             if let Some(axis) = c.vary.keys().find(|a| c.not_applicable.contains_key(*a)) {
