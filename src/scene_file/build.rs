@@ -2,12 +2,12 @@
 //! as the tank cases build theirs (`TankSetup::build_among`), then run or described.
 
 use super::{SceneFile, SceneSource};
-use crate::callbacks::{Callback, RunState};
 use crate::cli::RunArgs;
 use crate::examples::Summary;
 use crate::geometry::{fill, wall_layers, Lattice, ParticleSet};
 use crate::integrators::StepSize;
-use crate::scenes::cases::run_scene;
+use crate::neighbors::{CellGrid, NeighborSearch};
+use crate::scenes::cases::{run_scene, NoProbe};
 use crate::scenes::tank::{TankSetup, WallModel};
 use crate::{input, FieldDataMut, Kernel, Real, Result, Scene, Vector};
 use serde_json::json;
@@ -191,50 +191,27 @@ fn check_apart<T: Real, const D: usize>(
     walls: &[Vector<T, D>],
     dp: f64,
 ) -> Result<()> {
-    use std::collections::HashMap;
-    let cell = |x: &Vector<T, D>| -> [i64; D] {
-        std::array::from_fn(|k| (x[k].f64() / dp).floor() as i64)
-    };
-    let mut grid: HashMap<[i64; D], Vec<usize>> = HashMap::new();
-    for (i, w) in walls.iter().enumerate() {
-        grid.entry(cell(w)).or_default().push(i);
+    if walls.is_empty() {
+        return Ok(());
     }
+    let mut grid = CellGrid::<T, D>::new(T::of(0.5 * dp));
+    grid.update(walls);
     for (i, x) in fluid.iter().enumerate() {
-        let c = cell(x);
-        for n in 0..3usize.pow(D as u32) {
-            let mut rest = n;
-            let near: [i64; D] = std::array::from_fn(|k| {
-                let d = (rest % 3) as i64 - 1;
-                rest /= 3;
-                c[k] + d
-            });
-            for &j in grid.get(&near).into_iter().flatten() {
-                let r = (x - walls[j]).norm().f64();
-                if r < 0.5 * dp {
-                    return input(format!(
-                        "fluid particle {i} at {:?} is {:.2e} m from wall particle {j} at {:?}, \
-                         less than half a spacing: the fluid overlaps the walls",
-                        x.as_slice(),
-                        r,
-                        walls[j].as_slice()
-                    ));
-                }
-            }
+        let mut hit = None;
+        grid.for_each_neighbor(x, |j, _, r2| {
+            hit = hit.or(Some((j, r2.f64().sqrt())));
+        });
+        if let Some((j, r)) = hit {
+            return input(format!(
+                "fluid particle {i} at {:?} is {:.2e} m from wall particle {j} at {:?}, \
+                 less than half a spacing: the fluid overlaps the walls",
+                x.as_slice(),
+                r,
+                walls[j].as_slice()
+            ));
         }
     }
     Ok(())
-}
-
-/// A callback that reads nothing (the driver's loop wants one to pass).
-struct Nothing;
-
-impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Nothing {
-    fn needs_state(&self) -> bool {
-        false
-    }
-    fn step(&mut self, _: &Scene<T, D, K>, _: &RunState) -> Result<()> {
-        Ok(())
-    }
 }
 
 /// `sph check`: the scene built, and what it would run, as lines to print.
@@ -331,7 +308,7 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     settings.insert("scene_file".into(), source.path.display().to_string());
     let (built, stats) = a.pool()?.install(|| -> Result<_> {
         let mut built = build::<T, D, K>(source, h_over_dp)?;
-        let stats = run_scene(&mut built.scene, &opts, StepSize::cfl(cfl), &mut Nothing)?;
+        let stats = run_scene(&mut built.scene, &opts, StepSize::cfl(cfl), &mut NoProbe)?;
         Ok((built, stats))
     })?;
     let mut s = crate::summary::summary(&built.scene, &stats, threads, &settings, opts.backend);

@@ -182,6 +182,17 @@ fn set_overrides_a_key_and_refuses_an_unknown_one() {
     assert!(index.contains("no entry 4"), "{index}");
     let form = error(GOOD, &["fluid.c0"]);
     assert!(form.contains("KEY=VALUE"), "{form}");
+    // Walls filled over the fluid are refused, naming both particles.
+    let overlapping = GOOD.replace(
+        "around = { box = { lower = [0.0, 0.0], upper = [2.0, 1.0] } }\nlayers = 2",
+        "solid = { box = { lower = [0.5, 0.0], upper = [2.0, 1.0] } }",
+    );
+    let source = SceneSource::parse(&overlapping, path, &[]).unwrap();
+    let err = build::<f64, 2, WendlandC2>(&source, 1.0)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(err.contains("overlaps the walls"), "{err}");
     // A shape of the wrong dimension names its key.
     let source = SceneSource::parse(
         GOOD,
