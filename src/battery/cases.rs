@@ -609,7 +609,10 @@ pub fn cases() -> Vec<Case> {
             // GPU, against 0.0076 with the regularised forms; 0.0044 and 0.0034 at 0.5 s).
             quick: Some(vec!["--columns", "12", "--rows", "8", "--t-end", "0.5", "--stiffness", "5e5"]),
             gpu_full: vec![],
-            gpu: (false, true),
+            // Not on the GPU in the quick battery: lavapipe took 107 to 196 s for it (the
+            // CPU 4 s), the largest share of CI's time; the 3D column below keeps DEM on
+            // the GPU in the battery, and the granular tests run both backends.
+            gpu: (false, false),
             outcome: Outcome::Runs(vec![
                 // The bound: contacts stiff enough that no grain sinks into another
                 // by more than 1 % of its radius.
