@@ -117,6 +117,15 @@ pub struct RunArgs {
     /// strongly viscous flows.
     #[arg(long)]
     pub force_integrator: bool,
+    /// Write a checkpoint (`checkpoint.sph`, all the state a run needs to continue) into
+    /// the output folder every this many seconds of simulated time, and at the end; each
+    /// replaces the last once it is complete.
+    #[arg(long, value_name = "SECONDS")]
+    pub checkpoint_interval: Option<f64>,
+    /// Continue from a checkpoint (the file, or the output folder holding it) to the end
+    /// time, with the flags of the run that wrote it; the VTK series goes on from there.
+    #[arg(long, value_name = "PATH")]
+    pub restart: Option<PathBuf>,
 }
 
 /// `--step-floor`: a fraction of the first step, from 0 (no guard) up to, not including, 1.
@@ -280,6 +289,14 @@ impl RunArgs {
             wall_limit: self.wall_limit,
             step_floor: self.step_floor,
             force_integrator: self.force_integrator,
+            checkpoint: self.checkpoint_interval.map(|every| {
+                let dir = out.map(|(dir, _)| dir.to_path_buf());
+                (
+                    dir.or(self.out.clone()).unwrap_or_else(|| "out".into()),
+                    every,
+                )
+            }),
+            restart: self.restart.clone(),
         }
     }
 

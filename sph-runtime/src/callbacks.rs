@@ -16,6 +16,8 @@ pub struct RunState {
     pub rhs_evaluations: u64,
     pub wall_seconds: f64,
     pub particles: usize,
+    /// The run continues from a checkpoint at `t` (callbacks resume rather than start).
+    pub restarted: bool,
 }
 
 impl RunState {
@@ -28,6 +30,7 @@ impl RunState {
             rhs_evaluations: 0,
             wall_seconds: 0.0,
             particles,
+            restarted: false,
         }
     }
 }
@@ -50,6 +53,45 @@ pub trait Callback<T: Real, const D: usize, K: Kernel> {
     fn finish(&mut self, _scene: &Scene<T, D, K>, _state: &RunState) -> Result<()> {
         Ok(())
     }
+    /// What the run calls: `start`, `step` and `finish`, unless a callback evaluates terms
+    /// on the scene (`probes::WallForce`); it must leave the storage as it found it.
+    fn start_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.start(scene, state)
+    }
+    fn step_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.step(scene, state)
+    }
+    fn finish_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.finish(scene, state)
+    }
+}
+
+/// Callbacks as one (a scene file's probes), each seeing every step it would.
+impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for Vec<Box<dyn Callback<T, D, K>>> {
+    fn next_time(&self) -> Option<f64> {
+        self.iter().filter_map(|c| c.next_time()).reduce(f64::min)
+    }
+    fn needs_state(&self) -> bool {
+        self.iter().any(|c| c.needs_state())
+    }
+    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.iter_mut().try_for_each(|c| c.start(scene, state))
+    }
+    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.iter_mut().try_for_each(|c| c.step(scene, state))
+    }
+    fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.iter_mut().try_for_each(|c| c.finish(scene, state))
+    }
+    fn start_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.iter_mut().try_for_each(|c| c.start_mut(scene, state))
+    }
+    fn step_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.iter_mut().try_for_each(|c| c.step_mut(scene, state))
+    }
+    fn finish_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.iter_mut().try_for_each(|c| c.finish_mut(scene, state))
+    }
 }
 
 /// Simulated times at a fixed interval: when the next is, and whether a step reached it.
@@ -63,9 +105,11 @@ impl Schedule {
     pub fn new(every: f64) -> Self {
         Schedule { every, next: 0.0 }
     }
-    /// At the start of a run: the first time after t = 0.
-    pub fn start(&mut self) {
+    /// At the start of a run at `t` (0, or a restart's time): the first time after it,
+    /// summed as a run from 0 sums it, so that a restarted run stops where it would have.
+    pub fn start(&mut self, t: f64) {
         self.next = self.every;
+        self.due(t);
     }
     /// Whether `t` reached the next time (then moved past `t`).
     pub fn due(&mut self, t: f64) -> bool {
@@ -77,6 +121,11 @@ impl Schedule {
             self.next += self.every;
         }
         true
+    }
+    /// At the end of a run at `t`: whether `t` is past the last time it reached (the end
+    /// then needs a sample of its own).
+    pub fn ends_after_last(&self, t: f64) -> bool {
+        self.next - self.every < t - 1e-12 * self.every
     }
 }
 
@@ -103,7 +152,7 @@ where
         Some(self.at.next)
     }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.at.start();
+        self.at.start(state.t);
         (self.f)(scene, state)
     }
     fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
@@ -114,7 +163,7 @@ where
     }
     fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         // The last step already landed on an output time, or the end needs its own.
-        if self.at.next - self.at.every < state.t - 1e-12 * self.at.every {
+        if self.at.ends_after_last(state.t) {
             return (self.f)(scene, state);
         }
         Ok(())
@@ -270,6 +319,25 @@ impl SaveSolution {
     }
 }
 
+impl SaveSolution {
+    /// A restarted run at `t` continues the series its folder holds: the outputs up to
+    /// `t` stay, the next is numbered after them (and replaces what a run past `t` wrote).
+    fn resume<T: Real, const D: usize, K: Kernel>(
+        &mut self,
+        scene: &Scene<T, D, K>,
+        t: f64,
+    ) -> Result<()> {
+        self.series.clear();
+        for slot in &scene.slots {
+            let mut series = crate::vtk::read_pvd(&self.dir.join(format!("{}.pvd", slot.name)))?;
+            series.retain(|(ts, _)| *ts <= t + 1e-12 * t.abs().max(1e-300));
+            self.series.push(series);
+        }
+        self.count = self.series.iter().map(Vec::len).max().unwrap_or(0);
+        Ok(())
+    }
+}
+
 impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SaveSolution {
     fn next_time(&self) -> Option<f64> {
         Some(self.at.next)
@@ -277,7 +345,10 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SaveSolution {
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         std::fs::create_dir_all(&self.dir)
             .map_err(|e| crate::Error::Io(self.dir.display().to_string(), e))?;
-        self.at.start();
+        self.at.start(state.t);
+        if state.restarted {
+            return self.resume(scene, state.t);
+        }
         self.save(scene, state.t)
     }
     fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
@@ -321,5 +392,17 @@ where
     fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
         self.0.finish(scene, state)?;
         self.1.finish(scene, state)
+    }
+    fn start_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.0.start_mut(scene, state)?;
+        self.1.start_mut(scene, state)
+    }
+    fn step_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.0.step_mut(scene, state)?;
+        self.1.step_mut(scene, state)
+    }
+    fn finish_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+        self.0.finish_mut(scene, state)?;
+        self.1.finish_mut(scene, state)
     }
 }

@@ -3,6 +3,7 @@
 //! the state is its `Executor` (`cpu::CpuExecutor`, `gpu::GpuExecutor`).
 
 use crate::callbacks::{Callback, RunState};
+use crate::checkpoint::{CheckpointWriter, LoopState, Registers};
 use crate::error::{input, Result};
 use crate::integrators::{Backend, Integrator, StepSize};
 use crate::scene::Scene;
@@ -73,6 +74,11 @@ pub trait Executor<T: Real, const D: usize, K: Kernel> {
     fn sync(&mut self, scene: &mut Scene<T, D, K>) -> Result<()>;
     /// Whether the scene's storage holds the current state after every advance.
     fn on_host(&self) -> bool;
+    /// What a checkpoint keeps of the executor beyond the scene's storage; an error where
+    /// its state cannot be kept (`checkpoint`).
+    fn registers(&self) -> Result<Registers>;
+    /// Takes up a checkpoint's registers (those `registers` gave) at a restart.
+    fn restore_registers(&mut self, registers: Registers);
 }
 
 /// Runs the scene on the chosen backend; the GPU computes in f32 and refuses an f64
@@ -224,23 +230,74 @@ where
     E: Executor<T, D, K>,
 {
     check_end_time(t_end)?;
+    let restart = scene.restart.take();
     scene.prepare()?;
+    if let Some(c) = &restart {
+        scene.check_checkpoint(c)?;
+        if c.t >= t_end * (1.0 - 1e-12) {
+            return input(format!(
+                "the checkpoint is at t = {} s, at or past the end time {t_end} s: give a later end time",
+                c.t
+            ));
+        }
+        scene.restore(c)?;
+    }
     let start = Instant::now();
     initial_evaluation(scene)?;
+    let ruled_dt = rule.dt(scene);
+    if let Some(c) = &restart {
+        // The derivatives and auxiliary fields as the step before left them, bit for bit.
+        scene.restore(c)?;
+    }
+    // The evaluations counted before the checkpoint count in this run's too.
     let rhs0 = scene.rhs_evaluations;
-    let first_dt = rule.dt(scene);
+    scene.rhs_evaluations += restart.as_ref().map_or(0, |c| c.rhs_evaluations);
+    let first_dt = restart.as_ref().map_or(ruled_dt, |c| c.first_dt);
     let mut executor = start_executor(scene)?;
     let mut state = RunState::new(t_end, scene.particles());
+    if let Some(c) = &restart {
+        let registers = executor.registers()?;
+        if registers.integrator != c.integrator {
+            return input(format!(
+                "the checkpoint was written by a run with the {} integrator, this one has {}: \
+                 restart with the integrator of the run that wrote it",
+                c.integrator, registers.integrator
+            ));
+        }
+        executor.restore_registers(Registers {
+            fresh: c.fresh,
+            ..registers
+        });
+        (state.t, state.step, state.dt, state.restarted) = (c.t, c.step, c.dt, true);
+    }
+    let mut checkpoints = scene
+        .checkpoints
+        .clone()
+        .map(|p| CheckpointWriter::new(p, state.t));
+    if checkpoints.is_some() {
+        executor.registers()?;
+    }
+    let loop_state = |state: &RunState| LoopState {
+        t: state.t,
+        step: state.step,
+        dt: state.dt,
+        first_dt,
+        rhs_evaluations: state.rhs_evaluations,
+    };
     let mut stats = RunStats {
         min_dt: f64::INFINITY,
         ..Default::default()
     };
     for c in callbacks.iter_mut() {
-        c.start(scene, &state)?;
+        c.start_mut(scene, &state)?;
     }
     let floor = crawl_floor(scene, first_dt);
     while state.t < t_end * (1.0 - 1e-12) {
-        let t_stop = next_stop(callbacks, state.t, t_end);
+        let mut t_stop = next_stop(callbacks, state.t, t_end);
+        if let Some(w) = checkpoints.as_ref().filter(|_| !executor.on_host()) {
+            // The device's state reaches the host where steps land.
+            t_stop = t_stop.min(w.at.next);
+        }
         let leg = Leg {
             remaining: t_stop - state.t,
             floor,
@@ -284,14 +341,27 @@ where
         }
         for c in callbacks.iter_mut() {
             if synced || !c.needs_state() {
-                c.step(scene, &state)?;
+                c.step_mut(scene, &state)?;
+            }
+        }
+        if let Some(w) = checkpoints.as_mut() {
+            if w.at.due(state.t) {
+                if !synced {
+                    executor.sync(scene)?;
+                }
+                let registers = executor.registers()?;
+                w.write(scene, loop_state(&state), registers, executor.on_host())?;
             }
         }
     }
     executor.sync(scene)?;
+    if let Some(w) = checkpoints.as_mut() {
+        let registers = executor.registers()?;
+        w.write(scene, loop_state(&state), registers, executor.on_host())?;
+    }
     scene.restore_creation_order();
     for c in callbacks.iter_mut() {
-        c.finish(scene, &state)?;
+        c.finish_mut(scene, &state)?;
     }
     stats.time_steps = state.step;
     stats.rhs_evaluations = scene.rhs_evaluations - rhs0;

@@ -201,7 +201,7 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for EnergyBudget {
         Some(self.at.next)
     }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.at.start();
+        self.at.start(state.t);
         self.sample(scene, state.t);
         Ok(())
     }

@@ -3,6 +3,7 @@
 //! DSL only; everything that loops, allocates or talks to the machine lives here.
 
 pub mod callbacks;
+pub mod checkpoint;
 pub mod cpu;
 pub use cpu::adaptive;
 pub mod driver;

@@ -51,6 +51,7 @@ impl<T: Real, const D: usize> NeighborSearch<T, D> for AllPairs<T, D> {
 /// anywhere. Sorted copies of the positions keep the distance tests cache-friendly.
 /// Along periodic axes the grid spans the box with a whole number of cells, cell indices
 /// wrap, and distances take the nearest image.
+#[derive(Clone)]
 pub struct CellGrid<T: Real, const D: usize> {
     radius: T,
     radius2: T,

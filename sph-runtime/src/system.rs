@@ -103,6 +103,23 @@ impl<'a, T: Real, const D: usize> FieldData<'a, T, D> {
     }
 }
 
+impl<'a, T: Real, const D: usize> FieldDataMut<'a, T, D> {
+    /// Every real of a per-particle field, particle after particle, to write (empty for a
+    /// missing field); as `FieldData::as_reals`.
+    pub fn into_reals(self) -> &'a mut [T] {
+        match self {
+            FieldDataMut::Scalar(v) => v,
+            FieldDataMut::Vector(v) => unsafe {
+                std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut T, v.len() * D)
+            },
+            FieldDataMut::Matrix(v) => unsafe {
+                std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut T, v.len() * D * D)
+            },
+            FieldDataMut::Missing => &mut [],
+        }
+    }
+}
+
 impl<T: Real, const D: usize> FieldData<'_, T, D> {
     /// Number of reals per particle and the i-th particle's values (row-major for matrices).
     pub fn components(&self) -> usize {

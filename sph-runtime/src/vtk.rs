@@ -370,6 +370,38 @@ pub fn write_pvd(path: &Path, entries: &[(f64, String)]) -> Result<()> {
     write_atomic(path, s.as_bytes())
 }
 
+/// The (time, file) entries of a `.pvd` series `write_pvd` wrote; none where the file
+/// does not exist.
+pub fn read_pvd(path: &Path) -> Result<Vec<(f64, String)>> {
+    let text = match std::fs::read_to_string(path) {
+        Ok(text) => text,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(Error::Io(path.display().to_string(), e)),
+    };
+    let attribute = |line: &str, key: &str| -> Option<String> {
+        let start = line.find(&format!("{key}=\""))? + key.len() + 2;
+        let len = line[start..].find('"')?;
+        Some(line[start..start + len].to_string())
+    };
+    let mut entries = Vec::new();
+    for line in text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("<DataSet"))
+    {
+        let t = attribute(line, "timestep").and_then(|t| t.parse::<f64>().ok());
+        match (t, attribute(line, "file")) {
+            (Some(t), Some(file)) => entries.push((t, file)),
+            _ => {
+                return input(format!(
+                "{}: a line of the series is not `<DataSet timestep=\"..\" file=\"..\"/>`: {line}",
+                path.display()
+            ))
+            }
+        }
+    }
+    Ok(entries)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -38,7 +38,7 @@ enum Command {
     },
     /// Check a scene file and print what it would run: systems, particle counts, terms,
     /// memory, the first step size.
-    Check(FileArgs),
+    Check(Box<FileArgs>),
     /// List the built-in cases.
     List,
 }

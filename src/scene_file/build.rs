@@ -1,13 +1,14 @@
 //! A scene file into a scene: its shapes sampled on one lattice, its fluid and walls built
 //! as the tank cases build theirs (`TankSetup::build_among`), then run or described.
 
+use super::measurements::measurements;
 use super::{SceneFile, SceneSource};
 use crate::cli::RunArgs;
 use crate::examples::Summary;
 use crate::geometry::{fill, wall_layers, Lattice, ParticleSet};
 use crate::integrators::StepSize;
 use crate::neighbors::{CellGrid, NeighborSearch};
-use crate::scenes::cases::{run_scene, NoProbe};
+use crate::scenes::cases::run_scene;
 use crate::scenes::tank::{TankSetup, WallModel};
 use crate::{input, FieldDataMut, Kernel, Real, Result, Scene, Vector};
 use serde_json::json;
@@ -286,6 +287,10 @@ pub fn check<T: Real, const D: usize, K: Kernel>(
     } else {
         "  no VTK output".into()
     });
+    let out = a.out_or(&source.name);
+    let every = measurement_interval(interval, t_end);
+    measurements::<T, D, K>(f, &built.scene, &out, every)?;
+    lines.extend(super::measurements::describe(f, &out, every));
     Ok(lines)
 }
 
@@ -308,7 +313,9 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     settings.insert("scene_file".into(), source.path.display().to_string());
     let (built, stats) = a.pool()?.install(|| -> Result<_> {
         let mut built = build::<T, D, K>(source, h_over_dp)?;
-        let stats = run_scene(&mut built.scene, &opts, StepSize::cfl(cfl), &mut NoProbe)?;
+        let every = measurement_interval(a.output_interval.unwrap_or(t_end / 50.0), t_end);
+        let mut measured = measurements::<T, D, K>(f, &built.scene, &out, every)?;
+        let stats = run_scene(&mut built.scene, &opts, StepSize::cfl(cfl), &mut measured)?;
         Ok((built, stats))
     })?;
     let mut s = crate::summary::summary(&built.scene, &stats, threads, &settings, opts.backend);
@@ -324,4 +331,13 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     crate::summary::write(&out.join("summary.json"), &s)?;
     crate::examples::report_speed(&s, &out);
     Ok(s)
+}
+
+/// The measurements' default interval: the output interval, or t_end / 50 without output.
+fn measurement_interval(output_interval: f64, t_end: f64) -> f64 {
+    if output_interval > 0.0 {
+        output_interval
+    } else {
+        t_end / 50.0
+    }
 }

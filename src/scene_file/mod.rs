@@ -9,10 +9,12 @@
 //! or keys allowed there (serde's `deny_unknown_fields`, through the `toml` crate's spans).
 
 mod build;
+mod measurements;
 mod overrides;
 mod shapes;
 
 pub use build::{build, check, merged_flags, run, BuiltScene};
+pub use measurements::{ForceSection, LineSection, ProbeSection, SurfaceSection};
 pub use shapes::ShapeSpec;
 
 use crate::cli::KernelChoice;
@@ -56,6 +58,15 @@ pub struct SceneFile {
     /// Any number of `[[walls]]`: together one wall system.
     #[serde(default)]
     pub walls: Vec<WallSection>,
+    /// Fields at points and along lines, to CSV (`[[probes]]`).
+    #[serde(default)]
+    pub probes: Vec<ProbeSection>,
+    /// The free surface's height at stations, to CSV (`[[surface]]`).
+    #[serde(default)]
+    pub surface: Vec<SurfaceSection>,
+    /// The fluid's force on the walls, to CSV (`[[forces]]`).
+    #[serde(default)]
+    pub forces: Vec<ForceSection>,
 }
 
 /// `[fluid]`: the method, the particles and the parameters (the dam break's by default).

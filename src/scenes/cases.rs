@@ -27,6 +27,10 @@ pub struct RunOptions {
     pub step_floor: f64,
     /// Run Verlet or symplectic Euler where `check_integrator` refuses them.
     pub force_integrator: bool,
+    /// Checkpoints into this folder every this many simulated seconds, and at the end.
+    pub checkpoint: Option<(PathBuf, f64)>,
+    /// The checkpoint to continue from (its file, or the folder holding it).
+    pub restart: Option<PathBuf>,
 }
 
 impl RunOptions {
@@ -44,6 +48,8 @@ impl RunOptions {
             wall_limit: None,
             step_floor: crate::scene::DEFAULT_STEP_FLOOR,
             force_integrator: false,
+            checkpoint: None,
+            restart: None,
         }
     }
 }
@@ -164,6 +170,12 @@ pub fn run_scene<T: Real, const D: usize, K: Kernel>(
     probe: &mut dyn Callback<T, D, K>,
 ) -> Result<RunStats> {
     scene.set_step_floor(opts.step_floor);
+    if let Some((dir, every)) = &opts.checkpoint {
+        scene.set_checkpoints(dir, *every)?;
+    }
+    if let Some(path) = &opts.restart {
+        scene.set_restart(crate::checkpoint::Checkpoint::read(path)?);
+    }
     if !opts.force_integrator {
         check_integrator(scene, opts.integrator)?;
     }

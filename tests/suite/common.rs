@@ -52,3 +52,26 @@ pub fn evaluate<T: sph::Real, const D: usize, K: sph::Kernel>(
         }
     }
 }
+
+/// Every allocated per-particle field of every system, as bits.
+#[allow(dead_code)]
+pub fn state<T: sph::Real, const D: usize, K: sph::Kernel>(
+    scene: &sph::Scene<T, D, K>,
+) -> Vec<(String, Vec<u64>)> {
+    let mut out = Vec::new();
+    for i in 0..scene.system_count() {
+        let sys = scene.system(i);
+        for (k, f) in sys.fields().iter().enumerate() {
+            if f.per_particle() && sys.is_allocated(k) {
+                let bits = sys
+                    .field_data(k)
+                    .as_reals()
+                    .iter()
+                    .map(|v| v.f64().to_bits())
+                    .collect();
+                out.push((format!("{}.{}", scene.name(i), f.name), bits));
+            }
+        }
+    }
+    out
+}

@@ -8,6 +8,7 @@ mod common;
 
 mod accuracy_cost;
 mod cell_order;
+mod checkpoint;
 mod cpu_vs_gpu;
 mod dsl;
 mod fluids;

@@ -3,36 +3,17 @@
 //! with its line, its key and what is allowed; `--set` overrides a key; the 3D case with
 //! an STL obstacle builds from its files.
 
+use crate::common::state;
 use sph::integrators::{Integrator, StepSize};
 use sph::methods::kernels::WendlandC2;
 use sph::scene_file::{build, SceneSource};
-use sph::{Kernel, Real, Scene};
+use sph::Kernel;
 use std::path::{Path, PathBuf};
 
 fn scene_file(name: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("scenes")
         .join(name)
-}
-
-/// Every allocated per-particle field of every system, as bits.
-fn state<T: Real, const D: usize, K: Kernel>(scene: &Scene<T, D, K>) -> Vec<(String, Vec<u64>)> {
-    let mut out = Vec::new();
-    for i in 0..scene.system_count() {
-        let sys = scene.system(i);
-        for (k, f) in sys.fields().iter().enumerate() {
-            if f.per_particle() && sys.is_allocated(k) {
-                let bits = sys
-                    .field_data(k)
-                    .as_reals()
-                    .iter()
-                    .map(|v| v.f64().to_bits())
-                    .collect();
-                out.push((format!("{}.{}", scene.name(i), f.name), bits));
-            }
-        }
-    }
-    out
 }
 
 /// The file's scene and the example's (its setup at its default flags) hold the same
@@ -253,4 +234,96 @@ fn the_3d_case_builds_its_stl_obstacle() {
         columns * 12,
         "{n} particles in the cylinder, {columns} columns"
     );
+}
+
+/// The column at rest (20 particles per metre of depth, 0.2 s) measured from its file: the
+/// pressure at mid-depth is rho0 g H / 2, the surface is at H, and the tank carries the
+/// water's weight, rho0 g H W per metre, straight down.
+#[test]
+fn the_measurements_of_a_column_at_rest_match_hydrostatics() {
+    let out = std::env::temp_dir().join(format!("sph-measure-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&out);
+    let text = std::fs::read_to_string(scene_file("hydrostatic_water_column_2d.toml")).unwrap()
+        + r#"
+[[probes]]
+name = "gauges"
+fields = ["p", "v"]
+points = { middle = [0.5, 0.5] }
+lines = [{ name = "up", from = [0.5, 0.0], to = [0.5, 1.2], points = 13 }]
+every = 0.05
+
+[[surface]]
+name = "height"
+stations = [[0.25], [0.5], [0.75]]
+every = 0.05
+
+[[forces]]
+name = "on_tank"
+every = 0.05
+"#;
+    let path = scene_file("hydrostatic_water_column_2d.toml");
+    let sets = ["spacing=0.05", "t_end=0.2", "kernel=\"wendland-c2\""].map(String::from);
+    let source = SceneSource::parse(&text, &path, &sets).unwrap();
+    let dir = out.display().to_string();
+    let flags = <Flags as clap::Parser>::parse_from(["t", "--quiet", "--out", &dir]);
+    let lines = sph::scene_file::check::<f64, 2, WendlandC2>(&source, &flags.run).unwrap();
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.contains("force `on_tank` of `fluid` on `wall`")),
+        "{lines:?}"
+    );
+    sph::scene_file::run::<f64, 2, WendlandC2>(&source, &flags.run).unwrap();
+
+    let table = |name: &str| -> (Vec<String>, Vec<Vec<f64>>) {
+        let text = std::fs::read_to_string(out.join(name)).unwrap();
+        let mut lines = text.lines();
+        let header = lines.next().unwrap().split(',').map(String::from).collect();
+        let rows = lines
+            .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+            .collect();
+        (header, rows)
+    };
+    let (rho0, g, depth, width) = (1000.0, 9.81, 1.0, 1.0);
+
+    let (header, rows) = table("gauges_points.csv");
+    assert_eq!(header, ["time", "middle.p", "middle.v_x", "middle.v_y"]);
+    assert_eq!(rows.len(), 5, "samples at 0, 0.05, .. 0.2 s");
+    let last = rows.last().unwrap();
+    // The column's acoustic sloshing after its start (c0 = 20 sqrt(g H)) moves the
+    // pressure by a few per cent.
+    let p = last[1] / (rho0 * g * depth / 2.0);
+    println!("pressure at mid-depth / (rho0 g H / 2): {p}");
+    assert!((p - 1.0).abs() < 0.05, "{p}");
+
+    let (header, rows) = table("gauges_up.csv");
+    assert_eq!(
+        header,
+        ["time", "s", "x", "y", "p", "v_x", "v_y", "kernel_sum"]
+    );
+    assert_eq!(rows.len(), 5 * 13);
+    let top = rows.last().unwrap();
+    assert!(top[4].is_nan() && top[7] == 0.0, "1.2 m is dry: {top:?}");
+
+    let (_, rows) = table("height.csv");
+    for h in &rows.last().unwrap()[1..] {
+        // Half a spacing: the lattice's top row is at H - dp / 2.
+        println!("surface height: {h}");
+        assert!((h - depth).abs() < 0.025, "{h}");
+    }
+
+    let (header, rows) = table("on_tank.csv");
+    assert_eq!(header, ["time", "f_x", "f_y"]);
+    let weight = rho0 * g * depth * width;
+    for row in &rows {
+        println!(
+            "force on the tank at t = {}: {:?} / weight",
+            row[0],
+            [row[1] / weight, row[2] / weight]
+        );
+    }
+    let last = rows.last().unwrap();
+    assert!(last[1].abs() < 0.01 * weight, "{last:?}");
+    assert!((last[2] / -weight - 1.0).abs() < 0.05, "{last:?}");
+    let _ = std::fs::remove_dir_all(&out);
 }

@@ -106,17 +106,7 @@ fn flat<T: Real, const D: usize>(data: FieldData<'_, T, D>) -> &[T] {
 }
 
 fn flat_mut<T: Real, const D: usize>(data: FieldDataMut<'_, T, D>) -> &mut [T] {
-    // (as `flat`)
-    match data {
-        FieldDataMut::Scalar(v) => v,
-        FieldDataMut::Vector(v) => unsafe {
-            std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut T, v.len() * D)
-        },
-        FieldDataMut::Matrix(v) => unsafe {
-            std::slice::from_raw_parts_mut(v.as_mut_ptr() as *mut T, v.len() * D * D)
-        },
-        FieldDataMut::Missing => &mut [],
-    }
+    data.into_reals()
 }
 
 impl<T: Real> Adaptive<T> {

@@ -7,6 +7,7 @@ mod loops;
 
 pub use loops::{CpuPass, CpuStepLimit};
 
+use crate::checkpoint::Registers;
 use crate::driver::{land, Advance, Executor, Leg};
 use crate::integrators::{Integrator, StepSize};
 use crate::scene::Scene;
@@ -121,5 +122,22 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for CpuExecutor<T> {
 
     fn on_host(&self) -> bool {
         true
+    }
+
+    fn registers(&self) -> Result<Registers> {
+        if self.adaptive.is_some() {
+            return crate::error::input(
+                "the adaptive integrator (dp54) keeps per-particle registers and an error history \
+                 that checkpoints do not hold: choose another integrator to checkpoint or restart",
+            );
+        }
+        Ok(Registers {
+            integrator: self.integrator.name(),
+            fresh: self.fresh,
+        })
+    }
+
+    fn restore_registers(&mut self, registers: Registers) {
+        self.fresh = registers.fresh;
     }
 }

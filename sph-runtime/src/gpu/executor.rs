@@ -7,6 +7,7 @@ use super::layout::SystemLayout;
 use super::machinery::{ControlInit, DeviceGrid, LimitedSystem, StepMachinery, MAX_BATCH};
 use super::pipelines::{floats, groups64, storage, uniform, words, zeroed, Binding, Kernels};
 use super::Gpu;
+use crate::checkpoint::Registers;
 use crate::driver::{Advance, Executor, Leg};
 use crate::error::{input, Error, Result};
 use crate::integrators::{Integrator, StepSize, CK_A, CK_B};
@@ -891,6 +892,17 @@ impl<T: Real, const D: usize, K: Kernel> Executor<T, D, K> for GpuExecutor {
     fn on_host(&self) -> bool {
         false
     }
+
+    fn registers(&self) -> Result<Registers> {
+        // The device evaluates the derivatives again after a restart (to rounding the
+        // same): what it reuses stays on the device.
+        Ok(Registers {
+            integrator: self.dev.integrator.name(),
+            fresh: false,
+        })
+    }
+
+    fn restore_registers(&mut self, _registers: Registers) {}
 }
 
 /// A list with at least one element (a storage binding cannot be empty).

@@ -70,17 +70,14 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             return;
         }
         let start = std::time::Instant::now();
-        let sortable = self.sortable();
-        for (s, sortable) in self.slots.iter_mut().zip(sortable) {
-            let sorted_for_good = !s.moves() && !s.creation.is_empty();
-            if !sortable || !s.grid_built || sorted_for_good {
+        let orders = self
+            .pending_sort
+            .take()
+            .unwrap_or_else(|| self.sort_orders());
+        for (s, order) in self.slots.iter_mut().zip(orders) {
+            let Some(order) = order else {
                 continue;
-            }
-            let order = s.grid.order();
-            if order.len() != s.system.len() {
-                continue;
-            }
-            let order = order.to_vec();
+            };
             s.system.gather(&order, FieldMask::MAX);
             s.creation = if s.creation.is_empty() {
                 order
@@ -90,6 +87,24 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             s.grid_built = false;
         }
         self.times.sorting += start.elapsed().as_secs_f64();
+    }
+
+    /// The order each system's storage takes at a sort: by the cells of its last grid
+    /// (`None`: it keeps its order).
+    pub(crate) fn sort_orders(&self) -> Vec<Option<Vec<u32>>> {
+        let sortable = self.sortable();
+        self.slots
+            .iter()
+            .zip(sortable)
+            .map(|(s, sortable)| {
+                let sorted_for_good = !s.moves() && !s.creation.is_empty();
+                if !sortable || !s.grid_built || sorted_for_good {
+                    return None;
+                }
+                let order = s.grid.order();
+                (order.len() == s.system.len()).then(|| order.to_vec())
+            })
+            .collect()
     }
 
     /// Which systems may be stored in cell order (on either backend): the searched ones
@@ -130,5 +145,6 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             s.grid_built = false;
         }
         self.steps_unsorted = 0;
+        self.pending_sort = None;
     }
 }

@@ -105,6 +105,12 @@ pub struct Scene<T: Real, const D: usize, K: Kernel> {
     pub(crate) steps_unsorted: usize,
     /// The open boundaries' zones (`Scene::add_open_boundary`).
     pub(crate) open_boundaries: Vec<crate::open_boundary::OpenBoundary<D>>,
+    /// Where a run writes checkpoints (`set_checkpoints`), and the one it starts from
+    /// (`set_restart`, taken by the run).
+    pub(crate) checkpoints: Option<crate::checkpoint::CheckpointPlan>,
+    pub(crate) restart: Option<Box<crate::checkpoint::Checkpoint>>,
+    /// The orders of the sort due at the first step after a restart (`sort_if_due`).
+    pub(crate) pending_sort: Option<Vec<Option<Vec<u32>>>>,
     pub(crate) prepared: bool,
 }
 
@@ -144,6 +150,9 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             cell_sort_every: cell_order::DEFAULT_CELL_SORT,
             steps_unsorted: 0,
             open_boundaries: Vec::new(),
+            checkpoints: None,
+            restart: None,
+            pending_sort: None,
             prepared: false,
         })
     }

@@ -1,12 +1,11 @@
 //! Pressure sensors: the pressure a fluid exerts on a segment (a wall's gauge), sampled
 //! from the particles by a Shepard-normalised kernel interpolation.
 
+use super::Sampler;
 use crate::callbacks::{Callback, RunState, Schedule};
-use crate::error::{input, Result};
-use crate::neighbors::{CellGrid, NeighborSearch};
+use crate::error::Result;
 use crate::scene::Scene;
-use crate::system::FieldData;
-use crate::{Kernel, Real, Vector};
+use crate::{Kernel, Real};
 
 /// A sensor: the segment `from`..`to` (its face; in 2D a gauge's diameter).
 #[derive(Clone, Debug)]
@@ -30,11 +29,7 @@ pub struct PressureSensors<const D: usize> {
 
 impl<const D: usize> PressureSensors<D> {
     pub fn new(system: usize, sensors: Vec<Sensor<D>>, every: f64) -> Result<Self> {
-        if !(every > 0.0 && every.is_finite()) {
-            return input(format!(
-                "the sensors' sampling interval must be positive, got {every}"
-            ));
-        }
+        let every = super::interval(every, "pressure sensors")?;
         Ok(PressureSensors {
             sensors,
             rows: Vec::new(),
@@ -52,34 +47,17 @@ impl<const D: usize> PressureSensors<D> {
     }
 
     fn sample<T: Real, K: Kernel>(&mut self, scene: &Scene<T, D, K>, t: f64) -> Result<()> {
-        let slot = &scene.slots[self.system];
-        let scalar = |name: &str| match scene.field(self.system, name) {
-            Some(FieldData::Scalar(v)) => Ok(v),
-            _ => input(format!(
-                "pressure sensors: system `{}` has no per-particle `{name}`",
-                slot.name
-            )),
-        };
-        let (p, m, rho) = (scalar("p")?, scalar("m")?, scalar("rho")?);
-        let x = slot.system.positions();
-        let kernel = scene.kernel_of(self.system);
-        let mut grid = CellGrid::new(kernel.radius_in::<T>());
-        grid.update(x);
+        let sampler = Sampler::new(scene, self.system)?;
+        let p = [sampler.field("p")?];
         let mut row = vec![t];
         for s in &self.sensors {
             let (mut sum, mut wet) = (0.0, 0);
             for k in 0..self.points {
                 let f = k as f64 / (self.points - 1) as f64;
-                let at =
-                    Vector::<T, D>::from_fn(|c, _| T::of(s.from[c] + f * (s.to[c] - s.from[c])));
-                let (mut pw, mut w) = (0.0, 0.0);
-                grid.for_each_neighbor(&at, |j, _, r2| {
-                    let wv = kernel.w(r2.sqrt().f64()) * m[j].f64() / rho[j].f64();
-                    pw += p[j].f64() * wv;
-                    w += wv;
-                });
-                if w > 0.0 {
-                    sum += pw / w;
+                let at = std::array::from_fn(|c| s.from[c] + f * (s.to[c] - s.from[c]));
+                let (value, weight) = sampler.at(at, &p);
+                if weight > 0.0 {
+                    sum += value[0];
                     wet += 1;
                 }
             }
@@ -95,7 +73,7 @@ impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for PressureSensors<D
         Some(self.at.next)
     }
     fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.at.start();
+        self.at.start(state.t);
         self.sample(scene, state.t)
     }
     fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
