@@ -182,6 +182,7 @@ fn a_restarted_run_ends_within_rounding_on_the_gpu() {
             worst = worst.max((a - b).norm() as f64);
         }
     }
+    println!("the restarted GPU run ends {worst:.2e} m from the run that went through");
     assert!(
         worst < 1e-4,
         "the restarted GPU run is {worst:.2e} m away from the run that went through"

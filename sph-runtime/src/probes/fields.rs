@@ -2,7 +2,7 @@
 //! point and component) and along lines (one table per line, a row per point and time),
 //! interpolated as `Sampler` does, over time.
 
-use super::{interval, write_table, Sampler};
+use super::{interval, write_into, Sampler};
 use crate::callbacks::{Callback, RunState, Schedule};
 use crate::error::{input, Result};
 use crate::scene::Scene;
@@ -113,7 +113,7 @@ impl<const D: usize> FieldProbes<D> {
             .try_for_each(|f| sampler.field(f).map(drop))
     }
 
-    fn sample<T: Real, K: Kernel>(&mut self, scene: &Scene<T, D, K>, t: f64) -> Result<()> {
+    fn sample<T: Real, K: Kernel>(&mut self, scene: &mut Scene<T, D, K>, t: f64) -> Result<()> {
         let sampler = Sampler::new(scene, self.system)?;
         let fields = self
             .fields
@@ -148,39 +148,17 @@ impl<const D: usize> FieldProbes<D> {
 
     /// Writes the tables into `dir`.
     pub fn write(&self) -> Result<()> {
-        let Some(dir) = &self.dir else {
-            return Ok(());
-        };
+        let dir = self.dir.as_deref();
         if !self.points.is_empty() {
-            let path = dir.join(format!("{}_points.csv", self.name));
-            write_table(&path, &self.point_header(), &self.point_rows)?;
+            let file = format!("{}_points.csv", self.name);
+            write_into(dir, &file, &self.point_header(), &self.point_rows)?;
         }
         for (line, rows) in self.lines.iter().zip(&self.line_rows) {
-            let path = dir.join(format!("{}_{}.csv", self.name, line.name));
-            write_table(&path, &self.line_header(), rows)?;
+            let file = format!("{}_{}.csv", self.name, line.name);
+            write_into(dir, &file, &self.line_header(), rows)?;
         }
         Ok(())
     }
 }
 
-impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for FieldProbes<D> {
-    fn next_time(&self) -> Option<f64> {
-        Some(self.at.next)
-    }
-    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.at.start(state.t);
-        self.sample(scene, state.t)
-    }
-    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if self.at.due(state.t) {
-            self.sample(scene, state.t)?;
-        }
-        Ok(())
-    }
-    fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if self.at.ends_after_last(state.t) {
-            self.sample(scene, state.t)?;
-        }
-        self.write()
-    }
-}
+sampled_table!(FieldProbes);

@@ -4,7 +4,7 @@
 //! fluid particle feels from a wall particle are those it exerts on it). Gravity and the
 //! fluid's own pairs are other passes, so they are not in it.
 
-use super::{interval, write_table};
+use super::{interval, write_into};
 use crate::callbacks::{Callback, RunState, Schedule};
 use crate::error::{input, Result};
 use crate::neighbors::NeighborSearch;
@@ -144,34 +144,12 @@ impl<const D: usize> WallForce<D> {
     }
 }
 
-impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for WallForce<D> {
-    fn next_time(&self) -> Option<f64> {
-        Some(self.at.next)
-    }
-    fn start_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.at.start(state.t);
-        self.sample(scene, state.t)
-    }
-    fn step(&mut self, _: &Scene<T, D, K>, _: &RunState) -> Result<()> {
-        Ok(())
-    }
-    fn step_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if self.at.due(state.t) {
-            self.sample(scene, state.t)?;
-        }
-        Ok(())
-    }
-    fn finish_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if self.at.ends_after_last(state.t) {
-            self.sample(scene, state.t)?;
-        }
-        match &self.dir {
-            Some(dir) => write_table(
-                &dir.join(format!("{}.csv", self.name)),
-                &self.header(),
-                &self.rows,
-            ),
-            None => Ok(()),
-        }
+impl<const D: usize> WallForce<D> {
+    /// Writes the table into `dir`.
+    pub fn write(&self) -> Result<()> {
+        let file = format!("{}.csv", self.name);
+        write_into(self.dir.as_deref(), &file, &self.header(), &self.rows)
     }
 }
+
+sampled_table!(WallForce);

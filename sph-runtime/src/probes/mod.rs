@@ -8,6 +8,38 @@
 //!   their pair terms (`Scene::force_on`);
 //! - `PressureSensors`: the pressure on a gauge's face, averaged over points across it.
 
+/// The callback of a sampled table `$t<D>` (its `at: Schedule`, its `sample(scene, t)`
+/// and `write()`): a sample at the start, at each of its times and at the end where the
+/// end is past the last, and the tables written at the end.
+macro_rules! sampled_table {
+    ($t:ident) => {
+        impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for $t<D> {
+            fn next_time(&self) -> Option<f64> {
+                Some(self.at.next)
+            }
+            fn step(&mut self, _: &Scene<T, D, K>, _: &RunState) -> Result<()> {
+                Ok(())
+            }
+            fn start_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+                self.at.start(state.t);
+                self.sample(scene, state.t)
+            }
+            fn step_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+                if self.at.due(state.t) {
+                    self.sample(scene, state.t)?;
+                }
+                Ok(())
+            }
+            fn finish_mut(&mut self, scene: &mut Scene<T, D, K>, state: &RunState) -> Result<()> {
+                if self.at.ends_after_last(state.t) {
+                    self.sample(scene, state.t)?;
+                }
+                self.write()
+            }
+        }
+    };
+}
+
 mod fields;
 mod forces;
 mod sensors;
@@ -147,6 +179,19 @@ pub fn write_table(path: &Path, header: &[String], rows: &[Vec<f64>]) -> Result<
         text.push('\n');
     }
     crate::vtk::write_atomic(path, text.as_bytes())
+}
+
+/// Writes a table as `<dir>/<file>` where the callback has a folder (`writing_into`).
+pub(crate) fn write_into(
+    dir: Option<&Path>,
+    file: &str,
+    header: &[String],
+    rows: &[Vec<f64>],
+) -> Result<()> {
+    match dir {
+        Some(dir) => write_table(&dir.join(file), header, rows),
+        None => Ok(()),
+    }
 }
 
 /// A sampling interval, checked.

@@ -3,7 +3,7 @@
 //! one half (inside the fluid it is about 1, and it falls to 1/2 at the surface), as
 //! DualSPHysics' MeasureTool finds a water level.
 
-use super::{interval, write_table, Sampler};
+use super::{interval, write_into, Sampler};
 use crate::callbacks::{Callback, RunState, Schedule};
 use crate::error::{input, Result};
 use crate::scene::Scene;
@@ -102,7 +102,7 @@ impl<const D: usize> SurfaceHeight<D> {
         f64::NAN
     }
 
-    fn sample<T: Real, K: Kernel>(&mut self, scene: &Scene<T, D, K>, t: f64) -> Result<()> {
+    fn sample<T: Real, K: Kernel>(&mut self, scene: &mut Scene<T, D, K>, t: f64) -> Result<()> {
         let sampler = Sampler::new(scene, self.system)?;
         let mut row = vec![t];
         row.extend(self.stations.iter().map(|&s| self.height(&sampler, s)));
@@ -111,31 +111,12 @@ impl<const D: usize> SurfaceHeight<D> {
     }
 }
 
-impl<T: Real, const D: usize, K: Kernel> Callback<T, D, K> for SurfaceHeight<D> {
-    fn next_time(&self) -> Option<f64> {
-        Some(self.at.next)
-    }
-    fn start(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        self.at.start(state.t);
-        self.sample(scene, state.t)
-    }
-    fn step(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if self.at.due(state.t) {
-            self.sample(scene, state.t)?;
-        }
-        Ok(())
-    }
-    fn finish(&mut self, scene: &Scene<T, D, K>, state: &RunState) -> Result<()> {
-        if self.at.ends_after_last(state.t) {
-            self.sample(scene, state.t)?;
-        }
-        match &self.dir {
-            Some(dir) => write_table(
-                &dir.join(format!("{}.csv", self.name)),
-                &self.header(),
-                &self.rows,
-            ),
-            None => Ok(()),
-        }
+impl<const D: usize> SurfaceHeight<D> {
+    /// Writes the table into `dir`.
+    pub fn write(&self) -> Result<()> {
+        let file = format!("{}.csv", self.name);
+        write_into(self.dir.as_deref(), &file, &self.header(), &self.rows)
     }
 }
+
+sampled_table!(SurfaceHeight);
