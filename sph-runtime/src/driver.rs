@@ -257,11 +257,12 @@ where
     let mut state = RunState::new(t_end, scene.particles());
     if let Some(c) = &restart {
         let registers = executor.registers()?;
-        if registers.integrator != c.integrator {
+        let stepping = stepping(registers, &rule);
+        if stepping != c.integrator {
             return input(format!(
-                "the checkpoint was written by a run with the {} integrator, this one has {}: \
-                 restart with the integrator of the run that wrote it",
-                c.integrator, registers.integrator
+                "the checkpoint was written by a run stepping with {}, this one steps with {}: \
+                 restart with the integrator and CFL number of the run that wrote it",
+                c.integrator, stepping
             ));
         }
         executor.restore_registers(Registers {
@@ -350,27 +351,55 @@ where
                     executor.sync(scene)?;
                 }
                 let registers = executor.registers()?;
-                w.write(scene, loop_state(&state), registers, executor.on_host())?;
+                let stepping = stepping(registers, &rule);
+                w.write(
+                    scene,
+                    loop_state(&state),
+                    registers,
+                    &stepping,
+                    executor.on_host(),
+                )?;
             }
         }
     }
     executor.sync(scene)?;
     if let Some(w) = checkpoints.as_mut() {
         let registers = executor.registers()?;
-        w.write(scene, loop_state(&state), registers, executor.on_host())?;
+        let stepping = stepping(registers, &rule);
+        w.write(
+            scene,
+            loop_state(&state),
+            registers,
+            &stepping,
+            executor.on_host(),
+        )?;
     }
     scene.restore_creation_order();
     for c in callbacks.iter_mut() {
         c.finish_mut(scene, &state)?;
     }
-    stats.time_steps = state.step;
-    stats.rhs_evaluations = scene.rhs_evaluations - rhs0;
+    // This run's own steps and evaluations (a restart's state counts on from the
+    // checkpoint's), as its wall time is.
+    stats.time_steps = state.step - restart.as_ref().map_or(0, |c| c.step);
+    stats.rhs_evaluations =
+        scene.rhs_evaluations - rhs0 - restart.as_ref().map_or(0, |c| c.rhs_evaluations);
     stats.wall_seconds = start.elapsed().as_secs_f64();
     stats.t = state.t;
     if stats.time_steps == 0 {
         stats.min_dt = 0.0;
     }
     Ok(stats)
+}
+
+/// How a run steps, as a checkpoint records it: the integrator and the step-size rule.
+fn stepping(registers: Registers, rule: &StepSize) -> String {
+    format!(
+        "{}, CFL {}, steps at most {} s{}",
+        registers.integrator,
+        rule.cfl,
+        rule.max,
+        if rule.limits { "" } else { ", fixed" }
+    )
 }
 
 /// The next time a run stops at: the end, or the earliest time a callback asks to see.

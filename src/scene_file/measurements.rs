@@ -176,6 +176,9 @@ pub fn measurements<T: Real, const D: usize, K: Kernel>(
             h.every.unwrap_or(every),
         )?
         .writing_into(out);
+        surface
+            .check(scene)
+            .map_err(|e| crate::Error::Input(format!("{section}: {e}")))?;
         callbacks.push(Box::new(surface));
     }
     for f in &file.forces {
@@ -184,6 +187,9 @@ pub fn measurements<T: Real, const D: usize, K: Kernel>(
             system(scene, &section, &f.on)?,
             system(scene, &section, &f.by)?,
         );
+        scene
+            .force_terms(on, by)
+            .map_err(|e| crate::Error::Input(format!("{section}: {e}")))?;
         let force = WallForce::new(&f.name, on, by, f.every.unwrap_or(every))?.writing_into(out);
         callbacks.push(Box::new(force));
     }

@@ -274,6 +274,18 @@ every = 0.05
         "{lines:?}"
     );
     sph::scene_file::run::<f64, 2, WendlandC2>(&source, &flags.run).unwrap();
+    // The force of the walls on the fluid: walls have no velocity of their own to take
+    // it from, and that is refused when the scene is checked, before a run.
+    let backwards = text.clone() + "on = \"fluid\"\nby = \"wall\"\n";
+    let source = SceneSource::parse(&backwards, &path, &sets).unwrap();
+    let e = sph::scene_file::check::<f64, 2, WendlandC2>(&source, &flags.run)
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        e.contains("[[forces]] `on_tank`") && e.contains("`wall` has no velocity"),
+        "{e}"
+    );
 
     let table = |name: &str| -> (Vec<String>, Vec<Vec<f64>>) {
         let text = std::fs::read_to_string(out.join(name)).unwrap();

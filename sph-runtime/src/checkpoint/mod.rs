@@ -128,14 +128,15 @@ impl CheckpointWriter {
         scene: &Scene<T, D, K>,
         loop_state: LoopState,
         registers: Registers,
+        stepping: &str,
         on_host: bool,
     ) -> Result<()> {
         if self.last == loop_state.t {
             return Ok(());
         }
-        scene
-            .capture(loop_state, registers, on_host)
-            .write(&self.plan.dir)?;
+        let mut checkpoint = scene.capture(loop_state, registers, on_host);
+        checkpoint.integrator = stepping.to_string();
+        checkpoint.write(&self.plan.dir)?;
         self.last = loop_state.t;
         Ok(())
     }
@@ -214,6 +215,10 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             lines.push(format!("  `{}` fields: {}", s.name, allocated.join(" ")));
         }
         lines.push(format!("terms: {}", self.terms().join(", ")));
+        lines.push(format!(
+            "cell sort every {} steps, crawl guard at {} of the first step",
+            self.cell_sort_every, self.step_floor
+        ));
         if let Some((lo, hi, axes)) = &self.periodic_box {
             lines.push(format!("periodic along {axes:?} in {lo:?}..{hi:?}"));
         }
@@ -290,10 +295,61 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         Ok(())
     }
 
+    /// What `restore` relies on, checked before it changes anything: the systems and
+    /// fluxes match the scene's, the counts fit, the ids and a pending sort's order are of
+    /// the counts, the time and the steps are finite numbers.
+    fn check_contents(&self, c: &Checkpoint) -> std::result::Result<(), String> {
+        if c.systems.len() != self.slots.len() || c.fluxes.len() != self.open_boundaries.len() {
+            return Err("its systems or open boundaries are not the scene's".into());
+        }
+        if ![c.t, c.dt, c.first_dt]
+            .iter()
+            .all(|v| v.is_finite() && *v >= 0.0)
+        {
+            return Err(format!("its time {} or step {} is not a number", c.t, c.dt));
+        }
+        if c.steps_unsorted >= self.cell_sort_every.max(1) {
+            return Err("its cell sort's rhythm is past the scene's interval".into());
+        }
+        for (i, (s, saved)) in self.slots.iter().zip(&c.systems).enumerate() {
+            let room = if saved.dynamic {
+                self.capacity(i)
+            } else {
+                s.initial_count
+            };
+            if saved.name != s.name || saved.len > room || (!saved.dynamic && saved.len != room) {
+                return Err(format!(
+                    "system `{}` holds {} particles where the scene's `{}` has room for {room}",
+                    saved.name, saved.len, s.name
+                ));
+            }
+            if !saved.creation.is_empty() && saved.creation.len() != saved.len {
+                return Err(format!("the ids of `{}` do not match its count", s.name));
+            }
+            if let Some(order) = &saved.pending_sort {
+                let mut seen = vec![false; saved.len];
+                let permutation = order.len() == saved.len
+                    && order.iter().all(|&k| {
+                        (k as usize) < saved.len && !std::mem::replace(&mut seen[k as usize], true)
+                    });
+                if !permutation {
+                    return Err(format!(
+                        "the sort order of `{}` is not of its particles",
+                        s.name
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Puts a checkpoint's storage, ids, fluxes and sort rhythm into the scene (of the
     /// same description, `check_checkpoint`).
     pub(crate) fn restore(&mut self, c: &Checkpoint) -> Result<()> {
         let damaged = |what: String| input(format!("the checkpoint is damaged: {what}"));
+        if let Err(what) = self.check_contents(c) {
+            return damaged(what);
+        }
         for (s, saved) in self.slots.iter_mut().zip(&c.systems) {
             if saved.len != s.system.len() {
                 s.system.gather(&vec![NEW; saved.len], s.allocated);
@@ -316,9 +372,6 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
                     .iter_mut()
                     .zip(values)
                     .for_each(|(r, &v)| *r = T::of(v));
-            }
-            if !saved.creation.is_empty() && saved.creation.len() != saved.len {
-                return damaged(format!("the ids of `{}` do not match its count", s.name));
             }
             s.creation = saved.creation.clone();
             s.next_id = saved.next_id;

@@ -14,28 +14,12 @@ use crate::{Kernel, Real};
 use std::path::PathBuf;
 
 impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
-    /// The force the particles of system `by` exert on those of system `on` (in N, or N/m
-    /// in 2D): -sum_i m_i a_i over `by`'s particles, a_i the rate of their velocity that
-    /// `by`'s pair passes over `on` give, from the state in storage (the positions now; the
-    /// pressures and densities of the last evaluation). The storage is left as it was, bit
-    /// for bit, so measuring does not change the run.
-    pub fn force_on(&mut self, on: usize, by: usize) -> Result<[f64; D]> {
+    /// Whether `force_on(on, by)` can measure (the scene prepared): the passes of `by`
+    /// over `on` that write its velocity's rate, that rate's field and the mass's.
+    pub fn force_terms(&self, on: usize, by: usize) -> Result<(Vec<usize>, usize, usize)> {
+        let (on_name, by_name) = (&self.slots[on].name, &self.slots[by].name);
         if on == by {
             return input("the force of a system on itself is zero: measure it on another one");
-        }
-        self.prepare()?;
-        let passes: Vec<usize> = (0..self.passes.len())
-            .filter(|&i| {
-                let u = self.passes[i].usage();
-                u.is_pair && !u.initial && u.a == by && u.b == Some(on)
-            })
-            .collect();
-        let (on_name, by_name) = (self.slots[on].name.clone(), self.slots[by].name.clone());
-        if passes.is_empty() {
-            return input(format!(
-                "no term of system `{by_name}` reads the particles of `{on_name}`: there is no \
-                 force of `{by_name}` on `{on_name}` to measure"
-            ));
         }
         let fields = self.slots[by].system.fields();
         let rate = fields
@@ -43,12 +27,46 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             .position(|f| f.role == Role::Velocity)
             .and_then(|v| derivative_index(fields, v));
         let mass = fields.iter().position(|f| f.name == "m");
+        let system = &self.slots[by].system;
         let (Some(rate), Some(mass)) = (rate, mass) else {
             return input(format!(
                 "the force on `{on_name}` is the mass times the velocity's rate of `{by_name}`'s \
                  particles, and `{by_name}` has no velocity or no mass `m`"
             ));
         };
+        if !matches!(system.field_data(mass), FieldData::Scalar(_)) {
+            return input(format!(
+                "the force on `{on_name}` needs a mass `m` per particle of `{by_name}`"
+            ));
+        }
+        let passes: Vec<usize> = (0..self.passes.len())
+            .filter(|&i| {
+                let u = self.passes[i].usage();
+                u.is_pair
+                    && !u.initial
+                    && u.a == by
+                    && u.b == Some(on)
+                    && u.writes.contains(&fields[rate].name)
+            })
+            .collect();
+        if passes.is_empty() {
+            return input(format!(
+                "no term of system `{by_name}` over the particles of `{on_name}` changes its \
+                 velocity: there is no force of `{by_name}` on `{on_name}` to measure"
+            ));
+        }
+        Ok((passes, rate, mass))
+    }
+
+    /// The force the particles of system `by` exert on those of system `on` (in N, or N/m
+    /// in 2D): -sum_i m_i a_i over `by`'s particles, a_i the rate of their velocity that
+    /// `by`'s pair passes over `on` give, from the state in storage (the positions now; the
+    /// pressures and densities of the last evaluation). The storage is left as it was, bit
+    /// for bit, so measuring does not change the run.
+    pub fn force_on(&mut self, on: usize, by: usize) -> Result<[f64; D]> {
+        self.prepare()?;
+        let (passes, rate, mass) = self.force_terms(on, by)?;
+        let fields = self.slots[by].system.fields();
         let mut written: Vec<usize> = Vec::new();
         for &p in &passes {
             for name in self.passes[p].usage().writes {

@@ -122,9 +122,10 @@ impl<'a, T: Real, const D: usize> Sampler<'a, T, D> {
             .iter()
             .map(|&f| self.system.field_data(f).as_reals())
             .collect();
-        let widths: Vec<usize> = data
+        let infos = self.system.fields();
+        let widths: Vec<usize> = fields
             .iter()
-            .map(|d| d.len() / self.volume.len().max(1))
+            .map(|&f| infos[f].kind.components(D))
             .collect();
         let mut sums = vec![0.0; widths.iter().sum()];
         let mut weight = 0.0;
@@ -162,7 +163,9 @@ impl<'a, T: Real, const D: usize> Sampler<'a, T, D> {
             match n {
                 1 => out.push(name.to_string()),
                 _ if n == D => out.extend(axes[..D].iter().map(|a| format!("{name}_{a}"))),
-                _ => out.extend((0..n).map(|c| format!("{name}_{}{}", axes[c / D], axes[c % D]))),
+                // nalgebra's matrices are stored column after column: real c is row c % D
+                // of column c / D.
+                _ => out.extend((0..n).map(|c| format!("{name}_{}{}", axes[c % D], axes[c / D]))),
             }
         }
         out

@@ -81,6 +81,11 @@ impl<const D: usize> SurfaceHeight<D> {
         h
     }
 
+    /// Whether the scene (prepared) has what the search reads: the system's `m` and `rho`.
+    pub fn check<T: Real, K: Kernel>(&self, scene: &Scene<T, D, K>) -> Result<()> {
+        Sampler::new(scene, self.system).map(drop)
+    }
+
     fn height<T: Real>(&self, sampler: &Sampler<'_, T, D>, station: [f64; D]) -> f64 {
         let steps = ((self.top - self.bottom) / self.resolution).ceil() as usize;
         let at = |z: f64| {
