@@ -176,15 +176,8 @@ pub fn write(path: &Path, summary: &Map<String, Value>) -> Result<()> {
     crate::vtk::write_atomic(path, format!("{text}\n").as_bytes())
 }
 
-/// Writes a CSV file (header plus rows) atomically.
+/// Writes a CSV file (header plus rows) atomically, each number in the fewest digits that
+/// read back to it (`sph::probes::write_table`).
 pub fn write_csv(path: &Path, header: &str, rows: &[Vec<f64>]) -> Result<()> {
-    let mut s = String::with_capacity(rows.len() * 40 + header.len() + 1);
-    s.push_str(header);
-    s.push('\n');
-    for r in rows {
-        let line: Vec<String> = r.iter().map(|v| format!("{v:.9e}")).collect();
-        s.push_str(&line.join(","));
-        s.push('\n');
-    }
-    crate::vtk::write_atomic(path, s.as_bytes())
+    crate::probes::write_table(path, &[header.to_string()], rows)
 }

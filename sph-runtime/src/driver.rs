@@ -255,14 +255,19 @@ where
     let first_dt = restart.as_ref().map_or(ruled_dt, |c| c.first_dt);
     let mut executor = start_executor(scene)?;
     let mut state = RunState::new(t_end, scene.particles());
+    // How the run steps, which a checkpoint records and a restart must match (an
+    // executor whose state cannot be kept refuses here).
+    let steps_as = match restart.is_some() || scene.checkpoints.is_some() {
+        true => stepping(executor.registers()?, &rule),
+        false => String::new(),
+    };
     if let Some(c) = &restart {
         let registers = executor.registers()?;
-        let stepping = stepping(registers, &rule);
-        if stepping != c.integrator {
+        if steps_as != c.integrator {
             return input(format!(
                 "the checkpoint was written by a run stepping with {}, this one steps with {}: \
                  restart with the integrator and CFL number of the run that wrote it",
-                c.integrator, stepping
+                c.integrator, steps_as
             ));
         }
         executor.restore_registers(Registers {
@@ -274,10 +279,7 @@ where
     let mut checkpoints = scene
         .checkpoints
         .clone()
-        .map(|p| CheckpointWriter::new(p, state.t));
-    if checkpoints.is_some() {
-        executor.registers()?;
-    }
+        .map(|p| CheckpointWriter::new(p, state.t, steps_as));
     let loop_state = |state: &RunState| LoopState {
         t: state.t,
         step: state.step,
@@ -350,13 +352,10 @@ where
                 if !synced {
                     executor.sync(scene)?;
                 }
-                let registers = executor.registers()?;
-                let stepping = stepping(registers, &rule);
                 w.write(
                     scene,
                     loop_state(&state),
-                    registers,
-                    &stepping,
+                    executor.registers()?,
                     executor.on_host(),
                 )?;
             }
@@ -364,13 +363,10 @@ where
     }
     executor.sync(scene)?;
     if let Some(w) = checkpoints.as_mut() {
-        let registers = executor.registers()?;
-        let stepping = stepping(registers, &rule);
         w.write(
             scene,
             loop_state(&state),
-            registers,
-            &stepping,
+            executor.registers()?,
             executor.on_host(),
         )?;
     }

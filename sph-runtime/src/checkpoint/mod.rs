@@ -105,20 +105,23 @@ impl Checkpoint {
     }
 }
 
-/// The driver's side of checkpointing: the schedule, and the time of the last written.
+/// The driver's side of checkpointing: the schedule, how the run steps (fixed for the
+/// run), and the time of the last written.
 pub(crate) struct CheckpointWriter {
     pub plan: CheckpointPlan,
     pub at: Schedule,
+    stepping: String,
     last: f64,
 }
 
 impl CheckpointWriter {
-    pub fn new(plan: CheckpointPlan, t: f64) -> Self {
+    pub fn new(plan: CheckpointPlan, t: f64, stepping: String) -> Self {
         let mut at = Schedule::new(plan.every);
         at.start(t);
         CheckpointWriter {
             plan,
             at,
+            stepping,
             last: f64::NAN,
         }
     }
@@ -128,14 +131,12 @@ impl CheckpointWriter {
         scene: &Scene<T, D, K>,
         loop_state: LoopState,
         registers: Registers,
-        stepping: &str,
         on_host: bool,
     ) -> Result<()> {
         if self.last == loop_state.t {
             return Ok(());
         }
-        let mut checkpoint = scene.capture(loop_state, registers, on_host);
-        checkpoint.integrator = stepping.to_string();
+        let checkpoint = scene.capture(loop_state, registers, &self.stepping, on_host);
         checkpoint.write(&self.plan.dir)?;
         self.last = loop_state.t;
         Ok(())
@@ -225,8 +226,15 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
         lines
     }
 
-    /// The state a checkpoint holds, as it is now (after a step, on the host).
-    pub(crate) fn capture(&self, at: LoopState, registers: Registers, on_host: bool) -> Checkpoint {
+    /// The state a checkpoint holds, as it is now (after a step, on the host), written by
+    /// a run that steps as `stepping` says.
+    pub(crate) fn capture(
+        &self,
+        at: LoopState,
+        registers: Registers,
+        stepping: &str,
+        on_host: bool,
+    ) -> Checkpoint {
         // The host's cell sort runs only on the CPU; a sort due next is taken as the
         // last grid gives it.
         let sort_next = on_host && self.cell_sort_every > 0 && self.steps_unsorted == 0;
@@ -262,7 +270,7 @@ impl<T: Real, const D: usize, K: Kernel> Scene<T, D, K> {
             .collect();
         Checkpoint {
             scene: self.description(),
-            integrator: registers.integrator.to_string(),
+            integrator: stepping.to_string(),
             t: at.t,
             step: at.step,
             dt: at.dt,

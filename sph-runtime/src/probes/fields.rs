@@ -2,7 +2,7 @@
 //! point and component) and along lines (one table per line, a row per point and time),
 //! interpolated as `Sampler` does, over time.
 
-use super::{interval, write_into, Sampler};
+use super::{schedule, write_into, Sampler};
 use crate::callbacks::{Callback, RunState, Schedule};
 use crate::error::{input, Result};
 use crate::scene::Scene;
@@ -53,7 +53,7 @@ impl<const D: usize> FieldProbes<D> {
         lines: Vec<Line<D>>,
         every: f64,
     ) -> Result<Self> {
-        let every = interval(every, &format!("probes `{name}`"))?;
+        let at = schedule(every, &format!("probes `{name}`"))?;
         if fields.is_empty() || (points.is_empty() && lines.is_empty()) {
             return input(format!(
                 "probes `{name}` name no fields or no points and lines: give `fields` and \
@@ -76,7 +76,7 @@ impl<const D: usize> FieldProbes<D> {
             dir: None,
             point_rows: Vec::new(),
             columns: Vec::new(),
-            at: Schedule::new(every),
+            at,
         })
     }
 

@@ -4,7 +4,7 @@
 //! fluid particle feels from a wall particle are those it exerts on it). Gravity and the
 //! fluid's own pairs are other passes, so they are not in it.
 
-use super::{interval, write_into};
+use super::{schedule, write_into};
 use crate::callbacks::{Callback, RunState, Schedule};
 use crate::error::{input, Result};
 use crate::neighbors::NeighborSearch;
@@ -137,7 +137,7 @@ impl<const D: usize> WallForce<D> {
             by,
             dir: None,
             rows: Vec::new(),
-            at: Schedule::new(interval(every, &format!("force `{name}`"))?),
+            at: schedule(every, &format!("force `{name}`"))?,
         })
     }
 

@@ -50,6 +50,7 @@ pub use forces::WallForce;
 pub use sensors::{PressureSensors, Sensor};
 pub use surface::SurfaceHeight;
 
+use crate::callbacks::Schedule;
 use crate::error::{input, Result};
 use crate::kernel::KernelNumbers;
 use crate::neighbors::{CellGrid, NeighborSearch};
@@ -172,16 +173,27 @@ impl<'a, T: Real, const D: usize> Sampler<'a, T, D> {
     }
 }
 
-/// Writes a CSV table (through a temporary file): its header, then one line per row.
+/// Writes a CSV table (through a temporary file): its header, then one line per row,
+/// each number as `table_number` writes it.
 pub fn write_table(path: &Path, header: &[String], rows: &[Vec<f64>]) -> Result<()> {
     let mut text = header.join(",");
     text.push('\n');
     for row in rows {
-        let cells: Vec<String> = row.iter().map(|v| format!("{v}")).collect();
+        let cells: Vec<String> = row.iter().map(|&v| table_number(v)).collect();
         text.push_str(&cells.join(","));
         text.push('\n');
     }
     crate::vtk::write_atomic(path, text.as_bytes())
+}
+
+/// A number in a table: the fewest digits that read back to it exactly, positional where
+/// that stays short (1e-4 <= |v| < 1e15, and 0) and in exponent form otherwise.
+pub fn table_number(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() || (1e-4..1e15).contains(&v.abs()) {
+        format!("{v}")
+    } else {
+        format!("{v:e}")
+    }
 }
 
 /// Writes a table as `<dir>/<file>` where the callback has a folder (`writing_into`).
@@ -197,10 +209,10 @@ pub(crate) fn write_into(
     }
 }
 
-/// A sampling interval, checked.
-pub(crate) fn interval(every: f64, what: &str) -> Result<f64> {
+/// The schedule of a table sampled every `every` seconds, the interval checked.
+pub(crate) fn schedule(every: f64, what: &str) -> Result<Schedule> {
     if every > 0.0 && every.is_finite() {
-        Ok(every)
+        Ok(Schedule::new(every))
     } else {
         input(format!(
             "{what}: the sampling interval must be a positive number of seconds, got {every}"

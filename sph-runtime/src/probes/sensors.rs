@@ -29,13 +29,13 @@ pub struct PressureSensors<const D: usize> {
 
 impl<const D: usize> PressureSensors<D> {
     pub fn new(system: usize, sensors: Vec<Sensor<D>>, every: f64) -> Result<Self> {
-        let every = super::interval(every, "pressure sensors")?;
+        let at = super::schedule(every, "pressure sensors")?;
         Ok(PressureSensors {
             sensors,
             rows: Vec::new(),
             system,
             points: 9,
-            at: Schedule::new(every),
+            at,
         })
     }
 

@@ -3,7 +3,7 @@
 //! one half (inside the fluid it is about 1, and it falls to 1/2 at the surface), as
 //! DualSPHysics' MeasureTool finds a water level.
 
-use super::{interval, write_into, Sampler};
+use super::{schedule, write_into, Sampler};
 use crate::callbacks::{Callback, RunState, Schedule};
 use crate::error::{input, Result};
 use crate::scene::Scene;
@@ -40,7 +40,7 @@ impl<const D: usize> SurfaceHeight<D> {
         resolution: f64,
         every: f64,
     ) -> Result<Self> {
-        let every = interval(every, &format!("surface height `{name}`"))?;
+        let at = schedule(every, &format!("surface height `{name}`"))?;
         if stations.is_empty() {
             return input(format!("surface height `{name}` has no stations"));
         }
@@ -59,7 +59,7 @@ impl<const D: usize> SurfaceHeight<D> {
             resolution,
             dir: None,
             rows: Vec::new(),
-            at: Schedule::new(every),
+            at,
         })
     }
 
