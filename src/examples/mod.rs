@@ -42,6 +42,8 @@ pub mod droplet_2d;
 pub mod droplet_3d;
 pub mod elastic_plate_2d;
 pub mod elliptic_drop_2d;
+pub mod falling_sphere_2d;
+pub mod falling_sphere_3d;
 pub mod hydrostatic_water_column_2d;
 pub mod lid_driven_cavity_2d;
 pub mod open_channel_2d;
@@ -103,6 +105,8 @@ pub const CASES: &[Case] = &[
     case!(oscillating_beam_2d),
     case!(oscillating_plate_2d),
     case!(elastic_plate_2d),
+    case!(falling_sphere_2d),
+    case!(falling_sphere_3d),
     case!(elliptic_drop_2d),
     case!(droplet_2d),
     case!(droplet_3d),

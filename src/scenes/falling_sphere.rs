@@ -386,7 +386,7 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     args: &FallingSphereArgs,
     setup: FallingSphereSetup,
     name: &str,
-) -> Result<()> {
+) -> Result<crate::examples::Summary> {
     use serde_json::json;
     let a = &args.run;
     let mut setup = setup;
@@ -468,5 +468,5 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
         r.stats.wall_seconds,
         out.display()
     );
-    Ok(())
+    Ok(s)
 }
