@@ -34,6 +34,9 @@ entry_points!("dem_impact");
 pub fn run(cli: &Cli) -> Result<Summary> {
     use crate::cli::Precision;
     cli.dem.check()?;
+    if cli.dem.write_grains.is_some() {
+        return crate::input("--write-grains writes the grains of dem_rectangular_tank_2d and dem_collapsing_column_3d; dem_impact has a single grain, placed by its flags");
+    }
     let hertz = cli.dem.contact == crate::scenes::granular::ContactKind::Hertz;
     match (cli.dem.run.precision(), hertz) {
         (Precision::F64, false) => run_with::<f64, 2>(cli),

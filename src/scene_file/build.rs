@@ -2,29 +2,53 @@
 //! as the tank cases build theirs (`TankSetup::build_among`), then run or described.
 
 use super::measurements::measurements;
-use super::{SceneFile, SceneSource};
+use super::particles::{keyed, sample};
+use super::solids::{add_structures, grains};
+use super::{FluidSection, SceneFile, SceneSource, ShapeSpec};
 use crate::cli::RunArgs;
 use crate::examples::Summary;
-use crate::geometry::{fill, wall_layers, Lattice, ParticleSet};
-use crate::integrators::StepSize;
+use crate::geometry::{fill, wall_layers, Lattice};
+use crate::integrators::{Integrator, StepSize};
+use crate::methods::dem::step_size;
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::scenes::cases::run_scene;
 use crate::scenes::tank::{TankSetup, WallModel};
-use crate::{input, FieldDataMut, Kernel, Real, Result, Scene, Vector};
+use crate::setups::{box_faces, check_wall_spacing_ratio};
+use crate::{input, FieldDataMut, Kernel, Named, Real, Result, Scene, Vector};
 use serde_json::json;
+use std::path::PathBuf;
 
-/// A scene built from a file: the scene (prepared), its fluid's and walls' system indices,
-/// and what the file's parts became, for `sph check`.
+/// A scene built from a file: the scene (prepared), its parts' system indices, and what
+/// the file's parts became, for `sph check`.
 pub struct BuiltScene<T: Real, const D: usize, K: Kernel> {
     pub scene: Scene<T, D, K>,
-    pub fluid: usize,
-    pub wall: usize,
-    /// The setup the parameters went into (its sizes are the fluid's box along x and up).
-    pub setup: TankSetup,
-    /// The free surface the initial pressure is hydrostatic below.
-    pub surface: f64,
+    /// The fluid's and its walls' systems, where the scene has a fluid.
+    pub fluid: Option<usize>,
+    pub wall: Option<usize>,
+    /// The structures' systems, in the file's order.
+    pub structures: Vec<usize>,
+    /// The grains' system, in a granular scene.
+    pub grains: Option<usize>,
+    /// The setup the fluid's parameters went into (its sizes are the fluid's box along x
+    /// and up).
+    pub setup: Option<TankSetup>,
+    /// The free surface the fluid's initial pressure is hydrostatic below.
+    pub surface: Option<f64>,
+    /// A granular scene's contact time and steps per contact, which fix its step.
+    pub contact: Option<(f64, f64)>,
     /// One line per part: what it is and how many particles it gave.
     pub parts: Vec<String>,
+}
+
+impl<T: Real, const D: usize, K: Kernel> BuiltScene<T, D, K> {
+    /// The step rule: the grains' fixed step in a granular scene, else the CFL bound of
+    /// the systems' step limits.
+    pub fn step_size(&self, cfl: f64) -> StepSize {
+        match self.contact {
+            Some((time, steps)) => step_size(time, steps),
+            None => StepSize::cfl(cfl),
+        }
+    }
 }
 
 /// The file's run settings as flags where the command line gave none: the command line
@@ -38,6 +62,47 @@ pub fn merged_flags(file: &SceneFile, args: &RunArgs) -> RunArgs {
     a.t_end = a.t_end.or(Some(file.t_end));
     a.output_interval = a.output_interval.or(file.output_interval);
     a
+}
+
+/// What `sph run` and `sph check` resolve from the file and the flags, once.
+struct Resolved {
+    flags: RunArgs,
+    h_over_dp: f64,
+    integrator: Integrator,
+    cfl: f64,
+    t_end: f64,
+    /// The VTK interval (0: none).
+    interval: f64,
+    out: PathBuf,
+}
+
+impl Resolved {
+    fn new(source: &SceneSource, args: &RunArgs) -> Result<Self> {
+        let f = &source.file;
+        let granular = f.grains.is_some();
+        if granular && (args.kernel.is_some() || args.smoothing_length.is_some()) {
+            return input(
+                "DEM has no smoothing kernel: --kernel and --smoothing-length do not apply",
+            );
+        }
+        let flags = merged_flags(f, args);
+        // Grains default to velocity Verlet, as the DEM examples do.
+        let integrator = match granular {
+            true => flags.integrator_or(Integrator::VerletKdk)?,
+            false => flags.integrator()?,
+        };
+        let cfl = flags.cfl_for(integrator)?;
+        let t_end = flags.t_end.unwrap_or(f.t_end);
+        Ok(Resolved {
+            h_over_dp: flags.smoothing_length.unwrap_or(1.0),
+            integrator,
+            cfl,
+            t_end,
+            interval: flags.output_interval.unwrap_or(t_end / 50.0),
+            out: flags.out_or(&source.name),
+            flags,
+        })
+    }
 }
 
 /// Builds the scene a file describes, in precision T and dimension D with kernel K.
@@ -54,77 +119,148 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
         ));
     }
     let dp = f.spacing;
-    let lattice = Lattice::<D>::new(dp)?;
+    let mut lattice = Lattice::<D>::new(dp)?;
+    if let Some(o) = &f.origin {
+        lattice = lattice.with_origin(std::array::from_fn(|k| o[k]));
+    }
+    if let Some(g) = &f.grains {
+        let (case, line) = grains::<T, D, K>(source, lattice, g)?;
+        let mut scene = case.scene;
+        scene.prepare()?;
+        return Ok(BuiltScene {
+            scene,
+            fluid: None,
+            wall: None,
+            structures: Vec::new(),
+            grains: Some(case.grains.index),
+            setup: None,
+            surface: None,
+            contact: Some((case.contact_time, g.steps_per_contact)),
+            parts: vec![line],
+        });
+    }
     let mut parts = Vec::new();
-    let (fluid_x, velocity, lower, upper) = match (&f.fluid.geometry, &f.fluid.particles) {
-        (Some(g), _) => {
-            let shape = g.shape::<D>(&source.dir, "fluid.geometry")?;
-            let x: Vec<Vector<T, D>> =
-                fill(shape.as_ref(), lattice).map_err(|e| keyed("fluid.geometry", e))?;
-            let (lo, hi) = shape.bounds();
-            parts.push(format!(
-                "fluid: {} particles filling the {}",
-                x.len(),
-                g.describe()
-            ));
-            (x, None, lo, hi)
+    let (mut scene, fluid, wall, setup, surface, least) = match &f.fluid {
+        Some(fl) => {
+            let p = fluid_and_walls::<T, D, K>(source, lattice, fl, h_over_dp, &mut parts)?;
+            let (fluid, wall) = (Some(p.fluid), Some(p.wall));
+            (
+                p.scene,
+                fluid,
+                wall,
+                Some(p.setup),
+                Some(p.surface),
+                p.least,
+            )
         }
-        (None, Some(file)) => {
-            let set = ParticleSet::<D>::read(source.dir.join(file))?;
-            let x: Vec<Vector<T, D>> = set.positions();
-            // Velocities where the file has them; a `v` that is not a velocity is an error.
-            let v = match set.fields.iter().any(|f| f.name == "v") {
-                true => Some(set.vector::<T>("v")?),
-                false => None,
-            };
-            let mut lo = [f64::INFINITY; D];
-            let mut hi = [f64::NEG_INFINITY; D];
-            for p in &set.positions {
-                for k in 0..D {
-                    lo[k] = lo[k].min(p[k] - 0.5 * dp);
-                    hi[k] = hi[k].max(p[k] + 0.5 * dp);
-                }
-            }
-            parts.push(format!(
-                "fluid: {} particles from {}{}",
-                x.len(),
-                set.source,
-                if v.is_some() {
-                    ", with their velocities `v`"
-                } else {
-                    ""
-                }
-            ));
-            (x, v, lo, hi)
-        }
-        (None, None) => unreachable!("checked when read"),
+        None => (Scene::new(h_over_dp * dp)?, None, None, None, None, 0.0),
     };
+    let (structures, lines) = add_structures(source, lattice, &mut scene, fluid)?;
+    parts.extend(lines);
+    if let Some(fl) = fluid {
+        // No fluid particle may sit on a wall's or a structure's.
+        let mut others: Vec<Vector<T, D>> = Vec::new();
+        for &i in wall.iter().chain(&structures) {
+            others.extend_from_slice(scene.positions(i));
+        }
+        check_apart(scene.positions(fl), &others, least)?;
+    }
+    scene.prepare()?;
+    Ok(BuiltScene {
+        scene,
+        fluid,
+        wall,
+        structures,
+        grains: None,
+        setup,
+        surface,
+        contact: None,
+        parts,
+    })
+}
+
+/// A fluid and its walls in a scene not yet prepared (the structures join it first).
+struct FluidPart<T: Real, const D: usize, K: Kernel> {
+    scene: Scene<T, D, K>,
+    fluid: usize,
+    wall: usize,
+    setup: TankSetup,
+    surface: f64,
+    /// The least distance a fluid particle may have from another system's.
+    least: f64,
+}
+
+/// The fluid and its walls, as the tank cases build theirs.
+fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
+    source: &SceneSource,
+    lattice: Lattice<D>,
+    fl: &FluidSection,
+    h_over_dp: f64,
+    parts: &mut Vec<String>,
+) -> Result<FluidPart<T, D, K>> {
+    let f = &source.file;
+    let dp = f.spacing;
+    let sampled = sample::<T, D>(source, lattice, &fl.geometry, &fl.particles, "fluid")?;
+    // Velocities where the file has them; a `v` that is not a velocity is an error.
+    let velocity = match &sampled.set {
+        Some(set) if set.fields.iter().any(|f| f.name == "v") => Some(set.vector::<T>("v")?),
+        _ => None,
+    };
+    parts.push(format!(
+        "fluid: {}{}",
+        sampled.what,
+        if velocity.is_some() {
+            ", with their velocities `v`"
+        } else {
+            ""
+        }
+    ));
+    let (lower, upper) = (sampled.lower, sampled.upper);
+    let model = f.walls.first().map_or(WallModel::Dummy, |w| w.model);
     let mut wall_x: Vec<Vector<T, D>> = Vec::new();
+    let mut outline = None;
+    let mut ratio = 1.0;
     for (i, w) in f.walls.iter().enumerate() {
-        let (x, what) = match (&w.around, &w.solid) {
-            (Some(s), _) => {
+        let (x, what) = match (&w.around, &w.solid, w.model) {
+            (Some(s), _, WallModel::Repulsive) => {
+                let at = format!("walls.{i}.around");
+                let x =
+                    repulsive_layer::<T, D>(s, dp, w.spacing_ratio).map_err(|e| keyed(&at, e))?;
+                ratio = w.spacing_ratio;
+                outline = Some(x.clone());
+                (
+                    x,
+                    format!(
+                        "a repulsive layer on the floor and sides of the {}, {} per spacing",
+                        s.describe(),
+                        w.spacing_ratio
+                    ),
+                )
+            }
+            (Some(s), _, WallModel::Dummy) => {
                 let at = format!("walls.{i}.around");
                 let shape = s.shape::<D>(&source.dir, &at)?;
                 let x: Vec<Vector<T, D>> =
                     wall_layers(shape.as_ref(), lattice, w.layers).map_err(|e| keyed(&at, e))?;
                 (x, format!("{} layers round the {}", w.layers, s.describe()))
             }
-            (None, Some(s)) => {
+            (None, Some(s), _) => {
                 let at = format!("walls.{i}.solid");
                 let shape = s.shape::<D>(&source.dir, &at)?;
                 let x: Vec<Vector<T, D>> =
                     fill(shape.as_ref(), lattice).map_err(|e| keyed(&at, e))?;
                 (x, format!("filling the {}", s.describe()))
             }
-            (None, None) => unreachable!("checked when read"),
+            (None, None, _) => unreachable!("checked when read"),
         };
         parts.push(format!("walls {i}: {} particles, {what}", x.len()));
-        wall_x.extend(x);
+        if outline.is_none() {
+            wall_x.extend(x);
+        }
     }
-    check_apart(&fluid_x, &wall_x, dp)?;
-    let surface = f.fluid.surface.unwrap_or(upper[D - 1]);
+    let surface = fl.surface.unwrap_or(upper[D - 1]);
     let depth = surface - lower[D - 1];
-    let sound_speed = match f.fluid.c0 {
+    let sound_speed = match fl.c0 {
         Some(c0) => c0,
         None if f.gravity > 0.0 && depth > 0.0 => 20.0 * (f.gravity * depth).sqrt(),
         None => {
@@ -135,9 +271,8 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
             ))
         }
     };
-    let fl = &f.fluid;
-    // The box of the fluid along x and up; `build_among` reads neither these sizes nor the
-    // wall layers (the walls are the files' particles).
+    // The box of the fluid along x and up; `assemble_among` reads neither these sizes nor
+    // the wall layers (the walls are the file's particles).
     let size = [upper[0] - lower[0], upper[D - 1] - lower[D - 1]];
     let setup = TankSetup {
         fluid_size: size,
@@ -145,8 +280,8 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
         spacing: dp,
         smoothing_factor: h_over_dp,
         wall_layers: 0,
-        walls: WallModel::Dummy,
-        wall_spacing_ratio: 1.0,
+        walls: model,
+        wall_spacing_ratio: ratio,
         rho0: fl.rho0,
         gravity: f.gravity,
         sound_speed,
@@ -161,41 +296,68 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
         terms: None,
     };
     let (mut scene, fluid, wall) =
-        setup.build_among::<T, D, K>(fluid_x, wall_x, None, surface, depth.max(0.0))?;
+        setup.assemble_among::<T, D, K>(sampled.x, wall_x, outline, surface, depth.max(0.0))?;
     if let Some(v) = velocity {
         if let Some(FieldDataMut::Vector(field)) = scene.field_mut(fluid, "v") {
             *field = v;
         }
     }
-    Ok(BuiltScene {
+    // A repulsive layer stands on the faces, half a spacing from the fluid's first row.
+    let least = match model {
+        WallModel::Repulsive => 0.25 * dp,
+        WallModel::Dummy => 0.5 * dp,
+    };
+    Ok(FluidPart {
         scene,
         fluid,
         wall,
         setup,
         surface,
-        parts,
+        least,
     })
 }
 
-/// An input error prefixed with the key it is about.
-fn keyed(at: &str, e: crate::Error) -> crate::Error {
-    match e {
-        crate::Error::Input(m) => crate::Error::Input(format!("`{at}`: {m}")),
-        e => e,
+/// Monaghan & Kajtar's single layer on the floor and sides of the box `shape`, `ratio`
+/// particles per spacing `dp` (in 3D the box's two horizontal sides are equal).
+fn repulsive_layer<T: Real, const D: usize>(
+    shape: &ShapeSpec,
+    dp: f64,
+    ratio: f64,
+) -> Result<Vec<Vector<T, D>>> {
+    let ShapeSpec::Cuboid { lower, upper } = shape else {
+        unreachable!("checked when read")
+    };
+    if lower.len() != D || upper.len() != D {
+        return input(format!(
+            "the box has {} coordinates, where a {D}D scene needs {D}",
+            lower.len()
+        ));
     }
+    check_wall_spacing_ratio(ratio)?;
+    let width = upper[0] - lower[0];
+    if D == 3 && (upper[1] - lower[1] - width).abs() > 1e-9 * width.abs() {
+        return input(format!(
+            "a 3D repulsive wall's box must be as deep as it is wide, got {width} by {}",
+            upper[1] - lower[1]
+        ));
+    }
+    let faces = box_faces::<T, D>(width, upper[D - 1] - lower[D - 1], dp / ratio)?;
+    let shift = Vector::<T, D>::from_fn(|k, _| T::of(lower[k]));
+    Ok(faces.into_iter().map(|x| x + shift).collect())
 }
 
-/// No fluid particle may sit on a wall particle (a particle file placed over a wall): the
-/// pair would be at a distance of zero.
+/// No fluid particle may sit on a wall's or a structure's (a particle file placed over a
+/// wall, a structure not cut out of the fluid): closer than `least`, the pair's forces
+/// blow up.
 fn check_apart<T: Real, const D: usize>(
     fluid: &[Vector<T, D>],
     walls: &[Vector<T, D>],
-    dp: f64,
+    least: f64,
 ) -> Result<()> {
     if walls.is_empty() {
         return Ok(());
     }
-    let mut grid = CellGrid::<T, D>::new(T::of(0.5 * dp));
+    let mut grid = CellGrid::<T, D>::new(T::of(least));
     grid.update(walls);
     for (i, x) in fluid.iter().enumerate() {
         let mut hit = None;
@@ -204,8 +366,9 @@ fn check_apart<T: Real, const D: usize>(
         });
         if let Some((j, r)) = hit {
             return input(format!(
-                "fluid particle {i} at {:?} is {:.2e} m from wall particle {j} at {:?}, \
-                 less than half a spacing: the fluid overlaps the walls",
+                "fluid particle {i} at {:?} is {:.2e} m from a wall's or a structure's particle \
+                 at {:?}, less than {least:.2e} m: the fluid overlaps it (cut the structure \
+                 out of the fluid's shape with a `difference`)",
                 x.as_slice(),
                 r,
                 walls[j].as_slice()
@@ -220,23 +383,21 @@ pub fn check<T: Real, const D: usize, K: Kernel>(
     source: &SceneSource,
     args: &RunArgs,
 ) -> Result<Vec<String>> {
-    let a = merged_flags(&source.file, args);
-    let h_over_dp = a.smoothing_length.unwrap_or(1.0);
-    let mut built = build::<T, D, K>(source, h_over_dp)?;
+    let r = Resolved::new(source, args)?;
+    let mut built = build::<T, D, K>(source, r.h_over_dp)?;
     let f = &source.file;
-    let integrator = a.integrator()?;
-    let cfl = a.cfl_for(integrator)?;
-    let t_end = a.t_end.unwrap_or(f.t_end);
     crate::driver::initial_evaluation(&mut built.scene)?;
-    let dt = StepSize::cfl(cfl).dt(&mut built.scene);
-    let interval = a.output_interval.unwrap_or(t_end / 50.0);
+    let dt = built.step_size(r.cfl).dt(&mut built.scene);
+    let method = match built.contact {
+        Some(_) => "discrete elements".to_string(),
+        None => format!("h = {} dp, kernel {}", r.h_over_dp, K::NAME),
+    };
     let mut lines = vec![format!(
-        "{} ({}): {D}D, spacing {} m, h = {h_over_dp} dp, kernel {}, {} in {}",
+        "{} ({}): {D}D, spacing {} m, {method}, {} in {}",
         source.name,
         source.path.display(),
         f.spacing,
-        K::NAME,
-        crate::Named::name(&integrator),
+        r.integrator.name(),
         T::NAME
     )];
     if !f.description.is_empty() {
@@ -245,19 +406,20 @@ pub fn check<T: Real, const D: usize, K: Kernel>(
     for p in &built.parts {
         lines.push(format!("  {p}"));
     }
-    let s = &built.setup;
-    lines.push(format!(
-        "  fluid `{}`: {}, rho0 {} kg/m^3, c0 {:.4} m/s, gamma {}, alpha {}, delta {}, surface at {} m, gravity {} m/s^2",
-        built.scene.name(built.fluid),
-        crate::Named::name(&s.scheme),
-        s.rho0,
-        s.sound_speed,
-        s.gamma,
-        s.alpha,
-        s.delta,
-        built.surface,
-        s.gravity
-    ));
+    if let (Some(s), Some(fluid)) = (&built.setup, built.fluid) {
+        lines.push(format!(
+            "  fluid `{}`: {}, rho0 {} kg/m^3, c0 {:.4} m/s, gamma {}, alpha {}, delta {}, surface at {} m, gravity {} m/s^2",
+            built.scene.name(fluid),
+            s.scheme.name(),
+            s.rho0,
+            s.sound_speed,
+            s.gamma,
+            s.alpha,
+            s.delta,
+            built.surface.unwrap_or(f64::NAN),
+            s.gravity
+        ));
+    }
     for i in 0..built.scene.system_count() {
         lines.push(format!(
             "  system `{}`: {} particles",
@@ -274,23 +436,31 @@ pub fn check<T: Real, const D: usize, K: Kernel>(
         "  memory: {:.2} MB of particle data",
         built.scene.bytes() as f64 / 1e6
     ));
-    lines.push(format!(
-        "  first step {dt:.3e} s (CFL {cfl}; limits: {}): about {:.0} steps to t_end = {t_end} s",
-        built.scene.step_limit_names().join(", "),
-        (t_end / dt).ceil()
-    ));
-    lines.push(if interval > 0.0 {
+    let steps = (r.t_end / dt).ceil();
+    lines.push(match built.contact {
+        Some((time, per)) => format!(
+            "  fixed step {dt:.3e} s ({per} per contact time {time:.3e} s): about {steps:.0} steps to t_end = {} s",
+            r.t_end
+        ),
+        None => format!(
+            "  first step {dt:.3e} s (CFL {}; limits: {}): about {steps:.0} steps to t_end = {} s",
+            r.cfl,
+            built.scene.step_limit_names().join(", "),
+            r.t_end
+        ),
+    });
+    lines.push(if r.interval > 0.0 {
         format!(
-            "  VTK every {interval} s: {} files per system",
-            (t_end / interval).floor() as u64 + 1
+            "  VTK every {} s: {} files per system",
+            r.interval,
+            (r.t_end / r.interval).floor() as u64 + 1
         )
     } else {
         "  no VTK output".into()
     });
-    let out = a.out_or(&source.name);
-    let every = measurement_interval(interval, t_end);
-    measurements::<T, D, K>(f, &built.scene, &out, every)?;
-    lines.extend(super::measurements::describe(f, &out, every));
+    let every = measurement_interval(r.interval, r.t_end);
+    measurements::<T, D, K>(f, &built.scene, &r.out, every)?;
+    lines.extend(super::measurements::describe(f, &r.out, every));
     Ok(lines)
 }
 
@@ -300,36 +470,50 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     source: &SceneSource,
     args: &RunArgs,
 ) -> Result<Summary> {
-    let a = merged_flags(&source.file, args);
-    let h_over_dp = a.smoothing_length.unwrap_or(1.0);
+    let r = Resolved::new(source, args)?;
     let f = &source.file;
-    let integrator = a.integrator()?;
-    let cfl = a.cfl_for(integrator)?;
-    let t_end = a.t_end.unwrap_or(f.t_end);
-    let out = a.out_or(&source.name);
-    let opts = a.options(t_end, integrator, cfl, Some((&out, t_end / 50.0)));
+    let a = &r.flags;
+    let granular = f.grains.is_some();
+    let opts = a.options(r.t_end, r.integrator, r.cfl, Some((&r.out, r.t_end / 50.0)));
     let threads = a.threads()?;
-    let mut settings = a.settings(Some((K::NAME, h_over_dp)), integrator, Some(cfl), t_end);
+    let mut settings = match granular {
+        true => a.settings(None, r.integrator, None, r.t_end),
+        false => a.settings(
+            Some((K::NAME, r.h_over_dp)),
+            r.integrator,
+            Some(r.cfl),
+            r.t_end,
+        ),
+    };
     settings.insert("scene_file".into(), source.path.display().to_string());
     let (built, stats) = a.pool()?.install(|| -> Result<_> {
-        let mut built = build::<T, D, K>(source, h_over_dp)?;
-        let every = measurement_interval(a.output_interval.unwrap_or(t_end / 50.0), t_end);
-        let mut measured = measurements::<T, D, K>(f, &built.scene, &out, every)?;
-        let stats = run_scene(&mut built.scene, &opts, StepSize::cfl(cfl), &mut measured)?;
+        let mut built = build::<T, D, K>(source, r.h_over_dp)?;
+        let every = measurement_interval(r.interval, r.t_end);
+        let mut measured = measurements::<T, D, K>(f, &built.scene, &r.out, every)?;
+        let step = built.step_size(r.cfl);
+        let stats = run_scene(&mut built.scene, &opts, step, &mut measured)?;
         Ok((built, stats))
     })?;
     let mut s = crate::summary::summary(&built.scene, &stats, threads, &settings, opts.backend);
     s.insert("scene".into(), json!(source.name));
-    s.insert(
-        "fluid_particles".into(),
-        json!(built.scene.system(built.fluid).len()),
-    );
-    s.insert(
-        "wall_particles".into(),
-        json!(built.scene.system(built.wall).len()),
-    );
-    crate::summary::write(&out.join("summary.json"), &s)?;
-    crate::examples::report_speed(&s, &out);
+    let count = |i: usize| json!(built.scene.system(i).len());
+    for (key, index) in [
+        ("fluid_particles", built.fluid),
+        ("wall_particles", built.wall),
+        ("grains", built.grains),
+    ] {
+        if let Some(i) = index {
+            s.insert(key.into(), count(i));
+        }
+    }
+    for &i in &built.structures {
+        s.insert(format!("{}_particles", built.scene.name(i)), count(i));
+    }
+    if let Some((time, _)) = built.contact {
+        s.insert("contact_time".into(), json!(time));
+    }
+    crate::summary::write(&r.out.join("summary.json"), &s)?;
+    crate::examples::report_speed(&s, &r.out);
     Ok(s)
 }
 

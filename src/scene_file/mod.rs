@@ -11,16 +11,19 @@
 mod build;
 mod measurements;
 mod overrides;
+mod particles;
 mod shapes;
+mod solids;
 
 pub use build::{build, check, merged_flags, run, BuiltScene};
 pub use measurements::{ForceSection, LineSection, ProbeSection, SurfaceSection};
 pub use shapes::ShapeSpec;
+pub use solids::{GrainSection, GrainWalls, StructureSection};
 
 use crate::cli::KernelChoice;
 use crate::cli::RunArgs;
 use crate::integrators::Integrator;
-use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme};
+use crate::scenes::tank::{DensityDiffusion, DensityModel, Scheme, WallModel};
 use crate::{input, Error, Kernel, Named, Real, Result};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -36,6 +39,9 @@ pub struct SceneFile {
     pub dimension: usize,
     /// The particle spacing dp, in metres.
     pub spacing: f64,
+    /// Where the lattice sits: its points are at `origin + (i + 1/2) spacing` on every
+    /// axis [default: the origin of coordinates].
+    pub origin: Option<Vec<f64>>,
     /// The smoothing length over the spacing.
     #[serde(default = "one")]
     pub h_over_dp: f64,
@@ -54,10 +60,16 @@ pub struct SceneFile {
     /// Gravity along -x_(D-1), in m/s^2.
     #[serde(default = "standard_gravity")]
     pub gravity: f64,
-    pub fluid: FluidSection,
-    /// Any number of `[[walls]]`: together one wall system.
+    /// The fluid, if the scene has one.
+    pub fluid: Option<FluidSection>,
+    /// Any number of `[[walls]]` round the fluid: together one wall system.
     #[serde(default)]
     pub walls: Vec<WallSection>,
+    /// Elastic structures (TLSPH), alone or coupled to a `wcsph` fluid.
+    #[serde(default)]
+    pub structures: Vec<StructureSection>,
+    /// Grains (DEM) among flat walls, alone in their scene.
+    pub grains: Option<GrainSection>,
     /// Fields at points and along lines, to CSV (`[[probes]]`).
     #[serde(default)]
     pub probes: Vec<ProbeSection>,
@@ -111,7 +123,9 @@ pub struct FluidSection {
 
 /// `[[walls]]`: dummy-particle walls, `layers` of them round a shape (`around`: the space
 /// the fluid may take, a tank's inside), or a shape filled (`solid`: an obstacle, or a
-/// tank's walls as the difference of two boxes, with square corners).
+/// tank's walls as the difference of two boxes, with square corners). Or, with `model =
+/// "repulsive"`, Monaghan & Kajtar's single layer on the floor and sides of a box
+/// (`around = { box = ... }`), `spacing_ratio` wall particles per fluid spacing.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WallSection {
@@ -119,6 +133,12 @@ pub struct WallSection {
     #[serde(default = "four")]
     pub layers: usize,
     pub solid: Option<ShapeSpec>,
+    /// dummy or repulsive; every `[[walls]]` of a scene has the same.
+    #[serde(default = "dummy", deserialize_with = "named")]
+    pub model: WallModel,
+    /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
+    #[serde(default = "three")]
+    pub spacing_ratio: f64,
 }
 
 fn one() -> f64 {
@@ -129,6 +149,12 @@ fn half() -> f64 {
 }
 fn four() -> usize {
     4
+}
+fn three() -> f64 {
+    3.0
+}
+fn dummy() -> WallModel {
+    WallModel::Dummy
 }
 fn water() -> f64 {
     1000.0
@@ -244,75 +270,160 @@ impl SceneSource {
     }
 }
 
-/// The checks serde cannot make: the dimension, positive sizes and times.
+/// The checks serde cannot make: the dimension, positive sizes and times, and which parts
+/// a scene may hold together.
 fn check_numbers(f: &SceneFile) -> Result<()> {
     if !(f.dimension == 2 || f.dimension == 3) {
         return input(format!("`dimension` must be 2 or 3, got {}", f.dimension));
     }
-    for (key, v) in [
-        ("spacing", f.spacing),
-        ("h_over_dp", f.h_over_dp),
-        ("fluid.rho0", f.fluid.rho0),
-        ("fluid.gamma", f.fluid.gamma),
-    ] {
-        if !(v > 0.0 && v.is_finite()) {
-            return input(format!("`{key}` must be a positive number, got {v}"));
+    if let Some(o) = &f.origin {
+        if o.len() != f.dimension || o.iter().any(|v| !v.is_finite()) {
+            return input(format!(
+                "`origin` must be {} finite coordinates, got {o:?}",
+                f.dimension
+            ));
         }
     }
-    for (key, v) in [
+    positive(&[
+        ("spacing", Some(f.spacing)),
+        ("h_over_dp", Some(f.h_over_dp)),
+        ("cfl", f.cfl),
+    ])?;
+    at_least_zero(&[
         ("t_end", Some(f.t_end)),
         ("gravity", Some(f.gravity)),
         ("output_interval", f.output_interval),
-        ("fluid.alpha", Some(f.fluid.alpha)),
-        ("fluid.delta", Some(f.fluid.delta)),
-        ("fluid.edac_alpha", Some(f.fluid.edac_alpha)),
-    ] {
-        if let Some(v) = v {
-            if !(v >= 0.0 && v.is_finite()) {
-                return input(format!("`{key}` must be zero or positive, got {v}"));
-            }
-        }
+    ])?;
+    if f.fluid.is_none() && f.structures.is_empty() && f.grains.is_none() {
+        return input(
+            "the scene holds nothing: give it a [fluid], [[structures]] or [grains] section",
+        );
     }
-    for (key, v) in [("fluid.c0", f.fluid.c0), ("cfl", f.cfl)] {
-        if let Some(v) = v {
-            if !(v > 0.0 && v.is_finite()) {
-                return input(format!("`{key}` must be a positive number, got {v}"));
-            }
-        }
-    }
-    match (&f.fluid.geometry, &f.fluid.particles) {
-        (Some(_), Some(_)) => {
-            return input(
-                "[fluid] takes `geometry` (a shape to fill) or `particles` (a file), not both",
-            )
-        }
-        (None, None) => {
-            return input(
-                "[fluid] needs `geometry` (a shape to fill) or `particles` (a particle file)",
-            )
-        }
-        _ => {}
+    if let Some(fl) = &f.fluid {
+        positive(&[
+            ("fluid.rho0", Some(fl.rho0)),
+            ("fluid.gamma", Some(fl.gamma)),
+            ("fluid.c0", fl.c0),
+        ])?;
+        at_least_zero(&[
+            ("fluid.alpha", Some(fl.alpha)),
+            ("fluid.delta", Some(fl.delta)),
+            ("fluid.edac_alpha", Some(fl.edac_alpha)),
+        ])?;
+        one_source("[fluid]", &fl.geometry, &fl.particles)?;
+    } else if !f.walls.is_empty() {
+        return input(
+            "[[walls]] hold a fluid in: without a [fluid] they have nothing to act on \
+             (grains take their walls in [grains.walls])",
+        );
     }
     for (i, w) in f.walls.iter().enumerate() {
+        let n = i + 1;
         if w.around.is_some() == w.solid.is_some() {
             return input(format!(
-                "[[walls]] number {} needs one of `around` (layers round a shape) or `solid` (a shape filled)",
-                i + 1
+                "[[walls]] number {n} needs one of `around` (layers round a shape) or `solid` (a shape filled)"
             ));
+        }
+        if w.model != f.walls[0].model {
+            return input(format!(
+                "[[walls]] number {n} is `{}` and number 1 `{}`: the walls of a scene are one \
+                 system, of one model",
+                w.model.name(),
+                f.walls[0].model.name()
+            ));
+        }
+        if w.model == WallModel::Repulsive && !matches!(w.around, Some(ShapeSpec::Cuboid { .. })) {
+            return input(format!(
+                "[[walls]] number {n}: repulsive walls stand on the floor and sides of a box, \
+                 `around = {{ box = {{ lower = [...], upper = [...] }} }}`; for other shapes use \
+                 `model = \"dummy\"`"
+            ));
+        }
+    }
+    if f.walls
+        .iter()
+        .filter(|w| w.model == WallModel::Repulsive)
+        .count()
+        > 1
+    {
+        return input("repulsive walls: one [[walls]] section, the box's floor and sides");
+    }
+    for (i, s) in f.structures.iter().enumerate() {
+        let key = |k: &str| format!("structures.{i}.{k}");
+        let (density, young, hourglass) = (key("density"), key("young"), key("hourglass"));
+        positive(&[(&density, Some(s.density)), (&young, Some(s.young))])?;
+        at_least_zero(&[(&hourglass, Some(s.hourglass))])?;
+        one_source(
+            &format!("[[structures]] number {}", i + 1),
+            &s.geometry,
+            &s.particles,
+        )?;
+    }
+    if let Some(g) = &f.grains {
+        if f.fluid.is_some() || !f.structures.is_empty() {
+            return input(
+                "[grains] share no scene with a fluid or structures yet: the grains' neighbour \
+                 search reaches a grain's diameter, the SPH systems' a kernel's support",
+            );
+        }
+        if f.kernel.is_some() {
+            return input("DEM has no smoothing kernel: `kernel` does not apply to [grains]");
+        }
+        positive(&[
+            ("grains.density", Some(g.density)),
+            ("grains.radius", g.radius),
+        ])?;
+        one_source("[grains]", &g.geometry, &g.particles)?;
+    }
+    Ok(())
+}
+
+/// Each `(key, value)` given must be a positive number.
+fn positive<S: AsRef<str>>(values: &[(S, Option<f64>)]) -> Result<()> {
+    for (key, v) in values {
+        if let Some(v) = v {
+            if !(*v > 0.0 && v.is_finite()) {
+                let key = key.as_ref();
+                return input(format!("`{key}` must be a positive number, got {v}"));
+            }
         }
     }
     Ok(())
 }
 
+/// Each `(key, value)` given must be zero or positive.
+fn at_least_zero<S: AsRef<str>>(values: &[(S, Option<f64>)]) -> Result<()> {
+    for (key, v) in values {
+        if let Some(v) = v {
+            if !(*v >= 0.0 && v.is_finite()) {
+                let key = key.as_ref();
+                return input(format!("`{key}` must be zero or positive, got {v}"));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A part's particles come from a shape or a file, one of the two.
+fn one_source<A, B>(part: &str, geometry: &Option<A>, particles: &Option<B>) -> Result<()> {
+    match (geometry, particles) {
+        (Some(_), Some(_)) => input(format!(
+            "{part} takes `geometry` (a shape to fill) or `particles` (a file), not both"
+        )),
+        (None, None) => input(format!(
+            "{part} needs `geometry` (a shape to fill) or `particles` (a particle file)"
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// `sph run FILE` (or, with `check_only`, `sph check FILE`, whose lines it returns): the
 /// scene in the file's dimension, the precision and kernel the flags or the file name.
 pub fn execute(source: &SceneSource, args: &RunArgs, check_only: bool) -> Result<Vec<String>> {
+    // The merged flags pick the precision and kernel; the run resolves the rest itself,
+    // from the command line's own flags (a granular scene refuses a kernel given there).
     let merged = merged_flags(&source.file, args);
-    crate::dispatch!(
-        merged,
-        WendlandC2,
-        run_or_check(source, &merged, check_only)
-    )
+    crate::dispatch!(merged, WendlandC2, run_or_check(source, args, check_only))
 }
 
 fn run_or_check<T: Real, K: Kernel>(

@@ -382,6 +382,10 @@ pub struct DemArgs {
     /// Time steps per contact time.
     #[arg(long, default_value_t = 30.0)]
     pub steps_per_contact: f64,
+    /// Write the starting grains (their centres and `radius`) to this CSV and stop,
+    /// without running: a scene file's `[grains] particles` starts from such a file.
+    #[arg(long, value_name = "FILE")]
+    pub write_grains: Option<std::path::PathBuf>,
     #[command(flatten)]
     pub run: crate::cli::RunArgs,
 }
@@ -449,6 +453,15 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     extra: impl FnOnce(&Granular<T, D, K>) -> Vec<(&'static str, f64)>,
 ) -> Result<crate::examples::Summary> {
     use serde_json::json;
+    if let Some(path) = &args.write_grains {
+        write_grains(case.grains(), path)?;
+        eprintln!(
+            "{} grains written to {}; nothing run",
+            case.grains().x.len(),
+            path.display()
+        );
+        return Ok(crate::examples::Summary::new());
+    }
     let a = &args.run;
     let out = args.run.out_or(name);
     let t_end = a.t_end.unwrap_or(t_end);
@@ -513,6 +526,25 @@ pub fn run_example<T: Real, const D: usize, K: Kernel>(
     );
     eprintln!("output in {}", out.display());
     Ok(s)
+}
+
+/// The grains' centres and radii as a CSV table (`x,y[,z],radius`, each number in the
+/// fewest digits that read back to it), as `ParticleSet::read_csv` reads it.
+pub fn write_grains<T: Real, const D: usize>(
+    g: &DemParticles<T, D>,
+    path: &std::path::Path,
+) -> Result<()> {
+    let header: Vec<String> = ["x", "y", "z"][..D]
+        .iter()
+        .chain(&["radius"])
+        .map(|s| s.to_string())
+        .collect();
+    let rows: Vec<Vec<f64>> =
+        g.x.iter()
+            .zip(&g.radius)
+            .map(|(x, r)| x.iter().map(|v| v.f64()).chain([r.f64()]).collect())
+            .collect();
+    crate::probes::write_table(path, &header, &rows)
 }
 
 /// One grain meeting a flat floor head-on, without gravity: a disc (2D) for the linear law,

@@ -187,6 +187,22 @@ impl TankSetup {
         surface: f64,
         depth: f64,
     ) -> Result<(Scene<T, D, K>, usize, usize)> {
+        let (mut scene, fluid, wall) =
+            self.assemble_among::<T, D, K>(fluid_x, wall_x, outline, surface, depth)?;
+        scene.prepare()?;
+        Ok((scene, fluid, wall))
+    }
+
+    /// As `build_among`, the scene not yet prepared: a scene file adds its structures to
+    /// it first.
+    pub fn assemble_among<T: Real, const D: usize, K: Kernel>(
+        &self,
+        fluid_x: Vec<Vector<T, D>>,
+        wall_x: Vec<Vector<T, D>>,
+        outline: Option<Vec<Vector<T, D>>>,
+        surface: f64,
+        depth: f64,
+    ) -> Result<(Scene<T, D, K>, usize, usize)> {
         self.check()?;
         if !(depth >= 0.0 && depth.is_finite()) {
             return input(format!(
@@ -285,7 +301,6 @@ impl TankSetup {
                 (f.index, w)
             }
         };
-        scene.prepare()?;
         Ok((scene, fluid, wall_index))
     }
 }

@@ -1,7 +1,9 @@
 //! Scene files (`sph::scene_file`, `sph run SCENE.toml`): the shipped dam break is the
 //! example's scene, bit for bit, before and after steps; a malformed file gets an error
 //! with its line, its key and what is allowed; `--set` overrides a key; the 3D case with
-//! an STL obstacle builds from its files.
+//! an STL obstacle builds from its files; the granular files are the DEM examples' runs,
+//! bit for bit, and the beam's file the TLSPH example's, to rounding; a structure in a
+//! file is coupled to its fluid (a light block rises, a heavy one sinks).
 
 use crate::common::state;
 use sph::integrators::{Integrator, StepSize};
@@ -67,6 +69,241 @@ fn the_shipped_tank_files_are_the_examples_scenes_bit_for_bit() {
     same_as_example::<QuinticSpline>(
         "hydrostatic_water_column_2d.toml",
         column.tank.apply(setup).unwrap(),
+    );
+}
+
+/// The shipped granular files are the DEM examples' scenes at their default flags: the
+/// same grains, walls and passes, and the same state, bit for bit, after 60 steps.
+#[test]
+fn the_shipped_grain_files_are_the_examples_scenes_bit_for_bit() {
+    use sph::examples::{dem_collapsing_column_3d as column, dem_rectangular_tank_2d as tank};
+    use sph::scenes::granular::step_size;
+    use sph::scenes::granular_cases::{ColumnSetup, Granular, RockTankSetup};
+    fn same<const D: usize>(file: &str, mut example: Granular<f64, D, WendlandC2>) {
+        let source = SceneSource::load(&scene_file(file), &[]).unwrap();
+        let mut from_file = build::<f64, D, WendlandC2>(&source, 1.0).unwrap();
+        example.scene.prepare().unwrap();
+        assert_eq!(
+            from_file.scene.describe(),
+            example.scene.describe(),
+            "{file}: the passes differ"
+        );
+        assert_eq!(from_file.contact.unwrap().0, example.contact_time, "{file}");
+        assert!(
+            state(&from_file.scene) == state(&example.scene),
+            "{file}: the initial states differ"
+        );
+        let example_step = step_size(example.contact_time, 30.0);
+        let file_step = from_file.step_size(0.9);
+        let t = 60.0 * example.contact_time / 30.0;
+        for (scene, step) in [
+            (&mut from_file.scene, file_step),
+            (&mut example.scene, example_step),
+        ] {
+            sph::driver::run(scene, Integrator::VerletKdk, step, t, &mut []).unwrap();
+        }
+        assert!(
+            state(&from_file.scene) == state(&example.scene),
+            "{file}: the runs differ after {t} s"
+        );
+    }
+    let rocks = <tank::Cli as clap::Parser>::parse_from(["tank"]);
+    let mut setup = RockTankSetup::default();
+    setup.material = rocks.dem.material(setup.material).unwrap();
+    same("dem_rectangular_tank_2d.toml", setup.build().unwrap());
+    let col = <column::Cli as clap::Parser>::parse_from(["column"]);
+    let mut setup = ColumnSetup::default();
+    setup.material = col.dem.material(setup.material).unwrap();
+    same("dem_collapsing_column_3d.toml", setup.build().unwrap());
+}
+
+/// The beam's file is `oscillating_beam_2d`'s scene at its default 5 particles across:
+/// the same particles (to rounding: the example places them at i dp, the file's lattice
+/// at origin + (i + 1/2) dp), the same clamp and passes, and the same motion over 0.02 s
+/// (150 steps), to 1e-12 m where the beam has moved some 1e-4 m.
+#[test]
+fn the_beam_file_is_the_examples_beam() {
+    use sph::methods::tlsph::TlsphSolid;
+    use sph::scenes::beam::BeamSetup;
+    let source = SceneSource::load(&scene_file("oscillating_beam_2d.toml"), &[]).unwrap();
+    let mut from_file = build::<f64, 2, WendlandC2>(&source, source.file.h_over_dp).unwrap();
+    let mut example = BeamSetup::new(5).build::<f64, WendlandC2>().unwrap();
+    example.scene.prepare().unwrap();
+    assert_eq!(from_file.scene.describe(), example.scene.describe());
+    // Each particle's (reference place, place, free), in the order of the reference places.
+    let particles = |scene: &sph::Scene<f64, 2, WendlandC2>, i: usize| {
+        let s: &TlsphSolid<f64, 2> = scene.get(scene.handle(i).unwrap());
+        let mut p: Vec<([f64; 2], [f64; 2], f64)> = (0..s.x.len())
+            .map(|k| ([s.x0[k][0], s.x0[k][1]], [s.x[k][0], s.x[k][1]], s.free[k]))
+            .collect();
+        p.sort_by(|a, b| {
+            let key = |q: &[f64; 2]| ((q[0] / 1e-6).round() as i64, (q[1] / 1e-6).round() as i64);
+            key(&a.0).cmp(&key(&b.0))
+        });
+        p
+    };
+    let compare = |when: &str,
+                   tol: f64,
+                   file: &[([f64; 2], [f64; 2], f64)],
+                   ex: &[([f64; 2], [f64; 2], f64)]| {
+        assert_eq!(file.len(), ex.len(), "the particle counts differ");
+        let mut worst = 0.0_f64;
+        for (a, b) in file.iter().zip(ex) {
+            assert!(
+                (a.0[0] - b.0[0]).abs() < 1e-15 && (a.0[1] - b.0[1]).abs() < 1e-15,
+                "{a:?} {b:?}"
+            );
+            assert_eq!(a.2, b.2, "the clamp differs at {:?}", a.0);
+            worst = worst
+                .max((a.1[0] - b.1[0]).abs())
+                .max((a.1[1] - b.1[1]).abs());
+        }
+        println!("{when}: the largest distance is {worst:.3e} m");
+        assert!(worst < tol, "{when}: the particles are {worst:.3e} m apart");
+    };
+    let file_index = from_file.structures[0];
+    let before = particles(&from_file.scene, file_index);
+    assert_eq!(
+        before.iter().filter(|p| p.2 == 0.0).count(),
+        294,
+        "the clamped particles"
+    );
+    compare(
+        "at the start",
+        1e-15,
+        &before,
+        &particles(&example.scene, example.solid),
+    );
+    for scene in [&mut from_file.scene, &mut example.scene] {
+        sph::driver::run(
+            scene,
+            Integrator::CarpenterKennedy2N54,
+            StepSize::cfl(0.9),
+            0.02,
+            &mut [],
+        )
+        .unwrap();
+    }
+    let after = particles(&from_file.scene, file_index);
+    let tip = after
+        .iter()
+        .map(|p| (p.1[1] - p.0[1]).abs())
+        .fold(0.0, f64::max);
+    assert!(tip > 1e-5, "the beam has not moved: {tip:.3e} m");
+    compare(
+        "after 0.02 s",
+        1e-12,
+        &after,
+        &particles(&example.scene, example.solid),
+    );
+}
+
+/// A block (TLSPH) in water (WCSPH) from a file, in a tank of repulsive walls: the water
+/// pushes on it, so a block half as dense as the water rises and one twice as dense
+/// sinks over the first 0.15 s; a structure in an EDAC fluid and grains beside a fluid
+/// are refused.
+#[test]
+fn a_files_structure_is_coupled_to_its_fluid() {
+    use sph::methods::tlsph::TlsphSolid;
+    let text = r#"
+dimension = 2
+spacing = 0.02
+t_end = 0.15
+[fluid]
+method = "wcsph"
+geometry = { difference = [
+    { box = { lower = [0.0, 0.0], upper = [0.4, 0.4] } },
+    { box = { lower = [0.14, 0.14], upper = [0.26, 0.26] } },
+] }
+[[walls]]
+model = "repulsive"
+around = { box = { lower = [0.0, 0.0], upper = [0.4, 0.8] } }
+[[structures]]
+name = "block"
+geometry = { box = { lower = [0.14, 0.14], upper = [0.26, 0.26] } }
+density = 500.0
+young = 1e6
+poisson = 0.3
+"#;
+    let path = Path::new("block.toml");
+    let mean_rise = |density: &str| {
+        let sets = vec![format!("structures.0.density={density}")];
+        let source = SceneSource::parse(text, path, &sets).unwrap();
+        let mut built = build::<f64, 2, WendlandC2>(&source, 1.0).unwrap();
+        let passes = built.scene.describe().join("\n");
+        assert!(
+            passes.contains("fluid_pressure_on_structure") && passes.contains("repulsive"),
+            "{passes}"
+        );
+        let walls = sph::setups::box_faces::<f64, 2>(0.4, 0.8, 0.02 / 3.0).unwrap();
+        assert_eq!(built.scene.system(built.wall.unwrap()).len(), walls.len());
+        let i = built.structures[0];
+        let y0: f64 = built.scene.positions(i).iter().map(|x| x[1]).sum();
+        sph::driver::run(
+            &mut built.scene,
+            Integrator::CarpenterKennedy2N54,
+            StepSize::cfl(0.9),
+            0.15,
+            &mut [],
+        )
+        .unwrap();
+        let s: &TlsphSolid<f64, 2> = built.scene.get(built.scene.handle(i).unwrap());
+        let y1: f64 = s.x.iter().map(|x| x[1]).sum();
+        (y1 - y0) / s.x.len() as f64
+    };
+    let (light, heavy) = (mean_rise("500.0"), mean_rise("2000.0"));
+    println!("in 0.15 s the light block rose {light:.3e} m, the heavy one {heavy:.3e} m");
+    // Weight and buoyancy, with the water's added mass (about the displaced mass for a
+    // square), accelerate the light block (rho = 500) up at about g / 3 and the heavy one
+    // (rho = 2000) down at about g / 3: 37 mm each in 0.15 s, the heavy one's less, as it
+    // first bounces on the water's compressibility (c0 = 20 sqrt(g H)) for some 0.05 s
+    // (about 16 mm). Measured: +33 mm and -19 mm.
+    assert!(light > 0.01 && heavy < -0.005, "{light} {heavy}");
+    let refused = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        match SceneSource::parse(text, path, &sets) {
+            Err(e) => e.to_string(),
+            Ok(source) => build::<f64, 2, WendlandC2>(&source, 1.0)
+                .err()
+                .map(|e| e.to_string())
+                .unwrap_or_default(),
+        }
+    };
+    let edac = refused(&["fluid.method=edac"]);
+    assert!(edac.contains("couple to a `wcsph` fluid only"), "{edac}");
+    let beside = refused(&[
+        "grains={ radius = 0.01, density = 2500.0, stiffness = 1e4, geometry = { box = { lower = [0.0, 0.5], upper = [0.1, 0.6] } }, walls = { lower = [0.0, 0.0], upper = [0.4, 0.8], faces = [\"y-\"] } }",
+    ]);
+    assert!(beside.contains("share no scene"), "{beside}");
+}
+
+/// A granular file's errors: a wall face that is no face names the allowed ones.
+#[test]
+fn a_granular_files_errors_name_what_is_allowed() {
+    let text = std::fs::read_to_string(scene_file("dem_rectangular_tank_2d.toml")).unwrap();
+    let path = scene_file("dem_rectangular_tank_2d.toml");
+    let face = SceneSource::parse(
+        &text,
+        &path,
+        &["grains.walls.faces=[\"x-\", \"z+\"]".into()],
+    )
+    .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(
+        face.contains("unknown face `z+`") && face.contains("`y+`"),
+        "{face}"
+    );
+    let linear = text.replace("stiffness = 5e6", "");
+    let stiffness = SceneSource::parse(&linear, &path, &[])
+        .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
+        .err()
+        .unwrap()
+        .to_string();
+    assert!(
+        stiffness.contains("`grains.stiffness` is needed"),
+        "{stiffness}"
     );
 }
 
@@ -143,11 +380,14 @@ fn set_overrides_a_key_and_refuses_an_unknown_one() {
         &sets(&["fluid.c0=30", "walls.0.layers=3", "fluid.method=edac"]),
     )
     .unwrap();
-    assert_eq!(source.file.fluid.c0, Some(30.0));
+    assert_eq!(source.file.fluid.as_ref().unwrap().c0, Some(30.0));
     assert_eq!(source.file.walls[0].layers, 3);
-    assert_eq!(source.file.fluid.method, sph::scenes::tank::Scheme::Edac);
+    assert_eq!(
+        source.file.fluid.as_ref().unwrap().method,
+        sph::scenes::tank::Scheme::Edac
+    );
     let built = build::<f64, 2, WendlandC2>(&source, 1.0).unwrap();
-    assert_eq!(built.setup.sound_speed, 30.0);
+    assert_eq!(built.setup.as_ref().unwrap().sound_speed, 30.0);
     assert_eq!(built.scene.system(0).len(), 50);
     // A set adds a key the file lacks.
     let without_end = GOOD.replace("t_end = 0.1\n", "");
@@ -173,7 +413,7 @@ fn set_overrides_a_key_and_refuses_an_unknown_one() {
         .err()
         .unwrap()
         .to_string();
-    assert!(err.contains("overlaps the walls"), "{err}");
+    assert!(err.contains("the fluid overlaps it"), "{err}");
     // A shape of the wrong dimension names its key.
     let source = SceneSource::parse(
         GOOD,

@@ -1,0 +1,78 @@
+//! The particles of a part of a scene file (a fluid, a structure, grains): a shape's
+//! lattice points, or a particle file's points and fields.
+
+use super::shapes::ShapeSpec;
+use super::SceneSource;
+use crate::geometry::{fill, Lattice, ParticleSet};
+use crate::{Real, Result, Vector};
+use std::path::PathBuf;
+
+/// A part's particles: their positions, the file they came from (with its fields) where
+/// they came from one, their box (a file's points grown by half a spacing) and what they
+/// are, in words.
+pub struct Sampled<T: Real, const D: usize> {
+    pub x: Vec<Vector<T, D>>,
+    pub set: Option<ParticleSet<D>>,
+    pub lower: [f64; D],
+    pub upper: [f64; D],
+    pub what: String,
+}
+
+/// The particles of `geometry` (filled on the lattice) or `particles` (a file relative to
+/// the scene file); `at` is the part's key, for errors. The file's checks made sure one
+/// of the two is given.
+pub fn sample<T: Real, const D: usize>(
+    source: &SceneSource,
+    lattice: Lattice<D>,
+    geometry: &Option<ShapeSpec>,
+    particles: &Option<PathBuf>,
+    at: &str,
+) -> Result<Sampled<T, D>> {
+    match (geometry, particles) {
+        (Some(g), _) => {
+            let key = format!("{at}.geometry");
+            let shape = g.shape::<D>(&source.dir, &key)?;
+            let x: Vec<Vector<T, D>> = fill(shape.as_ref(), lattice).map_err(|e| keyed(&key, e))?;
+            let (lower, upper) = shape.bounds();
+            let what = format!("{} particles filling the {}", x.len(), g.describe());
+            Ok(Sampled {
+                x,
+                set: None,
+                lower,
+                upper,
+                what,
+            })
+        }
+        (None, Some(file)) => {
+            let set = ParticleSet::<D>::read(source.dir.join(file))?;
+            let half = 0.5 * lattice.spacing;
+            let mut lower = [f64::INFINITY; D];
+            let mut upper = [f64::NEG_INFINITY; D];
+            for p in &set.positions {
+                for k in 0..D {
+                    lower[k] = lower[k].min(p[k] - half);
+                    upper[k] = upper[k].max(p[k] + half);
+                }
+            }
+            let what = format!("{} particles from {}", set.len(), set.source);
+            Ok(Sampled {
+                x: set.positions(),
+                set: Some(set),
+                lower,
+                upper,
+                what,
+            })
+        }
+        (None, None) => crate::input(format!(
+            "[{at}] needs `geometry` (a shape to fill) or `particles` (a particle file)"
+        )),
+    }
+}
+
+/// An input error prefixed with the key it is about.
+pub fn keyed(at: &str, e: crate::Error) -> crate::Error {
+    match e {
+        crate::Error::Input(m) => crate::Error::Input(format!("`{at}`: {m}")),
+        e => e,
+    }
+}

@@ -1,0 +1,338 @@
+//! `[[structures]]` (elastic solids, TLSPH) and `[grains]` (discrete elements, DEM) in a
+//! scene file: their sections, and what they add to a scene.
+
+use super::particles::{keyed, sample};
+use super::shapes::ShapeSpec;
+use super::{half, named, SceneSource};
+use crate::geometry::Lattice;
+use crate::methods::dem::{ContactKind, ContactLaw, FrictionModel, GrainMaterial};
+use crate::methods::wcsph::WcsphFluid;
+use crate::scenes::granular_cases::{Granular, WallBox};
+use crate::scenes::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
+use crate::{input, Kernel, Real, Result, Scene, Vector};
+use serde::Deserialize;
+use std::path::PathBuf;
+
+/// `[[structures]]`: an elastic solid (total Lagrangian SPH, St Venant-Kirchhoff), coupled
+/// both ways to a `wcsph` fluid where the scene has one. It does not touch the walls: hold
+/// it with `clamped`, or keep it clear of them.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StructureSection {
+    /// The system's name, and its VTK series' [default: structure, or structure_N for the
+    /// N-th of several].
+    pub name: Option<String>,
+    /// A shape whose lattice points are the particles.
+    pub geometry: Option<ShapeSpec>,
+    /// Or a particle file (`.csv`, `.vtu`, `.vtp`, `.vtk`).
+    pub particles: Option<PathBuf>,
+    /// The particles inside this shape are held in place (a clamp).
+    pub clamped: Option<ShapeSpec>,
+    /// kg/m^3.
+    pub density: f64,
+    /// Young's modulus, Pa.
+    pub young: f64,
+    /// Poisson's ratio, in [0, 0.5).
+    pub poisson: f64,
+    /// Ganzenmueller's hourglass penalty coefficient (0: none).
+    #[serde(default)]
+    pub hourglass: f64,
+}
+
+/// `[grains]`: discrete elements (spheres in 3D, discs in 2D) among flat walls, alone in
+/// their scene (their neighbour search's radius is the largest grain's diameter).
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GrainSection {
+    /// A shape whose lattice points are the grains' centres.
+    pub geometry: Option<ShapeSpec>,
+    /// Or a particle file: the centres, and each grain's radius in a field `radius` unless
+    /// `radius` is given here.
+    pub particles: Option<PathBuf>,
+    /// One radius for every grain, in metres [default: the particle file's `radius`].
+    pub radius: Option<f64>,
+    /// kg/m^3.
+    pub density: f64,
+    /// Normal contact law: linear (spring-dashpot) or hertz.
+    #[serde(default = "linear", deserialize_with = "named")]
+    pub contact: ContactKind,
+    /// The linear law's normal stiffness (N/m; per metre of thickness in 2D).
+    pub stiffness: Option<f64>,
+    /// Hertz's law: the grains' Young's modulus (Pa) and Poisson's ratio.
+    #[serde(default = "ten_megapascals")]
+    pub young: f64,
+    #[serde(default = "three_tenths")]
+    pub poisson: f64,
+    /// Coefficient of restitution, in (0, 1].
+    #[serde(default = "half")]
+    pub restitution: f64,
+    /// Coulomb friction coefficient (0: no friction, no rotation).
+    #[serde(default = "half")]
+    pub friction: f64,
+    /// spring (Cundall & Strack's, kept per contact) or regularised (no contact history).
+    #[serde(default = "spring", deserialize_with = "named")]
+    pub friction_model: FrictionModel,
+    /// Rolling resistance coefficient (0: none).
+    #[serde(default = "fifth")]
+    pub rolling: f64,
+    /// Background damping rate, 1/s (0: none).
+    #[serde(default)]
+    pub damping: f64,
+    /// Time steps per contact time.
+    #[serde(default = "thirty")]
+    pub steps_per_contact: f64,
+    /// The largest fall of a grain, in metres: the contact time is taken at the speed
+    /// sqrt(2 g H) it gives [default: the highest grain's top above the lowest wall].
+    pub drop_height: Option<f64>,
+    pub walls: GrainWalls,
+}
+
+/// `[grains.walls]`: flat walls on faces of a box (`faces = ["x-", "x+", "y-"]`: the
+/// faces at the lower and upper x and the lower y), facing in.
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GrainWalls {
+    pub lower: Vec<f64>,
+    pub upper: Vec<f64>,
+    pub faces: Vec<String>,
+}
+
+fn linear() -> ContactKind {
+    ContactKind::Linear
+}
+fn spring() -> FrictionModel {
+    FrictionModel::Spring
+}
+fn ten_megapascals() -> f64 {
+    1e7
+}
+fn three_tenths() -> f64 {
+    0.3
+}
+fn fifth() -> f64 {
+    0.2
+}
+fn thirty() -> f64 {
+    30.0
+}
+
+/// Adds the file's structures to `scene`, each coupled to the WCSPH fluid `fluid` where
+/// there is one; returns their system indices and a line each for `sph check`.
+pub fn add_structures<T: Real, const D: usize, K: Kernel>(
+    source: &SceneSource,
+    lattice: Lattice<D>,
+    scene: &mut Scene<T, D, K>,
+    fluid: Option<usize>,
+) -> Result<(Vec<usize>, Vec<String>)> {
+    let f = &source.file;
+    let mut g = [0.0; D];
+    g[D - 1] = -f.gravity;
+    let coupled = match fluid {
+        Some(i) => match scene.handle::<WcsphFluid<T, D>>(i) {
+            Some(h) => Some(h),
+            None if !f.structures.is_empty() => {
+                return input(format!(
+                    "{}: structures couple to a `wcsph` fluid only: set `fluid.method = \"wcsph\"`",
+                    source.path.display()
+                ))
+            }
+            None => None,
+        },
+        None => None,
+    };
+    let (mut indices, mut lines) = (Vec::new(), Vec::new());
+    for (i, s) in f.structures.iter().enumerate() {
+        let at = format!("structures.{i}");
+        let sampled = sample::<T, D>(source, lattice, &s.geometry, &s.particles, &at)?;
+        let clamped: Vec<bool> = match &s.clamped {
+            Some(shape) => {
+                let key = format!("{at}.clamped");
+                let shape = shape.shape::<D>(&source.dir, &key)?;
+                sampled.x.iter().map(|x| shape.contains(array(x))).collect()
+            }
+            None => Vec::new(),
+        };
+        let held = clamped.iter().filter(|&&c| c).count();
+        if s.clamped.is_some() && held == 0 {
+            return input(format!(
+                "`{at}.clamped` holds none of the structure's particles"
+            ));
+        }
+        let name = match &s.name {
+            Some(n) => n.clone(),
+            None if f.structures.len() == 1 => "structure".into(),
+            None => format!("structure_{i}"),
+        };
+        let material = ElasticMaterial {
+            density: s.density,
+            young: s.young,
+            poisson: s.poisson,
+        };
+        let spec = SolidSpec {
+            positions: sampled.x,
+            clamped,
+            spacing: f.spacing,
+            material,
+            gravity: g,
+            hourglass: s.hourglass,
+        };
+        let h = add_solid(scene, &name, spec).map_err(|e| keyed(&at, e))?;
+        if let Some(fl) = coupled {
+            couple_to_wcsph(scene, h, fl, true, held > 0);
+        }
+        lines.push(format!(
+            "structure `{name}`: {}{}, density {} kg/m^3, E {} Pa, nu {}{}{}",
+            sampled.what,
+            if held > 0 {
+                format!(" ({held} clamped)")
+            } else {
+                String::new()
+            },
+            s.density,
+            s.young,
+            s.poisson,
+            if s.hourglass > 0.0 {
+                format!(", hourglass {}", s.hourglass)
+            } else {
+                String::new()
+            },
+            if coupled.is_some() {
+                ", coupled to the fluid"
+            } else {
+                ""
+            }
+        ));
+        indices.push(h.index);
+    }
+    Ok((indices, lines))
+}
+
+/// The grains of the file and their walls: the granular scene (as the DEM examples build
+/// theirs, `Granular::new`) and a line for `sph check`.
+pub fn grains<T: Real, const D: usize, K: Kernel>(
+    source: &SceneSource,
+    lattice: Lattice<D>,
+    g: &GrainSection,
+) -> Result<(Granular<T, D, K>, String)> {
+    let f = &source.file;
+    let sampled = sample::<f64, D>(source, lattice, &g.geometry, &g.particles, "grains")?;
+    let radii = match (g.radius, &sampled.set) {
+        (Some(r), _) => vec![r; sampled.x.len()],
+        (None, Some(set)) => set
+            .scalar::<f64>("radius")
+            .map_err(|e| keyed("grains", e))?,
+        (None, None) => return input("`grains.radius` is needed where the grains fill a shape"),
+    };
+    if let Some(bad) = radii.iter().find(|r| !(**r > 0.0 && r.is_finite())) {
+        return input(format!("the grains' radii must be positive, got {bad}"));
+    }
+    let stiffness = match (g.contact, g.stiffness) {
+        (ContactKind::Linear, None) => {
+            return input("`grains.stiffness` is needed for the linear contact law (N/m)")
+        }
+        (_, k) => k.unwrap_or(0.0),
+    };
+    let material = GrainMaterial {
+        density: g.density,
+        law: ContactLaw::new(g.contact, stiffness, g.young, g.poisson),
+        restitution: g.restitution,
+        friction: g.friction,
+        contact_history: g.friction_model == FrictionModel::Spring,
+        rolling: g.rolling,
+        damping: g.damping,
+    };
+    material.check().map_err(|e| keyed("grains", e))?;
+    if !(g.steps_per_contact >= 5.0 && g.steps_per_contact.is_finite()) {
+        return input(format!(
+            "`grains.steps_per_contact` must be at least 5 (20 to 50 is usual), got {}",
+            g.steps_per_contact
+        ));
+    }
+    let point = |v: &[f64], key: &str| -> Result<[f64; D]> {
+        if v.len() != D {
+            return input(format!(
+                "`grains.walls.{key}` has {} coordinates, where a {D}D scene needs {D}",
+                v.len()
+            ));
+        }
+        Ok(std::array::from_fn(|k| v[k]))
+    };
+    let (lo, hi) = (
+        point(&g.walls.lower, "lower")?,
+        point(&g.walls.upper, "upper")?,
+    );
+    let axes = ["x", "y", "z"];
+    let mut faces = Vec::new();
+    for name in &g.walls.faces {
+        let face = (0..D).find_map(|k| {
+            [false, true].into_iter().find_map(|upper| {
+                let sign = if upper { "+" } else { "-" };
+                (*name == format!("{}{sign}", axes[k])).then_some((k, upper))
+            })
+        });
+        match face {
+            Some(face) if !faces.contains(&face) => faces.push(face),
+            Some(_) => return input(format!("`grains.walls.faces` names `{name}` twice")),
+            None => {
+                let allowed: Vec<String> = (0..D)
+                    .flat_map(|k| [format!("`{}-`", axes[k]), format!("`{}+`", axes[k])])
+                    .collect();
+                return input(format!(
+                    "`grains.walls.faces`: unknown face `{name}`, expected some of {}",
+                    allowed.join(", ")
+                ));
+            }
+        }
+    }
+    if faces.is_empty() {
+        return input("`grains.walls.faces` names no face");
+    }
+    let top = sampled
+        .x
+        .iter()
+        .zip(&radii)
+        .map(|(x, r)| x[D - 1] + r)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let drop = g.drop_height.unwrap_or(top - lo[D - 1]);
+    if !(drop >= 0.0 && drop.is_finite()) {
+        return input(format!(
+            "`grains.drop_height` must be zero or positive, got {drop}"
+        ));
+    }
+    let positions: Vec<[f64; D]> = sampled
+        .x
+        .iter()
+        .map(|x| std::array::from_fn(|k| x[k]))
+        .collect();
+    let (smallest, largest) = radii
+        .iter()
+        .fold((f64::INFINITY, 0.0_f64), |(s, l), &r| (s.min(r), l.max(r)));
+    let speed = (2.0 * f.gravity * drop).sqrt();
+    let case = Granular::<T, D, K>::new(
+        positions,
+        radii,
+        material,
+        f.gravity,
+        &WallBox { lo, hi, faces },
+        speed,
+    )?;
+    let line = format!(
+        "grains: {}, radii {smallest:.4} to {largest:.4} m, density {} kg/m^3, {} contact, restitution {}, \
+         friction {} ({}), rolling {}; contact time {:.3e} s at {speed:.3} m/s, {} steps per contact",
+        sampled.what,
+        g.density,
+        crate::Named::name(&g.contact),
+        g.restitution,
+        g.friction,
+        crate::Named::name(&g.friction_model),
+        g.rolling,
+        case.contact_time,
+        g.steps_per_contact
+    );
+    Ok((case, line))
+}
+
+/// A position as an array, as shapes take it.
+fn array<T: Real, const D: usize>(x: &Vector<T, D>) -> [f64; D] {
+    std::array::from_fn(|k| x[k].f64())
+}
