@@ -12,6 +12,7 @@ use crate::integrators::{Integrator, StepSize};
 use crate::methods::dem::step_size;
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::scenes::cases::run_scene;
+use crate::scenes::granular_cases::refuse_kernel_flags;
 use crate::scenes::tank::{TankSetup, WallModel};
 use crate::setups::{box_faces, check_wall_spacing_ratio};
 use crate::{input, FieldDataMut, Kernel, Named, Real, Result, Scene, Vector};
@@ -73,6 +74,8 @@ struct Resolved {
     t_end: f64,
     /// The VTK interval (0: none).
     interval: f64,
+    /// The tables' default interval: the VTK interval, or t_end / 50 without VTK.
+    every: f64,
     out: PathBuf,
 }
 
@@ -80,10 +83,14 @@ impl Resolved {
     fn new(source: &SceneSource, args: &RunArgs) -> Result<Self> {
         let f = &source.file;
         let granular = f.grains.is_some();
-        if granular && (args.kernel.is_some() || args.smoothing_length.is_some()) {
-            return input(
-                "DEM has no smoothing kernel: --kernel and --smoothing-length do not apply",
-            );
+        if granular {
+            refuse_kernel_flags(args)?;
+            if args.cfl.is_some() {
+                return input(
+                    "--cfl does not apply to grains: their step is the contact time over \
+                     `grains.steps_per_contact`",
+                );
+            }
         }
         let flags = merged_flags(f, args);
         // Grains default to velocity Verlet, as the DEM examples do.
@@ -93,12 +100,18 @@ impl Resolved {
         };
         let cfl = flags.cfl_for(integrator)?;
         let t_end = flags.t_end.unwrap_or(f.t_end);
+        let interval = flags.output_interval.unwrap_or(t_end / 50.0);
         Ok(Resolved {
             h_over_dp: flags.smoothing_length.unwrap_or(1.0),
             integrator,
             cfl,
             t_end,
-            interval: flags.output_interval.unwrap_or(t_end / 50.0),
+            interval,
+            every: if interval > 0.0 {
+                interval
+            } else {
+                t_end / 50.0
+            },
             out: flags.out_or(&source.name),
             flags,
         })
@@ -251,7 +264,12 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
                     fill(shape.as_ref(), lattice).map_err(|e| keyed(&at, e))?;
                 (x, format!("filling the {}", s.describe()))
             }
-            (None, None, _) => unreachable!("checked when read"),
+            (None, None, _) => {
+                return input(format!(
+                    "[[walls]] number {} needs one of `around` or `solid`",
+                    i + 1
+                ))
+            }
         };
         parts.push(format!("walls {i}: {} particles, {what}", x.len()));
         if outline.is_none() {
@@ -325,12 +343,14 @@ fn repulsive_layer<T: Real, const D: usize>(
     ratio: f64,
 ) -> Result<Vec<Vector<T, D>>> {
     let ShapeSpec::Cuboid { lower, upper } = shape else {
-        unreachable!("checked when read")
+        return input(
+            "repulsive walls stand on the floor and sides of a box: `around = { box = ... }`",
+        );
     };
-    if lower.len() != D || upper.len() != D {
+    if let Some(corner) = [lower, upper].into_iter().find(|c| c.len() != D) {
         return input(format!(
-            "the box has {} coordinates, where a {D}D scene needs {D}",
-            lower.len()
+            "the box has a corner of {} coordinates, where a {D}D scene needs {D}",
+            corner.len()
         ));
     }
     check_wall_spacing_ratio(ratio)?;
@@ -458,9 +478,8 @@ pub fn check<T: Real, const D: usize, K: Kernel>(
     } else {
         "  no VTK output".into()
     });
-    let every = measurement_interval(r.interval, r.t_end);
-    measurements::<T, D, K>(f, &built.scene, &r.out, every)?;
-    lines.extend(super::measurements::describe(f, &r.out, every));
+    measurements::<T, D, K>(f, &built.scene, &r.out, r.every)?;
+    lines.extend(super::measurements::describe(f, &r.out, r.every));
     Ok(lines)
 }
 
@@ -488,8 +507,7 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     settings.insert("scene_file".into(), source.path.display().to_string());
     let (built, stats) = a.pool()?.install(|| -> Result<_> {
         let mut built = build::<T, D, K>(source, r.h_over_dp)?;
-        let every = measurement_interval(r.interval, r.t_end);
-        let mut measured = measurements::<T, D, K>(f, &built.scene, &r.out, every)?;
+        let mut measured = measurements::<T, D, K>(f, &built.scene, &r.out, r.every)?;
         let step = built.step_size(r.cfl);
         let stats = run_scene(&mut built.scene, &opts, step, &mut measured)?;
         Ok((built, stats))
@@ -515,13 +533,4 @@ pub fn run<T: Real, const D: usize, K: Kernel>(
     crate::summary::write(&r.out.join("summary.json"), &s)?;
     crate::examples::report_speed(&s, &r.out);
     Ok(s)
-}
-
-/// The measurements' default interval: the output interval, or t_end / 50 without output.
-fn measurement_interval(output_interval: f64, t_end: f64) -> f64 {
-    if output_interval > 0.0 {
-        output_interval
-    } else {
-        t_end / 50.0
-    }
 }

@@ -348,7 +348,26 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
     {
         return input("repulsive walls: one [[walls]] section, the box's floor and sides");
     }
+    let mut names: Vec<String> = Vec::new();
     for (i, s) in f.structures.iter().enumerate() {
+        let name = s.system_name(i, f.structures.len());
+        if ["fluid", "wall", "grains", "walls"].contains(&name.as_str()) || names.contains(&name) {
+            return input(format!(
+                "[[structures]] number {}: the name `{name}` is taken (by the fluid, its walls \
+                 or another structure): give each structure a name of its own",
+                i + 1
+            ));
+        }
+        names.push(name);
+        if let Some(fl) = &f.fluid {
+            if fl.density == DensityModel::Summation || fl.shifting {
+                return input(
+                    "structures couple to a fluid of continuity density without shifting: the \
+                     summation density and the free-surface detection see the walls only; set \
+                     `fluid.density = \"continuity\"` and `fluid.shifting = false`",
+                );
+            }
+        }
         let key = |k: &str| format!("structures.{i}.{k}");
         let (density, young, hourglass) = (key("density"), key("young"), key("hourglass"));
         positive(&[(&density, Some(s.density)), (&young, Some(s.young))])?;
@@ -366,8 +385,11 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
                  search reaches a grain's diameter, the SPH systems' a kernel's support",
             );
         }
-        if f.kernel.is_some() {
-            return input("DEM has no smoothing kernel: `kernel` does not apply to [grains]");
+        if f.kernel.is_some() || f.cfl.is_some() {
+            return input(
+                "`kernel` and `cfl` do not apply to [grains]: DEM has no smoothing kernel, and \
+                 its step is the contact time over `grains.steps_per_contact`",
+            );
         }
         positive(&[
             ("grains.density", Some(g.density)),

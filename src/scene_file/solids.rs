@@ -20,7 +20,7 @@ use std::path::PathBuf;
 #[serde(deny_unknown_fields)]
 pub struct StructureSection {
     /// The system's name, and its VTK series' [default: structure, or structure_N for the
-    /// N-th of several].
+    /// N-th of several, from 1].
     pub name: Option<String>,
     /// A shape whose lattice points are the particles.
     pub geometry: Option<ShapeSpec>,
@@ -32,7 +32,7 @@ pub struct StructureSection {
     pub density: f64,
     /// Young's modulus, Pa.
     pub young: f64,
-    /// Poisson's ratio, in [0, 0.5).
+    /// Poisson's ratio, below 0.5.
     pub poisson: f64,
     /// Ganzenmueller's hourglass penalty coefficient (0: none).
     #[serde(default)]
@@ -97,6 +97,17 @@ pub struct GrainWalls {
     pub faces: Vec<String>,
 }
 
+impl StructureSection {
+    /// Its system's name: its own, or the default for number `i` of `count`.
+    pub fn system_name(&self, i: usize, count: usize) -> String {
+        match &self.name {
+            Some(n) => n.clone(),
+            None if count == 1 => "structure".into(),
+            None => format!("structure_{}", i + 1),
+        }
+    }
+}
+
 fn linear() -> ContactKind {
     ContactKind::Linear
 }
@@ -158,11 +169,7 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
                 "`{at}.clamped` holds none of the structure's particles"
             ));
         }
-        let name = match &s.name {
-            Some(n) => n.clone(),
-            None if f.structures.len() == 1 => "structure".into(),
-            None => format!("structure_{i}"),
-        };
+        let name = s.system_name(i, f.structures.len());
         let material = ElasticMaterial {
             density: s.density,
             young: s.young,
@@ -293,12 +300,21 @@ pub fn grains<T: Real, const D: usize, K: Kernel>(
         .zip(&radii)
         .map(|(x, r)| x[D - 1] + r)
         .fold(f64::NEG_INFINITY, f64::max);
-    let drop = g.drop_height.unwrap_or(top - lo[D - 1]);
-    if !(drop >= 0.0 && drop.is_finite()) {
-        return input(format!(
-            "`grains.drop_height` must be zero or positive, got {drop}"
-        ));
-    }
+    let drop = match g.drop_height {
+        Some(h) if !(h >= 0.0 && h.is_finite()) => {
+            return input(format!(
+                "`grains.drop_height` must be zero or positive, got {h}"
+            ))
+        }
+        Some(h) => h,
+        None if top >= lo[D - 1] => top - lo[D - 1],
+        None => {
+            return input(format!(
+                "the grains are all below the walls' lowest face (`grains.walls.lower`, {} m)",
+                lo[D - 1]
+            ))
+        }
+    };
     let positions: Vec<[f64; D]> = sampled
         .x
         .iter()

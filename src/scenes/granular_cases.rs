@@ -433,13 +433,17 @@ impl DemArgs {
 
     /// The flags of `RunArgs` that mean nothing without a smoothing kernel are refused.
     pub fn check(&self) -> Result<()> {
-        if self.run.kernel.is_some() || self.run.smoothing_length.is_some() {
-            return input(
-                "DEM has no smoothing kernel: --kernel and --smoothing-length do not apply",
-            );
-        }
-        Ok(())
+        refuse_kernel_flags(&self.run)
     }
+}
+
+/// `--kernel` and `--smoothing-length` mean nothing to grains (an example's or a scene
+/// file's): they are refused.
+pub fn refuse_kernel_flags(run: &crate::cli::RunArgs) -> Result<()> {
+    if run.kernel.is_some() || run.smoothing_length.is_some() {
+        return input("DEM has no smoothing kernel: --kernel and --smoothing-length do not apply");
+    }
+    Ok(())
 }
 
 /// What `dem_rectangular_tank_2d` and `dem_collapsing_column_3d` do after building their

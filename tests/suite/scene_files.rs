@@ -200,8 +200,8 @@ fn the_beam_file_is_the_examples_beam() {
 
 /// A block (TLSPH) in water (WCSPH) from a file, in a tank of repulsive walls: the water
 /// pushes on it, so a block half as dense as the water rises and one twice as dense
-/// sinks over the first 0.15 s; a structure in an EDAC fluid and grains beside a fluid
-/// are refused.
+/// sinks over the first 0.15 s; a structure in an EDAC or a summation-density fluid, one
+/// named as another system and grains beside a fluid are refused.
 #[test]
 fn a_files_structure_is_coupled_to_its_fluid() {
     use sph::methods::tlsph::TlsphSolid;
@@ -271,6 +271,10 @@ poisson = 0.3
     };
     let edac = refused(&["fluid.method=edac"]);
     assert!(edac.contains("couple to a `wcsph` fluid only"), "{edac}");
+    let summation = refused(&["fluid.density=summation"]);
+    assert!(summation.contains("continuity density"), "{summation}");
+    let taken = refused(&["structures.0.name=fluid"]);
+    assert!(taken.contains("the name `fluid` is taken"), "{taken}");
     let beside = refused(&[
         "grains={ radius = 0.01, density = 2500.0, stiffness = 1e4, geometry = { box = { lower = [0.0, 0.5], upper = [0.1, 0.6] } }, walls = { lower = [0.0, 0.0], upper = [0.4, 0.8], faces = [\"y-\"] } }",
     ]);
