@@ -1,10 +1,12 @@
 //! A scene file into a scene: its shapes sampled on one lattice, its fluid and walls built
-//! as the tank cases build theirs (`TankSetup::build_among`), then run or described.
+//! as the tank cases build theirs (`TankSetup::assemble_among`), or its viscous flow as
+//! the viscous examples build theirs (`flow`), then run or described.
 
+use super::flow::flow_and_walls;
 use super::measurements::measurements;
-use super::particles::{keyed, sample};
+use super::particles::{keyed, sample, with_fields};
 use super::solids::{add_structures, grains};
-use super::{FluidSection, SceneFile, SceneSource, ShapeSpec};
+use super::{FluidSection, SceneFile, SceneSource, ShapeSpec, WallSection};
 use crate::cli::RunArgs;
 use crate::examples::Summary;
 use crate::geometry::{fill, wall_layers, Lattice};
@@ -153,10 +155,10 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
         });
     }
     let mut parts = Vec::new();
-    let (mut scene, fluid, wall, setup, surface, least) = match &f.fluid {
-        Some(fl) => {
+    let (mut scene, fluid, wall, setup, surface, least) = match (&f.fluid, &f.flow) {
+        (Some(fl), _) => {
             let p = fluid_and_walls::<T, D, K>(source, lattice, fl, h_over_dp, &mut parts)?;
-            let (fluid, wall) = (Some(p.fluid), Some(p.wall));
+            let (fluid, wall) = (Some(p.fluid), p.wall);
             (
                 p.scene,
                 fluid,
@@ -166,10 +168,18 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
                 p.least,
             )
         }
-        None => (Scene::new(h_over_dp * dp)?, None, None, None, None, 0.0),
+        (None, Some(fl)) => {
+            let p = flow_and_walls::<T, D, K>(source, lattice, fl, h_over_dp, &mut parts)?;
+            (p.scene, Some(p.fluid), p.wall, None, None, 0.5 * dp)
+        }
+        (None, None) => (Scene::new(h_over_dp * dp)?, None, None, None, None, 0.0),
     };
     let (structures, lines) = add_structures(source, lattice, &mut scene, fluid)?;
     parts.extend(lines);
+    if let Some(p) = &f.periodic {
+        p.apply(&mut scene)?;
+        parts.push(p.describe());
+    }
     if let Some(fl) = fluid {
         // No fluid particle may sit on a wall's or a structure's.
         let mut others: Vec<Vector<T, D>> = Vec::new();
@@ -196,7 +206,8 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
 struct FluidPart<T: Real, const D: usize, K: Kernel> {
     scene: Scene<T, D, K>,
     fluid: usize,
-    wall: usize,
+    /// None where the file has no walls (a drop in the open).
+    wall: Option<usize>,
     setup: TankSetup,
     surface: f64,
     /// The least distance a fluid particle may have from another system's.
@@ -214,20 +225,10 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
     let f = &source.file;
     let dp = f.spacing;
     let sampled = sample::<T, D>(source, lattice, &fl.geometry, &fl.particles, "fluid")?;
-    // Velocities where the file has them; a `v` that is not a velocity is an error.
-    let velocity = match &sampled.set {
-        Some(set) if set.fields.iter().any(|f| f.name == "v") => Some(set.vector::<T>("v")?),
-        _ => None,
-    };
-    parts.push(format!(
-        "fluid: {}{}",
-        sampled.what,
-        if velocity.is_some() {
-            ", with their velocities `v`"
-        } else {
-            ""
-        }
-    ));
+    // Velocities and pressures (instead of the hydrostatic ones) where the file has them.
+    let (velocity, pressure) = (sampled.vector("v")?, sampled.scalar("p")?);
+    let given = [("v", velocity.is_some()), ("p", pressure.is_some())];
+    parts.push(format!("fluid: {}", with_fields(&sampled.what, &given)));
     let (lower, upper) = (sampled.lower, sampled.upper);
     let model = f.walls.first().map_or(WallModel::Dummy, |w| w.model);
     let mut wall_x: Vec<Vector<T, D>> = Vec::new();
@@ -250,26 +251,7 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
                     ),
                 )
             }
-            (Some(s), _, WallModel::Dummy) => {
-                let at = format!("walls.{i}.around");
-                let shape = s.shape::<D>(&source.dir, &at)?;
-                let x: Vec<Vector<T, D>> =
-                    wall_layers(shape.as_ref(), lattice, w.layers).map_err(|e| keyed(&at, e))?;
-                (x, format!("{} layers round the {}", w.layers, s.describe()))
-            }
-            (None, Some(s), _) => {
-                let at = format!("walls.{i}.solid");
-                let shape = s.shape::<D>(&source.dir, &at)?;
-                let x: Vec<Vector<T, D>> =
-                    fill(shape.as_ref(), lattice).map_err(|e| keyed(&at, e))?;
-                (x, format!("filling the {}", s.describe()))
-            }
-            (None, None, _) => {
-                return input(format!(
-                    "[[walls]] number {} needs one of `around` or `solid`",
-                    i + 1
-                ))
-            }
+            _ => dummy_wall(source, lattice, i, w)?,
         };
         parts.push(format!("walls {i}: {} particles, {what}", x.len()));
         if outline.is_none() {
@@ -280,7 +262,7 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
     let depth = surface - lower[D - 1];
     let sound_speed = match fl.c0 {
         Some(c0) => c0,
-        None if f.gravity > 0.0 && depth > 0.0 => 20.0 * (f.gravity * depth).sqrt(),
+        None if f.gravity() > 0.0 && depth > 0.0 => 20.0 * (f.gravity() * depth).sqrt(),
         None => {
             return input(format!(
                 "{}: `fluid.c0` is needed where there is no gravity or no depth to scale it by \
@@ -301,7 +283,7 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
         walls: model,
         wall_spacing_ratio: ratio,
         rho0: fl.rho0,
-        gravity: f.gravity,
+        gravity: f.gravity(),
         sound_speed,
         gamma: fl.gamma,
         alpha: fl.alpha,
@@ -313,8 +295,14 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
         shifting: fl.shifting,
         terms: None,
     };
-    let (mut scene, fluid, wall) =
-        setup.assemble_among::<T, D, K>(sampled.x, wall_x, outline, surface, depth.max(0.0))?;
+    let (mut scene, fluid, wall) = setup.assemble_among::<T, D, K>(
+        sampled.x,
+        wall_x,
+        outline,
+        surface,
+        depth.max(0.0),
+        pressure.as_deref(),
+    )?;
     if let Some(v) = velocity {
         if let Some(FieldDataMut::Vector(field)) = scene.field_mut(fluid, "v") {
             *field = v;
@@ -333,6 +321,34 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
         surface,
         least,
     })
+}
+
+/// The particles of the dummy walls `w` (number `i`, from 0): layers round its `around`
+/// shape, or its `solid` filled; and what they are, in words.
+pub(super) fn dummy_wall<T: Real, const D: usize>(
+    source: &SceneSource,
+    lattice: Lattice<D>,
+    i: usize,
+    w: &WallSection,
+) -> Result<(Vec<Vector<T, D>>, String)> {
+    match (&w.around, &w.solid) {
+        (Some(s), _) => {
+            let at = format!("walls.{i}.around");
+            let shape = s.shape::<D>(&source.dir, &at)?;
+            let x = wall_layers(shape.as_ref(), lattice, w.layers).map_err(|e| keyed(&at, e))?;
+            Ok((x, format!("{} layers round the {}", w.layers, s.describe())))
+        }
+        (None, Some(s)) => {
+            let at = format!("walls.{i}.solid");
+            let shape = s.shape::<D>(&source.dir, &at)?;
+            let x = fill(shape.as_ref(), lattice).map_err(|e| keyed(&at, e))?;
+            Ok((x, format!("filling the {}", s.describe())))
+        }
+        (None, None) => input(format!(
+            "[[walls]] number {} needs one of `around` or `solid`",
+            i + 1
+        )),
+    }
 }
 
 /// Monaghan & Kajtar's single layer on the floor and sides of the box `shape`, `ratio`

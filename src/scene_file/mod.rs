@@ -9,14 +9,18 @@
 //! or keys allowed there (serde's `deny_unknown_fields`, through the `toml` crate's spans).
 
 mod build;
+mod flow;
 mod measurements;
 mod overrides;
 mod particles;
+mod periodic;
 mod shapes;
 mod solids;
 
 pub use build::{build, check, merged_flags, run, BuiltScene};
+pub use flow::FlowSection;
 pub use measurements::{ForceSection, LineSection, ProbeSection, SurfaceSection};
+pub use periodic::{Axis, PeriodicSection};
 pub use shapes::ShapeSpec;
 pub use solids::{GrainSection, GrainWalls, StructureSection};
 
@@ -57,11 +61,14 @@ pub struct SceneFile {
     pub t_end: f64,
     /// Seconds between VTK outputs (0: none) [default: t_end / 50].
     pub output_interval: Option<f64>,
-    /// Gravity along -x_(D-1), in m/s^2.
-    #[serde(default = "standard_gravity")]
-    pub gravity: f64,
+    /// Gravity along -x_(D-1), in m/s^2 [default: 9.81; a `[flow]` takes `body_force`].
+    pub gravity: Option<f64>,
     /// The fluid, if the scene has one.
     pub fluid: Option<FluidSection>,
+    /// Or a viscous flow without a free surface (`[flow]`).
+    pub flow: Option<FlowSection>,
+    /// Periodic axes: what leaves the box through one face enters through the other.
+    pub periodic: Option<PeriodicSection>,
     /// Any number of `[[walls]]` round the fluid: together one wall system.
     #[serde(default)]
     pub walls: Vec<WallSection>,
@@ -90,8 +97,9 @@ pub struct FluidSection {
     pub method: Scheme,
     /// A shape whose lattice points are the particles.
     pub geometry: Option<ShapeSpec>,
-    /// Or a particle file (`.csv`, `.vtu`, `.vtp`, `.vtk`): its positions, and its field
-    /// `v` where it has one.
+    /// Or a particle file (`.csv`, `.vtu`, `.vtp`, `.vtk`): its positions, and its fields
+    /// `v` (velocities) and `p` (pressures, instead of the hydrostatic ones) where it has
+    /// them.
     pub particles: Option<PathBuf>,
     #[serde(default = "water")]
     pub rho0: f64,
@@ -139,6 +147,17 @@ pub struct WallSection {
     /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
     #[serde(default = "three")]
     pub spacing_ratio: f64,
+    /// The walls' velocity, in a `[flow]` (whose walls are no-slip): the velocity the
+    /// fluid sticks to, the particles staying in place (a lid that slides along itself)
+    /// [default: at rest].
+    pub velocity: Option<Vec<f64>>,
+}
+
+impl SceneFile {
+    /// Gravity, in m/s^2 (9.81 where the file gives none).
+    pub fn gravity(&self) -> f64 {
+        self.gravity.unwrap_or(9.81)
+    }
 }
 
 fn one() -> f64 {
@@ -158,9 +177,6 @@ fn dummy() -> WallModel {
 }
 fn water() -> f64 {
     1000.0
-}
-fn standard_gravity() -> f64 {
-    9.81
 }
 fn default_alpha() -> f64 {
     0.02
@@ -291,13 +307,31 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
     ])?;
     at_least_zero(&[
         ("t_end", Some(f.t_end)),
-        ("gravity", Some(f.gravity)),
+        ("gravity", f.gravity),
         ("output_interval", f.output_interval),
     ])?;
-    if f.fluid.is_none() && f.structures.is_empty() && f.grains.is_none() {
+    if f.fluid.is_none() && f.flow.is_none() && f.structures.is_empty() && f.grains.is_none() {
         return input(
-            "the scene holds nothing: give it a [fluid], [[structures]] or [grains] section",
+            "the scene holds nothing: give it a [fluid], [flow], [[structures]] or [grains] section",
         );
+    }
+    if let Some(p) = &f.periodic {
+        p.check(f.dimension)?;
+    }
+    if let Some(fl) = &f.flow {
+        if f.fluid.is_some() {
+            return input(
+                "a scene holds a [fluid] (with a free surface, under gravity) or a [flow] (viscous, \
+                 without a free surface), not both",
+            );
+        }
+        if f.gravity.is_some() {
+            return input(
+                "`gravity` does not apply to a [flow]: give its body force per unit mass as \
+                 `flow.body_force = [...]`",
+            );
+        }
+        fl.check(f.dimension)?;
     }
     if let Some(fl) = &f.fluid {
         positive(&[
@@ -311,7 +345,7 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
             ("fluid.edac_alpha", Some(fl.edac_alpha)),
         ])?;
         one_source("[fluid]", &fl.geometry, &fl.particles)?;
-    } else if !f.walls.is_empty() {
+    } else if !f.walls.is_empty() && f.flow.is_none() {
         return input(
             "[[walls]] hold a fluid in: without a [fluid] they have nothing to act on \
              (grains take their walls in [grains.walls])",
@@ -330,6 +364,26 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
                  system, of one model",
                 w.model.name(),
                 f.walls[0].model.name()
+            ));
+        }
+        if let Some(v) = &w.velocity {
+            if f.flow.is_none() {
+                return input(format!(
+                    "[[walls]] number {n}: walls move in a [flow] only, whose walls are no-slip \
+                     (a [fluid]'s slip); leave `velocity` out"
+                ));
+            }
+            if v.len() != f.dimension || v.iter().any(|c| !c.is_finite()) {
+                return input(format!(
+                    "[[walls]] number {n}: `velocity` must be {} finite components, got {v:?}",
+                    f.dimension
+                ));
+            }
+        }
+        if w.model == WallModel::Repulsive && f.flow.is_some() {
+            return input(format!(
+                "[[walls]] number {n}: a [flow]'s walls are dummy particles (no-slip); leave \
+                 `model` out or set it to \"dummy\""
             ));
         }
         if w.model == WallModel::Repulsive && !matches!(w.around, Some(ShapeSpec::Cuboid { .. })) {
@@ -359,6 +413,12 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
             ));
         }
         names.push(name);
+        if f.flow.is_some() {
+            return input(
+                "structures couple to a `wcsph` [fluid], not yet to a [flow]: give the scene a \
+                 [fluid] with `method = \"wcsph\"`",
+            );
+        }
         if let Some(fl) = &f.fluid {
             if fl.density == DensityModel::Summation || fl.shifting {
                 return input(
@@ -379,10 +439,15 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
         )?;
     }
     if let Some(g) = &f.grains {
-        if f.fluid.is_some() || !f.structures.is_empty() {
+        if f.fluid.is_some() || f.flow.is_some() || !f.structures.is_empty() {
             return input(
                 "[grains] share no scene with a fluid or structures yet: the grains' neighbour \
                  search reaches a grain's diameter, the SPH systems' a kernel's support",
+            );
+        }
+        if f.periodic.is_some() {
+            return input(
+                "[grains] have flat walls, not periodic faces: leave `periodic` out of a granular scene",
             );
         }
         if f.kernel.is_some() || f.cfl.is_some() {

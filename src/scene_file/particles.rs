@@ -18,6 +18,24 @@ pub struct Sampled<T: Real, const D: usize> {
     pub what: String,
 }
 
+impl<T: Real, const D: usize> Sampled<T, D> {
+    /// The particle file's vector field `name` (velocities `v`), where the particles came
+    /// from a file that has it; a field of another size is an error.
+    pub fn vector(&self, name: &str) -> Result<Option<Vec<Vector<T, D>>>> {
+        match &self.set {
+            Some(set) if set.fields.iter().any(|f| f.name == name) => set.vector(name).map(Some),
+            _ => Ok(None),
+        }
+    }
+    /// As `vector`, for a scalar field (pressures `p`).
+    pub fn scalar(&self, name: &str) -> Result<Option<Vec<f64>>> {
+        match &self.set {
+            Some(set) if set.fields.iter().any(|f| f.name == name) => set.scalar(name).map(Some),
+            _ => Ok(None),
+        }
+    }
+}
+
 /// The particles of `geometry` (filled on the lattice) or `particles` (a file relative to
 /// the scene file); `at` is the part's key, for errors. The file's checks made sure one
 /// of the two is given.
@@ -66,6 +84,20 @@ pub fn sample<T: Real, const D: usize>(
         (None, None) => crate::input(format!(
             "[{at}] needs `geometry` (a shape to fill) or `particles` (a particle file)"
         )),
+    }
+}
+
+/// `what` and the fields of `given` that are there (`(name, there)`): "2500 particles
+/// from f.csv, with their `v` and `p`", for `sph check`.
+pub fn with_fields(what: &str, given: &[(&str, bool)]) -> String {
+    let there: Vec<String> = given
+        .iter()
+        .filter(|(_, there)| *there)
+        .map(|(name, _)| format!("`{name}`"))
+        .collect();
+    match there.is_empty() {
+        true => what.to_string(),
+        false => format!("{what}, with their {}", there.join(" and ")),
     }
 }
 

@@ -1,7 +1,7 @@
 //! `[[structures]]` (elastic solids, TLSPH) and `[grains]` (discrete elements, DEM) in a
 //! scene file: their sections, and what they add to a scene.
 
-use super::particles::{keyed, sample};
+use super::particles::{keyed, sample, with_fields};
 use super::shapes::ShapeSpec;
 use super::{half, named, SceneSource};
 use crate::geometry::Lattice;
@@ -24,7 +24,8 @@ pub struct StructureSection {
     pub name: Option<String>,
     /// A shape whose lattice points are the particles.
     pub geometry: Option<ShapeSpec>,
-    /// Or a particle file (`.csv`, `.vtu`, `.vtp`, `.vtk`).
+    /// Or a particle file (`.csv`, `.vtu`, `.vtp`, `.vtk`): its positions, and its field
+    /// `v` (the initial velocity) where it has one.
     pub particles: Option<PathBuf>,
     /// The particles inside this shape are held in place (a clamp).
     pub clamped: Option<ShapeSpec>,
@@ -137,7 +138,7 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
 ) -> Result<(Vec<usize>, Vec<String>)> {
     let f = &source.file;
     let mut g = [0.0; D];
-    g[D - 1] = -f.gravity;
+    g[D - 1] = -f.gravity();
     let coupled = match fluid {
         Some(i) => match scene.handle::<WcsphFluid<T, D>>(i) {
             Some(h) => Some(h),
@@ -169,6 +170,8 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
                 "`{at}.clamped` holds none of the structure's particles"
             ));
         }
+        // Velocities where the file has them (a plate started in its bending mode).
+        let velocity = sampled.vector("v").map_err(|e| keyed(&at, e))?;
         let name = s.system_name(i, f.structures.len());
         let material = ElasticMaterial {
             density: s.density,
@@ -184,12 +187,16 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
             hourglass: s.hourglass,
         };
         let h = add_solid(scene, &name, spec).map_err(|e| keyed(&at, e))?;
+        let moving = velocity.is_some();
+        if let Some(v) = velocity {
+            scene.get_mut(h).v = v;
+        }
         if let Some(fl) = coupled {
             couple_to_wcsph(scene, h, fl, true, held > 0);
         }
         lines.push(format!(
             "structure `{name}`: {}{}, density {} kg/m^3, E {} Pa, nu {}{}{}",
-            sampled.what,
+            with_fields(&sampled.what, &[("v", moving)]),
             if held > 0 {
                 format!(" ({held} clamped)")
             } else {
@@ -323,12 +330,12 @@ pub fn grains<T: Real, const D: usize, K: Kernel>(
     let (smallest, largest) = radii
         .iter()
         .fold((f64::INFINITY, 0.0_f64), |(s, l), &r| (s.min(r), l.max(r)));
-    let speed = (2.0 * f.gravity * drop).sqrt();
+    let speed = (2.0 * f.gravity() * drop).sqrt();
     let case = Granular::<T, D, K>::new(
         positions,
         radii,
         material,
-        f.gravity,
+        f.gravity(),
         &WallBox { lo, hi, faces },
         speed,
     )?;

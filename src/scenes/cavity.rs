@@ -131,6 +131,7 @@ impl CavitySetup {
         let count = tank.fluid.len();
         let viscous = ViscousFluid {
             spacing: dp,
+            rho0: RHO0,
             h,
             c0,
             u_max: LID_VELOCITY,

@@ -111,6 +111,7 @@ impl ChannelSetup {
         let terms = self.model.terms(true, true);
         let viscous = ViscousFluid {
             spacing: dp,
+            rho0: RHO0,
             h,
             c0,
             u_max: U_MAX,

@@ -14,12 +14,14 @@ pub use crate::methods::edac::add_edac;
 pub use crate::methods::fluid::scheme::*;
 pub use crate::methods::wcsph::{add_wcsph, TaitFluid};
 
-/// The fluid of the viscous flows at unit density (Taylor-Green vortex, cavity): its
-/// lattice spacing, smoothing length, sound speed, largest expected speed, viscosity and
-/// EDAC damping.
+/// The fluid of the viscous flows (Taylor-Green vortex, cavity, channel, a scene file's
+/// `[flow]`): its lattice spacing, smoothing length, rest density, sound speed, largest
+/// expected speed, viscosity and EDAC damping.
 #[derive(Clone, Copy, Debug)]
 pub struct ViscousFluid {
     pub spacing: f64,
+    /// The rest density (the shipped flows' is 1).
+    pub rho0: f64,
     pub h: f64,
     pub c0: f64,
     pub u_max: f64,
@@ -60,15 +62,16 @@ pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
     terms: &FluidTerms,
 ) -> usize {
     let (dp, h, c0) = (fluid.spacing, fluid.h, fluid.c0);
-    let (p_tv, tv_time) = transport_velocity_parameters(1.0, c0, h, fluid.u_max);
+    let rho0 = fluid.rho0;
+    let (p_tv, tv_time) = transport_velocity_parameters(rho0, c0, h, fluid.u_max);
     let shifting = ShiftingParameters::new::<K>(fluid.u_max, dp, h, D);
     match terms.scheme {
         Scheme::Edac => {
             let mut f = EdacFluid::<T, D>::new(x);
             f.v = v;
             f.p = p.iter().map(|p| T::of(*p)).collect();
-            f.m = vec![T::of(dp.powi(D as i32)); p.len()];
-            f.rho0 = T::one();
+            f.m = vec![T::of(rho0 * dp.powi(D as i32)); p.len()];
+            f.rho0 = T::of(rho0);
             f.c0 = T::of(c0);
             f.nu_edac = T::of(alpha_viscosity(fluid.edac_alpha, h, c0));
             f.nu = T::of(fluid.nu);
@@ -84,13 +87,13 @@ pub fn add_viscous_fluid<T: Real, const D: usize, K: Kernel>(
             // The initial pressure through the masses, since the density is the kernel sum.
             let mut f = WcsphFluid::<T, D>::new(x);
             f.v = v;
-            f.rho = p.iter().map(|p| T::of(1.0 + p / (c0 * c0))).collect();
+            f.rho = p.iter().map(|p| T::of(rho0 + p / (c0 * c0))).collect();
             f.m = f
                 .rho
                 .iter()
                 .map(|r| *r * T::of(dp.powi(D as i32)))
                 .collect();
-            f.rho0 = T::one();
+            f.rho0 = T::of(rho0);
             f.c0 = T::of(c0);
             f.gamma = T::one();
             f.nu = T::of(fluid.nu);

@@ -119,7 +119,7 @@ pub struct TankScene<T: Real, K: Kernel> {
 
 impl TankSetup {
     pub fn build<T: Real, K: Kernel>(&self) -> Result<TankScene<T, K>> {
-        // The numbers first (`build_among` checks them too, but after the tank's sizes).
+        // The numbers first (`assemble_among` checks them too, but after the tank's sizes).
         self.check()?;
         let tank = RectangularTank::<T>::new(
             self.spacing,
@@ -131,13 +131,18 @@ impl TankSetup {
             WallModel::Repulsive => (Vec::new(), Some(tank.outline(self.wall_spacing_ratio)?)),
             WallModel::Dummy => (tank.wall, None),
         };
-        let (scene, fluid, wall) = self.build_among::<T, 2, K>(
+        let (mut scene, fluid, wall) = self.assemble_among::<T, 2, K>(
             tank.fluid,
             walls,
             outline,
             self.fluid_size[1],
             self.fluid_size[1],
+            None,
         )?;
+        scene.prepare()?;
+        let Some(wall) = wall else {
+            return input("a tank needs walls: give it at least one wall layer");
+        };
         Ok(TankScene {
             scene,
             fluid,
@@ -172,29 +177,15 @@ impl TankSetup {
         Ok(())
     }
 
-    /// This setup's fluid at `fluid` among its walls at `walls` (dummy particles), or
-    /// where `outline` is given, a layer of repulsive particles there instead, in D
-    /// dimensions with gravity along -x_(D-1), and the hydrostatic pressure below a free
-    /// surface at height `surface`, the fluid `depth` deep there (shifting's speed scale,
+    /// This setup's fluid at `fluid_x` among its walls at `wall_x` (dummy particles), or
+    /// where `outline` is given, a layer of repulsive particles there instead, or no walls
+    /// where both are empty; in D dimensions with gravity along -x_(D-1), and the
+    /// hydrostatic pressure below a free surface at height `surface` (or the `pressure`
+    /// given, one per particle), the fluid `depth` deep there (shifting's speed scale,
     /// sqrt(2 g depth)): what `build` makes of a rectangular tank, and a scene file of its
     /// shapes (`sph::scene_file`). The sizes and the wall layers of the setup are not
-    /// read. Returns the scene (prepared), the fluid's system index and the walls'.
-    pub fn build_among<T: Real, const D: usize, K: Kernel>(
-        &self,
-        fluid_x: Vec<Vector<T, D>>,
-        wall_x: Vec<Vector<T, D>>,
-        outline: Option<Vec<Vector<T, D>>>,
-        surface: f64,
-        depth: f64,
-    ) -> Result<(Scene<T, D, K>, usize, usize)> {
-        let (mut scene, fluid, wall) =
-            self.assemble_among::<T, D, K>(fluid_x, wall_x, outline, surface, depth)?;
-        scene.prepare()?;
-        Ok((scene, fluid, wall))
-    }
-
-    /// As `build_among`, the scene not yet prepared: a scene file adds its structures to
-    /// it first.
+    /// read. Returns the scene, not yet prepared (a scene file adds its structures to it
+    /// first), the fluid's system index and the walls'.
     pub fn assemble_among<T: Real, const D: usize, K: Kernel>(
         &self,
         fluid_x: Vec<Vector<T, D>>,
@@ -202,8 +193,18 @@ impl TankSetup {
         outline: Option<Vec<Vector<T, D>>>,
         surface: f64,
         depth: f64,
-    ) -> Result<(Scene<T, D, K>, usize, usize)> {
+        pressure: Option<&[f64]>,
+    ) -> Result<(Scene<T, D, K>, usize, Option<usize>)> {
         self.check()?;
+        if let Some(p) = pressure {
+            if p.len() != fluid_x.len() {
+                return input(format!(
+                    "{} initial pressures for {} fluid particles",
+                    p.len(),
+                    fluid_x.len()
+                ));
+            }
+        }
         if !(depth >= 0.0 && depth.is_finite()) {
             return input(format!(
                 "the fluid's depth below its surface must be zero or more, got {depth}"
@@ -216,6 +217,10 @@ impl TankSetup {
         let mut g = Vector::<T, D>::zeros();
         g[D - 1] = T::of(-self.gravity);
         let hydrostatic = |x: &Vector<T, D>| self.rho0 * self.gravity * (surface - x[D - 1].f64());
+        let p0: Vec<f64> = match pressure {
+            Some(p) => p.to_vec(),
+            None => fluid_x.iter().map(hydrostatic).collect(),
+        };
         let terms = self.terms.unwrap_or(FluidTerms {
             scheme: self.scheme,
             density: self.density,
@@ -264,8 +269,7 @@ impl TankSetup {
                     c0: self.sound_speed,
                     gamma: self.gamma,
                 };
-                // Hydrostatic initial pressure.
-                let mut fluid = tait.fluid(fluid_x, volume, hydrostatic);
+                let mut fluid = tait.fluid_at_pressures(fluid_x, volume, &p0);
                 fluid.alpha = T::of(self.alpha);
                 fluid.delta = T::of(self.delta);
                 fluid.g = g;
@@ -279,7 +283,7 @@ impl TankSetup {
             }
             Scheme::Edac => {
                 let mut fluid = EdacFluid::<T, D>::new(fluid_x);
-                fluid.p = fluid.x.iter().map(|x| T::of(hydrostatic(x))).collect();
+                fluid.p = p0.iter().map(|p| T::of(*p)).collect();
                 fluid.m = vec![T::of(mass); fluid.x.len()];
                 fluid.rho0 = T::of(self.rho0);
                 fluid.c0 = T::of(self.sound_speed);
@@ -307,14 +311,14 @@ impl TankSetup {
 
 /// Adds the tank's walls and fluid `f`'s passes (`add_fluid`, given the dummy walls it
 /// reads, or none): the dummy walls `wall`, or the repulsive layer `outline` where there is
-/// one. Returns the walls' system index.
+/// one, or none where `wall` is empty too. Returns the walls' system index.
 fn add_fluid_and_walls<T: Real, const D: usize, K: Kernel, F: ParticleSystem<T, D>>(
     scene: &mut Scene<T, D, K>,
     f: Handle<F>,
     wall: WallBoundary<T, D>,
     outline: Option<RepulsiveWall<T, D>>,
     add_fluid: impl FnOnce(&mut Scene<T, D, K>, Handle<F>, Option<Handle<WallBoundary<T, D>>>),
-) -> usize
+) -> Option<usize>
 where
     (RepulsiveWallForce,): crate::scene::PairTerms<T, D, F, RepulsiveWall<T, D>>,
 {
@@ -323,12 +327,16 @@ where
             add_fluid(scene, f, None);
             let w = scene.add("wall", layer);
             add_repulsive_wall(scene, f, w);
-            w.index
+            Some(w.index)
+        }
+        None if wall.x.is_empty() => {
+            add_fluid(scene, f, None);
+            None
         }
         None => {
             let w = scene.add("wall", wall);
             add_fluid(scene, f, Some(w));
-            w.index
+            Some(w.index)
         }
     }
 }

@@ -97,6 +97,7 @@ impl TaylorGreenSetup {
         let mut scene = Scene::<T, 2, K>::new(self.smoothing_length())?;
         let viscous = ViscousFluid {
             spacing: dp,
+            rho0: RHO0,
             h: self.smoothing_length(),
             c0: self.sound_speed(),
             u_max: U,

@@ -404,6 +404,7 @@ fn free_surface_shifting_needs_no_walls() {
     let dp = 0.05;
     let fluid = ViscousFluid {
         spacing: dp,
+        rho0: 1.0,
         h: 1.3 * dp,
         c0: 10.0,
         u_max: 1.0,

@@ -3,7 +3,8 @@
 //! with its line, its key and what is allowed; `--set` overrides a key; the 3D case with
 //! an STL obstacle builds from its files; the granular files are the DEM examples' runs,
 //! bit for bit, and the beam's file the TLSPH example's, to rounding; a structure in a
-//! file is coupled to its fluid (a light block rises, a heavy one sinks).
+//! file is coupled to its fluid (a light block rises, a heavy one sinks); the viscous
+//! flows' files (periodic, a moving lid) are the examples' scenes, bit for bit.
 
 use crate::common::state;
 use sph::integrators::{Integrator, StepSize};
@@ -19,41 +20,66 @@ fn scene_file(name: &str) -> PathBuf {
 }
 
 /// The file's scene and the example's (its setup at its default flags) hold the same
-/// particles with the same fields, and stay the same, bit for bit, over 0.01 s of steps.
-fn same_as_example<K: Kernel>(file: &str, example: sph::scenes::tank::TankSetup) {
+/// particles with the same fields, and stay the same, bit for bit, over `t` seconds of
+/// steps.
+fn same_as_example<K: Kernel>(file: &str, mut example: sph::Scene<f64, 2, K>, t: f64) {
     let source = SceneSource::load(&scene_file(file), &[]).unwrap();
     let mut from_file = build::<f64, 2, K>(&source, source.file.h_over_dp).unwrap();
-    let mut example = example.build::<f64, K>().unwrap();
+    // As a run prepares it (the plate's setup leaves that to the run).
+    example.prepare().unwrap();
     assert_eq!(
         from_file.scene.describe(),
-        example.scene.describe(),
+        example.describe(),
         "{file}: the passes differ"
     );
-    for i in 0..2 {
+    assert_eq!(from_file.scene.system_count(), example.system_count());
+    for i in 0..example.system_count() {
         assert_eq!(
             from_file.scene.system(i).len(),
-            example.scene.system(i).len(),
+            example.system(i).len(),
             "{file}: the particle counts differ"
         );
     }
-    assert!(
-        state(&from_file.scene) == state(&example.scene),
-        "{file}: the initial states differ"
-    );
-    for scene in [&mut from_file.scene, &mut example.scene] {
+    same_state(file, "initially", &from_file.scene, &example);
+    for scene in [&mut from_file.scene, &mut example] {
         sph::driver::run(
             scene,
             Integrator::CarpenterKennedy2N54,
             StepSize::cfl(0.9),
-            0.01,
+            t,
             &mut [],
         )
         .unwrap();
     }
-    assert!(
-        state(&from_file.scene) == state(&example.scene),
-        "{file}: the runs differ after 0.01 s"
-    );
+    same_state(file, &format!("after {t} s"), &from_file.scene, &example);
+}
+
+/// The two scenes' states are the same, bit for bit; else the first field and particle
+/// where they differ.
+fn same_state<K: Kernel>(
+    file: &str,
+    when: &str,
+    a: &sph::Scene<f64, 2, K>,
+    b: &sph::Scene<f64, 2, K>,
+) {
+    let (a, b) = (state(a), state(b));
+    for ((name, x), (other, y)) in a.iter().zip(&b) {
+        assert_eq!(name, other, "{file}: the fields differ");
+        if let Some(i) = (0..x.len()).find(|&i| x.get(i) != y.get(i)) {
+            panic!(
+                "{file}, {when}: `{name}` differs at {i}: {:e} from the file, {:e} in the example",
+                f64::from_bits(x[i]),
+                y.get(i).map_or(f64::NAN, |v| f64::from_bits(*v))
+            );
+        }
+        assert_eq!(
+            x.len(),
+            y.len(),
+            "{file}, {when}: `{name}` has other lengths"
+        );
+    }
+    let names = |s: &[(String, Vec<u64>)]| s.iter().map(|f| f.0.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&a), names(&b), "{file}, {when}: the fields differ");
 }
 
 #[test]
@@ -63,13 +89,48 @@ fn the_shipped_tank_files_are_the_examples_scenes_bit_for_bit() {
     use sph::scenes::tank::TankSetup;
     let dam = <dam_break_2d::Cli as clap::Parser>::parse_from(["dam_break_2d"]);
     let setup = TankSetup::dam_break(dam.tank.particles_per_height);
-    same_as_example::<WendlandC2>("dam_break_2d.toml", dam.tank.apply(setup).unwrap());
+    let example = dam.tank.apply(setup).unwrap().build::<f64, WendlandC2>();
+    same_as_example("dam_break_2d.toml", example.unwrap().scene, 0.01);
     let column = <hydrostatic_water_column_2d::Cli as clap::Parser>::parse_from(["column"]);
     let setup = TankSetup::hydrostatic(column.tank.particles_per_height);
-    same_as_example::<QuinticSpline>(
+    let example = column
+        .tank
+        .apply(setup)
+        .unwrap()
+        .build::<f64, QuinticSpline>();
+    same_as_example(
         "hydrostatic_water_column_2d.toml",
-        column.tank.apply(setup).unwrap(),
+        example.unwrap().scene,
+        0.01,
     );
+}
+
+/// The shipped viscous flows (`[flow]`, periodic axes, a moving lid) are the examples'
+/// scenes at their default flags, bit for bit, before and after 0.02 s of steps.
+#[test]
+fn the_shipped_flow_files_are_the_examples_scenes_bit_for_bit() {
+    use clap::Parser;
+    use sph::examples::{channel_flow_2d, lid_driven_cavity_2d, taylor_green_vortex_2d};
+    use sph::methods::kernels::QuinticSpline;
+    use sph::scenes::{cavity::CavitySetup, channel::ChannelSetup, taylor_green};
+    let cli = taylor_green_vortex_2d::Cli::parse_from(["tgv"]);
+    let mut tgv = taylor_green::TaylorGreenSetup::new(cli.flow.particles_per_side);
+    tgv.reynolds = cli.flow.reynolds;
+    tgv.model = cli.flow.model.parse().unwrap();
+    let tgv = tgv.build::<f64, QuinticSpline>().unwrap().scene;
+    same_as_example("taylor_green_vortex_2d.toml", tgv, 0.02);
+    let cli = channel_flow_2d::Cli::parse_from(["channel"]);
+    let mut channel = ChannelSetup::new(cli.particles_across);
+    channel.reynolds = cli.reynolds;
+    channel.model = cli.model.parse().unwrap();
+    let channel = channel.build::<f64, QuinticSpline>().unwrap().scene;
+    same_as_example("channel_flow_2d.toml", channel, 0.02);
+    let cli = lid_driven_cavity_2d::Cli::parse_from(["cavity"]);
+    let mut cavity = CavitySetup::new(cli.flow.particles_per_side);
+    cavity.reynolds = cli.flow.reynolds;
+    cavity.model = cli.flow.model.parse().unwrap();
+    let cavity = cavity.build::<f64, QuinticSpline>().unwrap().scene;
+    same_as_example("lid_driven_cavity_2d.toml", cavity, 0.02);
 }
 
 /// The shipped granular files are the DEM examples' scenes at their default flags: the
@@ -309,6 +370,71 @@ fn a_granular_files_errors_name_what_is_allowed() {
         stiffness.contains("`grains.stiffness` is needed"),
         "{stiffness}"
     );
+}
+
+/// The plate's file (a structure from a particle file with its initial velocities) is
+/// the example's plate at its default flags, bit for bit, before and after 0.005 s.
+#[test]
+fn the_plate_file_is_the_examples_plate_bit_for_bit() {
+    use clap::Parser;
+    use sph::examples::oscillating_plate_2d;
+    use sph::scenes::plate::PlateSetup;
+    let cli = oscillating_plate_2d::Cli::parse_from(["plate"]);
+    let mut setup = PlateSetup::new(cli.particles_across, cli.velocity_factor[0]);
+    setup.hourglass = cli.hourglass;
+    setup.cell_centred = cli.cell_centred;
+    let example = setup.build::<f64, WendlandC2>().unwrap().scene;
+    same_as_example("oscillating_plate_2d.toml", example, 0.005);
+}
+
+/// The elliptic drop's file (a fluid with no walls, its velocities and pressures from a
+/// particle file) is the example's drop at its default flags, bit for bit, before and
+/// after 2e-4 s (about 40 steps).
+#[test]
+fn the_drop_file_is_the_examples_drop_bit_for_bit() {
+    use clap::Parser;
+    use sph::examples::elliptic_drop_2d;
+    use sph::scenes::elliptic_drop::EllipticDropSetup;
+    let cli = elliptic_drop_2d::Cli::parse_from(["drop"]);
+    let mut setup = EllipticDropSetup::new(cli.particles_per_radius);
+    setup.diffusion = cli.diffusion;
+    setup.delta = cli.delta;
+    setup.alpha = cli.alpha;
+    let example = setup.build::<f64, WendlandC2>().unwrap().scene;
+    same_as_example("elliptic_drop_2d.toml", example, 2e-4);
+}
+
+/// A viscous flow's file refuses what does not apply to it, and a periodic box that
+/// leaves a particle out, naming the key and what to write instead.
+#[test]
+fn a_flows_errors_name_what_is_allowed() {
+    let path = scene_file("channel_flow_2d.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let built = |sets: &[&str]| {
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        SceneSource::parse(&text, &path, &sets)
+            .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default()
+    };
+    let gravity = built(&["gravity=9.81"]);
+    assert!(gravity.contains("`flow.body_force = [...]`"), "{gravity}");
+    let axis = built(&["periodic.axes=[\"w\"]"]);
+    assert!(axis.contains("`x`, `y`, `z`"), "{axis}");
+    let outside = built(&["periodic.upper=[0.4, 2.4]"]);
+    assert!(outside.contains("outside the box along x"), "{outside}");
+    let inviscid = built(&["flow.viscosity=none"]);
+    assert!(inviscid.contains("\"adami\" or \"morris\""), "{inviscid}");
+    let repulsive = built(&["walls.0.model=repulsive"]);
+    assert!(repulsive.contains("no-slip"), "{repulsive}");
+    assert_eq!(built(&[]), "", "the file itself builds");
+    let dam = std::fs::read_to_string(scene_file("dam_break_2d.toml")).unwrap();
+    let moving = error(&dam, &["walls.0.velocity=[1.0, 0.0]"]);
+    assert!(moving.contains("walls move in a [flow] only"), "{moving}");
+    let both = format!("{dam}\n[flow]\nc0 = 10.0\nu_max = 1.0\nnu = 0.01\ngeometry = {{ box = {{ lower = [0.0, 0.0], upper = [1.0, 1.0] }} }}\n");
+    let both = error(&both, &[]);
+    assert!(both.contains("not both"), "{both}");
 }
 
 /// The error of a scene file's text (in a file called `bad.toml`).

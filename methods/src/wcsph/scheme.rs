@@ -120,12 +120,23 @@ impl TaitFluid {
         volume: f64,
         p: impl Fn(&Vector<T, D>) -> f64,
     ) -> WcsphFluid<T, D> {
+        let p: Vec<f64> = x.iter().map(p).collect();
+        self.fluid_at_pressures(x, volume, &p)
+    }
+
+    /// As `fluid`, with particle i's pressure `p[i]` (one per particle).
+    pub fn fluid_at_pressures<T: Real, const D: usize>(
+        &self,
+        x: Vec<Vector<T, D>>,
+        volume: f64,
+        p: &[f64],
+    ) -> WcsphFluid<T, D> {
+        debug_assert_eq!(x.len(), p.len(), "one pressure per particle");
         let b = self.rho0 * self.c0 * self.c0 / self.gamma;
         let mut fluid = WcsphFluid::<T, D>::new(x);
-        fluid.rho = fluid
-            .x
+        fluid.rho = p
             .iter()
-            .map(|x| T::of(self.rho0 * (p(x) / b + 1.0).powf(1.0 / self.gamma)))
+            .map(|p| T::of(self.rho0 * (p / b + 1.0).powf(1.0 / self.gamma)))
             .collect();
         fluid.m = fluid.rho.iter().map(|r| *r * T::of(volume)).collect();
         fluid.rho0 = T::of(self.rho0);
