@@ -59,7 +59,7 @@ impl<T: Real, const D: usize, K: Kernel> BuiltScene<T, D, K> {
 pub fn merged_flags(file: &SceneFile, args: &RunArgs) -> RunArgs {
     let mut a = args.clone();
     a.kernel = a.kernel.or(file.kernel);
-    a.smoothing_length = a.smoothing_length.or(Some(file.h_over_dp));
+    a.smoothing_length = a.smoothing_length.or(file.h_over_dp);
     a.integrator = a.integrator.or(file.integrator);
     a.cfl = a.cfl.or(file.cfl);
     a.t_end = a.t_end.or(Some(file.t_end));
@@ -238,16 +238,15 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
         let (x, what) = match (&w.around, &w.solid, w.model) {
             (Some(s), _, WallModel::Repulsive) => {
                 let at = format!("walls.{i}.around");
-                let x =
-                    repulsive_layer::<T, D>(s, dp, w.spacing_ratio).map_err(|e| keyed(&at, e))?;
-                ratio = w.spacing_ratio;
+                ratio = w.spacing_ratio.unwrap_or(3.0);
+                let x = repulsive_layer::<T, D>(s, dp, ratio).map_err(|e| keyed(&at, e))?;
                 outline = Some(x.clone());
                 (
                     x,
                     format!(
                         "a repulsive layer on the floor and sides of the {}, {} per spacing",
                         s.describe(),
-                        w.spacing_ratio
+                        ratio
                     ),
                 )
             }
@@ -335,8 +334,9 @@ pub(super) fn dummy_wall<T: Real, const D: usize>(
         (Some(s), _) => {
             let at = format!("walls.{i}.around");
             let shape = s.shape::<D>(&source.dir, &at)?;
-            let x = wall_layers(shape.as_ref(), lattice, w.layers).map_err(|e| keyed(&at, e))?;
-            Ok((x, format!("{} layers round the {}", w.layers, s.describe())))
+            let layers = w.layers.unwrap_or(4);
+            let x = wall_layers(shape.as_ref(), lattice, layers).map_err(|e| keyed(&at, e))?;
+            Ok((x, format!("{layers} layers round the {}", s.describe())))
         }
         (None, Some(s)) => {
             let at = format!("walls.{i}.solid");

@@ -46,9 +46,8 @@ pub struct SceneFile {
     /// Where the lattice sits: its points are at `origin + (i + 1/2) spacing` on every
     /// axis [default: the origin of coordinates].
     pub origin: Option<Vec<f64>>,
-    /// The smoothing length over the spacing.
-    #[serde(default = "one")]
-    pub h_over_dp: f64,
+    /// The smoothing length over the spacing [default: 1].
+    pub h_over_dp: Option<f64>,
     /// The smoothing kernel [default: wendland-c2].
     #[serde(default)]
     pub kernel: Option<KernelChoice>,
@@ -138,15 +137,15 @@ pub struct FluidSection {
 #[serde(deny_unknown_fields)]
 pub struct WallSection {
     pub around: Option<ShapeSpec>,
-    #[serde(default = "four")]
-    pub layers: usize,
+    /// Dummy walls round a shape: how many layers [default: 4].
+    pub layers: Option<usize>,
     pub solid: Option<ShapeSpec>,
     /// dummy or repulsive; every `[[walls]]` of a scene has the same.
     #[serde(default = "dummy", deserialize_with = "named")]
     pub model: WallModel,
-    /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta).
-    #[serde(default = "three")]
-    pub spacing_ratio: f64,
+    /// Repulsive walls: fluid spacing / wall spacing (Monaghan & Kajtar's beta) [default:
+    /// 3].
+    pub spacing_ratio: Option<f64>,
     /// The walls' velocity, in a `[flow]` (whose walls are no-slip): the velocity the
     /// fluid sticks to, the particles staying in place (a lid that slides along itself)
     /// [default: at rest].
@@ -165,12 +164,6 @@ fn one() -> f64 {
 }
 fn half() -> f64 {
     0.5
-}
-fn four() -> usize {
-    4
-}
-fn three() -> f64 {
-    3.0
 }
 fn dummy() -> WallModel {
     WallModel::Dummy
@@ -302,7 +295,7 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
     }
     positive(&[
         ("spacing", Some(f.spacing)),
-        ("h_over_dp", Some(f.h_over_dp)),
+        ("h_over_dp", f.h_over_dp),
         ("cfl", f.cfl),
     ])?;
     at_least_zero(&[
@@ -380,6 +373,19 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
                 ));
             }
         }
+        // A key of another kind of wall would be silently unused.
+        if w.layers.is_some() && !(w.model == WallModel::Dummy && w.around.is_some()) {
+            return input(format!(
+                "[[walls]] number {n}: `layers` counts the dummy layers round an `around` shape; \
+                 a `solid` is filled and a repulsive wall is one layer: leave it out"
+            ));
+        }
+        if w.spacing_ratio.is_some() && w.model != WallModel::Repulsive {
+            return input(format!(
+                "[[walls]] number {n}: `spacing_ratio` is a repulsive wall's; dummy walls sit on \
+                 the fluid's lattice: leave it out (or set `model = \"repulsive\"`)"
+            ));
+        }
         if w.model == WallModel::Repulsive && f.flow.is_some() {
             return input(format!(
                 "[[walls]] number {n}: a [flow]'s walls are dummy particles (no-slip); leave \
@@ -450,10 +456,10 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
                 "[grains] have flat walls, not periodic faces: leave `periodic` out of a granular scene",
             );
         }
-        if f.kernel.is_some() || f.cfl.is_some() {
+        if f.kernel.is_some() || f.h_over_dp.is_some() || f.cfl.is_some() {
             return input(
-                "`kernel` and `cfl` do not apply to [grains]: DEM has no smoothing kernel, and \
-                 its step is the contact time over `grains.steps_per_contact`",
+                "`kernel`, `h_over_dp` and `cfl` do not apply to [grains]: DEM has no smoothing \
+                 kernel, and its step is the contact time over `grains.steps_per_contact`",
             );
         }
         positive(&[

@@ -59,11 +59,10 @@ pub struct GrainSection {
     pub contact: ContactKind,
     /// The linear law's normal stiffness (N/m; per metre of thickness in 2D).
     pub stiffness: Option<f64>,
-    /// Hertz's law: the grains' Young's modulus (Pa) and Poisson's ratio.
-    #[serde(default = "ten_megapascals")]
-    pub young: f64,
-    #[serde(default = "three_tenths")]
-    pub poisson: f64,
+    /// Hertz's law: the grains' Young's modulus (Pa) [default: 1e7] and Poisson's ratio
+    /// [default: 0.3].
+    pub young: Option<f64>,
+    pub poisson: Option<f64>,
     /// Coefficient of restitution, in (0, 1].
     #[serde(default = "half")]
     pub restitution: f64,
@@ -114,12 +113,6 @@ fn linear() -> ContactKind {
 }
 fn spring() -> FrictionModel {
     FrictionModel::Spring
-}
-fn ten_megapascals() -> f64 {
-    1e7
-}
-fn three_tenths() -> f64 {
-    0.3
 }
 fn fifth() -> f64 {
     0.2
@@ -240,15 +233,29 @@ pub fn grains<T: Real, const D: usize, K: Kernel>(
     if let Some(bad) = radii.iter().find(|r| !(**r > 0.0 && r.is_finite())) {
         return input(format!("the grains' radii must be positive, got {bad}"));
     }
+    // Each law takes its own keys; another's would be silently unused.
     let stiffness = match (g.contact, g.stiffness) {
         (ContactKind::Linear, None) => {
             return input("`grains.stiffness` is needed for the linear contact law (N/m)")
         }
+        (ContactKind::Linear, _) if g.young.is_some() || g.poisson.is_some() => {
+            return input(
+                "`grains.young` and `grains.poisson` are Hertz's: the linear law takes \
+                 `stiffness` only (or set `contact = \"hertz\"`)",
+            )
+        }
+        (ContactKind::Hertz, Some(_)) => {
+            return input(
+                "`grains.stiffness` is the linear law's: Hertz's takes `young` and `poisson` \
+                 (or set `contact = \"linear\"`)",
+            )
+        }
         (_, k) => k.unwrap_or(0.0),
     };
+    let (young, poisson) = (g.young.unwrap_or(1e7), g.poisson.unwrap_or(0.3));
     let material = GrainMaterial {
         density: g.density,
-        law: ContactLaw::new(g.contact, stiffness, g.young, g.poisson),
+        law: ContactLaw::new(g.contact, stiffness, young, poisson),
         restitution: g.restitution,
         friction: g.friction,
         contact_history: g.friction_model == FrictionModel::Spring,

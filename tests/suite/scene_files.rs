@@ -24,7 +24,7 @@ fn scene_file(name: &str) -> PathBuf {
 /// steps.
 fn same_as_example<K: Kernel>(file: &str, mut example: sph::Scene<f64, 2, K>, t: f64) {
     let source = SceneSource::load(&scene_file(file), &[]).unwrap();
-    let mut from_file = build::<f64, 2, K>(&source, source.file.h_over_dp).unwrap();
+    let mut from_file = build::<f64, 2, K>(&source, source.file.h_over_dp.unwrap_or(1.0)).unwrap();
     // As a run prepares it (the plate's setup leaves that to the run).
     example.prepare().unwrap();
     assert_eq!(
@@ -187,7 +187,8 @@ fn the_beam_file_is_the_examples_beam() {
     use sph::methods::tlsph::TlsphSolid;
     use sph::scenes::beam::BeamSetup;
     let source = SceneSource::load(&scene_file("oscillating_beam_2d.toml"), &[]).unwrap();
-    let mut from_file = build::<f64, 2, WendlandC2>(&source, source.file.h_over_dp).unwrap();
+    let mut from_file =
+        build::<f64, 2, WendlandC2>(&source, source.file.h_over_dp.unwrap_or(1.0)).unwrap();
     let mut example = BeamSetup::new(5).build::<f64, WendlandC2>().unwrap();
     example.scene.prepare().unwrap();
     assert_eq!(from_file.scene.describe(), example.scene.describe());
@@ -370,6 +371,23 @@ fn a_granular_files_errors_name_what_is_allowed() {
         stiffness.contains("`grains.stiffness` is needed"),
         "{stiffness}"
     );
+    // A key of the other contact law, or of SPH, is refused rather than left unused.
+    let refused = |set: &str| {
+        SceneSource::parse(&text, &path, &[set.into()])
+            .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
+            .err()
+            .unwrap()
+            .to_string()
+    };
+    let hertz = refused("grains.contact=hertz");
+    assert!(hertz.contains("is the linear law's"), "{hertz}");
+    let young = refused("grains.young=1e7");
+    assert!(young.contains("are Hertz's"), "{young}");
+    let smoothing = refused("h_over_dp=1.2");
+    assert!(
+        smoothing.contains("do not apply to [grains]"),
+        "{smoothing}"
+    );
 }
 
 /// The plate's file (a structure from a particle file with its initial velocities) is
@@ -511,7 +529,7 @@ fn set_overrides_a_key_and_refuses_an_unknown_one() {
     )
     .unwrap();
     assert_eq!(source.file.fluid.as_ref().unwrap().c0, Some(30.0));
-    assert_eq!(source.file.walls[0].layers, 3);
+    assert_eq!(source.file.walls[0].layers, Some(3));
     assert_eq!(
         source.file.fluid.as_ref().unwrap().method,
         sph::scenes::tank::Scheme::Edac
@@ -528,6 +546,14 @@ fn set_overrides_a_key_and_refuses_an_unknown_one() {
     assert!(
         unknown.contains("fluid.c1=30") && unknown.contains("`c0`"),
         "{unknown}"
+    );
+    let ratio = error(GOOD, &["walls.0.spacing_ratio=2"]);
+    assert!(ratio.contains("is a repulsive wall's"), "{ratio}");
+    let dam = std::fs::read_to_string(scene_file("dam_break_2d.toml")).unwrap();
+    let layers = error(&dam, &["walls.0.layers=3"]);
+    assert!(
+        layers.contains("`layers` counts the dummy layers"),
+        "{layers}"
     );
     let index = error(GOOD, &["walls.4.layers=3"]);
     assert!(index.contains("no entry 4"), "{index}");
