@@ -4,7 +4,7 @@
 
 use super::flow::flow_and_walls;
 use super::measurements::measurements;
-use super::particles::{keyed, sample, with_fields};
+use super::particles::{check_pressures, keyed, sample, with_fields};
 use super::solids::{add_structures, grains};
 use super::{FluidSection, SceneFile, SceneSource, ShapeSpec, WallSection};
 use crate::cli::RunArgs;
@@ -15,7 +15,7 @@ use crate::methods::dem::step_size;
 use crate::neighbors::{CellGrid, NeighborSearch};
 use crate::scenes::cases::run_scene;
 use crate::scenes::granular_cases::refuse_kernel_flags;
-use crate::scenes::tank::{TankSetup, WallModel};
+use crate::scenes::tank::{Scheme, TankSetup, WallModel};
 use crate::setups::{box_faces, check_wall_spacing_ratio};
 use crate::{input, FieldDataMut, Kernel, Named, Real, Result, Scene, Vector};
 use serde_json::json;
@@ -270,6 +270,14 @@ fn fluid_and_walls<T: Real, const D: usize, K: Kernel>(
             ))
         }
     };
+    if let Some(p) = &pressure {
+        // Tait's equation: rho0 (p / B + 1)^(1 / gamma), B = rho0 c0^2 / gamma.
+        let floor = match fl.method {
+            Scheme::Wcsph => -fl.rho0 * sound_speed * sound_speed / fl.gamma,
+            Scheme::Edac => f64::NEG_INFINITY,
+        };
+        check_pressures(p, floor, "fluid")?;
+    }
     // The box of the fluid along x and up; `assemble_among` reads neither these sizes nor
     // the wall layers (the walls are the file's particles).
     let size = [upper[0] - lower[0], upper[D - 1] - lower[D - 1]];

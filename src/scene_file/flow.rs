@@ -4,7 +4,7 @@
 //! examples build theirs (`scenes::fluid::add_viscous_fluid`).
 
 use super::build::dummy_wall;
-use super::particles::{sample, with_fields};
+use super::particles::{check_pressures, sample, with_fields};
 use super::{named, SceneSource, ShapeSpec};
 use crate::geometry::Lattice;
 use crate::methods::wcsph::TaitFluid;
@@ -27,7 +27,7 @@ pub struct FlowSection {
     /// `p` (the initial pressure) where it has them.
     pub particles: Option<PathBuf>,
     /// The rest density, in kg/m^3.
-    #[serde(default = "water")]
+    #[serde(default = "super::water")]
     pub rho0: f64,
     /// The sound speed, in m/s: ten times the largest speed keeps the density within 1 %.
     pub c0: f64,
@@ -47,11 +47,9 @@ pub struct FlowSection {
     pub shifting: bool,
     /// EDAC: the neighbours' average pressure subtracted in the pressure gradient
     /// [default: true].
-    #[serde(default = "yes")]
-    pub average_pressure: bool,
+    pub average_pressure: Option<bool>,
     /// EDAC's pressure damping, nu_edac = edac_alpha h c0 / 8 [default: 0.5].
-    #[serde(default = "half")]
-    pub edac_alpha: f64,
+    pub edac_alpha: Option<f64>,
     /// The body force per unit mass, in m/s^2, that drives the flow (a channel's)
     /// [default: none].
     pub body_force: Option<Vec<f64>>,
@@ -66,12 +64,6 @@ fn adami() -> PhysicalViscosity {
 fn yes() -> bool {
     true
 }
-fn half() -> f64 {
-    0.5
-}
-fn water() -> f64 {
-    1000.0
-}
 
 impl FlowSection {
     /// The checks serde cannot make.
@@ -82,7 +74,15 @@ impl FlowSection {
             ("flow.u_max", Some(self.u_max)),
             ("flow.nu", Some(self.nu)),
         ])?;
-        super::at_least_zero(&[("flow.edac_alpha", Some(self.edac_alpha))])?;
+        super::at_least_zero(&[("flow.edac_alpha", self.edac_alpha)])?;
+        if self.method == Scheme::Wcsph
+            && (self.edac_alpha.is_some() || self.average_pressure.is_some())
+        {
+            return input(
+                "`flow.edac_alpha` and `flow.average_pressure` are EDAC's: leave them out with \
+                 `method = \"wcsph\"`",
+            );
+        }
         if self.viscosity == PhysicalViscosity::None {
             return input(
                 "`flow.viscosity`: a [flow] is viscous, give it \"adami\" or \"morris\" (a flow \
@@ -99,14 +99,16 @@ impl FlowSection {
         super::one_source("[flow]", &self.geometry, &self.particles)
     }
 
+    /// The flow model, EDAC's keys at `FlowModel::default`'s values where not given.
     fn model(&self) -> FlowModel {
+        let default = FlowModel::default();
         FlowModel {
             scheme: self.method,
             viscosity: self.viscosity,
             transport_velocity: self.transport_velocity,
             shifting: self.shifting,
-            average_pressure: self.average_pressure,
-            edac_alpha: self.edac_alpha,
+            average_pressure: self.average_pressure.unwrap_or(default.average_pressure),
+            edac_alpha: self.edac_alpha.unwrap_or(default.edac_alpha),
         }
     }
 
@@ -148,7 +150,9 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
     let mut wall_x: Vec<Vector<T, D>> = Vec::new();
     let mut wall_v: Vec<Vector<T, D>> = Vec::new();
     for (i, w) in f.walls.iter().enumerate() {
-        debug_assert_eq!(w.model, WallModel::Dummy, "the file's checks refuse others");
+        if w.model != WallModel::Dummy {
+            return input("a [flow]'s walls are dummy particles (no-slip)");
+        }
         let (x, what) = dummy_wall::<T, D>(source, lattice, i, w)?;
         let u = w.velocity.as_deref().unwrap_or(&[]);
         let u = Vector::<T, D>::from_fn(|k, _| T::of(u.get(k).copied().unwrap_or(0.0)));
@@ -178,6 +182,10 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
     };
     let model = fl.model();
     let terms = model.terms(wall.is_some(), force.iter().any(|&g| g != 0.0));
+    if fl.method == Scheme::Wcsph {
+        // The linear equation of state: a density rho0 + p / c0^2 that must stay positive.
+        check_pressures(&p, -fl.rho0 * fl.c0 * fl.c0, "flow")?;
+    }
     let viscous = ViscousFluid {
         spacing: dp,
         rho0: fl.rho0,
@@ -185,7 +193,7 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
         c0: fl.c0,
         u_max: fl.u_max,
         nu: fl.nu,
-        edac_alpha: fl.edac_alpha,
+        edac_alpha: model.edac_alpha,
         body_force: force,
     };
     let fluid = add_viscous_fluid(&mut scene, &viscous, sampled.x, v, &p, wall, &terms);
@@ -202,8 +210,8 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
         match fl.method {
             Scheme::Edac => format!(
                 ", average pressure {}, edac_alpha {}",
-                fl.average_pressure.name(),
-                fl.edac_alpha
+                model.average_pressure.name(),
+                model.edac_alpha
             ),
             Scheme::Wcsph => String::new(),
         },

@@ -310,6 +310,14 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
     }
     if let Some(p) = &f.periodic {
         p.check(f.dimension)?;
+        // A solid's deformation gradient and its fixed neighbour lists see no periodic
+        // images: a structure astride a face would tear.
+        if !f.structures.is_empty() {
+            return input(
+                "`periodic` and [[structures]] share no scene yet: a structure's deformation \
+                 gradient sees no periodic images; leave `periodic` out",
+            );
+        }
     }
     if let Some(fl) = &f.flow {
         if f.fluid.is_some() {
@@ -340,8 +348,8 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
         one_source("[fluid]", &fl.geometry, &fl.particles)?;
     } else if !f.walls.is_empty() && f.flow.is_none() {
         return input(
-            "[[walls]] hold a fluid in: without a [fluid] they have nothing to act on \
-             (grains take their walls in [grains.walls])",
+            "[[walls]] hold a fluid in: without a [fluid] or a [flow] they have nothing to act \
+             on (grains take their walls in [grains.walls])",
         );
     }
     for (i, w) in f.walls.iter().enumerate() {

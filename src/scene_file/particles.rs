@@ -101,6 +101,22 @@ pub fn with_fields(what: &str, given: &[(&str, bool)]) -> String {
     }
 }
 
+/// A particle file's pressures `p` (of the part `at`) are finite and above `floor`, the
+/// pressure at which the equation of state gives no density.
+pub fn check_pressures(p: &[f64], floor: f64, at: &str) -> Result<()> {
+    match p
+        .iter()
+        .enumerate()
+        .find(|(_, p)| !(p.is_finite() && **p > floor))
+    {
+        Some((i, p)) => crate::input(format!(
+            "`{at}`: particle {i}'s pressure {p} Pa is not above {floor:.4e} Pa, where the \
+             equation of state gives the fluid no density (raise c0, or the pressure)"
+        )),
+        None => Ok(()),
+    }
+}
+
 /// An input error prefixed with the key it is about.
 pub fn keyed(at: &str, e: crate::Error) -> crate::Error {
     match e {

@@ -6,7 +6,8 @@ use crate::{input, Kernel, Real, Result, Scene};
 use serde::Deserialize;
 
 /// `periodic = { lower = [...], upper = [...], axes = ["x"] }`: the box's corners (every
-/// particle inside it) and the axes that wrap round.
+/// particle inside it along the periodic axes; the other axes' bounds are not read) and
+/// the axes that wrap round.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PeriodicSection {
@@ -73,6 +74,7 @@ impl PeriodicSection {
         &self,
         scene: &mut Scene<T, D, K>,
     ) -> Result<()> {
+        self.check(D)?;
         let axes: Vec<usize> = self.axes.iter().map(|a| a.index()).collect();
         for s in 0..scene.system_count() {
             for (i, x) in scene.positions(s).iter().enumerate() {

@@ -165,6 +165,20 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
         }
         // Velocities where the file has them (a plate started in its bending mode).
         let velocity = sampled.vector("v").map_err(|e| keyed(&at, e))?;
+        // The clamp holds its particles by their acceleration: they must start at rest.
+        if let Some(v) = &velocity {
+            let moving = clamped
+                .iter()
+                .zip(v)
+                .position(|(&c, v)| c && v.norm().f64() > 0.0);
+            if let Some(i) = moving {
+                return input(format!(
+                    "`{at}`: particle {i} is clamped but has the velocity {:?} in the file: \
+                     clamped particles start at rest (give them v = 0)",
+                    v[i].as_slice()
+                ));
+            }
+        }
         let name = s.system_name(i, f.structures.len());
         let material = ElasticMaterial {
             density: s.density,

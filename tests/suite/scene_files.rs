@@ -422,8 +422,9 @@ fn the_drop_file_is_the_examples_drop_bit_for_bit() {
     same_as_example("elliptic_drop_2d.toml", example, 2e-4);
 }
 
-/// A viscous flow's file refuses what does not apply to it, and a periodic box that
-/// leaves a particle out, naming the key and what to write instead.
+/// A viscous flow's file refuses what does not apply to it, a periodic box that leaves a
+/// particle out or holds a structure, pressures that leave no density and a clamped
+/// particle that moves, naming the key and what to write instead.
 #[test]
 fn a_flows_errors_name_what_is_allowed() {
     let path = scene_file("channel_flow_2d.toml");
@@ -453,6 +454,32 @@ fn a_flows_errors_name_what_is_allowed() {
     let both = format!("{dam}\n[flow]\nc0 = 10.0\nu_max = 1.0\nnu = 0.01\ngeometry = {{ box = {{ lower = [0.0, 0.0], upper = [1.0, 1.0] }} }}\n");
     let both = error(&both, &[]);
     assert!(both.contains("not both"), "{both}");
+    let edac_only = built(&["flow.method=wcsph", "flow.edac_alpha=0.3"]);
+    assert!(edac_only.contains("are EDAC's"), "{edac_only}");
+    // Built from another file: a key, a particle file or a shape of its own.
+    let other = |file: &str, sets: &[&str]| {
+        let path = scene_file(file);
+        let text = std::fs::read_to_string(&path).unwrap();
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        SceneSource::parse(&text, &path, &sets)
+            .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default()
+    };
+    // The vortex's lowest pressure, -rho0 U^2 / 2, leaves WCSPH's linear equation of
+    // state no density at c0 = 0.5 m/s (rho0 + p / c0^2 < 0).
+    let low = other(
+        "taylor_green_vortex_2d.toml",
+        &["flow.method=wcsph", "flow.c0=0.5"],
+    );
+    assert!(low.contains("gives the fluid no density"), "{low}");
+    let periodic = "periodic={ lower = [-1.0, -1.0], upper = [1.0, 1.0], axes = [\"x\"] }";
+    let torn = other("oscillating_beam_2d.toml", &[periodic]);
+    assert!(torn.contains("share no scene yet"), "{torn}");
+    let all = "structures.0.clamped={ box = { lower = [-1.0, -1.0], upper = [1.0, 1.0] } }";
+    let held = other("oscillating_plate_2d.toml", &[all]);
+    assert!(held.contains("is clamped but has the velocity"), "{held}");
 }
 
 /// The error of a scene file's text (in a file called `bad.toml`).
