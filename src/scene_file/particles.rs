@@ -22,17 +22,16 @@ impl<T: Real, const D: usize> Sampled<T, D> {
     /// The particle file's vector field `name` (velocities `v`), where the particles came
     /// from a file that has it; a field of another size is an error.
     pub fn vector(&self, name: &str) -> Result<Option<Vec<Vector<T, D>>>> {
-        match &self.set {
-            Some(set) if set.fields.iter().any(|f| f.name == name) => set.vector(name).map(Some),
-            _ => Ok(None),
-        }
+        self.file_with(name).map(|set| set.vector(name)).transpose()
     }
     /// As `vector`, for a scalar field (pressures `p`).
     pub fn scalar(&self, name: &str) -> Result<Option<Vec<f64>>> {
-        match &self.set {
-            Some(set) if set.fields.iter().any(|f| f.name == name) => set.scalar(name).map(Some),
-            _ => Ok(None),
-        }
+        self.file_with(name).map(|set| set.scalar(name)).transpose()
+    }
+    /// The particle file, where the particles came from one with a field `name`.
+    fn file_with(&self, name: &str) -> Option<&ParticleSet<D>> {
+        let set = self.set.as_ref();
+        set.filter(|set| set.fields.iter().any(|f| f.name == name))
     }
 }
 

@@ -321,16 +321,7 @@ poisson = 0.3
     // first bounces on the water's compressibility (c0 = 20 sqrt(g H)) for some 0.05 s
     // (about 16 mm). Measured: +33 mm and -19 mm.
     assert!(light > 0.01 && heavy < -0.005, "{light} {heavy}");
-    let refused = |sets: &[&str]| {
-        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        match SceneSource::parse(text, path, &sets) {
-            Err(e) => e.to_string(),
-            Ok(source) => build::<f64, 2, WendlandC2>(&source, 1.0)
-                .err()
-                .map(|e| e.to_string())
-                .unwrap_or_default(),
-        }
-    };
+    let refused = |sets: &[&str]| build_error(text, path, sets);
     let edac = refused(&["fluid.method=edac"]);
     assert!(edac.contains("couple to a `wcsph` fluid only"), "{edac}");
     let summation = refused(&["fluid.density=summation"]);
@@ -348,37 +339,19 @@ poisson = 0.3
 fn a_granular_files_errors_name_what_is_allowed() {
     let text = std::fs::read_to_string(scene_file("dem_rectangular_tank_2d.toml")).unwrap();
     let path = scene_file("dem_rectangular_tank_2d.toml");
-    let face = SceneSource::parse(
-        &text,
-        &path,
-        &["grains.walls.faces=[\"x-\", \"z+\"]".into()],
-    )
-    .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
-    .err()
-    .unwrap()
-    .to_string();
+    let face = build_error(&text, &path, &["grains.walls.faces=[\"x-\", \"z+\"]"]);
     assert!(
         face.contains("unknown face `z+`") && face.contains("`y+`"),
         "{face}"
     );
     let linear = text.replace("stiffness = 5e6", "");
-    let stiffness = SceneSource::parse(&linear, &path, &[])
-        .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
-        .err()
-        .unwrap()
-        .to_string();
+    let stiffness = build_error(&linear, &path, &[]);
     assert!(
         stiffness.contains("`grains.stiffness` is needed"),
         "{stiffness}"
     );
     // A key of the other contact law, or of SPH, is refused rather than left unused.
-    let refused = |set: &str| {
-        SceneSource::parse(&text, &path, &[set.into()])
-            .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
-            .err()
-            .unwrap()
-            .to_string()
-    };
+    let refused = |set: &str| build_error(&text, &path, &[set]);
     let hertz = refused("grains.contact=hertz");
     assert!(hertz.contains("is the linear law's"), "{hertz}");
     let young = refused("grains.young=1e7");
@@ -429,14 +402,7 @@ fn the_drop_file_is_the_examples_drop_bit_for_bit() {
 fn a_flows_errors_name_what_is_allowed() {
     let path = scene_file("channel_flow_2d.toml");
     let text = std::fs::read_to_string(&path).unwrap();
-    let built = |sets: &[&str]| {
-        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        SceneSource::parse(&text, &path, &sets)
-            .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default()
-    };
+    let built = |sets: &[&str]| build_error(&text, &path, sets);
     let gravity = built(&["gravity=9.81"]);
     assert!(gravity.contains("`flow.body_force = [...]`"), "{gravity}");
     let axis = built(&["periodic.axes=[\"w\"]"]);
@@ -459,13 +425,7 @@ fn a_flows_errors_name_what_is_allowed() {
     // Built from another file: a key, a particle file or a shape of its own.
     let other = |file: &str, sets: &[&str]| {
         let path = scene_file(file);
-        let text = std::fs::read_to_string(&path).unwrap();
-        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
-        SceneSource::parse(&text, &path, &sets)
-            .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
-            .err()
-            .map(|e| e.to_string())
-            .unwrap_or_default()
+        build_error(&std::fs::read_to_string(&path).unwrap(), &path, sets)
     };
     // The vortex's lowest pressure, -rho0 U^2 / 2, leaves WCSPH's linear equation of
     // state no density at c0 = 0.5 m/s (rho0 + p / c0^2 < 0).
@@ -480,6 +440,17 @@ fn a_flows_errors_name_what_is_allowed() {
     let all = "structures.0.clamped={ box = { lower = [-1.0, -1.0], upper = [1.0, 1.0] } }";
     let held = other("oscillating_plate_2d.toml", &[all]);
     assert!(held.contains("is clamped but has the velocity"), "{held}");
+}
+
+/// The error of reading or building the 2D scene file `text` (at `path`) with `sets`;
+/// empty where it builds.
+fn build_error(text: &str, path: &Path, sets: &[&str]) -> String {
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    SceneSource::parse(text, path, &sets)
+        .and_then(|s| build::<f64, 2, WendlandC2>(&s, 1.0).map(drop))
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default()
 }
 
 /// The error of a scene file's text (in a file called `bad.toml`).
