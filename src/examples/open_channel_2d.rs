@@ -63,22 +63,30 @@ pub fn run(inflow: Inflow, name: &str, cli: &ChannelArgs) -> Result<Summary> {
     crate::dispatch!(cli.run, QuinticSpline, run_with(inflow, name, cli))
 }
 
+impl ChannelArgs {
+    /// The channel these flags describe, with this inflow.
+    pub fn setup(&self, inflow: Inflow) -> OpenChannelSetup {
+        let mut setup = OpenChannelSetup::new(inflow, self.particles_across);
+        setup.reynolds = self.reynolds;
+        setup.length = self.length;
+        setup.delta = self.delta;
+        setup.density = self.density;
+        setup.scheme = self.scheme;
+        setup.free_outflow_velocity = !self.prescribe_outflow_velocity;
+        setup.model = self.boundary_model;
+        setup.transport_velocity = self.transport_velocity;
+        if self.bidirectional_outflow {
+            setup.outflow_kind = ZoneKind::Bidirectional;
+        }
+        setup.capacity = self.capacity.unwrap_or(0);
+        setup.smoothing_factor = self.run.smoothing_length.unwrap_or(setup.smoothing_factor);
+        setup
+    }
+}
+
 fn run_with<T: Real, K: Kernel>(inflow: Inflow, name: &str, cli: &ChannelArgs) -> Result<Summary> {
     let a = &cli.run;
-    let mut setup = OpenChannelSetup::new(inflow, cli.particles_across);
-    setup.reynolds = cli.reynolds;
-    setup.length = cli.length;
-    setup.delta = cli.delta;
-    setup.density = cli.density;
-    setup.scheme = cli.scheme;
-    setup.free_outflow_velocity = !cli.prescribe_outflow_velocity;
-    setup.model = cli.boundary_model;
-    setup.transport_velocity = cli.transport_velocity;
-    if cli.bidirectional_outflow {
-        setup.outflow_kind = ZoneKind::Bidirectional;
-    }
-    setup.capacity = cli.capacity.unwrap_or(0);
-    setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
+    let setup = cli.setup(inflow);
     let out = a.out_or(name);
     let t_end = a.t_end.unwrap_or(setup.default_end_time());
     let integrator = a.integrator()?;

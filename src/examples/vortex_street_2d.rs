@@ -86,8 +86,8 @@ pub fn frequency(samples: &[(f64, f64)], t_from: f64) -> Option<(f64, usize)> {
     })
 }
 
-fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
-    let a = &cli.run;
+/// The channel the flags describe.
+pub fn setup(cli: &Cli) -> OpenChannelSetup {
     let mut setup = OpenChannelSetup::vortex_street(cli.particles_across);
     setup.reynolds = cli.reynolds;
     setup.scheme = cli.scheme;
@@ -95,7 +95,13 @@ fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
     setup.side_walls = cli.side_walls;
     setup.model = cli.boundary_model;
     setup.transport_velocity = cli.transport_velocity;
-    setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
+    setup.smoothing_factor = cli.run.smoothing_length.unwrap_or(setup.smoothing_factor);
+    setup
+}
+
+fn run_with<T: Real, K: Kernel>(cli: &Cli) -> Result<Summary> {
+    let a = &cli.run;
+    let setup = setup(cli);
     let out = a.out_or("vortex_street_2d");
     let t_end = a.t_end.unwrap_or(setup.default_end_time());
     let integrator = a.integrator()?;

@@ -1,14 +1,18 @@
 //! `[flow]`: a viscous flow without a free surface (the Taylor-Green vortex, the cavity,
 //! the channel): EDAC or WCSPH with the summation density, a physical viscosity and the
 //! transport velocity, among no-slip dummy walls that may move (a lid), as the viscous
-//! examples build theirs (`scenes::fluid::add_viscous_fluid`).
+//! examples build theirs (`scenes::fluid::add_viscous_fluid`); between open boundaries
+//! (`[[open_boundaries]]`) as the open channels and the vortex street build theirs
+//! (`scenes::open_flow::add_open_flow`).
 
 use super::build::dummy_wall;
 use super::particles::{check_pressures, sample, with_fields};
 use super::{named, SceneSource, ShapeSpec};
 use crate::geometry::Lattice;
+use crate::methods::open_boundary::BoundaryModel;
 use crate::methods::wcsph::TaitFluid;
 use crate::scenes::fluid::{add_viscous_fluid, FlowModel, PhysicalViscosity, Scheme, ViscousFluid};
+use crate::scenes::open_flow::{add_open_flow, FluidStart};
 use crate::scenes::tank::WallModel;
 use crate::{input, Kernel, Named, Real, Result, Scene, Vector};
 use serde::Deserialize;
@@ -53,6 +57,13 @@ pub struct FlowSection {
     /// The body force per unit mass, in m/s^2, that drives the flow (a channel's)
     /// [default: none].
     pub body_force: Option<Vec<f64>>,
+    /// The velocity the particles start at, in m/s, where the particle file gives none
+    /// [default: at rest].
+    pub initial_velocity: Option<Vec<f64>>,
+    /// How the `[[open_boundaries]]`' particles take their state from the fluid:
+    /// characteristics, mirroring or mirroring-zeroth-order [default: characteristics].
+    #[serde(default, deserialize_with = "super::named_option")]
+    pub open_boundary_model: Option<BoundaryModel>,
 }
 
 fn edac() -> Scheme {
@@ -89,11 +100,16 @@ impl FlowSection {
                  without viscosity is a [fluid])",
             );
         }
-        if let Some(g) = &self.body_force {
-            if g.len() != dimension || g.iter().any(|c| !c.is_finite()) {
-                return input(format!(
-                    "`flow.body_force` must be {dimension} finite components, got {g:?}"
-                ));
+        for (key, v) in [
+            ("body_force", &self.body_force),
+            ("initial_velocity", &self.initial_velocity),
+        ] {
+            if let Some(v) = v {
+                if v.len() != dimension || v.iter().any(|c| !c.is_finite()) {
+                    return input(format!(
+                        "`flow.{key}` must be {dimension} finite components, got {v:?}"
+                    ));
+                }
             }
         }
         super::one_source("[flow]", &self.geometry, &self.particles)
@@ -143,7 +159,20 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
     let (v, p) = (sampled.vector("v")?, sampled.scalar("p")?);
     let given = [("v", v.is_some()), ("p", p.is_some())];
     parts.push(format!("flow: {}", with_fields(&sampled.what, &given)));
-    let v = v.unwrap_or_else(|| vec![Vector::zeros(); count]);
+    let v = match (v, &fl.initial_velocity) {
+        (Some(_), Some(_)) => {
+            return input(
+                "`flow.initial_velocity`: the particle file gives the velocities (`v`); leave \
+                 one of the two out",
+            )
+        }
+        (Some(v), None) => v,
+        (None, u) => {
+            let u = u.as_deref().unwrap_or(&[]);
+            let u = Vector::<T, D>::from_fn(|k, _| T::of(u.get(k).copied().unwrap_or(0.0)));
+            vec![u; count]
+        }
+    };
     let p = p.unwrap_or_else(|| vec![0.0; count]);
     let force = fl.force();
     let mut scene = Scene::<T, D, K>::new(h)?;
@@ -196,7 +225,40 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
         edac_alpha: model.edac_alpha,
         body_force: force,
     };
-    let fluid = add_viscous_fluid(&mut scene, &viscous, sampled.x, v, &p, wall, &terms);
+    let fluid = match f.open_boundaries.is_empty() {
+        true => add_viscous_fluid(&mut scene, &viscous, sampled.x, v, &p, wall, &terms),
+        false => {
+            let model = fl
+                .open_boundary_model
+                .unwrap_or(BoundaryModel::Characteristics);
+            let layers = (K::SUPPORT * h / dp).ceil() as usize + 1;
+            let mut zones = Vec::new();
+            for (i, b) in f.open_boundaries.iter().enumerate() {
+                let (zone, layers) = b.zone::<T, D>(i, lattice, layers, model)?;
+                if let Some(k) = sampled.x.iter().position(|x| {
+                    let x = std::array::from_fn(|c| x[c].f64());
+                    zone.zone.distance(&x) < 0.0 && zone.zone.beside_face(&x)
+                }) {
+                    return input(format!(
+                        "`open_boundaries.{i}`: fluid particle {k} at {:?} lies behind the face \
+                         {:?}, in the zone's place; the fluid ends at the face",
+                        sampled.x[k].as_slice(),
+                        b.face
+                    ));
+                }
+                if fl.method == Scheme::Wcsph {
+                    let at = format!("open_boundaries.{i}.pressure");
+                    check_pressures(&[b.pressure], -fl.rho0 * fl.c0 * fl.c0, &at)?;
+                }
+                parts.push(format!("open boundary {i}: {}", b.describe(&zone, layers)));
+                zones.push(zone);
+            }
+            parts.push(format!("open boundaries by {}", model.name()));
+            let start = FluidStart { x: sampled.x, v, p };
+            // No density diffusion: the flow's WCSPH sums its density.
+            add_open_flow(&mut scene, &viscous, 0.0, start, zones, wall, model, &terms)?.fluid
+        }
+    };
     parts.push(format!(
         "flow `fluid`: {}, rho0 {} kg/m^3, c0 {} m/s, nu {} m^2/s, {} viscosity, transport \
          velocity {}, shifting {}{}, body force {:?} m/s^2",

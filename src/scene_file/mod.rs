@@ -11,6 +11,7 @@
 mod build;
 mod flow;
 mod measurements;
+mod open_boundaries;
 mod overrides;
 mod particles;
 mod periodic;
@@ -20,6 +21,7 @@ mod solids;
 pub use build::{build, check, merged_flags, run, BuiltScene};
 pub use flow::FlowSection;
 pub use measurements::{ForceSection, LineSection, ProbeSection, SurfaceSection};
+pub use open_boundaries::OpenBoundarySection;
 pub use periodic::{Axis, PeriodicSection};
 pub use shapes::ShapeSpec;
 pub use solids::{GrainSection, GrainWalls, StructureSection};
@@ -71,6 +73,9 @@ pub struct SceneFile {
     /// Any number of `[[walls]]` round the fluid: together one wall system.
     #[serde(default)]
     pub walls: Vec<WallSection>,
+    /// Inflow, outflow and bidirectional zones of a `[flow]`.
+    #[serde(default)]
+    pub open_boundaries: Vec<OpenBoundarySection>,
     /// Elastic structures (TLSPH), alone or coupled to a `wcsph` fluid.
     #[serde(default)]
     pub structures: Vec<StructureSection>,
@@ -333,6 +338,37 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
             );
         }
         fl.check(f.dimension)?;
+        if f.open_boundaries.is_empty() && fl.open_boundary_model.is_some() {
+            return input(
+                "`flow.open_boundary_model` is the [[open_boundaries]]' model: the scene has none; \
+                 leave it out",
+            );
+        }
+        if !f.open_boundaries.is_empty() && fl.shifting {
+            return input(
+                "`flow.shifting` and [[open_boundaries]] share no scene yet: the shifting does not \
+                 see the zone particles; leave `shifting` out",
+            );
+        }
+    }
+    if !f.open_boundaries.is_empty() && f.flow.is_none() {
+        return input(
+            "[[open_boundaries]] belong to a [flow] (viscous, without a free surface): give the \
+             scene a [flow] section",
+        );
+    }
+    let mut zone_names: Vec<String> = Vec::new();
+    for (i, b) in f.open_boundaries.iter().enumerate() {
+        b.check(f.dimension, i)?;
+        let name = b.system_name();
+        if ["fluid", "wall"].contains(&name.as_str()) || zone_names.contains(&name) {
+            return input(format!(
+                "[[open_boundaries]] number {}: the name `{name}` is taken (by the fluid, its \
+                 walls or another zone): give each zone a `name` of its own",
+                i + 1
+            ));
+        }
+        zone_names.push(name);
     }
     if let Some(fl) = &f.fluid {
         positive(&[

@@ -12,6 +12,7 @@ pub mod fluid;
 pub mod granular;
 pub mod granular_cases;
 pub mod open_channel;
+pub mod open_flow;
 pub mod plate;
 pub mod structure;
 pub mod tank;

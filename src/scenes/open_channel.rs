@@ -15,19 +15,17 @@
 
 use super::cases::{run_scene, RunOptions};
 use super::channel::wall_of;
+use super::fluid::ViscousFluid;
+use super::open_flow::{add_open_flow, FluidStart, OpenZone, VelocityProfile};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
-use crate::methods::edac::EdacFluid;
-use crate::methods::fluid::{alpha_viscosity, transport_velocity_parameters};
 use crate::methods::fluid::{
     DensityDiffusion, DensityModel, FluidTerms, PhysicalViscosity, Scheme, ShiftingModel,
 };
-use crate::methods::open_boundary::{
-    add_edac_with_open_boundaries, add_wcsph_with_open_boundaries, BoundaryModel,
-};
-use crate::methods::wcsph::WcsphFluid;
-use crate::open_boundary::{BoundaryZone, Reference, ZoneKind};
+use crate::methods::open_boundary::BoundaryModel;
+use crate::open_boundary::{BoundaryZone, ZoneKind};
 use crate::{input, Kernel, Real, Result, Scene, Vector};
+use std::sync::Arc;
 
 pub const WIDTH: f64 = 1.0;
 pub const RHO0: f64 = 1.0;
@@ -267,7 +265,6 @@ impl OpenChannelSetup {
         }
 
         let c0 = self.sound_speed();
-        let (p_tv, tv_time) = transport_velocity_parameters(RHO0, c0, h, self.peak_speed());
         let g = self.pressure_gradient();
         let mut scene = Scene::<T, 2, K>::new(h)?;
         let mut wall = wall_of(c0).walls(wall_x, dp * dp, Vector::zeros());
@@ -277,22 +274,6 @@ impl OpenChannelSetup {
         // The initial pressure and the inflow's reference: the developed flow's drop, G
         // per unit length to 0 at the outflow (the pipe's entrance adds a little more).
         let p_at = |x: f64| g * (length - x);
-        let velocities = |x: &[Vector<T, 2>]| -> Vec<Vector<T, 2>> {
-            x.iter()
-                .map(|p| Vector::<T, 2>::new(T::of(self.inflow_velocity(p[1].f64())), T::zero()))
-                .collect()
-        };
-        let pressures = |x: &[Vector<T, 2>]| -> Vec<f64> {
-            x.iter()
-                .map(|p| p_at(p[0].f64().clamp(0.0, length)))
-                .collect()
-        };
-        // The outflow takes its velocity from the fluid unless told to prescribe it;
-        // mirroring's inflow takes its density and pressure from the fluid (Tafuni's).
-        let flag = |yes: bool| T::of(if yes { 1.0 } else { 0.0 });
-        let free_v = |name: &str| flag(name == "outflow" && self.free_outflow_velocity);
-        let free_state =
-            |name: &str| flag(name == "inflow" && self.model != BoundaryModel::Characteristics);
         let terms = FluidTerms {
             scheme: self.scheme,
             density: self.density,
@@ -306,108 +287,77 @@ impl OpenChannelSetup {
             gravity: false,
             clip_negative_wall_pressure: false,
         };
-        let inflow_zone = BoundaryZone::new(
-            ZoneKind::Inflow,
-            [[0.0, 0.0], [0.0, WIDTH]],
-            [1.0, 0.0],
-            depth,
-        )?;
-        let outflow_zone = BoundaryZone::new(
-            self.outflow_kind,
-            [[length, 0.0], [length, WIDTH]],
-            [-1.0, 0.0],
-            depth,
-        )?;
-        let systems = [
-            ("fluid", fluid_x),
-            ("inflow", inflow_x),
-            ("outflow", outflow_x),
-        ];
-        let (fluid, inflow, outflow) = match self.scheme {
-            Scheme::Wcsph => {
-                let handles: Vec<_> = systems
-                    .into_iter()
-                    .map(|(name, x)| {
-                        let mut f = WcsphFluid::<T, 2>::new(x);
-                        f.v = velocities(&f.x);
-                        f.rho = pressures(&f.x)
-                            .iter()
-                            .map(|p| T::of(RHO0 + p / (c0 * c0)))
-                            .collect();
-                        f.m = vec![T::of(RHO0 * dp * dp); f.x.len()];
-                        f.rho0 = T::of(RHO0);
-                        f.c0 = T::of(c0);
-                        f.gamma = T::one();
-                        f.nu = T::of(self.nu());
-                        f.delta = T::of(self.delta);
-                        f.p_tv = T::of(p_tv);
-                        f.tv_time = T::of(tv_time);
-                        f.free_v = free_v(name);
-                        f.free_p = free_state(name);
-                        f.free_rho = free_state(name);
-                        scene.add(name, f)
-                    })
-                    .collect();
-                let zones = [(handles[1], &inflow_zone), (handles[2], &outflow_zone)];
-                add_wcsph_with_open_boundaries(
-                    &mut scene,
-                    handles[0],
-                    Some(w),
-                    &zones,
-                    self.model,
-                    &terms,
-                );
-                (handles[0].index, handles[1].index, handles[2].index)
-            }
-            Scheme::Edac => {
-                let handles: Vec<_> = systems
-                    .into_iter()
-                    .map(|(name, x)| {
-                        let mut f = EdacFluid::<T, 2>::new(x);
-                        f.v = velocities(&f.x);
-                        f.p = pressures(&f.x).iter().map(|p| T::of(*p)).collect();
-                        f.rho = vec![T::of(RHO0); f.x.len()];
-                        f.m = vec![T::of(RHO0 * dp * dp); f.x.len()];
-                        f.rho0 = T::of(RHO0);
-                        f.c0 = T::of(c0);
-                        f.nu_edac = T::of(alpha_viscosity(EDAC_ALPHA, h, c0));
-                        f.nu = T::of(self.nu());
-                        f.p_tv = T::of(p_tv);
-                        f.tv_time = T::of(tv_time);
-                        f.free_v = free_v(name);
-                        f.free_p = free_state(name);
-                        f.free_rho = free_state(name);
-                        scene.add(name, f)
-                    })
-                    .collect();
-                let zones = [(handles[1], &inflow_zone), (handles[2], &outflow_zone)];
-                add_edac_with_open_boundaries(
-                    &mut scene,
-                    handles[0],
-                    Some(w),
-                    &zones,
-                    self.model,
-                    &terms,
-                );
-                (handles[0].index, handles[1].index, handles[2].index)
-            }
-        };
-
-        let (p_in, p_out) = (p_at(0.0), 0.0);
         let s = self.clone();
-        let velocity = move |x: &[f64; 2], _t: f64| [s.inflow_velocity(x[1]), 0.0];
-        let references = |p: f64| {
-            vec![
-                Reference::Vector("v_ref", Box::new(velocity.clone()) as _),
-                Reference::Scalar("p_ref", Box::new(move |_: &[f64; 2], _| p) as _),
-                Reference::Scalar(
-                    "rho_ref",
-                    Box::new(move |_: &[f64; 2], _| RHO0 + p / (c0 * c0)) as _,
-                ),
-            ]
+        let velocity: VelocityProfile<2> =
+            Arc::new(move |x: &[f64; 2]| [s.inflow_velocity(x[1]), 0.0]);
+        // The outflow takes its velocity from the fluid unless told to prescribe it;
+        // mirroring's inflow takes its density and pressure from the fluid (Tafuni's).
+        let zone = |name: &str, zone, x, pressure| OpenZone {
+            name: name.into(),
+            zone,
+            x,
+            velocity: velocity.clone(),
+            pressure,
+            free_velocity: name == "outflow" && self.free_outflow_velocity,
+            free_pressure: name == "inflow" && self.model != BoundaryModel::Characteristics,
         };
-        scene.add_open_boundary(inflow_zone, inflow, fluid, references(p_in), "m")?;
-        scene.add_open_boundary(outflow_zone, outflow, fluid, references(p_out), "m")?;
+        let zones = vec![
+            zone(
+                "inflow",
+                BoundaryZone::new(
+                    ZoneKind::Inflow,
+                    [[0.0, 0.0], [0.0, WIDTH]],
+                    [1.0, 0.0],
+                    depth,
+                )?,
+                inflow_x,
+                p_at(0.0),
+            ),
+            zone(
+                "outflow",
+                BoundaryZone::new(
+                    self.outflow_kind,
+                    [[length, 0.0], [length, WIDTH]],
+                    [-1.0, 0.0],
+                    depth,
+                )?,
+                outflow_x,
+                0.0,
+            ),
+        ];
+        let start = FluidStart {
+            v: fluid_x
+                .iter()
+                .map(|x| velocity(&[x[0].f64(), x[1].f64()]))
+                .map(|u| Vector::<T, 2>::new(T::of(u[0]), T::of(u[1])))
+                .collect(),
+            p: fluid_x
+                .iter()
+                .map(|x| p_at(x[0].f64().clamp(0.0, length)))
+                .collect(),
+            x: fluid_x,
+        };
+        let fluid_model = ViscousFluid {
+            spacing: dp,
+            rho0: RHO0,
+            h,
+            c0,
+            u_max: self.peak_speed(),
+            nu: self.nu(),
+            edac_alpha: EDAC_ALPHA,
+            body_force: [0.0; 3],
+        };
+        let systems = add_open_flow(
+            &mut scene,
+            &fluid_model,
+            self.delta,
+            start,
+            zones,
+            Some(w),
+            self.model,
+            &terms,
+        )?;
+        let fluid = systems.fluid;
         if self.capacity > 0 {
             scene.set_capacity(fluid, self.capacity);
         }

@@ -22,7 +22,11 @@ fn scene_file(name: &str) -> PathBuf {
 /// The file's scene and the example's (its setup at its default flags) hold the same
 /// particles with the same fields, and stay the same, bit for bit, over `t` seconds of
 /// steps.
-fn same_as_example<K: Kernel>(file: &str, mut example: sph::Scene<f64, 2, K>, t: f64) {
+fn same_as_example<K: Kernel>(
+    file: &str,
+    mut example: sph::Scene<f64, 2, K>,
+    t: f64,
+) -> sph::Scene<f64, 2, K> {
     let source = SceneSource::load(&scene_file(file), &[]).unwrap();
     let mut from_file = build::<f64, 2, K>(&source, source.file.h_over_dp.unwrap_or(1.0)).unwrap();
     // As a run prepares it (the plate's setup leaves that to the run).
@@ -52,6 +56,7 @@ fn same_as_example<K: Kernel>(file: &str, mut example: sph::Scene<f64, 2, K>, t:
         .unwrap();
     }
     same_state(file, &format!("after {t} s"), &from_file.scene, &example);
+    from_file.scene
 }
 
 /// The two scenes' states are the same, bit for bit; else the first field and particle
@@ -131,6 +136,39 @@ fn the_shipped_flow_files_are_the_examples_scenes_bit_for_bit() {
     cavity.model = cli.flow.model.parse().unwrap();
     let cavity = cavity.build::<f64, QuinticSpline>().unwrap().scene;
     same_as_example("lid_driven_cavity_2d.toml", cavity, 0.02);
+}
+
+/// The shipped open channels and vortex street (`[[open_boundaries]]`) are the examples'
+/// scenes at their default flags, bit for bit, before and after steps in which particles
+/// came in through the inflow's face and went out through the outflow's.
+#[test]
+fn the_shipped_open_boundary_files_are_the_examples_scenes_bit_for_bit() {
+    use clap::Parser;
+    use sph::examples::{pipe_flow_2d, poiseuille_flow_2d, vortex_street_2d};
+    use sph::methods::kernels::QuinticSpline;
+    use sph::scenes::open_channel::Inflow;
+    let crossed = |file: &str, scene: &sph::Scene<f64, 2, QuinticSpline>| {
+        let (inflow, outflow) = (scene.flux(0), scene.flux(1));
+        assert!(
+            inflow.particles_in > 0 && outflow.particles_out > 0,
+            "{file}: no particle crossed a face ({inflow:?}, {outflow:?}): run longer"
+        );
+    };
+    let cli = poiseuille_flow_2d::Cli::parse_from(["poiseuille"]);
+    let setup = cli.channel.setup(Inflow::Parabolic);
+    let example = setup.build::<f64, QuinticSpline>().unwrap().scene;
+    let file = "poiseuille_flow_2d.toml";
+    crossed(file, &same_as_example(file, example, 0.05));
+    let cli = pipe_flow_2d::Cli::parse_from(["pipe"]);
+    let setup = cli.channel.setup(Inflow::Uniform);
+    let example = setup.build::<f64, QuinticSpline>().unwrap().scene;
+    let file = "pipe_flow_2d.toml";
+    crossed(file, &same_as_example(file, example, 0.05));
+    let cli = vortex_street_2d::Cli::parse_from(["vortex"]);
+    let example = vortex_street_2d::setup(&cli);
+    let example = example.build::<f64, QuinticSpline>().unwrap().scene;
+    let file = "vortex_street_2d.toml";
+    crossed(file, &same_as_example(file, example, 0.01));
 }
 
 /// The shipped granular files are the DEM examples' scenes at their default flags: the
@@ -440,6 +478,43 @@ fn a_flows_errors_name_what_is_allowed() {
     let all = "structures.0.clamped={ box = { lower = [-1.0, -1.0], upper = [1.0, 1.0] } }";
     let held = other("oscillating_plate_2d.toml", &[all]);
     assert!(held.contains("is clamped but has the velocity"), "{held}");
+    let model = built(&["flow.open_boundary_model=mirroring"]);
+    assert!(model.contains("the scene has none"), "{model}");
+    let open = format!("{dam}\n[[open_boundaries]]\nkind = \"inflow\"\nface = [[0.0, 0.0], [0.0, 1.0]]\ninward = [1.0, 0.0]\nvelocity = [1.0, 0.0]\n");
+    let open = error(&open, &[]);
+    assert!(open.contains("belong to a [flow]"), "{open}");
+}
+
+/// A wrong `[[open_boundaries]]` section is an error that names the zone's key and what to
+/// write instead.
+#[test]
+fn an_open_boundarys_errors_name_the_zone_and_what_is_allowed() {
+    let path = scene_file("poiseuille_flow_2d.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let built = |sets: &[&str]| build_error(&text, &path, sets);
+    assert_eq!(built(&[]), "", "the file itself builds");
+    let kind = built(&["open_boundaries.0.kind=sideways"]);
+    assert!(kind.contains("`inflow`, `outflow`"), "{kind}");
+    let taken = built(&["open_boundaries.1.name=inflow"]);
+    assert!(taken.contains("is taken"), "{taken}");
+    let slanted = built(&["open_boundaries.0.inward=[1.0, 1.0]"]);
+    assert!(
+        slanted.contains("`open_boundaries.0`") && slanted.contains("is not normal to its face"),
+        "{slanted}"
+    );
+    let empty = built(&["open_boundaries.0.layers=0"]);
+    assert!(empty.contains("at least 1"), "{empty}");
+    let inside = built(&["open_boundaries.0.face=[[0.5, 0.0], [0.5, 1.0]]"]);
+    assert!(inside.contains("lies behind the face"), "{inside}");
+    let shifted = built(&["flow.shifting=true"]);
+    assert!(shifted.contains("share no scene yet"), "{shifted}");
+    let twice = built(&["flow.initial_velocity=[1.0, 0.0]"]);
+    assert!(twice.contains("leave one of the two out"), "{twice}");
+    // Below -rho0 c0^2 = -100 Pa the linear equation of state gives no density.
+    let low = built(&["open_boundaries.0.pressure=-200.0"]);
+    assert!(low.contains("gives the fluid no density"), "{low}");
+    let flat = built(&["open_boundaries.0.face=[[0.0, 0.0]]"]);
+    assert!(flat.contains("must be 2 corners"), "{flat}");
 }
 
 /// The error of reading or building the 2D scene file `text` (at `path`) with `sets`;
