@@ -174,7 +174,7 @@ pub fn build<T: Real, const D: usize, K: Kernel>(
         }
         (None, None) => (Scene::new(h_over_dp * dp)?, None, None, None, None, 0.0),
     };
-    let (structures, lines) = add_structures(source, lattice, &mut scene, fluid)?;
+    let (structures, lines) = add_structures(source, lattice, h_over_dp, &mut scene, fluid)?;
     parts.extend(lines);
     if let Some(p) = &f.periodic {
         p.apply(&mut scene)?;

@@ -480,8 +480,14 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
         }
         let key = |k: &str| format!("structures.{i}.{k}");
         let (density, young, hourglass) = (key("density"), key("young"), key("hourglass"));
-        positive(&[(&density, Some(s.density)), (&young, Some(s.young))])?;
-        at_least_zero(&[(&hourglass, Some(s.hourglass))])?;
+        let (spacing, h_over_dp, damping) = (key("spacing"), key("h_over_dp"), key("damping"));
+        positive(&[
+            (&density, Some(s.density)),
+            (&young, Some(s.young)),
+            (&spacing, s.spacing),
+            (&h_over_dp, s.h_over_dp),
+        ])?;
+        at_least_zero(&[(&hourglass, Some(s.hourglass)), (&damping, Some(s.damping))])?;
         one_source(
             &format!("[[structures]] number {}", i + 1),
             &s.geometry,

@@ -6,6 +6,7 @@ use super::shapes::ShapeSpec;
 use super::{half, named, SceneSource};
 use crate::geometry::Lattice;
 use crate::methods::dem::{ContactKind, ContactLaw, FrictionModel, GrainMaterial};
+use crate::methods::tlsph::StructureDamping;
 use crate::methods::wcsph::WcsphFluid;
 use crate::scenes::granular_cases::{Granular, WallBox};
 use crate::scenes::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
@@ -38,6 +39,18 @@ pub struct StructureSection {
     /// Ganzenmueller's hourglass penalty coefficient (0: none).
     #[serde(default)]
     pub hourglass: f64,
+    /// Its own particle spacing, in metres: its lattice (through the scene's origin) and
+    /// its particles' masses [default: the scene's `spacing`].
+    pub spacing: Option<f64>,
+    /// Its own smoothing length over its spacing [default: the scene's `h_over_dp`].
+    pub h_over_dp: Option<f64>,
+    /// Velocity damping, 1/s: an acceleration -damping v on every particle, which brings
+    /// the structure to rest (a static deflection) [default: 0, none].
+    #[serde(default)]
+    pub damping: f64,
+    /// Adami's moving-wall term in the pressure the structure's particles take from the
+    /// fluid (a structure beside a fluid only) [default: true].
+    pub moving_wall: Option<bool>,
 }
 
 /// `[grains]`: discrete elements (spheres in 3D, discs in 2D) among flat walls, alone in
@@ -126,6 +139,7 @@ fn thirty() -> f64 {
 pub fn add_structures<T: Real, const D: usize, K: Kernel>(
     source: &SceneSource,
     lattice: Lattice<D>,
+    h_over_dp: f64,
     scene: &mut Scene<T, D, K>,
     fluid: Option<usize>,
 ) -> Result<(Vec<usize>, Vec<String>)> {
@@ -148,7 +162,10 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
     let (mut indices, mut lines) = (Vec::new(), Vec::new());
     for (i, s) in f.structures.iter().enumerate() {
         let at = format!("structures.{i}");
-        let sampled = sample::<T, D>(source, lattice, &s.geometry, &s.particles, &at)?;
+        // Its own lattice, through the scene's origin, where it has its own spacing.
+        let spacing = s.spacing.unwrap_or(f.spacing);
+        let own = Lattice::<D>::new(spacing)?.with_origin(lattice.origin);
+        let sampled = sample::<T, D>(source, own, &s.geometry, &s.particles, &at)?;
         let clamped: Vec<bool> = match &s.clamped {
             Some(shape) => {
                 let key = format!("{at}.clamped");
@@ -188,21 +205,34 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
         let spec = SolidSpec {
             positions: sampled.x,
             clamped,
-            spacing: f.spacing,
+            spacing,
             material,
             gravity: g,
             hourglass: s.hourglass,
         };
         let h = add_solid(scene, &name, spec).map_err(|e| keyed(&at, e))?;
+        let smoothing = s.h_over_dp.unwrap_or(h_over_dp) * spacing;
+        scene
+            .set_smoothing_length(h, smoothing)
+            .map_err(|e| keyed(&at, e))?;
+        if s.damping > 0.0 {
+            scene.get_mut(h).damping = T::of(s.damping);
+            scene.update(h, (StructureDamping,));
+        }
         let moving = velocity.is_some();
         if let Some(v) = velocity {
             scene.get_mut(h).v = v;
         }
         if let Some(fl) = coupled {
-            couple_to_wcsph(scene, h, fl, true, held > 0);
+            couple_to_wcsph(scene, h, fl, s.moving_wall.unwrap_or(true), held > 0);
+        } else if s.moving_wall.is_some() {
+            return input(format!(
+                "`{at}.moving_wall` is the coupling's: the scene has no fluid; leave it out"
+            ));
         }
         lines.push(format!(
-            "structure `{name}`: {}{}, density {} kg/m^3, E {} Pa, nu {}{}{}",
+            "structure `{name}`: {}{}, spacing {spacing} m, h {smoothing} m, density {} kg/m^3, \
+             E {} Pa, nu {}{}{}{}",
             with_fields(&sampled.what, &[("v", moving)]),
             if held > 0 {
                 format!(" ({held} clamped)")
@@ -217,10 +247,15 @@ pub fn add_structures<T: Real, const D: usize, K: Kernel>(
             } else {
                 String::new()
             },
-            if coupled.is_some() {
-                ", coupled to the fluid"
+            if s.damping > 0.0 {
+                format!(", damped at {} 1/s", s.damping)
             } else {
-                ""
+                String::new()
+            },
+            match (coupled.is_some(), s.moving_wall.unwrap_or(true)) {
+                (true, true) => ", coupled to the fluid",
+                (true, false) => ", coupled to the fluid without the moving-wall term",
+                (false, _) => "",
             }
         ));
         indices.push(h.index);

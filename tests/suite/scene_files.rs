@@ -171,6 +171,122 @@ fn the_shipped_open_boundary_files_are_the_examples_scenes_bit_for_bit() {
     crossed(file, &same_as_example(file, example, 0.01));
 }
 
+/// The elastic plate's file is `elastic_plate_2d`'s scene at its default flags, to
+/// rounding: the example places its particles at x0 + i dp, the file's lattice at
+/// (i + 1/2) dp. The same passes and particles; every field within 1e-13 of its largest
+/// magnitude at the start (measured: the places 2e-16, the plate's kernel correction,
+/// computed from them, 7e-15); after 100 steps the places within 1e-12 (measured 1e-15)
+/// and every field within 1e-5 (measured 6e-7, the plate's acceleration: a small sum of
+/// large, nearly balanced forces, whose rounding shows most). A wrong damping, sound speed
+/// or coupling is off by far more.
+#[test]
+fn the_elastic_plate_file_is_the_examples_to_rounding() {
+    use sph::examples::elastic_plate_2d;
+    use sph::scenes::elastic_plate::ElasticPlateSetup;
+    let cli = <elastic_plate_2d::Cli as clap::Parser>::parse_from(["plate"]);
+    let mut setup = ElasticPlateSetup::new(cli.particles_thick[0]);
+    setup.water_height = cli.water_height;
+    setup.damping = cli.damping;
+    setup.moving_wall = cli.moving_wall;
+    setup.fluid_spacing_ratio = cli.fluid_spacing_ratio;
+    let mut example = setup.build::<f64, WendlandC2>().unwrap().scene;
+    example.prepare().unwrap();
+    let source = SceneSource::load(&scene_file("elastic_plate_2d.toml"), &[]).unwrap();
+    let h_over_dp = source.file.h_over_dp.unwrap();
+    let mut from_file = build::<f64, 2, WendlandC2>(&source, h_over_dp).unwrap();
+    assert_eq!(
+        from_file.scene.describe(),
+        example.describe(),
+        "the passes differ"
+    );
+    let within = |when: &str, gaps: &[(String, f64)], fields: &str, tol: f64| {
+        for (name, gap) in gaps {
+            let place = name.ends_with(".x") || name.ends_with(".x0");
+            if fields == "every" || place {
+                assert!(
+                    gap < &tol,
+                    "{when}: `{name}` differs by {gap:.1e} of its largest"
+                );
+            }
+        }
+    };
+    let start = relative_gaps("at the start", &from_file.scene, &example);
+    within("at the start", &start, "every", 1e-13);
+    // 100 steps of the first step size.
+    let t = 100.0 * 3.657e-6;
+    for scene in [&mut from_file.scene, &mut example] {
+        let (ck, cfl) = (Integrator::CarpenterKennedy2N54, StepSize::cfl(0.9));
+        sph::driver::run(scene, ck, cfl, t, &mut []).unwrap();
+    }
+    let after = relative_gaps("after 100 steps", &from_file.scene, &example);
+    within("after 100 steps", &after, "places", 1e-12);
+    within("after 100 steps", &after, "every", 1e-5);
+}
+
+/// A structure's own `spacing` and `h_over_dp` make its lattice, masses and smoothing
+/// length; `damping` and `moving_wall` are refused where they cannot act.
+#[test]
+fn a_structure_takes_its_own_spacing_and_smoothing_length() {
+    let path = scene_file("elastic_plate_2d.toml");
+    let sets = [
+        "structures.0.spacing=0.008333333333333333",
+        "structures.0.h_over_dp=2.0",
+    ];
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    let source = SceneSource::load(&path, &sets).unwrap();
+    let built = build::<f64, 2, WendlandC2>(&source, source.file.h_over_dp.unwrap()).unwrap();
+    let plate = built.structures[0];
+    // Twice as fine: 132 columns (1.1 m) by 6 rows (0.05 m), each of a volume dp^2.
+    assert_eq!(built.scene.system(plate).len(), 132 * 6);
+    let volume = built.scene.field(plate, "vol").unwrap();
+    let dp: f64 = 0.008333333333333333;
+    assert_eq!(volume.get(0, 0), dp * dp);
+    assert_eq!(built.scene.smoothing_length(plate), 2.0 * dp);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let error = |sets: &[&str]| build_error(&text, &path, sets);
+    let negative = error(&["structures.0.damping=-1.0"]);
+    assert!(negative.contains("zero or positive"), "{negative}");
+    let coarse = error(&["structures.0.spacing=0.0"]);
+    assert!(coarse.contains("must be a positive number"), "{coarse}");
+    let beam = scene_file("oscillating_beam_2d.toml");
+    let dry = build_error(
+        &std::fs::read_to_string(&beam).unwrap(),
+        &beam,
+        &["structures.0.moving_wall=false"],
+    );
+    assert!(dry.contains("has no fluid"), "{dry}");
+}
+
+/// Each field's largest difference between the two scenes over its largest magnitude
+/// (the particles in the same order), printed.
+fn relative_gaps<K: Kernel>(
+    when: &str,
+    a: &sph::Scene<f64, 2, K>,
+    b: &sph::Scene<f64, 2, K>,
+) -> Vec<(String, f64)> {
+    let (a, b) = (state(a), state(b));
+    let names = |s: &[(String, Vec<u64>)]| s.iter().map(|f| f.0.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&a), names(&b), "{when}: the fields differ");
+    let value = |bits: &u64| f64::from_bits(*bits);
+    let gaps: Vec<(String, f64)> = a
+        .iter()
+        .zip(&b)
+        .map(|((name, x), (_, y))| {
+            assert_eq!(x.len(), y.len(), "{when}: `{name}` has other lengths");
+            let scale = y.iter().map(|v| value(v).abs()).fold(0.0, f64::max);
+            let gap = x
+                .iter()
+                .zip(y)
+                .map(|(p, q)| (value(p) - value(q)).abs())
+                .fold(0.0, f64::max);
+            (name.clone(), if scale > 0.0 { gap / scale } else { gap })
+        })
+        .collect();
+    let shown: Vec<String> = gaps.iter().map(|(n, g)| format!("{n} {g:.1e}")).collect();
+    println!("{when}: {}", shown.join(", "));
+    gaps
+}
+
 /// The shipped granular files are the DEM examples' scenes at their default flags: the
 /// same grains, walls and passes, and the same state, bit for bit, after 60 steps.
 #[test]
