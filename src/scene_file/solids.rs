@@ -8,7 +8,7 @@ use crate::geometry::Lattice;
 use crate::methods::dem::{ContactKind, ContactLaw, FrictionModel, GrainMaterial};
 use crate::methods::tlsph::StructureDamping;
 use crate::methods::wcsph::WcsphFluid;
-use crate::scenes::granular_cases::{Granular, WallBox};
+use crate::scenes::granular_cases::{Granular, GranularNames, WallBox};
 use crate::scenes::structure::{add_solid, couple_to_wcsph, ElasticMaterial, SolidSpec};
 use crate::{input, Kernel, Real, Result, Scene, Vector};
 use serde::Deserialize;
@@ -58,10 +58,12 @@ pub struct StructureSection {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GrainSection {
+    /// The system's name, and its VTK series' [default: grains].
+    pub name: Option<String>,
     /// A shape whose lattice points are the grains' centres.
     pub geometry: Option<ShapeSpec>,
-    /// Or a particle file: the centres, and each grain's radius in a field `radius` unless
-    /// `radius` is given here.
+    /// Or a particle file: the centres, each grain's radius in a field `radius` unless
+    /// `radius` is given here, and the velocities `v` where it has them.
     pub particles: Option<PathBuf>,
     /// One radius for every grain, in metres [default: the particle file's `radius`].
     pub radius: Option<f64>,
@@ -97,6 +99,9 @@ pub struct GrainSection {
     /// The largest fall of a grain, in metres: the contact time is taken at the speed
     /// sqrt(2 g H) it gives [default: the highest grain's top above the lowest wall].
     pub drop_height: Option<f64>,
+    /// Or the impact speed the contact time is taken at, in m/s (a grain thrown, or
+    /// without gravity).
+    pub impact_speed: Option<f64>,
     pub walls: GrainWalls,
 }
 
@@ -105,6 +110,8 @@ pub struct GrainSection {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct GrainWalls {
+    /// The system's name [default: walls].
+    pub name: Option<String>,
     pub lower: Vec<f64>,
     pub upper: Vec<f64>,
     pub faces: Vec<String>,
@@ -363,21 +370,32 @@ pub fn grains<T: Real, const D: usize, K: Kernel>(
         .zip(&radii)
         .map(|(x, r)| x[D - 1] + r)
         .fold(f64::NEG_INFINITY, f64::max);
-    let drop = match g.drop_height {
-        Some(h) if !(h >= 0.0 && h.is_finite()) => {
-            return input(format!(
-                "`grains.drop_height` must be zero or positive, got {h}"
-            ))
-        }
-        Some(h) => h,
-        None if top >= lo[D - 1] => top - lo[D - 1],
-        None => {
-            return input(format!(
-                "the grains are all below the walls' lowest face (`grains.walls.lower`, {} m)",
-                lo[D - 1]
-            ))
-        }
-    };
+    let drop =
+        match (g.drop_height, g.impact_speed) {
+            (Some(_), Some(_)) => return input(
+                "`grains.drop_height` and `grains.impact_speed` both set the speed the contact \
+                 time is taken at: give one",
+            ),
+            (_, Some(v)) if !(v > 0.0 && v.is_finite()) => {
+                return input(format!(
+                    "`grains.impact_speed` must be a positive number, got {v}"
+                ))
+            }
+            (_, Some(_)) => 0.0,
+            (Some(h), _) if !(h >= 0.0 && h.is_finite()) => {
+                return input(format!(
+                    "`grains.drop_height` must be zero or positive, got {h}"
+                ))
+            }
+            (Some(h), _) => h,
+            (None, None) if top >= lo[D - 1] => top - lo[D - 1],
+            (None, None) => {
+                return input(format!(
+                    "the grains are all below the walls' lowest face (`grains.walls.lower`, {} m)",
+                    lo[D - 1]
+                ))
+            }
+        };
     let positions: Vec<[f64; D]> = sampled
         .x
         .iter()
@@ -386,19 +404,41 @@ pub fn grains<T: Real, const D: usize, K: Kernel>(
     let (smallest, largest) = radii
         .iter()
         .fold((f64::INFINITY, 0.0_f64), |(s, l), &r| (s.min(r), l.max(r)));
-    let speed = (2.0 * f.gravity() * drop).sqrt();
-    let case = Granular::<T, D, K>::new(
+    let speed = g
+        .impact_speed
+        .unwrap_or_else(|| (2.0 * f.gravity() * drop).sqrt());
+    let names = GranularNames {
+        grains: g.name.as_deref().unwrap_or("grains"),
+        walls: g.walls.name.as_deref().unwrap_or("walls"),
+    };
+    if names.grains == names.walls {
+        return input(format!(
+            "`grains.name` and `grains.walls.name` are both `{}`: give each its own",
+            names.grains
+        ));
+    }
+    let velocity = sampled.vector("v").map_err(|e| keyed("grains", e))?;
+    let walls = WallBox { lo, hi, faces };
+    let mut case = Granular::<T, D, K>::new(
         positions,
         radii,
         material,
         f.gravity(),
-        &WallBox { lo, hi, faces },
+        &walls,
         speed,
+        names,
     )?;
+    let moving = velocity.is_some();
+    if let Some(v) = velocity {
+        let v = v.iter().map(|v| v.map(T::of)).collect();
+        case.scene.get_mut(case.grains).v = v;
+    }
     let line = format!(
-        "grains: {}, radii {smallest:.4} to {largest:.4} m, density {} kg/m^3, {} contact, restitution {}, \
+        "grains `{}` among the walls `{}`: {}, radii {smallest:.4} to {largest:.4} m, density {} kg/m^3, {} contact, restitution {}, \
          friction {} ({}), rolling {}; contact time {:.3e} s at {speed:.3} m/s, {} steps per contact",
-        sampled.what,
+        names.grains,
+        names.walls,
+        with_fields(&sampled.what, &[("v", moving)]),
         g.density,
         crate::Named::name(&g.contact),
         g.restitution,

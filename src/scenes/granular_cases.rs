@@ -26,8 +26,26 @@ pub struct Granular<T: Real, const D: usize, K: Kernel> {
     pub contact_time: f64,
 }
 
+/// A granular scene's systems' names: the grains' and the walls'.
+#[derive(Clone, Copy, Debug)]
+pub struct GranularNames<'a> {
+    pub grains: &'a str,
+    pub walls: &'a str,
+}
+
+impl Default for GranularNames<'_> {
+    fn default() -> Self {
+        GranularNames {
+            grains: "grains",
+            walls: "walls",
+        }
+    }
+}
+
 impl<T: Real, const D: usize, K: Kernel> Granular<T, D, K> {
-    /// Builds grains and walls and names the terms the material calls for.
+    /// Builds grains and walls, its systems named `names`, and names the terms the
+    /// material calls for. The step's contact is two of the smallest grains' at
+    /// `impact_speed`, or a lone grain's against a wall.
     pub fn new(
         positions: Vec<[f64; D]>,
         radii: Vec<f64>,
@@ -35,6 +53,7 @@ impl<T: Real, const D: usize, K: Kernel> Granular<T, D, K> {
         gravity: f64,
         walls: &WallBox<D>,
         impact_speed: f64,
+        names: GranularNames,
     ) -> Result<Self> {
         let largest = radii.iter().copied().fold(0.0, f64::max);
         let smallest = radii.iter().copied().fold(f64::INFINITY, f64::min);
@@ -48,10 +67,10 @@ impl<T: Real, const D: usize, K: Kernel> Granular<T, D, K> {
             .iter()
             .map(|p| Vector::<T, D>::from_fn(|k, _| T::of(p[k])))
             .collect();
-        let grains = add_grains(&mut scene, "grains", x, &radii, &material, g)?;
+        let grains = add_grains(&mut scene, names.grains, x, &radii, &material, g)?;
         let walls = add_walls(
             &mut scene,
-            "walls",
+            names.walls,
             walls.lo,
             walls.hi,
             &walls.faces,
@@ -65,7 +84,10 @@ impl<T: Real, const D: usize, K: Kernel> Granular<T, D, K> {
             &DemTerms::of(&material, gravity != 0.0),
         );
         let (m, _) = grain_mass(material.density, smallest, D);
-        let contact_time = material.contact_time(m, smallest, impact_speed);
+        let contact_time = match positions.len() {
+            1 => material.wall_contact_time(m, smallest, impact_speed),
+            _ => material.contact_time(m, smallest, impact_speed),
+        };
         set_friction_rate(&mut scene, grains, contact_time);
         Ok(Granular {
             scene,
@@ -171,6 +193,7 @@ impl RockTankSetup {
                 faces: vec![(0, false), (0, true), (1, false)],
             },
             speed,
+            GranularNames::default(),
         )
     }
 }
@@ -262,6 +285,7 @@ impl ColumnSetup {
                 faces: vec![(2, false)],
             },
             speed,
+            GranularNames::default(),
         )
     }
 }
@@ -594,6 +618,35 @@ pub struct ImpactResult<T: Real, const D: usize, K: Kernel> {
 }
 
 impl ImpactSetup {
+    /// The grain 5 % of a radius above the floor (a tile's centre, not an edge), moving
+    /// down at the impact speed, without gravity: the systems `grain` and `floor`.
+    pub fn build<T: Real, const D: usize, K: Kernel>(&self) -> Result<Granular<T, D, K>> {
+        let (r, v) = (self.radius, self.speed);
+        let mut x = [0.0; D];
+        x[D - 1] = r + self.gap();
+        let (mut lo, hi) = ([-21.0 * r; D], [21.0 * r; D]);
+        lo[D - 1] = 0.0;
+        let floor = WallBox {
+            lo,
+            hi,
+            faces: vec![(D - 1, false)],
+        };
+        let names = GranularNames {
+            grains: "grain",
+            walls: "floor",
+        };
+        let mut case = Granular::new(vec![x], vec![r], self.material, 0.0, &floor, v, names)?;
+        case.scene.get_mut(case.grains).v = vec![Vector::from_fn(|k, _| {
+            T::of(if k == D - 1 { -v } else { 0.0 })
+        })];
+        Ok(case)
+    }
+
+    /// The gap between the grain and the floor at the start.
+    pub fn gap(&self) -> f64 {
+        0.05 * self.radius
+    }
+
     /// Runs the impact at `steps_per_contact` steps per analytic contact time, from a gap of
     /// 5 % of a radius to three contact times after the touch.
     pub fn run<T: Real, const D: usize, K: Kernel>(
@@ -606,24 +659,9 @@ impl ImpactSetup {
                 "--steps-per-contact must be at least 5, got {steps_per_contact}"
             ));
         }
-        let (r, v) = (self.radius, self.speed);
-        let mut scene = Scene::<T, D, K>::new(smoothing_length_for::<K>(r))?;
-        let gap = 0.05 * r;
-        let mut x = Vector::<T, D>::zeros();
-        x[D - 1] = T::of(r + gap);
-        let m = self.material;
-        let grain = add_grains(&mut scene, "grain", vec![x], &[r], &m, [0.0; D])?;
-        scene.get_mut(grain).v = vec![Vector::from_fn(|k, _| {
-            T::of(if k == D - 1 { -v } else { 0.0 })
-        })];
-        // The floor at height 0; the grain above a tile's centre (x = 0), not on an edge.
-        let (mut lo, hi) = ([-21.0 * r; D], [21.0 * r; D]);
-        lo[D - 1] = 0.0;
-        let walls = add_walls(&mut scene, "floor", lo, hi, &[(D - 1, false)], 2.0 * r, r)?;
-        add_dem_terms(&mut scene, grain, Some(walls), &DemTerms::of(&m, false));
-        let (mass, _) = grain_mass(m.density, r, D);
-        let analytic = m.wall_contact_time(mass, r, v);
-        set_friction_rate(&mut scene, grain, analytic);
+        let (r, v, gap) = (self.radius, self.speed, self.gap());
+        let case = self.build::<T, D, K>()?;
+        let (mut scene, grain, analytic) = (case.scene, case.grains, case.contact_time);
         let step = step_size(analytic, steps_per_contact);
         let dt = analytic / steps_per_contact;
         let opts = RunOptions {

@@ -332,6 +332,54 @@ fn the_shipped_grain_files_are_the_examples_scenes_bit_for_bit() {
     same("dem_collapsing_column_3d.toml", setup.build().unwrap());
 }
 
+/// The single grain's file is `dem_impact`'s scene at its default flags, bit for bit:
+/// the same grain, floor, passes and contact time, and the same state after the impact,
+/// the grain on its way up at the restitution's speed (to 5 %).
+#[test]
+fn the_impact_file_is_the_examples_impact_bit_for_bit() {
+    use sph::examples::dem_impact;
+    use sph::scenes::granular::step_size;
+    use sph::scenes::granular_cases::ImpactSetup;
+    let cli = <dem_impact::Cli as clap::Parser>::parse_from(["impact"]);
+    let mut setup = ImpactSetup {
+        speed: cli.speed,
+        ..ImpactSetup::default()
+    };
+    setup.material = cli.dem.material(setup.material).unwrap();
+    let mut example = setup.build::<f64, 2, WendlandC2>().unwrap();
+    example.scene.prepare().unwrap();
+    let file = "dem_impact.toml";
+    let source = SceneSource::load(&scene_file(file), &[]).unwrap();
+    let mut from_file = build::<f64, 2, WendlandC2>(&source, 1.0).unwrap();
+    assert_eq!(from_file.scene.describe(), example.scene.describe());
+    assert_eq!(from_file.contact.unwrap().0, example.contact_time);
+    same_state(file, "initially", &from_file.scene, &example.scene);
+    let t = source.file.t_end;
+    let steps = [
+        from_file.step_size(0.9),
+        step_size(example.contact_time, cli.dem.steps_per_contact),
+    ];
+    for (scene, step) in [&mut from_file.scene, &mut example.scene]
+        .into_iter()
+        .zip(steps)
+    {
+        sph::driver::run(scene, Integrator::VerletKdk, step, t, &mut []).unwrap();
+    }
+    same_state(
+        file,
+        &format!("after {t} s"),
+        &from_file.scene,
+        &example.scene,
+    );
+    // e = 0.5 to 5 % (measured 0.487: at 30 steps a contact the rebound's speed depends
+    // on where the steps fall in it).
+    let up = from_file.scene.get(example.grains).v[0][1] / cli.speed;
+    assert!(
+        (up / 0.5 - 1.0).abs() < 0.05,
+        "the grain rebounds at {up} of its speed"
+    );
+}
+
 /// The beam's file is `oscillating_beam_2d`'s scene at its default 5 particles across:
 /// the same particles (to rounding: the example places them at i dp, the file's lattice
 /// at origin + (i + 1/2) dp), the same clamp and passes, and the same motion over 0.02 s
@@ -515,6 +563,10 @@ fn a_granular_files_errors_name_what_is_allowed() {
         smoothing.contains("do not apply to [grains]"),
         "{smoothing}"
     );
+    let both = refused("grains.impact_speed=1.0");
+    assert!(both.contains("give one"), "{both}");
+    let same = refused("grains.walls.name=grains");
+    assert!(same.contains("give each its own"), "{same}");
 }
 
 /// The plate's file (a structure from a particle file with its initial velocities) is
