@@ -337,6 +337,12 @@ fn check_numbers(f: &SceneFile) -> Result<()> {
                  `flow.body_force = [...]`",
             );
         }
+        if !f.surface.is_empty() {
+            return input(
+                "[[surface]] measures a free surface's height, and a [flow] has none: leave it \
+                 out (a field along a line is a [[probes]] entry's `lines`)",
+            );
+        }
         fl.check(f.dimension)?;
         if f.open_boundaries.is_empty() && fl.open_boundary_model.is_some() {
             return input(

@@ -646,6 +646,9 @@ fn a_flows_errors_name_what_is_allowed() {
     let all = "structures.0.clamped={ box = { lower = [-1.0, -1.0], upper = [1.0, 1.0] } }";
     let held = other("oscillating_plate_2d.toml", &[all]);
     assert!(held.contains("is clamped but has the velocity"), "{held}");
+    let surface = format!("{text}\n[[surface]]\nname = \"top\"\nstations = [[0.25]]\n");
+    let surface = error(&surface, &[]);
+    assert!(surface.contains("a [flow] has none"), "{surface}");
     let model = built(&["flow.open_boundary_model=mirroring"]);
     assert!(model.contains("the scene has none"), "{model}");
     let open = format!("{dam}\n[[open_boundaries]]\nkind = \"inflow\"\nface = [[0.0, 0.0], [0.0, 1.0]]\ninward = [1.0, 0.0]\nvelocity = [1.0, 0.0]\n");
