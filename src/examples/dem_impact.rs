@@ -46,17 +46,23 @@ pub fn run(cli: &Cli) -> Result<Summary> {
     }
 }
 
+/// The impact the flags describe.
+pub fn setup(cli: &Cli) -> Result<ImpactSetup> {
+    let mut setup = ImpactSetup {
+        speed: cli.speed,
+        ..ImpactSetup::default()
+    };
+    setup.material = cli.dem.material(setup.material)?;
+    Ok(setup)
+}
+
 fn run_with<T: Real, const D: usize>(cli: &Cli) -> Result<Summary> {
     let args = &cli.dem;
     let a = &args.run;
     if !(cli.speed > 0.0 && cli.speed.is_finite()) {
         return crate::input(format!("--speed must be positive, got {}", cli.speed));
     }
-    let mut setup = ImpactSetup {
-        speed: cli.speed,
-        ..ImpactSetup::default()
-    };
-    setup.material = args.material(setup.material)?;
+    let setup = setup(cli)?;
     let out = a.out_or("dem_impact");
     let integrator = a.integrator_or(Integrator::VerletKdk)?;
     let t_end = a.t_end.unwrap_or(f64::INFINITY);

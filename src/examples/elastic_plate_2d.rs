@@ -65,18 +65,24 @@ pub fn run(cli: &Cli) -> Result<Summary> {
 /// Deflection samples per acoustic period.
 const SAMPLES_PER_PERIOD: usize = 100;
 
+/// The plate the flags describe, `thick` particles across its thickness.
+pub fn setup(cli: &Cli, thick: usize) -> ElasticPlateSetup {
+    let mut setup = ElasticPlateSetup::new(thick);
+    setup.water_height = cli.water_height;
+    setup.damping = cli.damping;
+    setup.moving_wall = cli.moving_wall;
+    setup.fluid_spacing_ratio = cli.fluid_spacing_ratio;
+    setup.smoothing_factor = cli.run.smoothing_length.unwrap_or(setup.smoothing_factor);
+    setup
+}
+
 fn run_one<T: Real, K: Kernel>(
     cli: &Cli,
     thick: usize,
     out: &Path,
 ) -> Result<(Summary, Vec<(f64, f64)>)> {
     let a = &cli.run;
-    let mut setup = ElasticPlateSetup::new(thick);
-    setup.water_height = cli.water_height;
-    setup.damping = cli.damping;
-    setup.moving_wall = cli.moving_wall;
-    setup.fluid_spacing_ratio = cli.fluid_spacing_ratio;
-    setup.smoothing_factor = a.smoothing_length.unwrap_or(setup.smoothing_factor);
+    let setup = setup(cli, thick);
     if !(cli.periods > 0.0 && cli.periods.is_finite()) {
         return input(format!("--periods must be positive, got {}", cli.periods));
     }

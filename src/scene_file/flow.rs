@@ -12,7 +12,7 @@ use crate::geometry::Lattice;
 use crate::methods::open_boundary::BoundaryModel;
 use crate::methods::wcsph::TaitFluid;
 use crate::scenes::fluid::{add_viscous_fluid, FlowModel, PhysicalViscosity, Scheme, ViscousFluid};
-use crate::scenes::open_flow::{add_open_flow, FluidStart};
+use crate::scenes::open_flow::{add_open_flow, zone_layers, FluidStart};
 use crate::scenes::tank::WallModel;
 use crate::{input, Kernel, Named, Real, Result, Scene, Vector};
 use serde::Deserialize;
@@ -167,11 +167,7 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
             )
         }
         (Some(v), None) => v,
-        (None, u) => {
-            let u = u.as_deref().unwrap_or(&[]);
-            let u = Vector::<T, D>::from_fn(|k, _| T::of(u.get(k).copied().unwrap_or(0.0)));
-            vec![u; count]
-        }
+        (None, u) => vec![vector_or_zero(u); count],
     };
     let p = p.unwrap_or_else(|| vec![0.0; count]);
     let force = fl.force();
@@ -183,8 +179,7 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
             return input("a [flow]'s walls are dummy particles (no-slip)");
         }
         let (x, what) = dummy_wall::<T, D>(source, lattice, i, w)?;
-        let u = w.velocity.as_deref().unwrap_or(&[]);
-        let u = Vector::<T, D>::from_fn(|k, _| T::of(u.get(k).copied().unwrap_or(0.0)));
+        let u = vector_or_zero::<T, D>(&w.velocity);
         let moving = match u.norm().f64() > 0.0 {
             true => format!(", moving at {:?} m/s", u.as_slice()),
             false => String::new(),
@@ -231,7 +226,7 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
             let model = fl
                 .open_boundary_model
                 .unwrap_or(BoundaryModel::Characteristics);
-            let layers = (K::SUPPORT * h / dp).ceil() as usize + 1;
+            let layers = zone_layers::<K>(h, dp);
             let mut zones = Vec::new();
             for (i, b) in f.open_boundaries.iter().enumerate() {
                 let (zone, layers) = b.zone::<T, D>(i, lattice, layers, model)?;
@@ -284,4 +279,10 @@ pub fn flow_and_walls<T: Real, const D: usize, K: Kernel>(
         fluid,
         wall: wall.map(|w| w.index),
     })
+}
+
+/// A file's vector (its components, checked to be D), or zero where it gives none.
+fn vector_or_zero<T: Real, const D: usize>(v: &Option<Vec<f64>>) -> Vector<T, D> {
+    let v = v.as_deref().unwrap_or(&[]);
+    Vector::from_fn(|k, _| T::of(v.get(k).copied().unwrap_or(0.0)))
 }

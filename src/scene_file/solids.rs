@@ -407,9 +407,10 @@ pub fn grains<T: Real, const D: usize, K: Kernel>(
     let speed = g
         .impact_speed
         .unwrap_or_else(|| (2.0 * f.gravity() * drop).sqrt());
+    let default = GranularNames::default();
     let names = GranularNames {
-        grains: g.name.as_deref().unwrap_or("grains"),
-        walls: g.walls.name.as_deref().unwrap_or("walls"),
+        grains: g.name.as_deref().unwrap_or(default.grains),
+        walls: g.walls.name.as_deref().unwrap_or(default.walls),
     };
     if names.grains == names.walls {
         return input(format!(

@@ -16,7 +16,7 @@
 use super::cases::{run_scene, RunOptions};
 use super::channel::wall_of;
 use super::fluid::ViscousFluid;
-use super::open_flow::{add_open_flow, FluidStart, OpenZone, VelocityProfile};
+use super::open_flow::{add_open_flow, zone_layers, FluidStart, OpenZone, VelocityProfile};
 use crate::callbacks::{Every, RunState};
 use crate::integrators::{RunStats, StepSize};
 use crate::methods::fluid::{
@@ -223,12 +223,11 @@ impl OpenChannelSetup {
         }
         let dp = self.spacing();
         let h = self.smoothing_factor * dp;
-        let radius = K::SUPPORT * h;
         let ny = self.particles_across;
         let nx = (self.length * WIDTH / dp).round() as usize;
         let length = nx as f64 * dp;
         // A zone at least one support deep, so the fluid at the face sees a full support.
-        let layers = (radius / dp).ceil() as usize + 1;
+        let layers = zone_layers::<K>(h, dp);
         let depth = layers as f64 * dp;
         let at = |i: i64, j: i64| {
             Vector::<T, 2>::new(T::of((i as f64 + 0.5) * dp), T::of((j as f64 + 0.5) * dp))

@@ -15,6 +15,12 @@ use crate::scenes::fluid::ViscousFluid;
 use crate::{Handle, Kernel, Real, Result, Scene, Vector};
 use std::sync::Arc;
 
+/// A zone's layers of particles by default: as many as a kernel support of `h` takes at
+/// spacing `dp`, plus one, so that the fluid at the face sees a full support.
+pub fn zone_layers<K: Kernel>(h: f64, dp: f64) -> usize {
+    (K::SUPPORT * h / dp).ceil() as usize + 1
+}
+
 /// The velocity a zone prescribes, at a position.
 pub type VelocityProfile<const D: usize> = Arc<dyn Fn(&[f64; D]) -> [f64; D] + Send + Sync>;
 
@@ -68,7 +74,7 @@ pub fn add_open_flow<T: Real, const D: usize, K: Kernel>(
     fluid: &ViscousFluid,
     delta: f64,
     start: FluidStart<T, D>,
-    zones: Vec<OpenZone<T, D>>,
+    mut zones: Vec<OpenZone<T, D>>,
     wall: Option<Handle<WallBoundary<T, D>>>,
     model: BoundaryModel,
     terms: &FluidTerms,
@@ -86,7 +92,9 @@ pub fn add_open_flow<T: Real, const D: usize, K: Kernel>(
         free_velocity: false,
         free_pressure: false,
     }];
-    for z in &zones {
+    // The zones' positions move into their systems; the zones keep their geometry and
+    // references.
+    for z in &mut zones {
         let at = |x: &Vector<T, D>| std::array::from_fn(|k| x[k].f64());
         starts.push(Start {
             name: z.name.clone(),
@@ -98,7 +106,7 @@ pub fn add_open_flow<T: Real, const D: usize, K: Kernel>(
                 })
                 .collect(),
             p: vec![z.pressure; z.x.len()],
-            x: z.x.clone(),
+            x: std::mem::take(&mut z.x),
             free_velocity: z.free_velocity,
             free_pressure: z.free_pressure,
         });

@@ -182,13 +182,8 @@ fn the_shipped_open_boundary_files_are_the_examples_scenes_bit_for_bit() {
 #[test]
 fn the_elastic_plate_file_is_the_examples_to_rounding() {
     use sph::examples::elastic_plate_2d;
-    use sph::scenes::elastic_plate::ElasticPlateSetup;
     let cli = <elastic_plate_2d::Cli as clap::Parser>::parse_from(["plate"]);
-    let mut setup = ElasticPlateSetup::new(cli.particles_thick[0]);
-    setup.water_height = cli.water_height;
-    setup.damping = cli.damping;
-    setup.moving_wall = cli.moving_wall;
-    setup.fluid_spacing_ratio = cli.fluid_spacing_ratio;
+    let setup = elastic_plate_2d::setup(&cli, cli.particles_thick[0]);
     let mut example = setup.build::<f64, WendlandC2>().unwrap().scene;
     example.prepare().unwrap();
     let source = SceneSource::load(&scene_file("elastic_plate_2d.toml"), &[]).unwrap();
@@ -339,13 +334,8 @@ fn the_shipped_grain_files_are_the_examples_scenes_bit_for_bit() {
 fn the_impact_file_is_the_examples_impact_bit_for_bit() {
     use sph::examples::dem_impact;
     use sph::scenes::granular::step_size;
-    use sph::scenes::granular_cases::ImpactSetup;
     let cli = <dem_impact::Cli as clap::Parser>::parse_from(["impact"]);
-    let mut setup = ImpactSetup {
-        speed: cli.speed,
-        ..ImpactSetup::default()
-    };
-    setup.material = cli.dem.material(setup.material).unwrap();
+    let setup = dem_impact::setup(&cli).unwrap();
     let mut example = setup.build::<f64, 2, WendlandC2>().unwrap();
     example.scene.prepare().unwrap();
     let file = "dem_impact.toml";
